@@ -1,0 +1,89 @@
+// Mask sequence input: listing, decoding, binarization, validation and cleaning.
+// Input: a folder of images or a printf pattern (shot.%04d.png). Output: one
+// 1-bit-per-pixel mask per frame (raw and cleaned) plus a validation report.
+//
+// Frame numbering, used everywhere in Tutrace: frame = file number - first file
+// number of the full listing (the 0-based index when there is no gap);
+// source_first_frame keeps that first file number (e.g. 1001). A file without a
+// number is ordered by name and numbered by its position in the listing.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tutrace/bitmask.h"
+#include "tutrace/error.h"
+#include "tutrace/progress.h"
+
+namespace tutrace {
+
+enum class ChannelMode {
+  Auto,   // alpha if any frame has a non-opaque alpha channel, else Any
+  Alpha,  // alpha >= threshold
+  Luma,   // Rec.709 luma of RGB >= threshold
+  Any,    // max(R, G, B) >= threshold (dark-red palette masks count as foreground)
+};
+enum class GapPolicy { Stop, Hold };    // a missing file number mid-sequence
+enum class EmptyPolicy { Stop, Hold };  // an all-background frame mid-shot
+
+struct FrameRange {
+  int first = 0;  // inclusive, in the frame numbering above
+  int last = 0;   // inclusive
+};
+
+struct SequenceParams {
+  ChannelMode channel = ChannelMode::Auto;
+  double threshold = 0.5;  // in [0, 1] of the channel's full scale (8 or 16 bit)
+  GapPolicy on_gap = GapPolicy::Stop;
+  EmptyPolicy on_empty = EmptyPolicy::Stop;
+  std::optional<FrameRange> frames;                    // restrict to these frames
+  std::int64_t max_frame_pixels = 16384LL * 16384LL;   // larger frames are refused
+};
+
+struct SequenceFile {
+  std::string path;
+  long long number = 0;     // number parsed from the name (position if none)
+  bool has_number = false;
+  int frame = 0;            // number - first number of the listing
+};
+
+struct SequenceListing {
+  std::vector<SequenceFile> files;     // sorted by number (then name)
+  long long source_first_frame = 0;    // number of the first file of the full listing
+  std::vector<int> missing_frames;     // frame numbers with no file, between the first and last
+  std::string pattern;                 // printable description, e.g. "dir/shot.%04d.png"
+};
+
+// Lists the frames of INPUT (a folder or a printf pattern). Throws
+// Error(BadInput) when the folder does not exist or holds no image.
+SequenceListing listSequence(const std::string& input);
+
+struct MaskSequence {
+  int width = 0;
+  int height = 0;
+  long long source_first_frame = 0;  // see the frame numbering above
+  int first_frame = 0;               // frame number of raw[0] / cleaned[0] (after trimming)
+  std::vector<std::string> paths;    // file shown for each frame (a held frame repeats its source)
+  std::vector<BitMask> raw;          // binarized input, one per frame
+  std::vector<BitMask> cleaned;      // one 8-connected component, holes filled
+  ChannelMode channel_used = ChannelMode::Any;  // the decision made for the whole sequence
+  std::vector<Diagnostic> report;    // warnings and notes (errors are thrown)
+
+  int frameCount() const { return static_cast<int>(cleaned.size()); }
+  int lastFrame() const { return first_frame + frameCount() - 1; }
+};
+
+// Loads, binarizes, validates and cleans a sequence. Errors (Error(BadInput),
+// message naming the file and frame): unreadable/corrupt file, no images, a frame of
+// another size, a gap (unless on_gap == Hold), an empty frame mid-shot (unless
+// on_empty == Hold), every frame empty, a frame over max_frame_pixels.
+// Warnings in `report`: trimmed empty head/tail frames, several components (kept one),
+// holes filled, a flip of the chosen component.
+MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& params,
+                              const Progress& progress = {});
+
+const char* channelModeName(ChannelMode mode);
+
+}  // namespace tutrace

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB TUTRACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(tutrace_tests ${TUTRACE_TEST_SOURCES})
+target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_warnings tutrace_stb
+  nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(tutrace_tests PRIVATE
+  TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
+add_dependencies(tutrace_tests tutrace)
+gtest_discover_tests(tutrace_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
