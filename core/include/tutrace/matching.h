@@ -1,0 +1,50 @@
+// Stage 2, contour matching (paper section 5): rigid ICP between consecutive dense
+// contours, then nearest neighbours after alignment, in both directions.
+// Input: the dense contours of frames f and f+1. Output: the transform and, for each
+// vertex, the matched vertex of the other frame (or -1), which become temporal edges.
+#pragma once
+
+#include <vector>
+
+#include "tutrace/geometry.h"
+
+namespace tutrace {
+
+struct MatchParams {
+  int n_iter = 20;               // ICP iterations
+  bool similarity = false;       // also estimate a uniform scale (objects change size)
+  double trim_fraction = 0.1;    // worst pairs dropped from each ICP solve
+  double min_normal_dot = 0.5;   // cos 60 deg: a match whose contour normals disagree more is rejected
+};
+
+// x' = scale * R(angle) * x + translation. Never a reflection.
+struct RigidTransform {
+  double angle = 0.0;  // radians
+  double scale = 1.0;
+  Vec2 translation;
+  Vec2 apply(Vec2 p) const;
+  Vec2 rotate(Vec2 v) const;  // rotation only (for normals)
+  RigidTransform inverse() const;
+};
+
+// Best transform of `source` onto `target` (point-to-point ICP, closed-form 2-D
+// Procrustes each iteration, initialised from the centroid offset).
+RigidTransform registerContours(const Polygon& source, const Polygon& target, const MatchParams& params);
+
+struct FrameMatch {
+  RigidTransform transform;   // maps frame f onto frame f+1
+  std::vector<int> forward;   // [vertices of f]   matched vertex in f+1, or -1
+  std::vector<int> backward;  // [vertices of f+1] matched vertex in f, or -1
+  double rms_residual = 0.0;  // px, of the aligned forward matches
+};
+
+// Outward-free vertex normals of a closed polygon with positive signedArea:
+// unit bisector of the adjacent edges' normals, pointing out of the shape.
+std::vector<Vec2> vertexNormals(const Polygon& polygon);
+
+// Matches frame f (`from`) to frame f+1 (`to`). Each vertex takes the nearest
+// vertex of the other contour after alignment whose normal agrees (dot >=
+// min_normal_dot); -1 when none of its nearest candidates agrees.
+FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchParams& params);
+
+}  // namespace tutrace
