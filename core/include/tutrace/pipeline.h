@@ -1,0 +1,73 @@
+// The four stages in order, with per-stage caching, progress and cancellation.
+// A stage's cached result is reused while its own parameters and every upstream
+// stage's parameters are unchanged: changing theta_kf re-runs only temporal pruning,
+// l_max / w_base spatial then temporal pruning, n_iter matching onwards, d_max /
+// err_max everything from the contours on. Results are immutable shared snapshots.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "tutrace/animated_shape.h"
+#include "tutrace/contour.h"
+#include "tutrace/mask_sequence.h"
+#include "tutrace/matching.h"
+#include "tutrace/progress.h"
+#include "tutrace/prune_spatial.h"
+#include "tutrace/prune_temporal.h"
+#include "tutrace/untangle.h"
+
+namespace tutrace {
+
+struct PipelineParams {
+  ContourParams contour;
+  MatchParams match;
+  UntangleParams untangle;
+  SpatialPruneParams spatial;
+  TemporalPruneParams temporal;
+};
+
+enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };
+constexpr int kStageCount = 5;
+const char* stageName(Stage stage);
+
+struct PipelineResult {
+  std::shared_ptr<const std::vector<DenseContour>> contours;  // [F]
+  std::shared_ptr<const std::vector<FrameMatch>> matches;     // [F-1]
+  std::shared_ptr<const TutraceComplex> complex;
+  std::shared_ptr<const UntangleResult> untangled;
+  std::shared_ptr<const SpatialPruneResult> spatial;
+  std::shared_ptr<const TemporalPruneResult> temporal;
+  AnimatedShape shape;
+  double stage_seconds[kStageCount] = {};  // time spent in this run (0 when cached)
+  bool stage_cached[kStageCount] = {};
+  // Mean tangential motion (px per frame) of the final vertices along the contour,
+  // after removing the frame's rigid motion: what makes a per-vertex criterion key every frame.
+  double mean_slide_px = 0.0;
+};
+
+class Pipeline {
+ public:
+  explicit Pipeline(std::shared_ptr<const MaskSequence> masks);
+
+  // Runs (or reuses) every stage. Throws tutrace::Error from a stage (e.g. the
+  // untangling cap) and tutrace::Cancelled when progress.cancel_flag is raised;
+  // a failed or cancelled stage is never cached.
+  PipelineResult run(const PipelineParams& params, const Progress& progress = {});
+
+  // How many times each stage actually ran (not served from the cache).
+  int runCount(Stage stage) const { return run_count_[static_cast<int>(stage)]; }
+  const MaskSequence& masks() const { return *masks_; }
+
+ private:
+  std::shared_ptr<const MaskSequence> masks_;
+  bool have_[kStageCount] = {};
+  PipelineParams cached_params_;
+  PipelineResult cached_;
+  int run_count_[kStageCount] = {};
+};
+
+// Assembles the product from a result: the spatially pruned vertices at the kept keyframes.
+AnimatedShape buildShape(const MaskSequence& masks, const PipelineResult& result, const PipelineParams& params);
+
+}  // namespace tutrace

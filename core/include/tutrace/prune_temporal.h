@@ -1,0 +1,43 @@
+// Stage 4b, temporal pruning (paper section 7.2): keep only the keyframes needed for
+// linear interpolation to stay within theta_kf, by Ramer-Douglas-Peucker over frames.
+// The first and last frames are always kept.
+#pragma once
+
+#include <vector>
+
+#include "tutrace/complex.h"
+#include "tutrace/progress.h"
+
+namespace tutrace {
+
+enum class TemporalError {
+  // Default. Distance from each interpolated vertex to that frame's traced boundary
+  // (the normal error). Vertices slide 2-8 px a frame along the contour, which costs
+  // no raster error, so a position criterion would keep nearly every frame.
+  Boundary,
+  // Distance from each interpolated vertex to the same vertex's own position on that
+  // frame (time-synchronised, per vertex).
+  Position,
+  // The paper's literal reading: perpendicular distance in R^2N from the stacked key
+  // cycle to the line through the two bounding keys (not time-synchronised).
+  PaperR2N,
+};
+
+struct TemporalPruneParams {
+  double theta_kf = 3.0;  // px
+  TemporalError error = TemporalError::Boundary;
+};
+
+struct TemporalPruneResult {
+  std::vector<int> keyframes;        // indices into the polygon's frames, sorted
+  std::vector<int> added_for_crossing;  // keys re-inserted because an in-between frame crossed
+  double max_deviation = 0.0;        // px, of the kept result over all in-between frames
+};
+
+// `boundaries` (one per frame, e.g. the crack-midpoint traces) are needed only for
+// TemporalError::Boundary. After RDP, every in-between frame is checked for proper
+// crossings and the frame with the most is made a key, until none is left.
+TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
+                                  const TemporalPruneParams& params, const Progress& progress = {});
+
+}  // namespace tutrace

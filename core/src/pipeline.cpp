@@ -1,0 +1,165 @@
+#include "tutrace/pipeline.h"
+
+#include <chrono>
+#include <tuple>
+
+#include "parallel.h"
+#include "tutrace/error.h"
+
+namespace tutrace {
+
+const char* stageName(Stage stage) {
+  switch (stage) {
+    case Stage::Contour: return "dense contour";
+    case Stage::Match: return "matching";
+    case Stage::Untangle: return "untangling";
+    case Stage::PruneSpatial: return "spatial pruning";
+    case Stage::PruneTemporal: return "temporal pruning";
+  }
+  return "?";
+}
+
+namespace {
+
+bool sameParams(const ContourParams& a, const ContourParams& b) { return a.d_max == b.d_max && a.err_max == b.err_max; }
+bool sameParams(const MatchParams& a, const MatchParams& b) {
+  return std::tie(a.n_iter, a.similarity, a.trim_fraction, a.min_normal_dot) ==
+         std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot);
+}
+bool sameParams(const UntangleParams& a, const UntangleParams& b) {
+  return std::tie(a.method, a.path_cap, a.memory_budget_bytes) == std::tie(b.method, b.path_cap, b.memory_budget_bytes);
+}
+bool sameParams(const SpatialPruneParams& a, const SpatialPruneParams& b) {
+  return a.l_max == b.l_max && a.w_base == b.w_base;
+}
+bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
+  return a.theta_kf == b.theta_kf && a.error == b.error;
+}
+
+double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {
+  const int n = polygon.vertex_count;
+  double sum = 0.0;
+  long long samples = 0;
+  for (int f = 0; f + 1 < polygon.frame_count; ++f) {
+    for (int v = 0; v < n; ++v) {
+      const Vec2 moved = polygon.at(v, f + 1) - matches[f].transform.apply(polygon.at(v, f));
+      const Vec2 tangent = polygon.at((v + 1) % n, f + 1) - polygon.at((v + n - 1) % n, f + 1);
+      const double length = norm(tangent);
+      if (length <= 0.0) continue;
+      sum += std::abs(dot(moved, tangent)) / length;
+      ++samples;
+    }
+  }
+  return samples ? sum / static_cast<double>(samples) : 0.0;
+}
+
+}  // namespace
+
+Pipeline::Pipeline(std::shared_ptr<const MaskSequence> masks) : masks_(std::move(masks)) {}
+
+AnimatedShape buildShape(const MaskSequence& masks, const PipelineResult& result, const PipelineParams& params) {
+  AnimatedShape shape;
+  shape.width = masks.width;
+  shape.height = masks.height;
+  shape.source_first_frame = masks.source_first_frame;
+  shape.first_frame = masks.first_frame;
+  shape.last_frame = masks.lastFrame();
+  const AnimatedPolygon& polygon = result.spatial->polygon;
+  for (int f : result.temporal->keyframes) shape.keyframes.push_back({masks.first_frame + f, polygon.frame(f)});
+  shape.params = {{"d_max", params.contour.d_max},       {"err_max", params.contour.err_max},
+                  {"n_iter", params.match.n_iter},       {"l_max", params.spatial.l_max},
+                  {"w_base", params.spatial.w_base},     {"theta_kf", params.temporal.theta_kf}};
+  return shape;
+}
+
+PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progress) {
+  const MaskSequence& masks = *masks_;
+  const int frames = masks.frameCount();
+  if (frames == 0) throw Error(ErrorKind::BadInput, "the sequence has no frame to trace");
+  PipelineResult out = cached_;
+  const bool fresh[kStageCount] = {
+      !have_[0] || !sameParams(params.contour, cached_params_.contour),
+      !have_[1] || !sameParams(params.match, cached_params_.match),
+      !have_[2] || !sameParams(params.untangle, cached_params_.untangle),
+      !have_[3] || !sameParams(params.spatial, cached_params_.spatial),
+      !have_[4] || !sameParams(params.temporal, cached_params_.temporal),
+  };
+  // Progress ranges by typical cost.
+  const double range[kStageCount + 1] = {0.0, 0.3, 0.45, 0.75, 0.9, 1.0};
+  bool upstream_changed = false;
+  for (int s = 0; s < kStageCount; ++s) {
+    upstream_changed = upstream_changed || fresh[s];
+    out.stage_cached[s] = !upstream_changed;
+    out.stage_seconds[s] = 0.0;
+    if (!upstream_changed) continue;
+    // This stage and all after it are invalid from here on.
+    for (int t = s; t < kStageCount; ++t) have_[t] = false;
+    const Stage stage = static_cast<Stage>(s);
+    Progress sub = progress.sub(stageName(stage), range[s], range[s + 1]);
+    sub.report(0.0);
+    const auto start = std::chrono::steady_clock::now();
+    switch (stage) {
+      case Stage::Contour: {
+        auto contours = std::make_shared<std::vector<DenseContour>>(frames);
+        std::atomic<int> done{0};
+        detail::parallelFor(frames, [&](int f) {
+          if (sub.cancelled()) throw Cancelled{};
+          (*contours)[f] = extractDenseContour(masks.cleaned[f], params.contour);
+          sub.report(static_cast<double>(++done) / frames);
+        });
+        out.contours = std::move(contours);
+        break;
+      }
+      case Stage::Match: {
+        auto matches = std::make_shared<std::vector<FrameMatch>>(frames - 1);
+        std::atomic<int> done{0};
+        detail::parallelFor(frames - 1, [&](int f) {
+          if (sub.cancelled()) throw Cancelled{};
+          (*matches)[f] = matchContours((*out.contours)[f].vertices, (*out.contours)[f + 1].vertices, params.match);
+          sub.report(static_cast<double>(++done) / std::max(1, frames - 1));
+        });
+        out.matches = std::move(matches);
+        break;
+      }
+      case Stage::Untangle: {
+        std::vector<Polygon> cycles(frames);
+        for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
+        auto complex = std::make_shared<TutraceComplex>(buildComplex(cycles, *out.matches));
+        out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
+        out.complex = std::move(complex);
+        break;
+      }
+      case Stage::PruneSpatial: {
+        const AnimatedPolygon positions = cyclePositions(out.untangled->cycle, *out.complex);
+        out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub));
+        out.mean_slide_px = meanSlide(out.spatial->polygon, *out.matches);
+        break;
+      }
+      case Stage::PruneTemporal: {
+        std::vector<Polygon> boundaries(frames);
+        for (int f = 0; f < frames; ++f) boundaries[f] = (*out.contours)[f].boundary;
+        out.temporal = std::make_shared<TemporalPruneResult>(
+            pruneTemporal(out.spatial->polygon, boundaries, params.temporal, sub));
+        break;
+      }
+    }
+    out.stage_seconds[s] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++run_count_[s];
+    // Commit this stage to the cache only once it has fully succeeded.
+    cached_ = out;
+    switch (stage) {
+      case Stage::Contour: cached_params_.contour = params.contour; break;
+      case Stage::Match: cached_params_.match = params.match; break;
+      case Stage::Untangle: cached_params_.untangle = params.untangle; break;
+      case Stage::PruneSpatial: cached_params_.spatial = params.spatial; break;
+      case Stage::PruneTemporal: cached_params_.temporal = params.temporal; break;
+    }
+    have_[s] = true;
+  }
+  out.shape = buildShape(masks, out, params);
+  cached_.shape = out.shape;
+  progress.sub("done", 1.0, 1.0).report(1.0);
+  return out;
+}
+
+}  // namespace tutrace

@@ -1,0 +1,121 @@
+#include "tutrace/prune_spatial.h"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+#include <utility>
+
+#include "segment_grid.h"
+
+namespace tutrace {
+
+double shortcutWeight(const AnimatedPolygon& polygon, int u, int steps, double w_base) {
+  const int n = polygon.vertex_count;
+  double worst = 0.0;
+  for (int f = 0; f < polygon.frame_count; ++f) {
+    const Vec2 a = polygon.at(u, f), b = polygon.at((u + steps) % n, f);
+    for (int k = 1; k < steps; ++k) worst = std::max(worst, pointSegmentDistance(polygon.at((u + k) % n, f), a, b));
+  }
+  return w_base + worst;
+}
+
+namespace {
+
+constexpr double kForbidden = std::numeric_limits<double>::infinity();
+
+// Minimum-weight circuit over weight[u * max_step + (s - 1)] (shortcut u -> u+s).
+std::vector<int> optimalCircuit(const std::vector<double>& weight, int n, int max_step, double* r_total) {
+  double best_total = kForbidden;
+  std::vector<int> best;
+  std::vector<double> cost(n + 1);
+  std::vector<int> from(n + 1);
+  for (int start = 0; start < std::min(max_step, n); ++start) {
+    std::fill(cost.begin(), cost.end(), kForbidden);
+    cost[0] = 0.0;
+    for (int i = 1; i <= n; ++i) {
+      for (int s = 1; s <= std::min(max_step, i); ++s) {
+        const int u = (start + i - s) % n;
+        const double c = cost[i - s] + weight[static_cast<std::size_t>(u) * max_step + (s - 1)];
+        if (c < cost[i]) { cost[i] = c; from[i] = i - s; }
+      }
+    }
+    if (cost[n] < best_total) {
+      best_total = cost[n];
+      best.clear();
+      for (int i = n; i > 0; i = from[i]) best.push_back((start + from[i]) % n);
+      std::reverse(best.begin(), best.end());
+    }
+  }
+  *r_total = best_total;
+  if (!best.empty()) std::rotate(best.begin(), std::min_element(best.begin(), best.end()), best.end());
+  return best;
+}
+
+}  // namespace
+
+SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPruneParams& params,
+                                const Progress& progress) {
+  const int n = polygon.vertex_count;
+  const int frames = polygon.frame_count;
+  SpatialPruneResult result;
+  // A circuit must keep at least 3 vertices: with steps below n/2 it does.
+  const int max_step = std::max(1, std::min(params.l_max, (n + 1) / 2 - 1));
+  if (n <= 3 || max_step <= 1) {
+    for (int v = 0; v < n; ++v) result.kept.push_back(v);
+    result.polygon = polygon;
+    result.total_weight = params.w_base * n;
+    return result;
+  }
+  std::vector<Polygon> frame_polygons(frames);
+  std::vector<detail::SegmentGrid> grids(frames);
+  for (int f = 0; f < frames; ++f) {
+    frame_polygons[f] = polygon.frame(f);
+    grids[f] = detail::SegmentGrid(frame_polygons[f]);
+  }
+  std::vector<double> weight(static_cast<std::size_t>(n) * max_step);
+  for (int u = 0; u < n; ++u) {
+    if (u % 256 == 0) {
+      if (progress.cancelled()) throw Cancelled{};
+      progress.report(0.9 * u / n);
+    }
+    for (int s = 1; s <= max_step; ++s) {
+      double w = shortcutWeight(polygon, u, s, params.w_base);
+      // The shortcut replaces edges u..u+s-1; it may touch its neighbours' endpoints only.
+      for (int f = 0; f < frames && s > 1 && w != kForbidden; ++f)
+        if (grids[f].crossesOutside(polygon.at(u, f), polygon.at((u + s) % n, f), u, s)) w = kForbidden;
+      weight[static_cast<std::size_t>(u) * max_step + (s - 1)] = w;
+    }
+  }
+  // Two shortcuts may still cross each other: forbid the ones involved and re-solve.
+  for (;;) {
+    result.kept = optimalCircuit(weight, n, max_step, &result.total_weight);
+    const int m = static_cast<int>(result.kept.size());
+    std::set<int> offenders;  // kept-list positions whose outgoing edge is a crossing shortcut
+    Polygon frame_shape(m);
+    for (int f = 0; f < frames; ++f) {
+      for (int k = 0; k < m; ++k) frame_shape[k] = polygon.at(result.kept[k], f);
+      for (const Crossing& c : findProperCrossings(frame_shape)) {
+        for (int e : {c.edge_a, c.edge_b}) {
+          const int steps = ((result.kept[(e + 1) % m] - result.kept[e]) % n + n) % n;
+          if (steps > 1) offenders.insert(e);
+        }
+      }
+    }
+    if (offenders.empty()) break;
+    for (int e : offenders) {
+      const int u = result.kept[e];
+      const int steps = ((result.kept[(e + 1) % m] - u) % n + n) % n;
+      weight[static_cast<std::size_t>(u) * max_step + (steps - 1)] = kForbidden;
+      ++result.forbidden_for_crossing;
+    }
+  }
+  result.polygon.vertex_count = static_cast<int>(result.kept.size());
+  result.polygon.frame_count = frames;
+  result.polygon.points.reserve(result.kept.size() * frames);
+  for (int f = 0; f < frames; ++f)
+    for (int v : result.kept) result.polygon.points.push_back(polygon.at(v, f));
+  progress.report(1.0);
+  return result;
+}
+
+}  // namespace tutrace
