@@ -1,0 +1,124 @@
+#include "tutrace/untangle.h"
+
+#include <gtest/gtest.h>
+
+#include "tutrace/error.h"
+
+namespace tutrace {
+namespace {
+
+// Sum over consecutive animated vertices of the forward key-index offset on frame f:
+// exactly one turn (n_f) when the cycle respects the key cycle's circular order.
+int turnsTimesSize(const AnimatedCycle& cycle, const TutraceComplex& complex, int f) {
+  const int n = complex.cycleSize(f), m = cycle.vertexCount();
+  int sum = 0;
+  for (int v = 0; v < m; ++v) sum += ((cycle.at((v + 1) % m, f) - cycle.at(v, f)) % n + n) % n;
+  return sum;
+}
+
+FrameMatch identityMatch(int n) {
+  FrameMatch m;
+  for (int i = 0; i < n; ++i) { m.forward.push_back(i); m.backward.push_back(i); }
+  return m;
+}
+
+// The paper's Fig. 5: a and b (frame 0) both match c (frame 1), which matches d and e
+// (frame 2). Choosing a->c->e with b->c->d would twist.
+TEST(Untangle, Figure5CrossingCaseHasNoTwist) {
+  // Frame 0: square corners plus a, b on the top edge; frame 1: c replaces them;
+  // frame 2: d, e again.
+  Polygon f0{{0, 0}, {3, 0} /*a*/, {6, 0} /*b*/, {10, 0}, {10, 10}, {0, 10}};
+  Polygon f1{{0, 0}, {4.5, 0} /*c*/, {10, 0}, {10, 10}, {0, 10}};
+  Polygon f2{{0, 0}, {3, 0} /*d*/, {6, 0} /*e*/, {10, 0}, {10, 10}, {0, 10}};
+  FrameMatch m01, m12;
+  m01.forward = {0, 1, 1, 2, 3, 4};
+  m01.backward = {0, 1, 3, 4, 5};
+  m12.forward = {0, 1, 3, 4, 5};
+  m12.backward = {0, 1, 1, 2, 3, 4};
+  const TutraceComplex complex = buildComplex({f0, f1, f2}, {m01, m12});
+  EXPECT_EQ(countPaths(complex, 1000), 8);  // 4 through c, plus 4 corners
+  const UntangleResult r = untangle(complex, {});
+  EXPECT_EQ(r.path_count, 8);
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(turnsTimesSize(r.cycle, complex, f), complex.cycleSize(f)) << "frame " << f;
+  // The paper's preferred pair a->c->d and b->c->e is kept, and the twisting pair
+  // a->c->e with b->c->d never appears together.
+  auto has = [&](int k0, int k1, int k2) {
+    for (int v = 0; v < r.cycle.vertexCount(); ++v)
+      if (r.cycle.at(v, 0) == k0 && r.cycle.at(v, 1) == k1 && r.cycle.at(v, 2) == k2) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(1, 1, 1) && has(2, 1, 2));
+  EXPECT_FALSE(has(1, 1, 2) && has(2, 1, 1));
+  // Both details survive: the cycle visits a and b on frame 0 and d and e on frame 2.
+  bool seen_a = false, seen_b = false, seen_d = false, seen_e = false;
+  for (int v = 0; v < r.cycle.vertexCount(); ++v) {
+    seen_a |= r.cycle.at(v, 0) == 1; seen_b |= r.cycle.at(v, 0) == 2;
+    seen_d |= r.cycle.at(v, 2) == 1; seen_e |= r.cycle.at(v, 2) == 2;
+  }
+  EXPECT_TRUE(seen_a && seen_b && seen_d && seen_e);
+  const AnimatedPolygon positions = cyclePositions(r.cycle, complex);
+  for (int f = 0; f < 3; ++f) EXPECT_TRUE(isSimple(positions.frame(f)));
+}
+
+TEST(Untangle, OneToOneMatchesGiveTheKeyCycles) {
+  Polygon square{{0, 0}, {5, 0}, {10, 0}, {10, 10}, {0, 10}};
+  std::vector<Polygon> cycles;
+  std::vector<FrameMatch> matches;
+  for (int f = 0; f < 6; ++f) {
+    Polygon moved = square;
+    for (Vec2& p : moved) p = p + Vec2{1.0 * f, 0.5 * f};
+    cycles.push_back(moved);
+    if (f > 0) matches.push_back(identityMatch(5));
+  }
+  const TutraceComplex complex = buildComplex(cycles, matches);
+  const UntangleResult r = untangle(complex, {});
+  ASSERT_EQ(r.cycle.vertexCount(), 5);
+  for (int v = 0; v < 5; ++v)
+    for (int f = 0; f < 6; ++f) EXPECT_EQ(r.cycle.at(v, f), r.cycle.at(0, f) == 0 ? v : (r.cycle.at(0, f) + v) % 5);
+}
+
+TEST(Untangle, PathCapRefusesWithPipelineLimit) {
+  // Every vertex matches both its own index and the next: 2^(F-1) paths per start.
+  Polygon square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  std::vector<Polygon> cycles(12, square);
+  std::vector<FrameMatch> matches;
+  for (int f = 0; f < 11; ++f) {
+    FrameMatch m;
+    for (int i = 0; i < 4; ++i) { m.forward.push_back(i); m.backward.push_back((i + 3) % 4); }
+    matches.push_back(m);
+  }
+  const TutraceComplex complex = buildComplex(cycles, matches);
+  EXPECT_EQ(countPaths(complex, 1LL << 40), 4LL << 11);
+  EXPECT_EQ(countPaths(complex, 100), 100);  // saturates
+  UntangleParams params;
+  params.path_cap = 1000;
+  try {
+    untangle(complex, params);
+    FAIL() << "expected the cap to refuse";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::PipelineLimit);
+    EXPECT_NE(std::string(e.what()).find("--untangle-cap"), std::string::npos);
+  }
+}
+
+TEST(Untangle, BrokenChainIsBadInput) {
+  Polygon square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  FrameMatch none;
+  none.forward.assign(4, -1);
+  none.backward.assign(4, -1);
+  const TutraceComplex complex = buildComplex({square, square}, {none});
+  try {
+    untangle(complex, {});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+  }
+}
+
+TEST(Untangle, CapFromBudgetScalesWithFrames) {
+  EXPECT_GT(pathCapForBudget(10, 512LL << 20), 5'000'000);
+  EXPECT_LT(pathCapForBudget(100, 512LL << 20), pathCapForBudget(10, 512LL << 20));
+}
+
+}  // namespace
+}  // namespace tutrace
