@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Tutrace builds with, when they are missing.
+# Sourced by run.sh and test.sh; nothing is downloaded from anywhere else.
+set -euo pipefail
+
+TUTRACE_PACKAGES=(build-essential cmake pkg-config zlib1g-dev libstb-dev libgtest-dev
+  nlohmann-json3-dev libeigen3-dev libnanoflann-dev libcli11-dev)
+
+tutrace_install_deps() {
+  local missing=()
+  for p in "${TUTRACE_PACKAGES[@]}" "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then return 0; fi
+  echo "tutrace: installing Debian packages: ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
