@@ -1,0 +1,73 @@
+// The paper's pipeline on the first ten frames of every real DAVIS sequence in
+// ../shared/data/real (TUTRACE_REAL_DATA overrides the folder): a valid shape that is
+// simple on every frame, with the paper's defaults.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "tutrace/metrics.h"
+#include "tutrace/pipeline.h"
+#include "tutrace/shape_json.h"
+
+namespace tutrace {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path realDataFolder() {
+  if (const char* env = std::getenv("TUTRACE_REAL_DATA")) return env;
+  return fs::path(TUTRACE_SOURCE_DIR) / ".." / "shared" / "data" / "real";
+}
+
+std::vector<std::string> realSequences() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(realDataFolder(), ec))
+    if (entry.is_directory()) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(RealSequences, AllSevenArePresent) {
+  EXPECT_EQ(realSequences().size(), 7u) << "expected the seven DAVIS sequences in " << realDataFolder();
+}
+
+class FirstTenFrames : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FirstTenFrames, PaperUntanglerGivesASimpleValidShape) {
+  SequenceParams sequence;
+  sequence.frames = FrameRange{0, 9};
+  auto masks = std::make_shared<MaskSequence>(loadMaskSequence((realDataFolder() / GetParam()).string(), sequence));
+  ASSERT_EQ(masks->frameCount(), 10);
+  Pipeline pipeline(masks);
+  const PipelineParams params;  // the paper's defaults
+  EXPECT_EQ(params.contour.d_max, 20.0);
+  EXPECT_EQ(params.temporal.theta_kf, 3.0);
+  const PipelineResult result = pipeline.run(params);
+  const AnimatedShape shape = shapeFromJson(shapeToJson(result.shape), GetParam());
+  EXPECT_EQ(shape.first_frame, 0);
+  EXPECT_EQ(shape.last_frame, 9);
+  ASSERT_GE(shape.vertexCount(), 3);
+  EXPECT_EQ(shape.keyframes.front().frame, 0);
+  EXPECT_EQ(shape.keyframes.back().frame, 9);
+  for (const Keyframe& k : shape.keyframes) EXPECT_EQ(static_cast<int>(k.points.size()), shape.vertexCount());
+  for (int f = shape.first_frame; f <= shape.last_frame; ++f)
+    EXPECT_TRUE(findProperCrossings(shape.evaluate(f)).empty()) << GetParam() << " crosses itself on frame " << f;
+  // Quality sanity: the shape stays close to the cleaned masks.
+  const ShapeMetrics metrics = measureShape(shape, *masks);
+  EXPECT_EQ(metrics.crossing_frames, 0);
+  EXPECT_LT(metrics.error_cleaned_e4, 60.0) << GetParam();
+  std::printf("%s: N=%d K=%d error(cleaned)=%.2f e-4, paths=%lld\n", GetParam().c_str(), shape.vertexCount(),
+              shape.keyframeCount(), metrics.error_cleaned_e4, static_cast<long long>(result.untangled->path_count));
+}
+
+INSTANTIATE_TEST_SUITE_P(Davis, FirstTenFrames, ::testing::ValuesIn(realSequences()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace tutrace
