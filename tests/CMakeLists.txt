@@ -9,3 +9,5 @@ target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
 add_dependencies(tutrace_tests tutrace)
 gtest_discover_tests(tutrace_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# White-box tests of private core helpers (e.g. core/src/knn.h).
+target_include_directories(tutrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

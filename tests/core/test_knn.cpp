@@ -1,0 +1,76 @@
+// KdTree2 (private nanoflann wrapper): exact k nearest, ties broken by index.
+#include "knn.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace tutrace {
+namespace {
+
+std::vector<Neighbor> bruteForce(const std::vector<Vec2>& points, Vec2 q, int k) {
+  std::vector<Neighbor> all;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) all.push_back({i, squaredNorm(points[i] - q)});
+  std::sort(all.begin(), all.end(), [](const Neighbor& a, const Neighbor& b) {
+    return a.squared_distance < b.squared_distance ||
+           (a.squared_distance == b.squared_distance && a.index < b.index);
+  });
+  all.resize(std::min<std::size_t>(all.size(), k));
+  return all;
+}
+
+TEST(KdTree2, MatchesBruteForceOnRandomPoints) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<Vec2> points(500);
+  for (Vec2& p : points) p = {u(rng), u(rng)};
+  const KdTree2 tree(points);
+  std::vector<Neighbor> got;
+  for (int q = 0; q < 200; ++q) {
+    const Vec2 query{u(rng), u(rng)};
+    tree.kNearest(query, 8, got);
+    const auto want = bruteForce(points, query, 8);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].index, want[i].index);
+      EXPECT_DOUBLE_EQ(got[i].squared_distance, want[i].squared_distance);
+    }
+    EXPECT_EQ(tree.nearest(query).index, want[0].index);
+  }
+}
+
+TEST(KdTree2, TiesGoToTheLowerIndex) {
+  // An integer grid with duplicates: many exactly equal distances.
+  std::vector<Vec2> points;
+  for (int rep = 0; rep < 3; ++rep)
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 20; ++x) points.push_back({double(x), double(y)});
+  const KdTree2 tree(points);
+  std::vector<Neighbor> got;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) {
+      const Vec2 query{x + 0.5, y + 0.5};
+      tree.kNearest(query, 5, got);
+      const auto want = bruteForce(points, query, 5);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].index, want[i].index);
+      EXPECT_EQ(tree.nearest({double(x), double(y)}).index, y * 20 + x);
+    }
+}
+
+TEST(KdTree2, SmallAndEmpty) {
+  const KdTree2 empty(std::vector<Vec2>{});
+  std::vector<Neighbor> got{{3, 1.0}};
+  empty.kNearest({0, 0}, 4, got);
+  EXPECT_TRUE(got.empty());
+  EXPECT_EQ(empty.nearest({0, 0}).index, -1);
+  const KdTree2 two(std::vector<Vec2>{{0, 0}, {3, 4}});
+  two.kNearest({0, 0}, 8, got);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[1].index, 1);
+  EXPECT_DOUBLE_EQ(got[1].squared_distance, 25.0);
+}
+
+}  // namespace
+}  // namespace tutrace
