@@ -37,6 +37,11 @@ class TieBreakingKnnSet {
   using IndexType = std::uint32_t;
 
   TieBreakingKnnSet(std::size_t capacity, Neighbor* out) : capacity_(capacity), out_(out) {}
+  // Capacity 1, already holding `seed`: only points at least as close are visited.
+  TieBreakingKnnSet(Neighbor* out, Neighbor seed) : capacity_(1), count_(1), out_(out) {
+    out_[0] = seed;
+    updateBound();
+  }
 
   std::size_t size() const { return count_; }
   bool full() const { return count_ == capacity_; }
@@ -52,18 +57,23 @@ class TieBreakingKnnSet {
       --i;
     }
     out_[i] = {static_cast<int>(index), dist};
+    updateBound();
     return true;
   }
 
-  double worstDist() const {
-    if (!full()) return std::numeric_limits<double>::max();
-    return std::nextafter(out_[count_ - 1].squared_distance, std::numeric_limits<double>::infinity());
-  }
+  // Called at every tree node: cached, not recomputed.
+  double worstDist() const { return bound_; }
 
  private:
+  void updateBound() {
+    if (full())
+      bound_ = std::nextafter(out_[count_ - 1].squared_distance, std::numeric_limits<double>::infinity());
+  }
+
   std::size_t capacity_;
   std::size_t count_ = 0;
   Neighbor* out_;
+  double bound_ = std::numeric_limits<double>::max();
 };
 
 }  // namespace
@@ -97,6 +107,14 @@ Neighbor KdTree2::nearest(Vec2 query) const {
   if (size() == 0) return {};
   Neighbor best;
   TieBreakingKnnSet result(1, &best);
+  const double q[2] = {query.x, query.y};
+  impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
+  return best;
+}
+
+Neighbor KdTree2::nearest(Vec2 query, int hint) const {
+  Neighbor best;
+  TieBreakingKnnSet result(&best, {hint, squaredNorm(impl_->cloud.points[hint] - query)});
   const double q[2] = {query.x, query.y};
   impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
   return best;

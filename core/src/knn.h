@@ -33,6 +33,9 @@ class KdTree2 {
 
   // The nearest point; index -1 when the tree is empty.
   Neighbor nearest(Vec2 query) const;
+  // Same result, faster when `hint` (a valid index) is already close to the answer:
+  // its distance bounds the search from the start (e.g. the previous ICP match).
+  Neighbor nearest(Vec2 query, int hint) const;
 
  private:
   struct Impl;

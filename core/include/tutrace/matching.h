@@ -15,6 +15,7 @@ struct MatchParams {
   bool similarity = false;       // also estimate a uniform scale (objects change size)
   double trim_fraction = 0.1;    // worst pairs dropped from each ICP solve
   double min_normal_dot = 0.5;   // cos 60 deg: a match whose contour normals disagree more is rejected
+  int candidates = 8;            // nearest vertices examined per match before giving up (-1)
 };
 
 // x' = scale * R(angle) * x + translation. Never a reflection.
@@ -27,8 +28,13 @@ struct RigidTransform {
   RigidTransform inverse() const;
 };
 
-// Best transform of `source` onto `target` (point-to-point ICP, closed-form 2-D
-// Procrustes each iteration, initialised from the centroid offset).
+// Best transform of `source` onto `target`: point-to-point ICP initialised from the
+// offset between the arc-length weighted centroids. Each iteration pairs every
+// transformed source vertex with the closest point of the target contour (on the
+// edges around its nearest target vertex), drops the worst trim_fraction of pairs
+// and solves a closed-form 2-D Procrustes (plus uniform scale with `similarity`).
+// Stops after n_iter iterations or once no vertex moves by 1e-4 px. Identity when
+// either polygon is empty. Deterministic.
 RigidTransform registerContours(const Polygon& source, const Polygon& target, const MatchParams& params);
 
 struct FrameMatch {
@@ -38,8 +44,10 @@ struct FrameMatch {
   double rms_residual = 0.0;  // px, of the aligned forward matches
 };
 
-// Outward-free vertex normals of a closed polygon with positive signedArea:
+// Outward unit vertex normals of a closed polygon with positive signedArea:
 // unit bisector of the adjacent edges' normals, pointing out of the shape.
+// A polygon with negative signedArea is handled too (normals still point out).
+// Zero-length edges are skipped; a vertex with no usable edge gets (0, 0).
 std::vector<Vec2> vertexNormals(const Polygon& polygon);
 
 // Matches frame f (`from`) to frame f+1 (`to`). Each vertex takes the nearest

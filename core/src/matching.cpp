@@ -1,0 +1,355 @@
+// Stage 2, contour matching: rigid ICP between consecutive contours, then
+// normal-checked nearest-neighbour matches in both directions.
+#include "tutrace/matching.h"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "knn.h"
+
+namespace tutrace {
+
+Vec2 RigidTransform::rotate(Vec2 v) const {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+Vec2 RigidTransform::apply(Vec2 p) const { return scale * rotate(p) + translation; }
+
+RigidTransform RigidTransform::inverse() const {
+  // x = R(-angle) (x' - t) / scale
+  RigidTransform inv;
+  inv.angle = -angle;
+  inv.scale = 1.0 / scale;
+  inv.translation = -inv.scale * inv.rotate(translation);
+  return inv;
+}
+
+namespace {
+
+// Rotation + scale with precomputed sin/cos: apply() recomputes them per call,
+// which is measurable in the per-vertex loops below.
+struct FastTransform {
+  double c, s, scale;
+  Vec2 t;
+  explicit FastTransform(const RigidTransform& r)
+      : c(std::cos(r.angle)), s(std::sin(r.angle)), scale(r.scale), t(r.translation) {}
+  Vec2 rotate(Vec2 v) const { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
+  Vec2 apply(Vec2 p) const { return scale * rotate(p) + t; }
+};
+
+// Centroid of the contour as a uniform wire (each edge weighted by its length),
+// i.e. each vertex weighted by half its two adjacent edges. Unlike the plain vertex
+// mean it does not drift towards densely sampled parts, so two samplings of the
+// same outline get the same centroid. Falls back to the vertex mean when the
+// perimeter is zero.
+Vec2 arcLengthCentroid(const Polygon& polygon) {
+  const std::size_t n = polygon.size();
+  Vec2 weighted, mean;
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = polygon[i], b = polygon[(i + 1) % n];
+    const double len = distance(a, b);
+    weighted = weighted + len * 0.5 * (a + b);
+    total += len;
+    mean = mean + a;
+  }
+  if (total > 0.0) return (1.0 / total) * weighted;
+  return (1.0 / static_cast<double>(n)) * mean;
+}
+
+struct Pair {
+  int source = 0;
+  Vec2 target;  // closest point on the target contour
+  double squared_distance = 0.0;
+};
+
+// Closest point to p on the two target edges around vertex j (the nearest vertex).
+// Pairing with vertices alone biases the fit: two samplings of the same outline
+// that are offset along it by a fraction of the spacing look like a small rotation
+// (about 0.4 deg for a 0.5 px spacing shifted by 0.37 of a step on a 60 px shape),
+// a fixed point ICP cannot leave. The closest point on the curve (as in Besl and
+// McKay) has no such bias. Edges not adjacent to the nearest vertex are ignored:
+// the difference is negligible on dense contours.
+Vec2 closestOnAdjacentEdges(const Polygon& target, int j, Vec2 p) {
+  const int n = static_cast<int>(target.size());
+  const Vec2 v = target[j];
+  Vec2 best = v;
+  double best_d2 = squaredNorm(p - v);
+  for (const Vec2 w : {target[(j + n - 1) % n], target[(j + 1) % n]}) {
+    const Vec2 e = w - v;
+    const double len2 = squaredNorm(e);
+    if (len2 <= 0.0) continue;
+    const double t = std::clamp(dot(p - v, e) / len2, 0.0, 1.0);
+    const Vec2 q = v + t * e;
+    const double d2 = squaredNorm(p - q);
+    if (d2 < best_d2) {
+      best = q;
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
+// Closed-form least-squares fit of target ~ scale * R * source + t over `pairs`
+// (2-D Procrustes / Umeyama). The angle comes from atan2 of the summed cross and dot
+// products of the centred pairs, so the result is always a proper rotation, never a
+// reflection. The scale is solved only when `similarity`; otherwise it stays 1.
+RigidTransform solveProcrustes(const Polygon& source, std::span<const Pair> pairs, bool similarity) {
+  Vec2 ms, mt;
+  for (const Pair& p : pairs) {
+    ms = ms + source[p.source];
+    mt = mt + p.target;
+  }
+  const double inv = 1.0 / static_cast<double>(pairs.size());
+  ms = inv * ms;
+  mt = inv * mt;
+  double sum_cross = 0.0, sum_dot = 0.0, sum_sq = 0.0;
+  for (const Pair& p : pairs) {
+    const Vec2 a = source[p.source] - ms, b = p.target - mt;
+    sum_cross += cross(a, b);
+    sum_dot += dot(a, b);
+    sum_sq += squaredNorm(a);
+  }
+  RigidTransform result;
+  result.angle = std::atan2(sum_cross, sum_dot);  // (0, 0) gives 0: a single pair just translates
+  if (similarity && sum_sq > 0.0) {
+    // sum dot(R a, b) = hypot(cross, dot) at the optimal angle; > 0 unless degenerate.
+    const double s = std::hypot(sum_cross, sum_dot) / sum_sq;
+    if (s > 0.0) result.scale = s;
+  }
+  result.translation = mt - result.scale * result.rotate(ms);
+  return result;
+}
+
+// Sum of squared residuals of `transform` over `pairs`.
+double pairResidual(const Polygon& source, std::span<const Pair> pairs, const RigidTransform& transform) {
+  const FastTransform fast(transform);
+  double sum = 0.0;
+  for (const Pair& p : pairs) sum += squaredNorm(fast.apply(source[p.source]) - p.target);
+  return sum;
+}
+
+// A transform as a point of a 4-D space measured in pixels: the image of the source
+// centre, and angle and log-scale times the source radius (how far they move the
+// farthest vertex). Step lengths here approximate the largest vertex displacement.
+struct Coordinates {
+  double v[4];
+};
+Coordinates toCoordinates(const RigidTransform& t, Vec2 centre, double radius) {
+  const Vec2 c = t.apply(centre);
+  return {{c.x, c.y, radius * t.angle, radius * std::log(t.scale)}};
+}
+RigidTransform fromCoordinates(const Coordinates& k, Vec2 centre, double radius) {
+  RigidTransform t;
+  t.angle = k.v[2] / radius;
+  t.scale = std::exp(k.v[3] / radius);
+  t.translation = Vec2{k.v[0], k.v[1]} - t.scale * t.rotate(centre);
+  return t;
+}
+double stepNorm(const Coordinates& a, const Coordinates& b) {
+  double sum = 0.0;
+  for (int d = 0; d < 4; ++d) sum += (a.v[d] - b.v[d]) * (a.v[d] - b.v[d]);
+  return std::sqrt(sum);
+}
+
+RigidTransform registerWithTree(const Polygon& source, const Polygon& target, const KdTree2& target_tree,
+                                const MatchParams& params) {
+  RigidTransform transform;
+  if (source.empty() || target.empty()) return transform;
+
+  // Start from the offset between the wire centroids.
+  const Vec2 centre = arcLengthCentroid(source);
+  transform.translation = arcLengthCentroid(target) - centre;
+  double radius = 0.0;
+  for (Vec2 p : source) radius = std::max(radius, distance(p, centre));
+  radius = std::max(radius, 1.0);  // a single point (or a dot): any positive scale will do
+
+  const int n = static_cast<int>(source.size());
+  const double trim = std::clamp(params.trim_fraction, 0.0, 0.9);
+  const int keep = std::max(1, n - static_cast<int>(std::floor(trim * n)));
+  std::vector<Pair> pairs(n);
+  std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
+  auto pairUp = [&](const RigidTransform& t) {
+    const FastTransform fast(t);
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p = fast.apply(source[i]);
+      const int hint = nearest_vertex[i];
+      const Neighbor nb = hint < 0 ? target_tree.nearest(p) : target_tree.nearest(p, hint);
+      nearest_vertex[i] = nb.index;
+      const Vec2 q = closestOnAdjacentEdges(target, nb.index, p);
+      pairs[i] = {i, q, squaredNorm(q - p)};
+    }
+    // Total order (distance, then source index) keeps the trimmed set deterministic.
+    std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(), [](const Pair& a, const Pair& b) {
+      return a.squared_distance < b.squared_distance ||
+             (a.squared_distance == b.squared_distance && a.source < b.source);
+    });
+    double sum = 0.0;
+    for (int k = 0; k < keep; ++k) sum += pairs[k].squared_distance;
+    return sum;
+  };
+
+  // Point-to-point ICP converges linearly, and slowly along weakly constrained
+  // directions (rotation of a roundish blob): steps shrink geometrically while
+  // pointing the same way. As in Besl and McKay's accelerated ICP, such a run of
+  // steps is extrapolated (geometric series, at most kMaxJump steps ahead). The jump
+  // is kept only if its trimmed error does not exceed the plain step's residual, an
+  // upper bound of the error plain ICP would have reached; otherwise ICP resumes
+  // from the plain step.
+  constexpr double kMaxJump = 8.0;
+  RigidTransform fallback;
+  double fallback_bound = 0.0;
+  bool jumped = false;
+  bool have_step = false;
+  Coordinates last_step{};
+  for (int iter = 0; iter < params.n_iter; ++iter) {
+    const double error = pairUp(transform);
+    if (jumped && error > fallback_bound) {
+      transform = fallback;
+      pairUp(transform);
+    }
+    jumped = false;
+    const std::span<const Pair> kept(pairs.data(), keep);
+    // The fit maps the original source onto the paired targets directly, so it is the
+    // full transform, not an increment to compose with the previous one.
+    const RigidTransform next = solveProcrustes(source, kept, params.similarity);
+    const Coordinates from = toCoordinates(transform, centre, radius);
+    const Coordinates to = toCoordinates(next, centre, radius);
+    const double step = stepNorm(to, from);
+    transform = next;
+    if (step < 1e-4) break;  // no vertex moves by more than 1e-4 px any more
+
+    Coordinates delta;
+    for (int d = 0; d < 4; ++d) delta.v[d] = to.v[d] - from.v[d];
+    if (have_step && iter + 1 < params.n_iter) {
+      double along = 0.0, last_norm2 = 0.0;
+      for (int d = 0; d < 4; ++d) {
+        along += delta.v[d] * last_step.v[d];
+        last_norm2 += last_step.v[d] * last_step.v[d];
+      }
+      const double ratio = step / std::sqrt(last_norm2);
+      const double cosine = along / (step * std::sqrt(last_norm2));
+      if (cosine > 0.99 && ratio < 1.0) {
+        const double jump = std::min(ratio / (1.0 - ratio), kMaxJump);
+        Coordinates ahead = to;
+        for (int d = 0; d < 4; ++d) ahead.v[d] += jump * delta.v[d];
+        fallback = next;
+        fallback_bound = pairResidual(source, kept, next);
+        transform = fromCoordinates(ahead, centre, radius);
+        if (!params.similarity) transform.scale = 1.0;
+        jumped = true;
+        have_step = false;  // the jump is not a plain step: start a new run
+        continue;
+      }
+    }
+    last_step = delta;
+    have_step = true;
+  }
+  if (jumped) {
+    // The last iteration jumped: keep it only if it is no worse than the plain step.
+    if (pairUp(transform) > fallback_bound) transform = fallback;
+  }
+  return transform;
+}
+
+// For each vertex of `from`: the nearest vertex of `to` (after `transform`) among its
+// nearest candidates whose normal agrees, or -1. Accumulates squared residuals.
+std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& from_normals,
+                                const Polygon& to, const std::vector<Vec2>& to_normals,
+                                const KdTree2& to_tree, const RigidTransform& transform,
+                                const MatchParams& params, double* sum_sq, int* accepted) {
+  std::vector<int> match(from.size(), -1);
+  if (to.empty()) return match;
+  const FastTransform fast(transform);
+  std::vector<Neighbor> candidates;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const Vec2 normal = fast.rotate(from_normals[i]);
+    to_tree.kNearest(fast.apply(from[i]), params.candidates, candidates);
+    // Candidates come sorted by (distance, index): the first agreeing one wins.
+    for (const Neighbor& c : candidates) {
+      if (dot(normal, to_normals[c.index]) >= params.min_normal_dot) {
+        match[i] = c.index;
+        *sum_sq += c.squared_distance;
+        ++*accepted;
+        break;
+      }
+    }
+  }
+  return match;
+}
+
+}  // namespace
+
+std::vector<Vec2> vertexNormals(const Polygon& polygon) {
+  const int n = static_cast<int>(polygon.size());
+  std::vector<Vec2> normals(n);
+  if (n == 0) return normals;
+  // With positive signedArea (clockwise on screen, y down) the outside lies to the
+  // left of each edge direction d, i.e. along (d.y, -d.x). Flip for the other orientation.
+  const double side = signedArea(polygon) < 0.0 ? -1.0 : 1.0;
+  std::vector<Vec2> edge_normal(n), edge_dir(n);
+  std::vector<bool> valid(n, false);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 d = polygon[(i + 1) % n] - polygon[i];
+    const double len = norm(d);
+    if (len <= 0.0) continue;
+    edge_dir[i] = (1.0 / len) * d;
+    edge_normal[i] = (side / len) * Vec2{d.y, -d.x};
+    valid[i] = true;
+  }
+  // Nearest non-degenerate edge before / from each vertex (duplicate vertices are skipped).
+  auto valid_edge = [&](int start, int step) {
+    for (int k = 0, e = start; k < n; ++k, e = (e + step + n) % n)
+      if (valid[e]) return e;
+    return -1;
+  };
+  for (int i = 0; i < n; ++i) {
+    const int prev = valid_edge((i - 1 + n) % n, -1);
+    const int next = valid_edge(i, +1);
+    if (prev < 0 || next < 0) continue;  // every edge has zero length: no direction
+    const Vec2 sum = edge_normal[prev] + edge_normal[next];
+    const double len = norm(sum);
+    // Opposite edge normals: a zero-width hair whose tip is at this vertex; the
+    // incoming direction points out through the tip.
+    normals[i] = len > 1e-9 ? (1.0 / len) * sum : edge_dir[prev];
+  }
+  return normals;
+}
+
+RigidTransform registerContours(const Polygon& source, const Polygon& target, const MatchParams& params) {
+  if (source.empty() || target.empty()) return {};
+  const KdTree2 tree(target);
+  return registerWithTree(source, target, tree, params);
+}
+
+FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchParams& params) {
+  FrameMatch result;
+  result.forward.assign(from.size(), -1);
+  result.backward.assign(to.size(), -1);
+  if (from.empty() || to.empty()) return result;
+
+  const KdTree2 to_tree(to);
+  const KdTree2 from_tree(from);
+  result.transform = registerWithTree(from, to, to_tree, params);
+  const std::vector<Vec2> from_normals = vertexNormals(from);
+  const std::vector<Vec2> to_normals = vertexNormals(to);
+
+  // Plain nearest neighbours are not enough: where a slot closes (two walls of the
+  // shape come within a pixel or two), a vertex's nearest neighbour often sits on the
+  // opposite wall, whose normal points the other way. Matching across the slot would
+  // make the animated vertex jump walls, so only candidates whose normal agrees count.
+  double sum_sq = 0.0;
+  int accepted = 0;
+  result.forward = matchDirection(from, from_normals, to, to_normals, to_tree, result.transform, params,
+                                  &sum_sq, &accepted);
+  double unused_sum = 0.0;
+  int unused_count = 0;
+  result.backward = matchDirection(to, to_normals, from, from_normals, from_tree,
+                                   result.transform.inverse(), params, &unused_sum, &unused_count);
+  result.rms_residual = accepted > 0 ? std::sqrt(sum_sq / accepted) : 0.0;
+  return result;
+}
+
+}  // namespace tutrace
