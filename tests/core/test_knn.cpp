@@ -37,6 +37,8 @@ TEST(KdTree2, MatchesBruteForceOnRandomPoints) {
       EXPECT_DOUBLE_EQ(got[i].squared_distance, want[i].squared_distance);
     }
     EXPECT_EQ(tree.nearest(query).index, want[0].index);
+    // A hint (good or bad) only speeds the search up; the answer is the same.
+    for (int hint : {want[0].index, want[7].index, q % 500}) EXPECT_EQ(tree.nearest(query, hint).index, want[0].index);
   }
 }
 
@@ -56,6 +58,7 @@ TEST(KdTree2, TiesGoToTheLowerIndex) {
       ASSERT_EQ(got.size(), want.size());
       for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].index, want[i].index);
       EXPECT_EQ(tree.nearest({double(x), double(y)}).index, y * 20 + x);
+      EXPECT_EQ(tree.nearest({double(x), double(y)}, 800 + y * 20 + x).index, y * 20 + x);  // tied hint loses
     }
 }
 
