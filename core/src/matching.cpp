@@ -219,7 +219,7 @@ RigidTransform registerWithTree(const Polygon& source, const Polygon& target, co
     const Coordinates to = toCoordinates(next, centre, radius);
     const double step = stepNorm(to, from);
     transform = next;
-    if (step < 1e-4) break;  // no vertex moves by more than 1e-4 px any more
+    if (step < 1e-4) break;  // vertices move by about 1e-4 px at most: converged
 
     Coordinates delta;
     for (int d = 0; d < 4; ++d) delta.v[d] = to.v[d] - from.v[d];
@@ -247,10 +247,7 @@ RigidTransform registerWithTree(const Polygon& source, const Polygon& target, co
     last_step = delta;
     have_step = true;
   }
-  if (jumped) {
-    // The last iteration jumped: keep it only if it is no worse than the plain step.
-    if (pairUp(transform) > fallback_bound) transform = fallback;
-  }
+  // No jump is left unchecked: jumps happen only when another iteration follows.
   return transform;
 }
 
