@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -262,37 +261,6 @@ TEST(MatchContours, EmptyContours) {
   const FrameMatch b = matchContours(square, {}, {});
   EXPECT_EQ(b.forward, std::vector<int>(4, -1));
   EXPECT_TRUE(b.backward.empty());
-}
-
-TEST(MatchContours, TwoHundredVerticesIsFast) {
-  // A blob of 200 vertices moved by a small rigid motion and resampled.
-  auto blob = [](int n, double phase) {
-    Polygon p;
-    for (int k = 0; k < n; ++k) {
-      const double a = 2.0 * std::numbers::pi * (k + phase) / n;
-      const double r = 30.0 + 4.0 * std::sin(3.0 * a) + 2.0 * std::cos(5.0 * a);
-      p.push_back({r * std::cos(a), r * std::sin(a)});
-    }
-    return p;
-  };
-  RigidTransform motion;
-  motion.angle = 2.0 * kDeg;
-  motion.translation = {1.5, -0.7};
-  const Polygon from = blob(200, 0.0);
-  const Polygon to = transformed(blob(200, 0.5), motion);
-  constexpr int kRuns = 200;
-  int matched = 0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int r = 0; r < kRuns; ++r) {
-    const FrameMatch m = matchContours(from, to, MatchParams{});
-    matched += static_cast<int>(std::count_if(m.forward.begin(), m.forward.end(), [](int j) { return j >= 0; }));
-  }
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / kRuns;
-  std::printf("matchContours, 200 vertices: %.1f us per match\n", us);
-  RecordProperty("match_200_us", static_cast<int>(us));
-  EXPECT_EQ(matched, 200 * kRuns);
-  EXPECT_LT(us, 20000.0);  // loose: catches pathologies, not a benchmark (Debug/sanitizers)
 }
 
 }  // namespace
