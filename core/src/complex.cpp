@@ -19,6 +19,7 @@ TutraceComplex buildComplex(const std::vector<Polygon>& key_cycles, const std::v
   const int frames = complex.frameCount();
   complex.temporal.resize(frames > 0 ? frames - 1 : 0);
   complex.out_offset.resize(complex.temporal.size());
+  for (const FrameMatch& m : matches) complex.motion.push_back(m.transform);
   for (int f = 0; f + 1 < frames; ++f) {
     std::vector<TemporalEdge>& edges = complex.temporal[f];
     const FrameMatch& m = matches[f];

@@ -23,11 +23,13 @@ namespace {
 
 bool sameParams(const ContourParams& a, const ContourParams& b) { return a.d_max == b.d_max && a.err_max == b.err_max; }
 bool sameParams(const MatchParams& a, const MatchParams& b) {
-  return std::tie(a.n_iter, a.similarity, a.trim_fraction, a.min_normal_dot) ==
-         std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot);
+  return std::tie(a.n_iter, a.similarity, a.trim_fraction, a.min_normal_dot, a.candidates) ==
+         std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot, b.candidates);
 }
 bool sameParams(const UntangleParams& a, const UntangleParams& b) {
-  return std::tie(a.method, a.path_cap, a.memory_budget_bytes) == std::tie(b.method, b.path_cap, b.memory_budget_bytes);
+  return std::tie(a.method, a.path_cap, a.memory_budget_bytes, a.split_penalty, a.skip_tolerance, a.max_skip,
+                  a.retire_tolerance) == std::tie(b.method, b.path_cap, b.memory_budget_bytes, b.split_penalty,
+                                                  b.skip_tolerance, b.max_skip, b.retire_tolerance);
 }
 bool sameParams(const SpatialPruneParams& a, const SpatialPruneParams& b) {
   return a.l_max == b.l_max && a.w_base == b.w_base;

@@ -37,7 +37,7 @@ TEST(Untangle, Figure5CrossingCaseHasNoTwist) {
   m12.backward = {0, 1, 1, 2, 3, 4};
   const TutraceComplex complex = buildComplex({f0, f1, f2}, {m01, m12});
   EXPECT_EQ(countPaths(complex, 1000), 8);  // 4 through c, plus 4 corners
-  const UntangleResult r = untangle(complex, {});
+  const UntangleResult r = untanglePaper(complex, {});
   EXPECT_EQ(r.path_count, 8);
   for (int f = 0; f < 3; ++f) EXPECT_EQ(turnsTimesSize(r.cycle, complex, f), complex.cycleSize(f)) << "frame " << f;
   // The paper's preferred pair a->c->d and b->c->e is kept, and the twisting pair
@@ -71,7 +71,7 @@ TEST(Untangle, OneToOneMatchesGiveTheKeyCycles) {
     if (f > 0) matches.push_back(identityMatch(5));
   }
   const TutraceComplex complex = buildComplex(cycles, matches);
-  const UntangleResult r = untangle(complex, {});
+  const UntangleResult r = untanglePaper(complex, {});
   ASSERT_EQ(r.cycle.vertexCount(), 5);
   for (int v = 0; v < 5; ++v)
     for (int f = 0; f < 6; ++f) EXPECT_EQ(r.cycle.at(v, f), r.cycle.at(0, f) == 0 ? v : (r.cycle.at(0, f) + v) % 5);
@@ -93,7 +93,7 @@ TEST(Untangle, PathCapRefusesWithPipelineLimit) {
   UntangleParams params;
   params.path_cap = 1000;
   try {
-    untangle(complex, params);
+    untanglePaper(complex, params);
     FAIL() << "expected the cap to refuse";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::PipelineLimit);
@@ -108,7 +108,7 @@ TEST(Untangle, BrokenChainIsBadInput) {
   none.backward.assign(4, -1);
   const TutraceComplex complex = buildComplex({square, square}, {none});
   try {
-    untangle(complex, {});
+    untanglePaper(complex, {});
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::BadInput);

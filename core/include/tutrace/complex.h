@@ -20,6 +20,7 @@ struct TutraceComplex {
   std::vector<Polygon> key_cycles;                  // [F] key vertices of frame f, circular order
   std::vector<std::vector<TemporalEdge>> temporal;  // [F-1] edges f -> f+1, sorted by (from, to), unique
   std::vector<std::vector<int>> out_offset;         // [F-1][n_f + 1] CSR into temporal[f] by `from`
+  std::vector<RigidTransform> motion;               // [F-1] ICP motion of frame f onto f+1
 
   int frameCount() const { return static_cast<int>(key_cycles.size()); }
   int cycleSize(int f) const { return static_cast<int>(key_cycles[f].size()); }

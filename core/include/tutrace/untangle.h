@@ -2,6 +2,14 @@
 // animated cycle whose vertices respect the circular order of every key cycle (no
 // twists).
 //
+// Method "sequential" (default): walks the frames once, carrying the animated cycle
+// from frame f to f+1 by an order-preserving circular correspondence with key cycle
+// f+1 (a dynamic program once a cut point is fixed), so it is crossing-free by
+// construction and linear in the frame count. An animated vertex splits where key
+// cycle f+1 has detail the cycle cannot skip within `skip_tolerance`, several may
+// share a key vertex where detail vanishes, and animated vertices that stay redundant
+// over the whole shot are retired at the end.
+//
 // Method "paper": every path of temporal edges from the first to the last frame is
 // an animated vertex (6.1); Algorithm 1's divide and conquer orders a subset of them
 // (6.3). The number of paths grows exponentially with the frame count, so it is
@@ -16,18 +24,25 @@
 
 namespace tutrace {
 
-enum class UntangleMethod { Paper };
+enum class UntangleMethod { Sequential, Paper };
 
 struct UntangleParams {
-  UntangleMethod method = UntangleMethod::Paper;
-  // Most paths the paper method may enumerate; 0 = derive from memory_budget_bytes.
+  UntangleMethod method = UntangleMethod::Sequential;
+  // Sequential method.
+  double split_penalty = 100.0;   // px^2: cost of adding an animated vertex (a split)
+  double skip_tolerance = 1.0;    // px: a key vertex may be left out when this close to the chord
+  int max_skip = 10;              // most key edges between consecutive animated vertices' key vertices
+  double retire_tolerance = 0.25; // px: retire an animated vertex this close to its neighbours' chord on every frame
+  // Paper method: most paths the paper method may enumerate; 0 = derive from memory_budget_bytes.
   std::int64_t path_cap = 0;
   std::int64_t memory_budget_bytes = 512LL << 20;
 };
 
 struct UntangleResult {
   AnimatedCycle cycle;
-  std::int64_t path_count = 0;   // animated vertices generated
+  std::int64_t path_count = 0;   // animated vertices generated (paper) / before retiring (sequential)
+  int splits = 0;                // sequential: animated vertices added by splits
+  int retired = 0;               // sequential: animated vertices retired as redundant
   std::int64_t path_cap = 0;     // the cap in force
   int reference_vertex = 0;      // index in `cycle` of av_ref (always 0)
 };
@@ -38,8 +53,17 @@ std::int64_t countPaths(const TutraceComplex& complex, std::int64_t saturate_at)
 // The cap derived from a memory budget: each path costs one int per frame plus bookkeeping.
 std::int64_t pathCapForBudget(int frame_count, std::int64_t budget_bytes);
 
-// Throws Error(PipelineLimit) when the path count exceeds the cap, and
-// Error(BadInput) when no path spans the shot (a frame pair with no temporal edge).
+// Dispatches on params.method.
 UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress = {});
+
+// Paper method. Throws Error(PipelineLimit) when the path count exceeds the cap, and
+// Error(BadInput) when no path spans the shot (a frame pair with no temporal edge).
+UntangleResult untanglePaper(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress = {});
+
+// Sequential method; time O(F * N * n * max_skip), memory O(F * N).
+UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleParams& params,
+                                  const Progress& progress = {});
+
+const char* untangleMethodName(UntangleMethod method);
 
 }  // namespace tutrace

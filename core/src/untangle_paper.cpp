@@ -99,7 +99,7 @@ struct Interval {
 
 }  // namespace
 
-UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress) {
+UntangleResult untanglePaper(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress) {
   const int frames = complex.frameCount();
   if (frames == 0) throw Error(ErrorKind::BadInput, "untangling: the shot has no frame");
   UntangleResult result;
@@ -208,6 +208,15 @@ UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& par
     p = next[p];
   } while (p != reference);
   return result;
+}
+
+UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress) {
+  return params.method == UntangleMethod::Paper ? untanglePaper(complex, params, progress)
+                                                : untangleSequential(complex, params, progress);
+}
+
+const char* untangleMethodName(UntangleMethod method) {
+  return method == UntangleMethod::Paper ? "paper" : "sequential";
 }
 
 }  // namespace tutrace
