@@ -1,0 +1,38 @@
+// Private to tutrace_core: decoding ONE image file into 1-bit masks. The caller
+// (mask_sequence.cpp) decides the channel for the whole sequence; this file only
+// binarizes what it is asked for, so no decoded image outlives this call.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "tutrace/bitmask.h"
+#include "tutrace/mask_sequence.h"
+
+namespace tutrace::detail {
+
+struct DecodedFrame {
+  int width = 0;
+  int height = 0;
+  int channels = 0;          // as stored in the file: 1 gray, 2 gray+alpha, 3 RGB, 4 RGBA
+  int bits = 8;              // 8 or 16
+  bool has_alpha = false;    // the file has an alpha channel
+  bool alpha_non_opaque = false;  // some alpha value is below full scale
+  // Channel::Alpha: the alpha mask (all set when the file has no alpha).
+  // Channel::Luma / Any: that mask. Channel::Auto: the Any mask.
+  BitMask color;
+  // Channel::Auto only, and only when the file has alpha: the alpha mask, kept until
+  // the sequence-wide decision is made.
+  BitMask alpha;
+};
+
+// Decodes `path` (shown as frame `frame` in messages). Throws Error(BadInput) naming the
+// file, the frame and the problem: unreadable, empty, corrupt (including a PNG chunk
+// with a bad CRC, which stb_image does not check), truncated, or over `max_pixels`.
+DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, double threshold,
+                         std::int64_t max_pixels);
+
+// CRC-32 (ISO 3309, as used by PNG and zlib) of `size` bytes.
+std::uint32_t crc32(const unsigned char* data, std::size_t size);
+
+}  // namespace tutrace::detail
