@@ -47,6 +47,7 @@ struct Image {
       : width(w), height(h), channels(c), data(static_cast<std::size_t>(w * h * c), fill) {}
   std::uint8_t* at(int x, int y) { return &data[static_cast<std::size_t>((y * width + x) * channels)]; }
   void setPixel(int x, int y, std::initializer_list<std::uint8_t> value) {
+    if (x < 0 || y < 0 || x >= width || y >= height) return;  // clip, never write past a row
     std::uint8_t* p = at(x, y);
     int i = 0;
     for (std::uint8_t v : value) p[i++] = v;
