@@ -8,3 +8,7 @@ target_link_libraries(tutrace_core
 
 add_executable(tutrace tools/cli.cpp)
 target_link_libraries(tutrace PRIVATE tutrace_core tutrace_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Writes the synthetic sample sequence committed as assets/sample (see assets/README.md).
+add_executable(tutrace-make-sample tools/make_sample.cpp)
+target_link_libraries(tutrace-make-sample PRIVATE tutrace_warnings tutrace_stb)

@@ -430,10 +430,21 @@ TEST(MaskSequence, DecodeSpeed854x480) {
   MaskSequence seq = loadMaskSequence(dir.str(), {});
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(seq.frameCount(), 8);
-  // Generous bound for a shared machine; typical is a few ms per frame.
-  EXPECT_LT(ms / 8, 100.0);
+  // Release: a few ms per frame; the bound is loose for shared machines and sanitizer builds.
+  EXPECT_LT(ms / 8, 1000.0);  // catches a non-linear blow-up, not noise
   RecordProperty("ms_per_frame", std::to_string(ms / 8));
   std::printf("[ info     ] %.2f ms per 854x480 frame (decode + clean)\n", ms / 8);
+}
+
+TEST(MaskSequence, SampleAssetLoadsCleanly) {
+  MaskSequence seq = loadMaskSequence(std::string(TUTRACE_SOURCE_DIR) + "/assets/sample", {});
+  EXPECT_EQ(seq.frameCount(), 24);
+  EXPECT_EQ(seq.width, 160);
+  EXPECT_EQ(seq.height, 120);
+  EXPECT_EQ(seq.first_frame, 0);
+  ASSERT_EQ(seq.report.size(), 1u);  // only the binarization note: one component, no hole
+  EXPECT_EQ(seq.report[0].severity, Severity::Info);
+  for (int i = 0; i < seq.frameCount(); ++i) EXPECT_EQ(seq.raw[static_cast<std::size_t>(i)], seq.cleaned[static_cast<std::size_t>(i)]);
 }
 
 }  // namespace
