@@ -95,33 +95,32 @@ BitMask fillHoles(const BitMask& mask, int* r_hole_count) {
   std::vector<std::uint8_t> state = unpack(mask);
   for (auto& s : state) s = s ? 0 : 1;
   auto at = [w](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
-  std::vector<std::size_t> stack;
-  // 4-connected flood fill from `seed` over pixels in state `from`, marking them `to`.
-  auto flood = [&](std::size_t seed, std::uint8_t from, std::uint8_t to) {
-    state[seed] = to;
-    stack.push_back(seed);
+  struct Pixel { int x, y; };  // coordinates, not an index: no division in the hot loop
+  std::vector<Pixel> stack;
+  // 4-connected flood fill from (sx, sy) over pixels in state `from`, marking them `to`.
+  auto flood = [&](int sx, int sy, std::uint8_t from, std::uint8_t to) {
+    state[at(sx, sy)] = to;
+    stack.push_back({sx, sy});
     while (!stack.empty()) {
-      std::size_t i = stack.back();
+      const Pixel p = stack.back();
       stack.pop_back();
-      int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
-      const int nx[4] = {x - 1, x + 1, x, x};
-      const int ny[4] = {y, y, y - 1, y + 1};
-      for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w || ny[k] >= h) continue;
-        std::size_t j = at(nx[k], ny[k]);
-        if (state[j] != from) continue;
-        state[j] = to;
-        stack.push_back(j);
+      const Pixel next[4] = {{p.x - 1, p.y}, {p.x + 1, p.y}, {p.x, p.y - 1}, {p.x, p.y + 1}};
+      for (const Pixel& q : next) {
+        if (q.x < 0 || q.y < 0 || q.x >= w || q.y >= h) continue;
+        std::uint8_t& s = state[at(q.x, q.y)];
+        if (s != from) continue;
+        s = to;
+        stack.push_back(q);
       }
     }
   };
   for (int x = 0; x < w; ++x) {
-    if (state[at(x, 0)] == 1) flood(at(x, 0), 1, 2);
-    if (h > 1 && state[at(x, h - 1)] == 1) flood(at(x, h - 1), 1, 2);
+    if (state[at(x, 0)] == 1) flood(x, 0, 1, 2);
+    if (h > 1 && state[at(x, h - 1)] == 1) flood(x, h - 1, 1, 2);
   }
   for (int y = 0; y < h; ++y) {
-    if (state[at(0, y)] == 1) flood(at(0, y), 1, 2);
-    if (w > 1 && state[at(w - 1, y)] == 1) flood(at(w - 1, y), 1, 2);
+    if (state[at(0, y)] == 1) flood(0, y, 1, 2);
+    if (w > 1 && state[at(w - 1, y)] == 1) flood(w - 1, y, 1, 2);
   }
   // What is still 1 is enclosed: count its 4-connected components and fill them.
   BitMask out = mask;
@@ -131,7 +130,7 @@ BitMask fillHoles(const BitMask& mask, int* r_hole_count) {
       std::size_t i = at(x, y);
       if (state[i] == 1) {
         ++holes;
-        flood(i, 1, 3);
+        flood(x, y, 1, 3);
       }
       if (state[i] == 3) out.set(x, y);
     }
@@ -174,11 +173,13 @@ CleanResult cleanMask(const BitMask& raw, const BitMask* previous) {
   }
   // "Not the largest" means strictly smaller: an equal-area tie is not a flip.
   result.chose_non_largest = labels.area[static_cast<std::size_t>(chosen)] < labels.area[static_cast<std::size_t>(largest)];
-  BitMask component(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (labels.label[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] == chosen)
-        component.set(x, y);
+  // The usual case, a single component, needs no copy-out.
+  BitMask component = labels.count() == 1 ? raw : BitMask(w, h);
+  if (labels.count() > 1)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (labels.label[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] == chosen)
+          component.set(x, y);
   result.cleaned = fillHoles(component, &result.hole_count);
   return result;
 }

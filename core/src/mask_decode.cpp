@@ -128,6 +128,8 @@ DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, d
   std::vector<unsigned char> data = readWholeFile(path, frame);
   checkPngChunks(data, path, frame);
   const int len = static_cast<int>(data.size());
+  // Masks are never flipped, whatever another part of the program set globally.
+  stbi_set_flip_vertically_on_load_thread(0);
   DecodedFrame out;
   int comp = 0;
   if (!stbi_info_from_memory(data.data(), len, &out.width, &out.height, &comp))

@@ -218,8 +218,9 @@ Listing listDetailed(const std::string& input) {
         badInput("two files have the same frame number " + std::to_string(entries[i].file.number) + ": " +
                      entries[i - 1].file.path + " and " + entries[i].file.path,
                  entries[i].file.path);
-    // A gap wider than an int frame index cannot be a real shot.
-    if (entries.back().file.number - entries.front().file.number > 100000000LL)
+    // Frames are ints and per-frame tables are allocated over the span, so a span
+    // over a million frames (11 hours at 24 fps) is refused rather than allocated.
+    if (entries.back().file.number - entries.front().file.number > 1000000LL)
       badInput("frame numbers span too wide a range (" + entries.front().file.path + " to " + entries.back().file.path + ")",
                entries.back().file.path);
   } else {

@@ -149,6 +149,22 @@ TEST(MaskSequence, GapErrorNamesMissingFrameAndHoldContinues) {
   SequenceParams q;
   q.frames = FrameRange{0, 1};
   EXPECT_EQ(loadMaskSequence(dir.str(), q).frameCount(), 2);
+  // A range starting on a missing frame: nothing to hold, so it is trimmed.
+  p.frames = FrameRange{2, 3};
+  MaskSequence tail = loadMaskSequence(dir.str(), p);
+  EXPECT_EQ(tail.first_frame, 3);
+  EXPECT_EQ(tail.frameCount(), 1);
+  EXPECT_TRUE(hasWarning(tail, "at the start of the selected range", {2}));
+  q.frames = FrameRange{2, 3};
+  expectBadInput([&] { loadMaskSequence(dir.str(), q); }, {"missing frame 2", "shot.1003.png"});
+}
+
+TEST(MaskSequence, GapNameFollowsPatternField) {
+  TempDir dir;
+  writeSquares(dir, "", {1, 3});  // 0001.png, 0003.png
+  for (const char* name : {"0001.png", "0003.png"})
+    std::filesystem::rename(dir.file(name), dir.file(std::string(name).substr(0, 4) + "_v2.png"));
+  expectBadInput([&] { loadMaskSequence(dir.file("%04d_v2.png"), {}); }, {"missing frame 1", "0002_v2.png"});
 }
 
 TEST(MaskSequence, EmptyMidFrameErrorAndHold) {
