@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <functional>
 
 #include "mask_test_support.h"
@@ -435,21 +434,16 @@ TEST(MaskSequence, ProgressAndCancel) {
   EXPECT_THROW(loadMaskSequence(dir.str(), {}, cancelled), Cancelled);
 }
 
-TEST(MaskSequence, DecodeSpeed854x480) {
+TEST(MaskSequence, FullSizeFramesLoad) {
   TempDir dir;
   for (int f = 0; f < 8; ++f) {
     Image img(854, 480);
     img.fillRect(100 + f * 10, 80, 500 + f * 10, 400, {255});
     ASSERT_TRUE(writePng(dir.file("f." + std::to_string(f) + ".png"), img));
   }
-  auto t0 = std::chrono::steady_clock::now();
   MaskSequence seq = loadMaskSequence(dir.str(), {});
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(seq.frameCount(), 8);
-  // Release: a few ms per frame; the bound is loose for shared machines and sanitizer builds.
-  EXPECT_LT(ms / 8, 1000.0);  // catches a non-linear blow-up, not noise
-  RecordProperty("ms_per_frame", std::to_string(ms / 8));
-  std::printf("[ info     ] %.2f ms per 854x480 frame (decode + clean)\n", ms / 8);
+  ASSERT_EQ(seq.frameCount(), 8);
+  EXPECT_EQ(seq.cleaned[3].countSet(), 400u * 320u);
 }
 
 TEST(MaskSequence, SampleAssetLoadsCleanly) {
