@@ -1,0 +1,401 @@
+// Constrained 2-D QEM edge collapse (paper section 4.2; Garland and Heckbert 1997
+// reduced to lines in the plane). Starts from the crack-midpoint polygon and collapses
+// edges, cheapest first, while the constraints below hold.
+#include "qem_decimation.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <vector>
+
+namespace tutrace {
+
+namespace {
+
+// Sum of squared distances to weighted lines: q(p) = p^T A p + 2 b^T p + c.
+struct Quadric {
+  double a11 = 0.0, a12 = 0.0, a22 = 0.0, b1 = 0.0, b2 = 0.0, c = 0.0;
+
+  // The line through p and q, weighted by w (the edge length).
+  void addLine(Vec2 p, Vec2 q, double w) {
+    Vec2 d = q - p;
+    double len = norm(d);
+    if (len <= 0.0) return;
+    double nx = -d.y / len, ny = d.x / len, c0 = -(nx * p.x + ny * p.y);
+    a11 += w * nx * nx;
+    a12 += w * nx * ny;
+    a22 += w * ny * ny;
+    b1 += w * nx * c0;
+    b2 += w * ny * c0;
+    c += w * c0 * c0;
+  }
+  Quadric& operator+=(const Quadric& o) {
+    a11 += o.a11; a12 += o.a12; a22 += o.a22; b1 += o.b1; b2 += o.b2; c += o.c;
+    return *this;
+  }
+  double eval(Vec2 p) const {
+    double v = a11 * p.x * p.x + 2.0 * a12 * p.x * p.y + a22 * p.y * p.y + 2.0 * (b1 * p.x + b2 * p.y) + c;
+    return std::max(v, 0.0);  // rounding can dip below the true minimum of 0
+  }
+  // Gradient / 2 at p: A p + b.
+  Vec2 halfGradient(Vec2 p) const { return {a11 * p.x + a12 * p.y + b1, a12 * p.x + a22 * p.y + b2}; }
+};
+
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  double v = cross(b - a, c - a);
+  return (v > 0.0) - (v < 0.0);
+}
+
+bool onSegment(Vec2 p, Vec2 a, Vec2 b) {  // p collinear with [a, b]: inside its box?
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// Closed segment intersection: any contact counts (stricter than a proper crossing, so
+// the decimated polygon never even touches itself).
+bool segmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && onSegment(c, a, b)) || (o2 == 0 && onSegment(d, a, b)) ||
+         (o3 == 0 && onSegment(a, c, d)) || (o4 == 0 && onSegment(b, c, d));
+}
+
+// Squared distance from p to [a, b]; squared so the hot loop avoids hypot.
+double squaredSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a, ap = p - a;
+  const double len2 = squaredNorm(ab);
+  const double t = len2 > 0.0 ? std::clamp(dot(ap, ab) / len2, 0.0, 1.0) : 0.0;
+  return squaredNorm(ap - t * ab);
+}
+
+// Edges (s, u) and (s, w) sharing s fold onto each other (a zero-width spike).
+bool foldsBack(Vec2 s, Vec2 u, Vec2 w) {
+  Vec2 du = u - s, dw = w - s;
+  const double scale2 = squaredNorm(du) * squaredNorm(dw), c = cross(du, dw);
+  return scale2 <= 0.0 || (c * c <= 1e-24 * scale2 && dot(du, dw) > 0.0);  // angle below ~1e-12 rad
+}
+
+// Uniform grid over the current edges (keyed by their first vertex). Edges never exceed
+// d_max, so with cells of about d_max an edge touches at most 2 x 2 cells.
+class EdgeGrid {
+ public:
+  EdgeGrid(Vec2 lo, Vec2 hi, double cell) : lo_(lo), cell_(cell) {
+    columns_ = std::max(1, static_cast<int>((hi.x - lo.x) / cell) + 1);
+    rows_ = std::max(1, static_cast<int>((hi.y - lo.y) / cell) + 1);
+    cells_.resize(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
+  }
+  void insert(int key, Vec2 a, Vec2 b) {
+    forCells(a, b, [&](std::vector<int>& cell) { cell.push_back(key); return false; });
+  }
+  void remove(int key, Vec2 a, Vec2 b) {
+    forCells(a, b, [&](std::vector<int>& cell) {
+      auto it = std::find(cell.begin(), cell.end(), key);
+      if (it != cell.end()) {
+        *it = cell.back();
+        cell.pop_back();
+      }
+      return false;
+    });
+  }
+  // Calls f(key) for every edge in the cells under the box of [a, b] (an edge may be
+  // seen more than once); stops and returns true as soon as f does.
+  template <class F>
+  bool any(Vec2 a, Vec2 b, F f) {
+    return forCells(a, b, [&](std::vector<int>& cell) {
+      for (int key : cell)
+        if (f(key)) return true;
+      return false;
+    });
+  }
+
+ private:
+  int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo_.x) / cell_)), 0, columns_ - 1); }
+  int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo_.y) / cell_)), 0, rows_ - 1); }
+  template <class F>
+  bool forCells(Vec2 a, Vec2 b, F f) {
+    int c0 = column(std::min(a.x, b.x)), c1 = column(std::max(a.x, b.x));
+    int r0 = row(std::min(a.y, b.y)), r1 = row(std::max(a.y, b.y));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c)
+        if (f(cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)]))
+          return true;
+    return false;
+  }
+  Vec2 lo_;
+  double cell_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::vector<int>> cells_;
+};
+
+struct Candidate {
+  double cost = 0.0;
+  int v = 0;                // the edge (v, next[v]) collapses into v's slot
+  std::uint32_t version = 0;
+  Vec2 p;                   // new position
+  int split = 0;            // key of the new vertex (see Decimator::key_)
+};
+
+struct CandidateAfter {  // priority_queue is a max-heap: "after" puts the cheapest on top
+  bool operator()(const Candidate& l, const Candidate& r) const {
+    return l.cost != r.cost ? l.cost > r.cost : l.v > r.v;  // ties: lower vertex index first
+  }
+};
+
+class Decimator {
+ public:
+  Decimator(const Polygon& boundary, double d_max, double err_max)
+      : orig_(boundary), n_(static_cast<int>(boundary.size())), d_max_(d_max), err_max_(err_max),
+        pos_(boundary), next_(n_), prev_(n_), key_(n_), version_(n_, 0), quadric_(n_), alive_(n_, 1),
+        count_(n_), area_(signedArea(boundary)), grid_(makeGrid(boundary, d_max, err_max)) {
+    for (int i = 0; i < n_; ++i) {
+      next_[i] = (i + 1) % n_;
+      prev_[i] = (i + n_ - 1) % n_;
+      key_[i] = i;
+    }
+    // Each vertex starts with the lines of its two adjacent edges, weighted by length.
+    for (int i = 0; i < n_; ++i) {
+      Vec2 a = pos_[i], b = pos_[next_[i]];
+      double w = distance(a, b);
+      quadric_[i].addLine(a, b, w);
+      quadric_[next_[i]].addLine(a, b, w);
+      grid_.insert(i, a, b);
+    }
+  }
+
+  Polygon run() {
+    for (int v = 0; v < n_; ++v) pushCandidate(v, false);
+    while (!queue_.empty() && count_ > 3) {
+      Candidate c = queue_.top();
+      queue_.pop();
+      if (!alive_[c.v] || version_[c.v] != c.version) continue;  // stale (lazy invalidation)
+      // The crossing test depends on edges far along the polygon that do not bump this
+      // edge's version, so it is (re)done when the candidate comes out of the queue.
+      if (crossesOthers(c.v, c.p)) {
+        ++version_[c.v];
+        pushCandidate(c.v, true);
+        continue;
+      }
+      collapse(c);
+    }
+    // Output from the vertex with the lowest key, i.e. nearest the trace's start.
+    int start = -1;
+    for (int i = 0; i < n_; ++i)
+      if (alive_[i] && (start < 0 || key_[i] < key_[start])) start = i;
+    Polygon out;
+    out.reserve(static_cast<std::size_t>(count_));
+    int v = start;
+    do {
+      out.push_back(pos_[v]);
+      v = next_[v];
+    } while (v != start);
+    return out;
+  }
+
+ private:
+  static EdgeGrid makeGrid(const Polygon& boundary, double d_max, double err_max) {
+    Vec2 lo = boundary.front(), hi = lo;
+    for (Vec2 p : boundary) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    // New points may sit up to err_max off the boundary; out-of-box points clamp to the
+    // border cells anyway, so the margin only keeps those cells from crowding.
+    Vec2 margin{err_max + 1.0, err_max + 1.0};
+    double span = std::max(hi.x - lo.x, hi.y - lo.y) + 2.0 * margin.x;
+    double cell = std::max({d_max, 1.0, span / 4096.0});  // bounds the grid's size
+    return EdgeGrid(lo - margin, hi + margin, cell);
+  }
+
+  void pushCandidate(int v, bool check_crossings) {
+    Candidate c;
+    if (evaluate(v, check_crossings, c)) queue_.push(c);
+  }
+
+  // Cost and new point of collapsing edge (v, next[v]), or false when not eligible.
+  bool evaluate(int v, bool check_crossings, Candidate& out) {
+    if (count_ <= 3) return false;  // (d) keep a polygon
+    const int w = next_[v];
+    const Vec2 pv = pos_[v], pw = pos_[w];
+    Quadric q = quadric_[v];
+    q += quadric_[w];
+
+    const Vec2 e = pw - pv;
+    const double len2 = squaredNorm(e);
+    Vec2 points[2];
+    double costs[2];
+    if (len2 <= 0.0) {
+      points[0] = points[1] = pv;
+    } else {
+      // Unconstrained optimum, solved relative to the edge midpoint with a thresholded
+      // SVD (pseudo-inverse): parallel lines give a singular A, and the minimum-norm
+      // solution then stays near the edge instead of running off along the lines.
+      const Vec2 mid = lerp(pv, pw, 0.5);
+      Eigen::Matrix2d a;
+      a << q.a11, q.a12, q.a12, q.a22;
+      const Vec2 g = q.halfGradient(mid);
+      Eigen::JacobiSVD<Eigen::Matrix2d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      svd.setThreshold(1e-6);
+      const Eigen::Vector2d x = svd.solve(Eigen::Vector2d(-g.x, -g.y));
+      Vec2 p2 = mid + Vec2{x.x(), x.y()};
+      // Clamp to the collapsed edge: the projection onto [v, w], and at most err_max off
+      // it (the optimum may sit off the line, e.g. at the true corner of a rectangle).
+      const double len = std::sqrt(len2);
+      const Vec2 normal{-e.y / len, e.x / len};
+      double t = std::clamp(dot(p2 - pv, e) / len2, 0.0, 1.0);
+      double off = std::isfinite(p2.x) && std::isfinite(p2.y) ? dot(p2 - pv, normal) : 0.0;
+      off = std::clamp(off, -err_max_, err_max_);
+      if (!std::isfinite(t)) t = 0.5;
+      points[0] = pv + t * e + off * normal;
+      // 1-D optimum along the segment: q(pv + t e) is a convex quadratic in t.
+      const Vec2 ge = q.halfGradient(pv);
+      const double slope = dot(e, ge);
+      const double curvature = q.a11 * e.x * e.x + 2.0 * q.a12 * e.x * e.y + q.a22 * e.y * e.y;
+      double t1 = curvature > 1e-300 ? std::clamp(-slope / curvature, 0.0, 1.0)
+                                     : (slope > 0.0 ? 0.0 : (slope < 0.0 ? 1.0 : 0.5));
+      points[1] = pv + t1 * e;
+    }
+    costs[0] = q.eval(points[0]);
+    costs[1] = q.eval(points[1]);
+    const int order[2] = {costs[1] < costs[0] ? 1 : 0, costs[1] < costs[0] ? 0 : 1};
+    for (int k : order) {
+      int split = 0;
+      if (!eligible(v, points[k], split)) continue;
+      if (check_crossings && crossesOthers(v, points[k])) continue;
+      out = {costs[k], v, version_[v], points[k], split};
+      return true;
+    }
+    return false;
+  }
+
+  // Local constraints (a), (b), (d) and the area / fold checks for moving edge (v, w) to p.
+  bool eligible(int v, Vec2 p, int& split) {
+    const int w = next_[v], a = prev_[v], b = next_[w];
+    const Vec2 pa = pos_[a], pb = pos_[b];
+    // (a) density: both new edges no longer than d_max.
+    if (squaredNorm(pa - p) > d_max_ * d_max_ || squaredNorm(p - pb) > d_max_ * d_max_) return false;
+    // Orientation and non-degeneracy: the area must stay positive.
+    const double new_area =
+        area_ + 0.5 * (cross(pa, p) + cross(p, pb) - cross(pa, pos_[v]) - cross(pos_[v], pos_[w]) - cross(pos_[w], pb));
+    if (!(new_area > 0.0)) return false;
+    // No zero-width spikes at the three vertices whose edges change.
+    if (foldsBack(pa, pos_[prev_[a]], p) || foldsBack(p, pa, pb) || foldsBack(pb, p, pos_[next_[b]])) return false;
+
+    // (b) fidelity. The paper thresholds the contraction (quadric) error, but the
+    // quadric sums squared distances over every line merged so far and so grows with
+    // each collapse; we threshold a distance instead: every traced boundary point the new
+    // edges replace (keys [key[a], key[b]) ) must lie within err_max of the new edge it
+    // is assigned to, the assignment being a contiguous split at the new vertex's key.
+    // This keeps the invariant "every boundary point is within err_max of its edge" for
+    // the whole run. The new vertex itself must also lie within err_max of the boundary.
+    const int ka = key_[a];
+    int kb = key_[b];
+    if (kb <= ka) kb += n_;
+    const int m = kb - ka;
+    scratch_.resize(static_cast<std::size_t>(m) + 1);
+    bool vertex_near = false;
+    const double err2 = err_max_ * err_max_;  // the loops compare squared distances
+    // Suffix maxima of the distance to (p, b), scratch_[j - ka] for j in [ka, kb).
+    scratch_[static_cast<std::size_t>(m)] = 0.0;
+    for (int j = kb - 1; j >= ka; --j) {
+      const Vec2 o = orig_[static_cast<std::size_t>(j % n_)];
+      const double d2 = squaredSegmentDistance(o, p, pb);
+      scratch_[static_cast<std::size_t>(j - ka)] = std::max(d2, scratch_[static_cast<std::size_t>(j - ka + 1)]);
+      if (!vertex_near) vertex_near = squaredSegmentDistance(p, o, orig_[static_cast<std::size_t>((j + 1) % n_)]) <= err2;
+    }
+    if (!vertex_near) return false;
+    double prefix = squaredSegmentDistance(orig_[static_cast<std::size_t>(ka % n_)], pa, p);
+    double best_err = std::numeric_limits<double>::infinity(), best_gap = 0.0;
+    int best = -1;
+    for (int s = ka + 1; s < kb; ++s) {  // edge (a, p) takes [ka, s), edge (p, b) takes [s, kb)
+      const double err = std::max(prefix, scratch_[static_cast<std::size_t>(s - ka)]);
+      const double gap = squaredNorm(orig_[static_cast<std::size_t>(s % n_)] - p);
+      // Ties (common on straight runs): the split nearest the new vertex.
+      if (best < 0 || err < best_err - 1e-12 || (err <= best_err + 1e-12 && gap < best_gap)) {
+        best_err = err;
+        best_gap = gap;
+        best = s;
+      }
+      prefix = std::max(prefix, squaredSegmentDistance(orig_[static_cast<std::size_t>(s % n_)], pa, p));
+      if (prefix > err2) break;  // every later split keeps this point on (a, p)
+    }
+    if (best < 0 || best_err > err2) return false;
+    split = best % n_;
+    return true;
+  }
+
+  // (c) The new edges (a, p) and (p, b) touch an edge of the polygon other than the
+  // three they replace and their two neighbours (checked by foldsBack).
+  bool crossesOthers(int v, Vec2 p) {
+    const int w = next_[v], a = prev_[v], b = next_[w];
+    const Vec2 ends[2][2] = {{pos_[a], p}, {p, pos_[b]}};
+    const int shared[2] = {a, b};
+    for (int k = 0; k < 2; ++k) {
+      const Vec2 s0 = ends[k][0], s1 = ends[k][1];
+      const int keep = shared[k];
+      if (grid_.any(s0, s1, [&](int e) {
+            if (e == a || e == v || e == w) return false;  // replaced by the new edges
+            const int e1 = next_[e];
+            if (e == keep || e1 == keep) return false;  // adjacent: shares a vertex, see foldsBack
+            return segmentsTouch(s0, s1, pos_[e], pos_[e1]);
+          }))
+        return true;
+    }
+    return false;
+  }
+
+  void collapse(const Candidate& c) {
+    const int v = c.v, w = next_[v], a = prev_[v], b = next_[w];
+    grid_.remove(a, pos_[a], pos_[v]);
+    grid_.remove(v, pos_[v], pos_[w]);
+    grid_.remove(w, pos_[w], pos_[b]);
+    area_ += 0.5 * (cross(pos_[a], c.p) + cross(c.p, pos_[b]) - cross(pos_[a], pos_[v]) - cross(pos_[v], pos_[w]) -
+                    cross(pos_[w], pos_[b]));
+    pos_[v] = c.p;
+    key_[v] = c.split;
+    quadric_[v] += quadric_[w];
+    next_[v] = b;
+    prev_[b] = v;
+    alive_[w] = 0;
+    --count_;
+    grid_.insert(a, pos_[a], pos_[v]);
+    grid_.insert(v, pos_[v], pos_[b]);
+    // Edges whose window (prev, v, w, next) changed: those keyed prev[a], a, v, b.
+    int touched[4] = {prev_[a], a, v, b};
+    for (int i = 0; i < 4; ++i) {
+      if (std::find(touched, touched + i, touched[i]) != touched + i) continue;  // tiny polygons
+      ++version_[touched[i]];
+      pushCandidate(touched[i], false);
+    }
+  }
+
+  const Polygon& orig_;
+  int n_;
+  double d_max_, err_max_;
+  std::vector<Vec2> pos_;
+  std::vector<int> next_, prev_;
+  // key_[v]: index into the boundary such that boundary points [key_[v], key_[next_[v]])
+  // (cyclic) are assigned to edge (v, next_[v]); strictly increasing along the polygon.
+  std::vector<int> key_;
+  std::vector<std::uint32_t> version_;
+  std::vector<Quadric> quadric_;
+  std::vector<char> alive_;
+  int count_;
+  double area_;
+  EdgeGrid grid_;
+  std::priority_queue<Candidate, std::vector<Candidate>, CandidateAfter> queue_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace
+
+Polygon decimateBoundaryQem(const Polygon& boundary, double d_max, double err_max) {
+  if (boundary.size() < 4) return boundary;
+  Decimator decimator(boundary, d_max, err_max);
+  return decimator.run();
+}
+
+}  // namespace tutrace
