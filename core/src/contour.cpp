@@ -3,7 +3,9 @@
 #include "tutrace/contour.h"
 
 #include <array>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 
 #include "qem_decimation.h"
 
@@ -28,14 +30,15 @@ Polygon traceBoundaryCorners(const BitMask& mask) {
   // the trace follows the component containing that pixel (documented choice when a
   // mask has several components) and ignores holes (they have their own boundaries).
   int start_x = -1, start_y = -1;
-  for (int y = 0; y < mask.height() && start_y < 0; ++y)
-    for (int x = 0; x < mask.width(); ++x)
-      if (mask.get(x, y)) {
-        start_x = x;
-        start_y = y;
-        break;
-      }
-  if (start_y < 0) return corners;
+  const std::vector<std::uint64_t>& words = mask.words();
+  for (std::size_t i = 0; i < words.size(); ++i)
+    if (words[i] != 0) {  // scan 64 pixels at a time; bit k of a row's word w is x = 64 w + k
+      const std::size_t per_row = static_cast<std::size_t>(mask.wordsPerRow());
+      start_y = static_cast<int>(i / per_row);
+      start_x = static_cast<int>((i % per_row) * 64 + static_cast<std::size_t>(std::countr_zero(words[i])));
+      break;
+    }
+  if (start_y < 0 || !mask.get(start_x, start_y)) return corners;
 
   // Invariant: we move along a crack with foreground on the right and background on the
   // left (on screen), which makes the shoelace area positive in y-down coordinates.

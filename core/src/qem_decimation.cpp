@@ -79,8 +79,9 @@ bool foldsBack(Vec2 s, Vec2 u, Vec2 w) {
   return scale2 <= 0.0 || (c * c <= 1e-24 * scale2 && dot(du, dw) > 0.0);  // angle below ~1e-12 rad
 }
 
-// Uniform grid over the current edges (keyed by their first vertex). Edges never exceed
-// d_max, so with cells of about d_max an edge touches at most 2 x 2 cells.
+// Uniform grid over the current edges (keyed by their first vertex), each edge listed in
+// every cell its bounding box overlaps. Edges never exceed d_max, so with cells of about
+// d_max an edge touches at most 2 x 2 cells and every lookup stays local.
 class EdgeGrid {
  public:
   EdgeGrid(Vec2 lo, Vec2 hi, double cell) : lo_(lo), cell_(cell) {
@@ -206,7 +207,10 @@ class Decimator {
     // border cells anyway, so the margin only keeps those cells from crowding.
     Vec2 margin{err_max + 1.0, err_max + 1.0};
     double span = std::max(hi.x - lo.x, hi.y - lo.y) + 2.0 * margin.x;
-    double cell = std::max({d_max, 1.0, span / 4096.0});  // bounds the grid's size
+    // Cells of about d_max, capped so a large d_max does not put the whole contour in
+    // one cell (the few long edges then span several cells instead); the span / 4096
+    // floor bounds the grid's size.
+    double cell = std::max({std::min(d_max, 32.0), 1.0, span / 4096.0});
     return EdgeGrid(lo - margin, hi + margin, cell);
   }
 
@@ -271,6 +275,9 @@ class Decimator {
     return false;
   }
 
+  // Boundary point of an unrolled index in [0, 2n) (avoids % in the hot loops).
+  Vec2 at(int j) const { return orig_[static_cast<std::size_t>(j >= n_ ? j - n_ : j)]; }
+
   // Local constraints (a), (b), (d) and the area / fold checks for moving edge (v, w) to p.
   bool eligible(int v, Vec2 p, int& split) {
     const int w = next_[v], a = prev_[v], b = next_[w];
@@ -301,25 +308,25 @@ class Decimator {
     // Suffix maxima of the distance to (p, b), scratch_[j - ka] for j in [ka, kb).
     scratch_[static_cast<std::size_t>(m)] = 0.0;
     for (int j = kb - 1; j >= ka; --j) {
-      const Vec2 o = orig_[static_cast<std::size_t>(j % n_)];
+      const Vec2 o = at(j);
       const double d2 = squaredSegmentDistance(o, p, pb);
       scratch_[static_cast<std::size_t>(j - ka)] = std::max(d2, scratch_[static_cast<std::size_t>(j - ka + 1)]);
-      if (!vertex_near) vertex_near = squaredSegmentDistance(p, o, orig_[static_cast<std::size_t>((j + 1) % n_)]) <= err2;
+      if (!vertex_near) vertex_near = squaredSegmentDistance(p, o, at(j + 1)) <= err2;
     }
     if (!vertex_near) return false;
-    double prefix = squaredSegmentDistance(orig_[static_cast<std::size_t>(ka % n_)], pa, p);
+    double prefix = squaredSegmentDistance(at(ka), pa, p);
     double best_err = std::numeric_limits<double>::infinity(), best_gap = 0.0;
     int best = -1;
     for (int s = ka + 1; s < kb; ++s) {  // edge (a, p) takes [ka, s), edge (p, b) takes [s, kb)
       const double err = std::max(prefix, scratch_[static_cast<std::size_t>(s - ka)]);
-      const double gap = squaredNorm(orig_[static_cast<std::size_t>(s % n_)] - p);
+      const double gap = squaredNorm(at(s) - p);
       // Ties (common on straight runs): the split nearest the new vertex.
       if (best < 0 || err < best_err - 1e-12 || (err <= best_err + 1e-12 && gap < best_gap)) {
         best_err = err;
         best_gap = gap;
         best = s;
       }
-      prefix = std::max(prefix, squaredSegmentDistance(orig_[static_cast<std::size_t>(s % n_)], pa, p));
+      prefix = std::max(prefix, squaredSegmentDistance(at(s), pa, p));
       if (prefix > err2) break;  // every later split keeps this point on (a, p)
     }
     if (best < 0 || best_err > err2) return false;
