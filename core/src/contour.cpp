@@ -79,6 +79,8 @@ DenseContour extractDenseContour(const BitMask& cleaned, const ContourParams& pa
   DenseContour result;
   result.corners = traceBoundaryCorners(cleaned);
   result.boundary = crackMidpoints(result.corners);
+  // The midpoint edges are 1 or 0.71 px long: with d_max below that nothing collapses
+  // and the boundary itself is returned (the only case where an edge exceeds d_max).
   result.vertices = decimateBoundaryQem(result.boundary, params.d_max, params.err_max);
   return result;
 }

@@ -1,6 +1,16 @@
 // Constrained 2-D QEM edge collapse (paper section 4.2; Garland and Heckbert 1997
 // reduced to lines in the plane). Starts from the crack-midpoint polygon and collapses
-// edges, cheapest first, while the constraints below hold.
+// edges, cheapest first, while the constraints hold:
+//  (a) both new edges are <= d_max (the paper's density constraint);
+//  (b) every traced boundary point the new edges replace stays within err_max of them,
+//      and the new vertex within err_max of the traced boundary (distances, see eligible);
+//  (c) the new edges touch no other edge of the polygon (grid of the current edges);
+//  (d) at least 3 vertices, positive area, no zero-width spike.
+// Each vertex quadric starts from the lines of its two adjacent edges weighted by their
+// length; a collapse sums the two quadrics. Lazy priority queue: an entry carries its
+// vertex's version and is dropped when that version moved on. Ties go to the lower vertex
+// index, so the result is deterministic. Each collapse re-evaluates 4 edges and each
+// evaluation scans O(d_max) boundary points: O(n log n) for a perimeter of n cracks.
 #include "qem_decimation.h"
 
 #include <Eigen/Dense>
@@ -264,6 +274,7 @@ class Decimator {
     }
     costs[0] = q.eval(points[0]);
     costs[1] = q.eval(points[1]);
+    // The cheaper of the two points; when it breaks a constraint the other is tried.
     const int order[2] = {costs[1] < costs[0] ? 1 : 0, costs[1] < costs[0] ? 0 : 1};
     for (int k : order) {
       int split = 0;
