@@ -211,8 +211,10 @@ UntangleResult untanglePaper(const TutraceComplex& complex, const UntangleParams
 }
 
 UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress) {
-  return params.method == UntangleMethod::Paper ? untanglePaper(complex, params, progress)
-                                                : untangleSequential(complex, params, progress);
+  UntangleResult result = params.method == UntangleMethod::Paper ? untanglePaper(complex, params, progress)
+                                                                  : untangleSequential(complex, params, progress);
+  result.repaired = repairCrossings(result.cycle, complex);
+  return result;
 }
 
 const char* untangleMethodName(UntangleMethod method) {

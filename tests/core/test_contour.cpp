@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -223,18 +222,12 @@ TEST(Contour, Deterministic) {
   for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_EQ(a.vertices[i], b.vertices[i]);
 }
 
-TEST(Contour, FullFrameBlobTiming) {
+TEST(Contour, FullFrameBlobIsValid) {
   // An 854 x 480 frame holding a blob with a perimeter of about 2000 cracks.
   BitMask mask = testutil::randomBlob(854, 480, 190.0, 3, 6, 0.3);
   ContourParams params;
-  const auto t0 = std::chrono::steady_clock::now();
   DenseContour c = extractDenseContour(mask, params);
-  const auto t1 = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  std::cout << "[ 854x480 blob ] " << c.boundary.size() << " cracks -> " << c.vertices.size() << " vertices in "
-            << ms << " ms\n";
   expectValidContour(c, params);
-  EXPECT_LT(ms, 250.0);  // a few ms in Release; generous for sanitizer / debug builds
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The paper's pipeline on the first ten frames of every real DAVIS sequence in
+// The pipeline (paper and sequential untangling) on the first ten frames of every real DAVIS sequence in
 // ../shared/data/real (TUTRACE_REAL_DATA overrides the folder): a valid shape that is
 // simple on every frame, with the paper's defaults.
 #include <gtest/gtest.h>
@@ -33,19 +33,29 @@ TEST(RealSequences, AllSevenArePresent) {
   EXPECT_EQ(realSequences().size(), 7u) << "expected the seven DAVIS sequences in " << realDataFolder();
 }
 
-class FirstTenFrames : public ::testing::TestWithParam<std::string> {};
+using Case = std::pair<std::string, UntangleMethod>;
+class FirstTenFrames : public ::testing::TestWithParam<Case> {};
 
-TEST_P(FirstTenFrames, PaperUntanglerGivesASimpleValidShape) {
+std::vector<Case> cases() {
+  std::vector<Case> result;
+  for (const std::string& name : realSequences())
+    for (UntangleMethod method : {UntangleMethod::Paper, UntangleMethod::Sequential}) result.push_back({name, method});
+  return result;
+}
+
+TEST_P(FirstTenFrames, GivesASimpleValidShape) {
+  const std::string& name = GetParam().first;
   SequenceParams sequence;
   sequence.frames = FrameRange{0, 9};
-  auto masks = std::make_shared<MaskSequence>(loadMaskSequence((realDataFolder() / GetParam()).string(), sequence));
+  auto masks = std::make_shared<MaskSequence>(loadMaskSequence((realDataFolder() / name).string(), sequence));
   ASSERT_EQ(masks->frameCount(), 10);
   Pipeline pipeline(masks);
-  const PipelineParams params;  // the paper's defaults
+  PipelineParams params;  // the paper's defaults
+  params.untangle.method = GetParam().second;
   EXPECT_EQ(params.contour.d_max, 20.0);
   EXPECT_EQ(params.temporal.theta_kf, 3.0);
   const PipelineResult result = pipeline.run(params);
-  const AnimatedShape shape = shapeFromJson(shapeToJson(result.shape), GetParam());
+  const AnimatedShape shape = shapeFromJson(shapeToJson(result.shape), name);
   EXPECT_EQ(shape.first_frame, 0);
   EXPECT_EQ(shape.last_frame, 9);
   ASSERT_GE(shape.vertexCount(), 3);
@@ -53,18 +63,18 @@ TEST_P(FirstTenFrames, PaperUntanglerGivesASimpleValidShape) {
   EXPECT_EQ(shape.keyframes.back().frame, 9);
   for (const Keyframe& k : shape.keyframes) EXPECT_EQ(static_cast<int>(k.points.size()), shape.vertexCount());
   for (int f = shape.first_frame; f <= shape.last_frame; ++f)
-    EXPECT_TRUE(findProperCrossings(shape.evaluate(f)).empty()) << GetParam() << " crosses itself on frame " << f;
+    EXPECT_TRUE(findProperCrossings(shape.evaluate(f)).empty()) << name << " crosses itself on frame " << f;
   // Quality sanity: the shape stays close to the cleaned masks.
   const ShapeMetrics metrics = measureShape(shape, *masks);
   EXPECT_EQ(metrics.crossing_frames, 0);
-  EXPECT_LT(metrics.error_cleaned_e4, 60.0) << GetParam();
-  std::printf("%s: N=%d K=%d error(cleaned)=%.2f e-4, paths=%lld\n", GetParam().c_str(), shape.vertexCount(),
+  EXPECT_LT(metrics.error_cleaned_e4, 60.0) << name;
+  std::printf("%s/%s: N=%d K=%d error(cleaned)=%.2f e-4, paths=%lld\n", name.c_str(), untangleMethodName(GetParam().second), shape.vertexCount(),
               shape.keyframeCount(), metrics.error_cleaned_e4, static_cast<long long>(result.untangled->path_count));
 }
 
-INSTANTIATE_TEST_SUITE_P(Davis, FirstTenFrames, ::testing::ValuesIn(realSequences()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
+INSTANTIATE_TEST_SUITE_P(Davis, FirstTenFrames, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name = info.param.first + "_" + untangleMethodName(info.param.second);
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });

@@ -122,3 +122,82 @@ TEST(Untangle, CapFromBudgetScalesWithFrames) {
 
 }  // namespace
 }  // namespace tutrace
+
+namespace tutrace {
+namespace {
+
+TutraceComplex complexWithMotion(const std::vector<Polygon>& cycles) {
+  std::vector<FrameMatch> matches;
+  for (std::size_t f = 1; f < cycles.size(); ++f) matches.push_back(matchContours(cycles[f - 1], cycles[f], {}));
+  return buildComplex(cycles, matches);
+}
+
+Polygon sampledSquare(double size, int per_side, Vec2 offset) {
+  Polygon p;
+  for (int side = 0; side < 4; ++side)
+    for (int k = 0; k < per_side; ++k) {
+      const double t = size * k / per_side;
+      const Vec2 corner[4] = {{0, 0}, {size, 0}, {size, size}, {0, size}};
+      const Vec2 dir[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+      p.push_back(corner[side] + t * dir[side] + offset);
+    }
+  return p;
+}
+
+TEST(UntangleSequential, TranslatingShapeKeepsOneVertexPerKeyVertex) {
+  std::vector<Polygon> cycles;
+  for (int f = 0; f < 8; ++f) cycles.push_back(sampledSquare(40, 5, {2.0 * f, 1.0 * f}));
+  const TutraceComplex complex = complexWithMotion(cycles);
+  UntangleParams params;
+  params.retire_tolerance = -1.0;  // keep every animated vertex
+  const UntangleResult r = untangleSequential(complex, params);
+  EXPECT_EQ(r.splits, 0);
+  ASSERT_EQ(r.cycle.vertexCount(), 20);
+  for (int f = 0; f < 8; ++f) EXPECT_EQ(turnsTimesSize(r.cycle, complex, f), 20) << f;
+  for (int v = 0; v < 20; ++v)
+    for (int f = 1; f < 8; ++f) EXPECT_EQ(r.cycle.at(v, f), r.cycle.at(v, 0)) << "vertex " << v << " slid";
+}
+
+TEST(UntangleSequential, ABumpThatAppearsSplitsAndIsFollowed) {
+  // Frames 0-2: a square; frames 3-5: a 6 px bump grows out of the top side.
+  std::vector<Polygon> cycles;
+  for (int f = 0; f < 6; ++f) {
+    Polygon p = sampledSquare(40, 4, {0, 0});
+    if (f >= 3) p.insert(p.begin() + 2, Vec2{25, -6.0});  // between (20,0) and (30,0)
+    cycles.push_back(p);
+  }
+  const TutraceComplex complex = complexWithMotion(cycles);
+  const UntangleResult r = untangleSequential(complex, {});
+  for (int f = 0; f < 6; ++f) EXPECT_EQ(turnsTimesSize(r.cycle, complex, f), complex.cycleSize(f)) << f;
+  // Some animated vertex sits on the bump's tip on every frame that has it.
+  bool tip = false;
+  for (int v = 0; v < r.cycle.vertexCount(); ++v) tip |= r.cycle.at(v, 3) == 2 && r.cycle.at(v, 5) == 2;
+  EXPECT_TRUE(tip);
+  EXPECT_GE(r.splits, 1);
+  const AnimatedPolygon positions = cyclePositions(r.cycle, complex);
+  for (int f = 0; f < 6; ++f) EXPECT_TRUE(isSimple(positions.frame(f)));
+}
+
+TEST(UntangleSequential, StraightRunsAreRetired) {
+  // 10 px spacing along straight sides: only the corners carry shape.
+  std::vector<Polygon> cycles(5, sampledSquare(40, 4, {0, 0}));
+  const TutraceComplex complex = complexWithMotion(cycles);
+  const UntangleResult r = untangleSequential(complex, {});
+  EXPECT_EQ(r.cycle.vertexCount(), 4);
+  EXPECT_EQ(r.retired, 12);
+}
+
+TEST(UntangleSequential, MatchesThePaperOnFigure5) {
+  Polygon f0{{0, 0}, {3, 0}, {6, 0}, {10, 0}, {10, 10}, {0, 10}};
+  Polygon f1{{0, 0}, {4.5, 0}, {10, 0}, {10, 10}, {0, 10}};
+  const TutraceComplex complex = complexWithMotion({f0, f1, f0});
+  UntangleParams params;
+  params.skip_tolerance = 0.0;  // keep the collinear detail vertices
+  params.retire_tolerance = -1.0;
+  const UntangleResult r = untangleSequential(complex, params);
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(turnsTimesSize(r.cycle, complex, f), complex.cycleSize(f)) << f;
+  EXPECT_GE(r.cycle.vertexCount(), 6);
+}
+
+}  // namespace
+}  // namespace tutrace

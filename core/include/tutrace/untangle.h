@@ -43,6 +43,7 @@ struct UntangleResult {
   std::int64_t path_count = 0;   // animated vertices generated (paper) / before retiring (sequential)
   int splits = 0;                // sequential: animated vertices added by splits
   int retired = 0;               // sequential: animated vertices retired as redundant
+  int repaired = 0;              // animated vertices inserted to undo a crossing (see repairCrossings)
   std::int64_t path_cap = 0;     // the cap in force
   int reference_vertex = 0;      // index in `cycle` of av_ref (always 0)
 };
@@ -53,7 +54,7 @@ std::int64_t countPaths(const TutraceComplex& complex, std::int64_t saturate_at)
 // The cap derived from a memory budget: each path costs one int per frame plus bookkeeping.
 std::int64_t pathCapForBudget(int frame_count, std::int64_t budget_bytes);
 
-// Dispatches on params.method.
+// Dispatches on params.method, then repairs crossings (repairCrossings).
 UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress = {});
 
 // Paper method. Throws Error(PipelineLimit) when the path count exceeds the cap, and
@@ -65,5 +66,13 @@ UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleP
                                   const Progress& progress = {});
 
 const char* untangleMethodName(UntangleMethod method);
+
+// Keeping a subsequence of each key cycle keeps the circular order but can still
+// cross itself where a long chord skips a concavity. Wherever frame f's polygon
+// crosses, an animated vertex is inserted in the middle (by arc length, on every
+// frame) of each crossing chord's key interval, until no frame crosses. Order is
+// kept, so this never twists; it ends because chords only get shorter, and a chord
+// of one key edge is an edge of the (simple) key cycle. Returns the number inserted.
+int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex);
 
 }  // namespace tutrace
