@@ -33,6 +33,7 @@ struct Options {
   std::string on_gap = "stop";
   std::string on_empty = "stop";
   std::string temporal_error = "boundary";
+  std::string untangle_method = "sequential";
   double threshold = 0.5;
   long long untangle_cap = 0;
   std::string report_json;
@@ -74,6 +75,10 @@ void addPipelineOptions(CLI::App& app, Options& o) {
       ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
   app.add_option("--on-empty", o.on_empty, "An all-background frame mid-shot: stop (error) or hold the previous frame")
       ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
+  app.add_option("--untangle", o.untangle_method,
+                 "Untangling method: sequential (linear in frames, default) or paper (path enumeration, §6; "
+                 "exponential in frames, refused past --untangle-cap)")
+      ->capture_default_str()->check(CLI::IsMember({"sequential", "paper"}));
   app.add_option("--untangle-cap", o.untangle_cap,
                  "Most animated vertices the paper untangler may generate (count; 0 = sized for about 512 MiB)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -136,6 +141,9 @@ double peakMemoryMiB() {
   return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+// True while the progress bar has left a line without its newline.
+bool g_progress_line_open = false;
+
 class ProgressBar {
  public:
   explicit ProgressBar(bool enabled) : enabled_(enabled) {}
@@ -147,7 +155,8 @@ class ProgressBar {
     last_stage_ = stage;
     const int width = 30, filled = percent * width / 100;
     std::fprintf(stderr, "\r[%-*s] %3d%% %-20s", width, std::string(filled, '#').c_str(), percent, stage.c_str());
-    if (percent >= 100) std::fprintf(stderr, "\n");
+    g_progress_line_open = percent < 100;
+    if (!g_progress_line_open) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
 
@@ -168,9 +177,14 @@ void printSummary(const MaskSequence& masks, const PipelineResult& r) {
   std::printf("frames      %d (%d..%d, source first frame %lld), %dx%d, channel %s\n", masks.frameCount(),
               masks.first_frame, masks.lastFrame(), masks.source_first_frame, masks.width, masks.height,
               channelModeName(masks.channel_used));
-  std::printf("untangling  %lld animated vertices generated (cap %lld), %d in the cycle\n",
-              static_cast<long long>(r.untangled->path_count), static_cast<long long>(r.untangled->path_cap),
-              r.untangled->cycle.vertexCount());
+  const UntangleResult& u = *r.untangled;
+  if (u.path_cap > 0)
+    std::printf("untangling  paper: %lld animated vertices generated (cap %lld), %d in the cycle",
+                static_cast<long long>(u.path_count), static_cast<long long>(u.path_cap), u.cycle.vertexCount());
+  else
+    std::printf("untangling  sequential: %d splits, %d retired, %d in the cycle", u.splits, u.retired,
+                u.cycle.vertexCount());
+  std::printf(u.repaired ? ", %d inserted to undo crossings\n" : "\n", u.repaired);
   std::printf("shape       N = %d vertices, K = %d keyframes, N x K = %lld control points\n", r.shape.vertexCount(),
               r.shape.keyframeCount(), static_cast<long long>(r.shape.vertexCount()) * r.shape.keyframeCount());
   std::printf("slide       %.2f px/frame mean tangential motion of the vertices after rigid motion\n", r.mean_slide_px);
@@ -194,6 +208,7 @@ int runCommand(const Options& o, bool evaluate) {
 
   PipelineParams params = o.params;
   params.untangle.path_cap = o.untangle_cap;
+  params.untangle.method = o.untangle_method == "paper" ? UntangleMethod::Paper : UntangleMethod::Sequential;
   params.temporal.error = o.temporal_error == "position" ? TemporalError::Position
                           : o.temporal_error == "paper"  ? TemporalError::PaperR2N
                                                          : TemporalError::Boundary;
@@ -297,10 +312,10 @@ int main(int argc, char** argv) {
   try {
     return run->parsed() ? runCommand(run_options, false) : runCommand(eval_options, true);
   } catch (const Error& e) {
-    std::fprintf(stderr, "\ntutrace: error: %s\n", e.what());
+    std::fprintf(stderr, "%stutrace: error: %s\n", g_progress_line_open ? "\n" : "", e.what());
     return static_cast<int>(e.kind());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\ntutrace: internal error: %s\n", e.what());
+    std::fprintf(stderr, "%stutrace: internal error: %s\n", g_progress_line_open ? "\n" : "", e.what());
     return 70;
   }
 }

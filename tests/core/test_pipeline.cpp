@@ -1,0 +1,100 @@
+#include "tutrace/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include "tutrace/error.h"
+
+namespace tutrace {
+namespace {
+
+std::shared_ptr<MaskSequence> sample() {
+  return std::make_shared<MaskSequence>(loadMaskSequence(std::string(TUTRACE_SOURCE_DIR) + "/assets/sample", {}));
+}
+
+int runs(const Pipeline& p, Stage s) { return p.runCount(s); }
+
+TEST(Pipeline, ChangingAParameterReRunsOnlyTheStagesThatDependOnIt) {
+  Pipeline pipeline(sample());
+  PipelineParams params;
+  const PipelineResult first = pipeline.run(params);
+  for (int s = 0; s < kStageCount; ++s) EXPECT_EQ(runs(pipeline, static_cast<Stage>(s)), 1);
+
+  params.temporal.theta_kf = 1.0;  // temporal pruning only
+  PipelineResult r = pipeline.run(params);
+  EXPECT_EQ(runs(pipeline, Stage::PruneTemporal), 2);
+  EXPECT_EQ(runs(pipeline, Stage::PruneSpatial), 1);
+  EXPECT_EQ(runs(pipeline, Stage::Contour), 1);
+  EXPECT_TRUE(r.stage_cached[static_cast<int>(Stage::PruneSpatial)]);
+  EXPECT_GE(r.shape.keyframeCount(), first.shape.keyframeCount());
+
+  params.spatial.l_max = 3;  // spatial + temporal
+  pipeline.run(params);
+  EXPECT_EQ(runs(pipeline, Stage::PruneSpatial), 2);
+  EXPECT_EQ(runs(pipeline, Stage::PruneTemporal), 3);
+  EXPECT_EQ(runs(pipeline, Stage::Untangle), 1);
+
+  params.match.n_iter = 5;  // matching onwards
+  pipeline.run(params);
+  EXPECT_EQ(runs(pipeline, Stage::Match), 2);
+  EXPECT_EQ(runs(pipeline, Stage::Untangle), 2);
+  EXPECT_EQ(runs(pipeline, Stage::Contour), 1);
+
+  params.contour.d_max = 10;  // everything
+  pipeline.run(params);
+  for (int s = 0; s < kStageCount; ++s) EXPECT_GE(runs(pipeline, static_cast<Stage>(s)), 2);
+  EXPECT_EQ(runs(pipeline, Stage::Contour), 2);
+
+  pipeline.run(params);  // nothing changed: nothing runs
+  EXPECT_EQ(runs(pipeline, Stage::Contour), 2);
+  EXPECT_EQ(runs(pipeline, Stage::PruneTemporal), 5);
+}
+
+TEST(Pipeline, SameResultFromCacheAsFromScratch) {
+  auto masks = sample();
+  Pipeline cached(masks);
+  PipelineParams a, b;
+  b.temporal.theta_kf = 1.5;
+  cached.run(a);
+  const AnimatedShape via_cache = cached.run(b).shape;
+  const AnimatedShape fresh = Pipeline(masks).run(b).shape;
+  ASSERT_EQ(via_cache.keyframeCount(), fresh.keyframeCount());
+  for (int k = 0; k < fresh.keyframeCount(); ++k) {
+    EXPECT_EQ(via_cache.keyframes[k].frame, fresh.keyframes[k].frame);
+    for (int v = 0; v < fresh.vertexCount(); ++v) EXPECT_EQ(via_cache.keyframes[k].points[v], fresh.keyframes[k].points[v]);
+  }
+}
+
+TEST(Pipeline, ProgressIsMonotoneAndCancellationIsNotCached) {
+  Pipeline pipeline(sample());
+  double last = -1.0;
+  bool monotone = true;
+  Progress progress;
+  progress.callback = [&](const std::string&, double f) { monotone = monotone && f >= last - 1e-12; last = f; };
+  pipeline.run({}, progress);
+  EXPECT_TRUE(monotone);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+
+  std::atomic<bool> cancel{true};
+  Progress cancelled;
+  cancelled.cancel_flag = &cancel;
+  PipelineParams other;
+  other.contour.d_max = 8;
+  EXPECT_THROW(pipeline.run(other, cancelled), Cancelled);
+  const int contour_runs = pipeline.runCount(Stage::Contour);
+  cancel = false;
+  pipeline.run(other, cancelled);  // really runs: the cancelled attempt left nothing behind
+  EXPECT_EQ(pipeline.runCount(Stage::Contour), contour_runs + 1);
+}
+
+TEST(Pipeline, DeterministicAcrossRuns) {
+  auto masks = sample();
+  const AnimatedShape a = Pipeline(masks).run({}).shape;
+  const AnimatedShape b = Pipeline(masks).run({}).shape;
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  ASSERT_EQ(a.keyframeCount(), b.keyframeCount());
+  for (int k = 0; k < a.keyframeCount(); ++k)
+    for (int v = 0; v < a.vertexCount(); ++v) EXPECT_EQ(a.keyframes[k].points[v], b.keyframes[k].points[v]);
+}
+
+}  // namespace
+}  // namespace tutrace
