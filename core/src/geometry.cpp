@@ -6,12 +6,12 @@
 
 namespace tutrace {
 
-double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
-  Vec2 ab = b - a;
-  double len2 = squaredNorm(ab);
-  if (len2 <= 0.0) return distance(p, a);
-  double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
-  return distance(p, a + t * ab);
+double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = squaredNorm(ab);
+  if (len2 <= 0.0) return squaredNorm(p - a);
+  const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
+  return squaredNorm(p - (a + t * ab));
 }
 
 namespace {

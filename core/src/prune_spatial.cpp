@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "parallel.h"
 #include "segment_grid.h"
 
 namespace tutrace {
@@ -72,18 +73,27 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
     frame_polygons[f] = polygon.frame(f);
     grids[f] = detail::SegmentGrid(frame_polygons[f]);
   }
-  std::vector<double> weight(static_cast<std::size_t>(n) * max_step);
+  // A shortcut may not cross an edge of the input on any frame (it replaces edges
+  // u..u+s-1 and may touch its neighbours' endpoints only). Frames are independent.
+  const std::size_t slots = static_cast<std::size_t>(n) * max_step;
+  std::vector<char> crosses(static_cast<std::size_t>(frames) * slots, 0);
+  std::atomic<int> frames_done{0};
+  detail::parallelFor(frames, [&](int f) {
+    if (progress.cancelled()) throw Cancelled{};
+    char* flags = crosses.data() + static_cast<std::size_t>(f) * slots;
+    for (int u = 0; u < n; ++u)
+      for (int s = 2; s <= max_step; ++s)
+        flags[static_cast<std::size_t>(u) * max_step + (s - 1)] =
+            grids[f].crossesOutside(polygon.at(u, f), polygon.at((u + s) % n, f), u, s);
+    progress.report(0.8 * (++frames_done) / frames);
+  });
+  std::vector<double> weight(slots);
   for (int u = 0; u < n; ++u) {
-    if (u % 256 == 0) {
-      if (progress.cancelled()) throw Cancelled{};
-      progress.report(0.9 * u / n);
-    }
     for (int s = 1; s <= max_step; ++s) {
-      double w = shortcutWeight(polygon, u, s, params.w_base);
-      // The shortcut replaces edges u..u+s-1; it may touch its neighbours' endpoints only.
-      for (int f = 0; f < frames && s > 1 && w != kForbidden; ++f)
-        if (grids[f].crossesOutside(polygon.at(u, f), polygon.at((u + s) % n, f), u, s)) w = kForbidden;
-      weight[static_cast<std::size_t>(u) * max_step + (s - 1)] = w;
+      const std::size_t slot = static_cast<std::size_t>(u) * max_step + (s - 1);
+      bool forbidden = false;
+      for (int f = 0; f < frames && !forbidden; ++f) forbidden = crosses[static_cast<std::size_t>(f) * slots + slot];
+      weight[slot] = forbidden ? kForbidden : shortcutWeight(polygon, u, s, params.w_base);
     }
   }
   // Two shortcuts may still cross each other: forbid the ones involved and re-solve.

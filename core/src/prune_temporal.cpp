@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "parallel.h"
 #include "segment_grid.h"
 
 namespace tutrace {
@@ -39,7 +40,7 @@ class DeviationMeasure {
     }
     for (int v = 0; v < n; ++v) {
       const Vec2 p = lerp(polygon_.at(v, a), polygon_.at(v, b), t);
-      const double e = mode_ == TemporalError::Boundary ? grids_[f].distanceTo(p) : distance(p, polygon_.at(v, f));
+      const double e = mode_ == TemporalError::Boundary ? grids_[f].distanceTo(p, worst) : distance(p, polygon_.at(v, f));
       worst = std::max(worst, e);
     }
     return worst;
@@ -78,12 +79,10 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
     stack.pop_back();
     if (b - a < 2) continue;
     if (progress.cancelled()) throw Cancelled{};
-    int worst_frame = -1;
-    double worst = -1.0;
-    for (int f = a + 1; f < b; ++f) {
-      const double d = measure.at(a, b, f);
-      if (d > worst) { worst = d; worst_frame = f; }
-    }
+    std::vector<double> deviation(b - a - 1);
+    detail::parallelFor(b - a - 1, [&](int k) { deviation[k] = measure.at(a, b, a + 1 + k); });
+    const int worst_frame = a + 1 + static_cast<int>(std::max_element(deviation.begin(), deviation.end()) - deviation.begin());
+    const double worst = deviation[worst_frame - a - 1];
     visited += b - a - 1;
     progress.report(std::min(0.8, 0.8 * visited / (frames * 4.0)));
     if (worst > params.theta_kf) {
@@ -93,22 +92,28 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
     }
   }
   // Interpolation may cross on an in-between frame even when both keys are simple:
-  // make the worst such frame a key until none crosses.
+  // make the worst such frame a key until none crosses. Crossing counts are cached per
+  // frame; a new key only changes the frames of the segment it splits.
+  std::vector<std::size_t> crossings(frames, 0);
+  auto recount = [&](int a, int b) {
+    detail::parallelFor(b - a - 1, [&](int k) {
+      crossings[a + 1 + k] = findProperCrossings(interpolatedFrame(polygon, a, b, a + 1 + k)).size();
+    });
+  };
+  for (int a = 0, b = 1; b < frames; ++b)
+    if (is_key[b]) { recount(a, b); a = b; }
   for (;;) {
     if (progress.cancelled()) throw Cancelled{};
-    int worst_frame = -1;
-    std::size_t worst_count = 0;
-    int a = 0;
-    for (int f = 1; f < frames; ++f) {
-      if (is_key[f]) { a = f; continue; }
-      int b = f + 1;
-      while (!is_key[b]) ++b;
-      const std::size_t count = findProperCrossings(interpolatedFrame(polygon, a, b, f)).size();
-      if (count > worst_count) { worst_count = count; worst_frame = f; }
-    }
-    if (worst_frame < 0) break;
+    const int worst_frame = static_cast<int>(std::max_element(crossings.begin(), crossings.end()) - crossings.begin());
+    if (crossings[worst_frame] == 0) break;
+    int a = worst_frame, b = worst_frame;
+    while (!is_key[a]) --a;
+    while (!is_key[b]) ++b;
     is_key[worst_frame] = 1;
+    crossings[worst_frame] = 0;
     result.added_for_crossing.push_back(worst_frame);
+    recount(a, worst_frame);
+    recount(worst_frame, b);
   }
   for (int f = 0; f < frames; ++f)
     if (is_key[f]) result.keyframes.push_back(f);

@@ -69,16 +69,18 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
   return false;
 }
 
-double SegmentGrid::distanceTo(Vec2 p) const {
-  double best = std::numeric_limits<double>::infinity();
+double SegmentGrid::distanceTo(Vec2 p, double floor) const {
+  double best = std::numeric_limits<double>::infinity();  // squared until the end
   if (!polygon_ || polygon_->empty()) return best;
+  const double floor2 = floor < 0.0 ? -1.0 : floor * floor;
   const int n = static_cast<int>(polygon_->size());
   const std::int64_t px = cellX(p.x), py = cellY(p.y);
   // Outside the grid, p's cell is clamped into it; clamping only moves p's cell towards
   // every grid cell, so the ring bound below stays a lower bound on the distance.
   for (std::int64_t r = 0; r <= std::max(columns_, rows_); ++r) {
     // Cells at Chebyshev ring r hold points at least (r - 1) * cell_ away.
-    if (best <= (static_cast<double>(r) - 1.0) * cell_) break;
+    const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
+    if (best <= ring * ring) break;
     for (std::int64_t cy = py - r; cy <= py + r; ++cy) {
       if (cy < 0 || cy >= rows_) continue;
       const bool edge_row = (cy == py - r || cy == py + r);
@@ -87,12 +89,13 @@ double SegmentGrid::distanceTo(Vec2 p) const {
         const std::int64_t c = cy * columns_ + cx;
         for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           const int e = cell_edges_[k];
-          best = std::min(best, pointSegmentDistance(p, (*polygon_)[e], (*polygon_)[(e + 1) % n]));
+          best = std::min(best, pointSegmentDistanceSquared(p, (*polygon_)[e], (*polygon_)[(e + 1) % n]));
+          if (best <= floor2) return std::sqrt(best);
         }
       }
     }
   }
-  return best;
+  return std::sqrt(best);
 }
 
 }  // namespace tutrace::detail

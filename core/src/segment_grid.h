@@ -20,8 +20,12 @@ class SegmentGrid {
   // True when [a, b] properly crosses an edge outside the circular edge range
   // [skip_first, skip_first + skip_count).
   bool crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const;
-  // Distance from p to the polygon's boundary (infinity for an empty polygon).
-  double distanceTo(Vec2 p) const;
+  // Distance from p to the polygon's boundary (infinity for an empty polygon). With
+  // `floor`, stops at the first edge found within `floor` and returns that edge's
+  // distance: the exact distance whenever it is above `floor`, at most `floor`
+  // otherwise (a running maximum needs nothing more, and most queries then stop in
+  // the first cell).
+  double distanceTo(Vec2 p, double floor = -1.0) const;
 
  private:
   std::int64_t cellX(double x) const;
@@ -32,7 +36,9 @@ class SegmentGrid {
   std::int64_t columns_ = 0, rows_ = 0;
   std::vector<int> cell_start_;  // CSR over cells
   std::vector<int> cell_edges_;
-  mutable std::vector<std::uint32_t> stamp_;  // per-edge visit stamps for de-duplication
+  // Per-edge visit stamps for de-duplication: one grid must not be queried by two
+  // threads at once (callers split work by frame, one grid per frame).
+  mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t current_stamp_ = 0;
 };
 

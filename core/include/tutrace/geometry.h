@@ -21,7 +21,9 @@ inline Vec2 operator*(Vec2 a, double s) { return {s * a.x, s * a.y}; }
 inline bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// sqrt of the sum, not std::hypot: pixel coordinates never overflow, and hypot is
+// several times slower in the distance queries that dominate pruning.
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double squaredNorm(Vec2 a) { return a.x * a.x + a.y * a.y; }
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
@@ -29,8 +31,9 @@ inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y 
 // A closed polygon: vertex i is joined to vertex (i + 1) % size().
 using Polygon = std::vector<Vec2>;
 
-// Distance from p to the segment [a, b] (a == b is a point).
-double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b);
+// Distance from p to the segment [a, b] (a == b is a point), and its square.
+double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b);
+inline double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) { return std::sqrt(pointSegmentDistanceSquared(p, a, b)); }
 
 // True when segments [a, b] and [c, d] cross at a single interior point of both
 // ("proper" crossing). Touching at an endpoint, collinear overlap and zero-length
