@@ -32,10 +32,10 @@ bool sameParams(const UntangleParams& a, const UntangleParams& b) {
                                                   b.skip_tolerance, b.max_skip, b.retire_tolerance);
 }
 bool sameParams(const SpatialPruneParams& a, const SpatialPruneParams& b) {
-  return a.l_max == b.l_max && a.w_base == b.w_base;
+  return a.l_max == b.l_max && a.w_base == b.w_base && a.forced == b.forced;
 }
 bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
-  return a.theta_kf == b.theta_kf && a.error == b.error;
+  return a.theta_kf == b.theta_kf && a.error == b.error && a.forced_keyframes == b.forced_keyframes;
 }
 
 double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {

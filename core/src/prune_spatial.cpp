@@ -87,11 +87,16 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
             grids[f].crossesOutside(polygon.at(u, f), polygon.at((u + s) % n, f), u, s);
     progress.report(0.8 * (++frames_done) / frames);
   });
+  // A shortcut may not skip a forced vertex.
+  std::vector<char> is_forced(n, 0);
+  for (int v : params.forced)
+    if (v >= 0 && v < n) is_forced[v] = 1;
   std::vector<double> weight(slots);
   for (int u = 0; u < n; ++u) {
     for (int s = 1; s <= max_step; ++s) {
       const std::size_t slot = static_cast<std::size_t>(u) * max_step + (s - 1);
       bool forbidden = false;
+      for (int k = 1; k < s && !forbidden; ++k) forbidden = is_forced[(u + k) % n];
       for (int f = 0; f < frames && !forbidden; ++f) forbidden = crosses[static_cast<std::size_t>(f) * slots + slot];
       weight[slot] = forbidden ? kForbidden : shortcutWeight(polygon, u, s, params.w_base);
     }

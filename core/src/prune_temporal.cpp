@@ -72,7 +72,12 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
   const DeviationMeasure measure(polygon, boundaries, params.error);
   std::vector<char> is_key(frames, 0);
   is_key[0] = is_key[frames - 1] = 1;
-  std::vector<std::pair<int, int>> stack{{0, frames - 1}};
+  for (int f : params.forced_keyframes)
+    if (f >= 0 && f < frames) is_key[f] = 1;
+  // RDP runs inside each span between consecutive forced keys.
+  std::vector<std::pair<int, int>> stack;
+  for (int a = 0, b = 1; b < frames; ++b)
+    if (is_key[b]) { stack.push_back({a, b}); a = b; }
   int visited = 0;
   while (!stack.empty()) {
     auto [a, b] = stack.back();

@@ -122,3 +122,41 @@ TEST(PruneTemporal, InBetweenCrossingForcesAKey) {
 
 }  // namespace
 }  // namespace tutrace
+
+namespace tutrace {
+namespace {
+
+TEST(PruneSpatial, ForcedVerticesAreKept) {
+  Polygon r;
+  for (int x = 0; x < 20; ++x) r.push_back({double(x), 0});
+  r.push_back({20, 10});
+  r.push_back({0, 10});
+  AnimatedPolygon p;
+  p.vertex_count = static_cast<int>(r.size());
+  p.frame_count = 2;
+  p.points.insert(p.points.end(), r.begin(), r.end());
+  p.points.insert(p.points.end(), r.begin(), r.end());
+  SpatialPruneParams params{5, 0.5, {}};
+  const SpatialPruneResult free = pruneSpatial(p, params);
+  EXPECT_EQ(std::count(free.kept.begin(), free.kept.end(), 7), 0);
+  params.forced = {7, 13};
+  const SpatialPruneResult pinned = pruneSpatial(p, params);
+  EXPECT_EQ(std::count(pinned.kept.begin(), pinned.kept.end(), 7), 1);
+  EXPECT_EQ(std::count(pinned.kept.begin(), pinned.kept.end(), 13), 1);
+}
+
+TEST(PruneTemporal, ForcedKeyframesStay) {
+  AnimatedPolygon p;
+  p.vertex_count = 3;
+  p.frame_count = 20;
+  for (int f = 0; f < 20; ++f)
+    for (Vec2 c : {Vec2{0, 0}, Vec2{10, 0}, Vec2{5, 8}}) p.points.push_back(c + Vec2{1.0 * f, 0});
+  TemporalPruneParams params;
+  params.error = TemporalError::Position;
+  EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, (std::vector<int>{0, 19}));
+  params.forced_keyframes = {7, 12};
+  EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, (std::vector<int>{0, 7, 12, 19}));
+}
+
+}  // namespace
+}  // namespace tutrace

@@ -26,6 +26,7 @@ enum class TemporalError {
 struct TemporalPruneParams {
   double theta_kf = 3.0;  // px
   TemporalError error = TemporalError::Boundary;
+  std::vector<int> forced_keyframes;  // frame indices that must stay keys (e.g. pinned edits)
 };
 
 struct TemporalPruneResult {
