@@ -28,13 +28,13 @@ TEST(PruneSpatial, StraightRunsCollapseToCeilLengthOverLmax) {
   // Sides of 40, 20, 40, 20 edges: with l_max = 5 each side needs exactly 8, 4, 8, 4
   // shortcuts (zero error, so only the w_base count matters), and the corners stay.
   const AnimatedPolygon rect = staticPolygon(sampledRectangle(), 3);
-  const SpatialPruneResult r = pruneSpatial(rect, {5, 0.5});
+  const SpatialPruneResult r = pruneSpatial(rect, {5, 0.5, {}});
   EXPECT_EQ(r.kept.size(), 24u);
   EXPECT_DOUBLE_EQ(r.total_weight, 24 * 0.5);
   Polygon kept = r.polygon.frame(0);
   for (Vec2 corner : {Vec2{0, 0}, Vec2{40, 0}, Vec2{40, 20}, Vec2{0, 20}})
     EXPECT_NE(std::find(kept.begin(), kept.end(), corner), kept.end()) << corner.x << "," << corner.y;
-  const SpatialPruneResult r7 = pruneSpatial(rect, {7, 0.5});
+  const SpatialPruneResult r7 = pruneSpatial(rect, {7, 0.5, {}});
   EXPECT_EQ(r7.kept.size(), 6u + 3u + 6u + 3u);  // ceil(40/7)=6, ceil(20/7)=3
 }
 
@@ -43,7 +43,7 @@ TEST(PruneSpatial, ACornerThatMovesOnOneFrameIsKept) {
   Polygon line{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 4}, {0, 4}};
   AnimatedPolygon p = staticPolygon(line, 4);
   p.at(2, 3) = {2, -5};
-  const SpatialPruneResult r = pruneSpatial(p, {5, 0.5});
+  const SpatialPruneResult r = pruneSpatial(p, {5, 0.5, {}});
   EXPECT_NE(std::find(r.kept.begin(), r.kept.end(), 2), r.kept.end());
   for (int f = 0; f < 4; ++f) EXPECT_TRUE(isSimple(r.polygon.frame(f)));
 }
@@ -51,7 +51,7 @@ TEST(PruneSpatial, ACornerThatMovesOnOneFrameIsKept) {
 TEST(PruneSpatial, ShortcutAcrossAThinSlotIsRefused) {
   // A U whose slot is 1 px wide: shortcutting the slot's bottom would cross the walls.
   Polygon u{{0, 0}, {4, 0}, {4, 10}, {5, 10}, {5, 0}, {9, 0}, {9, 12}, {0, 12}};
-  const SpatialPruneResult r = pruneSpatial(staticPolygon(u, 2), {5, 0.0});
+  const SpatialPruneResult r = pruneSpatial(staticPolygon(u, 2), {5, 0.0, {}});
   EXPECT_TRUE(isSimple(r.polygon.frame(0)));
   EXPECT_GE(r.kept.size(), 6u);
 }
@@ -74,7 +74,7 @@ std::vector<Polygon> boundariesOf(const AnimatedPolygon& p) {
 TEST(PruneTemporal, LinearMotionKeepsOnlyTheEnds) {
   const AnimatedPolygon p = movingSquare(30, 2.0);
   for (TemporalError mode : {TemporalError::Boundary, TemporalError::Position, TemporalError::PaperR2N}) {
-    const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, mode});
+    const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, mode, {}});
     EXPECT_EQ(r.keyframes, (std::vector<int>{0, 29}));
     EXPECT_LT(r.max_deviation, 1e-9);
   }
@@ -85,7 +85,7 @@ TEST(PruneTemporal, AStopKeepsTheTurningFrame) {
   AnimatedPolygon p = movingSquare(21, 0.0);
   for (int f = 0; f < 21; ++f)
     for (int v = 0; v < 4; ++v) p.at(v, f) = p.at(v, f) + Vec2{3.0 * (f <= 10 ? f : 20 - f), 0};
-  const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, TemporalError::Position});
+  const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, TemporalError::Position, {}});
   EXPECT_EQ(r.keyframes, (std::vector<int>{0, 10, 20}));
 }
 
@@ -100,8 +100,8 @@ TEST(PruneTemporal, SlidingAlongTheBoundaryIsFreeWithTheBoundaryError) {
     for (Vec2 c : {Vec2{s, 0}, Vec2{20, s}, Vec2{20 - s, 20}, Vec2{0, 20 - s}}) p.points.push_back(c);
   }
   const std::vector<Polygon> square(11, Polygon{{0, 0}, {20, 0}, {20, 20}, {0, 20}});
-  EXPECT_EQ(pruneTemporal(p, square, {1.0, TemporalError::Boundary}).keyframes, (std::vector<int>{0, 10}));
-  EXPECT_GT(pruneTemporal(p, square, {1.0, TemporalError::Position}).keyframes.size(), 2u);
+  EXPECT_EQ(pruneTemporal(p, square, {1.0, TemporalError::Boundary, {}}).keyframes, (std::vector<int>{0, 10}));
+  EXPECT_GT(pruneTemporal(p, square, {1.0, TemporalError::Position, {}}).keyframes.size(), 2u);
 }
 
 TEST(PruneTemporal, InBetweenCrossingForcesAKey) {
@@ -115,7 +115,7 @@ TEST(PruneTemporal, InBetweenCrossingForcesAKey) {
                                        {{1, 10}, {7, 6}, {8, 4}, {8, 7}, {8.5, 7.5}}};
   ASSERT_FALSE(isSimple(Polygon{{2, 6}, {5.5, 6}, {8, 3}, {4, 8.5}, {5.75, 5.75}}));
   for (const auto& f : frames) p.points.insert(p.points.end(), f.begin(), f.end());
-  const TemporalPruneResult r = pruneTemporal(p, {}, {1000.0, TemporalError::Position});
+  const TemporalPruneResult r = pruneTemporal(p, {}, {1000.0, TemporalError::Position, {}});
   EXPECT_EQ(r.keyframes, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(r.added_for_crossing, (std::vector<int>{1}));
 }
