@@ -27,9 +27,9 @@ bool sameParams(const MatchParams& a, const MatchParams& b) {
          std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot, b.candidates);
 }
 bool sameParams(const UntangleParams& a, const UntangleParams& b) {
-  return std::tie(a.method, a.path_cap, a.memory_budget_bytes, a.split_penalty, a.skip_tolerance, a.max_skip,
+  return std::tie(a.method, a.path_cap, a.memory_budget_bytes, a.split_penalty, a.tangential_weight, a.normal_penalty, a.spare_weight, a.skip_tolerance, a.max_skip,
                   a.retire_tolerance) == std::tie(b.method, b.path_cap, b.memory_budget_bytes, b.split_penalty,
-                                                  b.skip_tolerance, b.max_skip, b.retire_tolerance);
+                                                  b.tangential_weight, b.normal_penalty, b.spare_weight, b.skip_tolerance, b.max_skip, b.retire_tolerance);
 }
 bool sameParams(const SpatialPruneParams& a, const SpatialPruneParams& b) {
   return a.l_max == b.l_max && a.w_base == b.w_base && a.forced == b.forced;

@@ -11,7 +11,7 @@
 //   - key vertices may be skipped only where they lie within `skip_tolerance` of the
 //     chord that replaces them, so the animated cycle keeps the contour's shape,
 //   - the cost of a placement is the squared distance between prediction and key
-//     vertex, plus a penalty when their normals disagree (a match across a thin gap
+//     vertex, its tangential part down-weighted (sliding costs no shape), plus a penalty when their normals disagree (a match across a thin gap
 //     lands on the opposite wall, whose normal points the other way).
 // Monotone, one-turn assignments keep every frame's vertices in the key cycle's
 // circular order, so animated vertices never swap (no twist). The cut point is the
@@ -19,6 +19,8 @@
 // At the end, animated vertices that stay within `retire_tolerance` of their
 // neighbours' chord on every frame carry no shape and are retired, which bounds N.
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <queue>
 
@@ -55,10 +57,20 @@ class Carrier {
       predicted[i] = motion.apply(from[current.key[i]]);
       predicted_normal[i] = motion.rotate(from_normals[current.key[i]]);
     }
-    const double normal_penalty = 4.0 * params_.split_penalty;
+    const double normal_penalty = params_.normal_penalty;
+    // An animated vertex sharing its key vertex with the previous one carries no shape
+    // on this frame: it may move cheaply to where detail appears instead of a split.
+    std::vector<double> weight(m, 1.0);
+    for (int i = 0; i < m; ++i)
+      if (current.key[i] == current.key[(i + m - 1) % m]) weight[i] = params_.spare_weight;
+    // Sliding along the contour costs no shape, moving off it does: the offset is
+    // split along the key vertex's normal and tangent and the tangent part down-weighted.
+    const double tangential = params_.tangential_weight;
     auto place = [&](int i, int j) {
-      const double d2 = squaredNorm(predicted[i] - to[j]);
-      return dot(predicted_normal[i], to_normals[j]) < 0.5 ? d2 + normal_penalty : d2;
+      const Vec2 d = predicted[i] - to[j];
+      const double along_normal = dot(d, to_normals[j]);
+      const double d2 = along_normal * along_normal + tangential * (squaredNorm(d) - along_normal * along_normal);
+      return weight[i] * (dot(predicted_normal[i], to_normals[j]) < 0.5 ? d2 + normal_penalty : d2);
     };
 
     // Cut point: the best-placed animated vertex and its key vertex.
@@ -112,7 +124,7 @@ class Carrier {
         // A split: a further child of the same animated vertex.
         for (int jp = std::max(0, jj - window); jp < jj; ++jp) {
           if (row[jp] == kInfinity || !canJump(jp, jj)) continue;
-          const double c = row[jp] + params_.split_penalty + 0.25 * here;
+          const double c = row[jp] + params_.split_penalty;
           if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 1; }
         }
       }
@@ -212,7 +224,11 @@ UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleP
   const Carrier carrier(complex, params);
   for (int f = 0; f + 1 < frames; ++f) {
     if (progress.cancelled()) throw Cancelled{};
+    const int before = result.splits;
     nodes[f + 1] = carrier.step(f, nodes[f], &result.splits);
+    if (std::getenv("TUTRACE_DEBUG_UNTANGLE"))
+      std::fprintf(stderr, "frame %d: M=%zu n_next=%d splits=%d\n", f, nodes[f].key.size(), complex.cycleSize(f + 1),
+                   result.splits - before);
     progress.report(0.9 * (f + 1) / frames);
   }
   // Each node of the last frame is one animated vertex; follow parents back.

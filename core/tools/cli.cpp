@@ -79,6 +79,15 @@ void addPipelineOptions(CLI::App& app, Options& o) {
                  "Untangling method: sequential (linear in frames, default) or paper (path enumeration, §6; "
                  "exponential in frames, refused past --untangle-cap)")
       ->capture_default_str()->check(CLI::IsMember({"sequential", "paper"}));
+  app.add_option("--split-penalty", o.params.untangle.split_penalty,
+                 "Sequential untangling: cost of a split, in px^2 of placement error (advanced)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--tangential-weight", o.params.untangle.tangential_weight,
+                 "Sequential untangling: weight of sliding along the contour relative to moving off it (advanced)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--skip-tolerance", o.params.untangle.skip_tolerance,
+                 "Sequential untangling: px a skipped key vertex may lie from the chord (advanced)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--untangle-cap", o.untangle_cap,
                  "Most animated vertices the paper untangler may generate (count; 0 = sized for about 512 MiB)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -226,7 +235,12 @@ int runCommand(const Options& o, bool evaluate) {
 
   const ShapeMetrics metrics = measureShape(result.shape, *masks);
   std::vector<Polygon> dense;
-  for (const DenseContour& c : *result.contours) dense.push_back(c.vertices);
+  std::size_t dense_max = 0, dense_total = 0;
+  for (const DenseContour& c : *result.contours) {
+    dense.push_back(c.vertices);
+    dense_max = std::max(dense_max, c.vertices.size());
+    dense_total += c.vertices.size();
+  }
   const double dense_error = polygonSequenceErrorE4(dense, *masks);
   const double cleaning_floor =
       [&] {
@@ -238,6 +252,9 @@ int runCommand(const Options& o, bool evaluate) {
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("error       %.3f x1e-4 vs cleaned masks, %.3f vs raw masks (cleaning alone %.3f); dense contours %.3f\n",
               metrics.error_cleaned_e4, metrics.error_raw_e4, cleaning_floor, dense_error);
+  std::printf("dense       %zu vertices per frame at most, %.1f on average; N / max = %.2f\n", dense_max,
+              static_cast<double>(dense_total) / masks->frameCount(),
+              static_cast<double>(metrics.vertex_count) / static_cast<double>(std::max<std::size_t>(dense_max, 1)));
   std::printf("crossings   %d frames with a proper crossing\n", metrics.crossing_frames);
   std::printf("total       %.3fs, peak memory %.1f MiB\n", total_seconds, peakMemoryMiB());
 
@@ -255,6 +272,9 @@ int runCommand(const Options& o, bool evaluate) {
     report["error_raw_e4"] = metrics.error_raw_e4;
     report["cleaning_floor_e4"] = cleaning_floor;
     report["dense_contour_error_e4"] = dense_error;
+    report["dense_vertices_max"] = dense_max;
+    report["dense_vertices_mean"] = static_cast<double>(dense_total) / masks->frameCount();
+    report["untangled_vertices"] = result.untangled->cycle.vertexCount();
     report["crossing_frames"] = metrics.crossing_frames;
     report["mean_slide_px"] = result.mean_slide_px;
     report["paths_generated"] = result.untangled->path_count;

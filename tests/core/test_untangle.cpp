@@ -173,7 +173,18 @@ TEST(UntangleSequential, ABumpThatAppearsSplitsAndIsFollowed) {
   bool tip = false;
   for (int v = 0; v < r.cycle.vertexCount(); ++v) tip |= r.cycle.at(v, 3) == 2 && r.cycle.at(v, 5) == 2;
   EXPECT_TRUE(tip);
-  EXPECT_GE(r.splits, 1);
+  // Nothing of the shape is lost: every key vertex of every frame lies on the animated
+  // polygon or within the skip tolerance of it.
+  const AnimatedPolygon shape = cyclePositions(r.cycle, complex);
+  for (int f = 0; f < 6; ++f) {
+    const Polygon frame = shape.frame(f);
+    for (Vec2 k : complex.key_cycles[f]) {
+      double nearest = 1e9;
+      for (std::size_t e = 0; e < frame.size(); ++e)
+        nearest = std::min(nearest, pointSegmentDistance(k, frame[e], frame[(e + 1) % frame.size()]));
+      EXPECT_LE(nearest, UntangleParams{}.skip_tolerance + 1e-9) << "frame " << f;
+    }
+  }
   const AnimatedPolygon positions = cyclePositions(r.cycle, complex);
   for (int f = 0; f < 6; ++f) EXPECT_TRUE(isSimple(positions.frame(f)));
 }

@@ -29,7 +29,13 @@ enum class UntangleMethod { Sequential, Paper };
 struct UntangleParams {
   UntangleMethod method = UntangleMethod::Sequential;
   // Sequential method.
-  double split_penalty = 100.0;   // px^2: cost of adding an animated vertex (a split)
+  // px^2: cost of adding an animated vertex (a split). Every split adds a vertex for the
+  // whole shot, so it is priced far above any placement: splits happen where detail
+  // cannot be covered by moving the existing vertices.
+  double split_penalty = 10000.0;
+  double tangential_weight = 0.25;  // weight of sliding along the contour vs moving off it in a placement's cost
+  double normal_penalty = 400.0;  // px^2 added to a placement whose normals disagree (thin-gap guard)
+  double spare_weight = 0.1;      // placement cost factor of an animated vertex sharing a key vertex with its predecessor
   double skip_tolerance = 1.0;    // px: a key vertex may be left out when this close to the chord
   int max_skip = 10;              // most key edges between consecutive animated vertices' key vertices
   double retire_tolerance = 0.25; // px: retire an animated vertex this close to its neighbours' chord on every frame
