@@ -19,8 +19,6 @@
 // At the end, animated vertices that stay within `retire_tolerance` of their
 // neighbours' chord on every frame carry no shape and are retired, which bounds N.
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <queue>
 
@@ -224,11 +222,7 @@ UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleP
   const Carrier carrier(complex, params);
   for (int f = 0; f + 1 < frames; ++f) {
     if (progress.cancelled()) throw Cancelled{};
-    const int before = result.splits;
     nodes[f + 1] = carrier.step(f, nodes[f], &result.splits);
-    if (std::getenv("TUTRACE_DEBUG_UNTANGLE"))
-      std::fprintf(stderr, "frame %d: M=%zu n_next=%d splits=%d\n", f, nodes[f].key.size(), complex.cycleSize(f + 1),
-                   result.splits - before);
     progress.report(0.9 * (f + 1) / frames);
   }
   // Each node of the last frame is one animated vertex; follow parents back.
