@@ -1,8 +1,14 @@
 find_package(GTest REQUIRED)
+
+# Generated shots with known motion, shared by the tests and the benchmarks.
+add_library(tutrace_synthetic STATIC support/synthetic_shots.cpp)
+target_include_directories(tutrace_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(tutrace_synthetic PUBLIC tutrace_core PRIVATE tutrace_warnings tutrace_stb)
+
 include(GoogleTest)
 file(GLOB TUTRACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(tutrace_tests ${TUTRACE_TEST_SOURCES})
-target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_warnings tutrace_stb
+target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_synthetic tutrace_warnings tutrace_stb
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

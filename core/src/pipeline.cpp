@@ -1,5 +1,6 @@
 #include "tutrace/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <tuple>
 
@@ -56,6 +57,19 @@ double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& 
 }
 
 }  // namespace
+
+PipelineParams paperDefaults() { return PipelineParams{}; }
+
+PipelineParams productDefaults(int width, int height) {
+  PipelineParams p = paperDefaults();
+  const double scale = std::max(1, std::min(width, height)) / 1080.0;
+  p.contour.d_max *= scale;
+  p.contour.err_max *= scale;
+  p.spatial.w_base *= scale;
+  p.temporal.theta_kf *= scale;
+  p.untangle.skip_tolerance *= scale;
+  return p;
+}
 
 Pipeline::Pipeline(std::shared_ptr<const MaskSequence> masks) : masks_(std::move(masks)) {}
 

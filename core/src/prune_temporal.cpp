@@ -21,8 +21,18 @@ class DeviationMeasure {
         throw std::logic_error("pruneTemporal: one boundary per frame is needed for the boundary error");
       grids_.reserve(boundaries.size());
       for (const Polygon& b : boundaries) grids_.emplace_back(b, 4.0);
+      // The samples' own distance to the boundary on their own frame: only what the
+      // interpolation adds to it counts.
+      const int n = polygon.vertex_count;
+      own_.resize(static_cast<std::size_t>(polygon.frame_count) * 2 * n);
+      for (int f = 0; f < polygon.frame_count; ++f)
+        for (int k = 0; k < 2 * n; ++k) own_[static_cast<std::size_t>(f) * 2 * n + k] = grids_[f].distanceTo(sample(f, k));
     }
   }
+
+  // Sample k of frame f: vertex k/2 for even k, the midpoint of the edge after it for odd k.
+  Vec2 sample(int f, int k) const { return sampleOf(polygon_.at(k / 2, f), polygon_.at((k / 2 + 1) % polygon_.vertex_count, f), k); }
+  static Vec2 sampleOf(Vec2 vertex, Vec2 next, int k) { return k % 2 == 0 ? vertex : lerp(vertex, next, 0.5); }
 
   // Deviation at frame f of the interpolation between keys a < f < b.
   double at(int a, int b, int f) const {
@@ -38,10 +48,17 @@ class DeviationMeasure {
       }
       return std::sqrt(std::max(0.0, dd > 0.0 ? ww - wd * wd / dd : ww));
     }
-    for (int v = 0; v < n; ++v) {
-      const Vec2 p = lerp(polygon_.at(v, a), polygon_.at(v, b), t);
-      const double e = mode_ == TemporalError::Boundary ? grids_[f].distanceTo(p, worst) : distance(p, polygon_.at(v, f));
-      worst = std::max(worst, e);
+    if (mode_ == TemporalError::Position) {
+      for (int v = 0; v < n; ++v) worst = std::max(worst, distance(lerp(polygon_.at(v, a), polygon_.at(v, b), t), polygon_.at(v, f)));
+      return worst;
+    }
+    // Boundary: vertices and edge midpoints, so an edge that cuts across a concavity
+    // while its vertices slide along the walls is caught too.
+    const double* own = own_.data() + static_cast<std::size_t>(f) * 2 * n;
+    for (int k = 0; k < 2 * n; ++k) {
+      const int v = k / 2, w = (v + 1) % n;
+      const Vec2 p = sampleOf(lerp(polygon_.at(v, a), polygon_.at(v, b), t), lerp(polygon_.at(w, a), polygon_.at(w, b), t), k);
+      worst = std::max(worst, grids_[f].distanceTo(p, worst + own[k]) - own[k]);
     }
     return worst;
   }
@@ -50,6 +67,7 @@ class DeviationMeasure {
   const AnimatedPolygon& polygon_;
   TemporalError mode_;
   std::vector<detail::SegmentGrid> grids_;
+  std::vector<double> own_;  // [F * 2N] boundary distance of each sample on its own frame
 };
 
 Polygon interpolatedFrame(const AnimatedPolygon& polygon, int a, int b, int f) {

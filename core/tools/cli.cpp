@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -39,28 +40,52 @@ struct Options {
   std::string report_json;
   std::string overlay_dir;
   bool quiet = false;
-  PipelineParams params;
+  std::string preset = "product";
+  PipelineParams params;  // values typed on the command line (the paper's defaults otherwise)
+  // Parameters the user typed, each with how to copy it over the preset.
+  std::vector<std::pair<CLI::Option*, std::function<void(const PipelineParams&, PipelineParams&)>>> typed;
 };
+
+// Registers a pipeline parameter bound to `field` of o.params; typed values override the preset.
+template <typename T, typename Copy>
+CLI::Option* addParameter(CLI::App& app, Options& o, const std::string& name, T& field, const std::string& help, Copy copy) {
+  CLI::Option* option = app.add_option(name, field, help);
+  o.typed.emplace_back(option, copy);
+  return option;
+}
 
 void addPipelineOptions(CLI::App& app, Options& o) {
   app.add_option("INPUT", o.input, "Mask sequence: a folder of images or a printf pattern (shot.%04d.png)")->required();
-  app.add_option("--d-max", o.params.contour.d_max,
-                 "Dense contour: no edge longer than this (px; paper 4.2 d_max)")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--err-max", o.params.contour.err_max,
-                 "Dense contour: no collapse whose new edge strays farther than this from the traced boundary (px; paper err_max)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--n-iter", o.params.match.n_iter, "Matching: ICP iterations (paper 5 n_iter)")
-      ->capture_default_str()->check(CLI::Range(1, 10000));
+  app.add_option("--preset", o.preset,
+                 "Defaults for the parameters not typed: product (the paper's pixel lengths scaled by "
+                 "min(width, height) / 1080, e.g. d_max 8.9 px at 854x480) or paper (1080p pixels as published)")
+      ->capture_default_str()->check(CLI::IsMember({"product", "paper"}));
+  addParameter(app, o, "--d-max", o.params.contour.d_max,
+               "Dense contour: no edge longer than this (px; paper 4.2 d_max; default 20 x min(W,H)/1080)",
+               [](const PipelineParams& from, PipelineParams& to) { to.contour.d_max = from.contour.d_max; })
+      ->check(CLI::PositiveNumber);
+  addParameter(app, o, "--err-max", o.params.contour.err_max,
+               "Dense contour: no collapse whose new edge strays farther than this from the traced boundary "
+               "(px; paper err_max; default 2 x min(W,H)/1080)",
+               [](const PipelineParams& from, PipelineParams& to) { to.contour.err_max = from.contour.err_max; })
+      ->check(CLI::PositiveNumber);
+  addParameter(app, o, "--n-iter", o.params.match.n_iter, "Matching: ICP iterations (paper 5 n_iter; default 20)",
+               [](const PipelineParams& from, PipelineParams& to) { to.match.n_iter = from.match.n_iter; })
+      ->check(CLI::Range(1, 10000));
   app.add_flag("--similarity", o.params.match.similarity, "Matching: let ICP also fit a uniform scale");
-  app.add_option("--l-max", o.params.spatial.l_max,
-                 "Spatial pruning: most original edges one shortcut may replace (count; paper 7.1 l_max)")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
-  app.add_option("--w-base", o.params.spatial.w_base,
-                 "Spatial pruning: weight of each kept edge, traded against the shortcut's error in px (paper w_base)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--theta-kf", o.params.temporal.theta_kf,
-                 "Temporal pruning: RDP threshold over keyframes (px; paper 7.2 theta_kf)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  addParameter(app, o, "--l-max", o.params.spatial.l_max,
+               "Spatial pruning: most original edges one shortcut may replace (count; paper 7.1 l_max; default 5)",
+               [](const PipelineParams& from, PipelineParams& to) { to.spatial.l_max = from.spatial.l_max; })
+      ->check(CLI::Range(1, 1000));
+  addParameter(app, o, "--w-base", o.params.spatial.w_base,
+               "Spatial pruning: weight of each kept edge, traded against the shortcut's error in px "
+               "(paper w_base; default 0.5 x min(W,H)/1080)",
+               [](const PipelineParams& from, PipelineParams& to) { to.spatial.w_base = from.spatial.w_base; })
+      ->check(CLI::NonNegativeNumber);
+  addParameter(app, o, "--theta-kf", o.params.temporal.theta_kf,
+               "Temporal pruning: RDP threshold over keyframes (px; paper 7.2 theta_kf; default 3 x min(W,H)/1080)",
+               [](const PipelineParams& from, PipelineParams& to) { to.temporal.theta_kf = from.temporal.theta_kf; })
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--temporal-error", o.temporal_error,
                  "Temporal pruning deviation: boundary (distance of each interpolated vertex to that frame's traced "
                  "boundary), position (to the vertex's own position), paper (perpendicular distance in R^2N)")
@@ -79,15 +104,20 @@ void addPipelineOptions(CLI::App& app, Options& o) {
                  "Untangling method: sequential (linear in frames, default) or paper (path enumeration, §6; "
                  "exponential in frames, refused past --untangle-cap)")
       ->capture_default_str()->check(CLI::IsMember({"sequential", "paper"}));
-  app.add_option("--split-penalty", o.params.untangle.split_penalty,
-                 "Sequential untangling: cost of a split, in px^2 of placement error (advanced)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--tangential-weight", o.params.untangle.tangential_weight,
-                 "Sequential untangling: weight of sliding along the contour relative to moving off it (advanced)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  app.add_option("--skip-tolerance", o.params.untangle.skip_tolerance,
-                 "Sequential untangling: px a skipped key vertex may lie from the chord (advanced)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  addParameter(app, o, "--split-penalty", o.params.untangle.split_penalty,
+               "Sequential untangling: cost of a split, in px^2 of placement error (advanced; default 10000)",
+               [](const PipelineParams& from, PipelineParams& to) { to.untangle.split_penalty = from.untangle.split_penalty; })
+      ->check(CLI::NonNegativeNumber);
+  addParameter(app, o, "--tangential-weight", o.params.untangle.tangential_weight,
+               "Sequential untangling: weight of sliding along the contour relative to moving off it (advanced; default 0.25)",
+               [](const PipelineParams& from, PipelineParams& to) {
+                 to.untangle.tangential_weight = from.untangle.tangential_weight;
+               })
+      ->check(CLI::Range(0.0, 1.0));
+  addParameter(app, o, "--skip-tolerance", o.params.untangle.skip_tolerance,
+               "Sequential untangling: px a skipped key vertex may lie from the chord (advanced; default 1 x min(W,H)/1080)",
+               [](const PipelineParams& from, PipelineParams& to) { to.untangle.skip_tolerance = from.untangle.skip_tolerance; })
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--untangle-cap", o.untangle_cap,
                  "Most animated vertices the paper untangler may generate (count; 0 = sized for about 512 MiB)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -182,10 +212,12 @@ void printReport(const MaskSequence& masks) {
   }
 }
 
-void printSummary(const MaskSequence& masks, const PipelineResult& r) {
+void printSummary(const MaskSequence& masks, const PipelineResult& r, const PipelineParams& p) {
   std::printf("frames      %d (%d..%d, source first frame %lld), %dx%d, channel %s\n", masks.frameCount(),
               masks.first_frame, masks.lastFrame(), masks.source_first_frame, masks.width, masks.height,
               channelModeName(masks.channel_used));
+  std::printf("parameters  d_max %.3g px, err_max %.3g px, n_iter %d, l_max %d, w_base %.3g, theta_kf %.3g px\n",
+              p.contour.d_max, p.contour.err_max, p.match.n_iter, p.spatial.l_max, p.spatial.w_base, p.temporal.theta_kf);
   const UntangleResult& u = *r.untangled;
   if (u.path_cap > 0)
     std::printf("untangling  paper: %lld animated vertices generated (cap %lld), %d in the cycle",
@@ -215,7 +247,10 @@ int runCommand(const Options& o, bool evaluate) {
   if (!o.quiet) printReport(*masks);
   if (!o.output.empty()) refuseOutputOverInput(o.output, *masks);
 
-  PipelineParams params = o.params;
+  PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(masks->width, masks->height);
+  params.match.similarity = o.params.match.similarity;
+  for (const auto& [option, copy] : o.typed)
+    if (option->count() > 0) copy(o.params, params);
   params.untangle.path_cap = o.untangle_cap;
   params.untangle.method = o.untangle_method == "paper" ? UntangleMethod::Paper : UntangleMethod::Sequential;
   params.temporal.error = o.temporal_error == "position" ? TemporalError::Position
@@ -228,7 +263,7 @@ int runCommand(const Options& o, bool evaluate) {
   if (!o.output.empty()) saveShape(o.output, result.shape);
   if (!o.quiet) {
     std::printf("loading     %.3fs\n", load_seconds);
-    printSummary(*masks, result);
+    printSummary(*masks, result, params);
     if (!o.output.empty()) std::printf("wrote       %s\n", o.output.c_str());
   }
   if (!evaluate) return 0;

@@ -90,18 +90,40 @@ TEST(PruneTemporal, AStopKeepsTheTurningFrame) {
 }
 
 TEST(PruneTemporal, SlidingAlongTheBoundaryIsFreeWithTheBoundaryError) {
-  // A static square whose vertices slide along its sides: position error is large,
-  // the boundary error is zero, so only the ends are kept.
+  // A static square: the corners stay, one vertex per side slides along it (accelerating,
+  // so not linear in time). The position error is large, the boundary error zero, so
+  // only the ends are kept.
   AnimatedPolygon p;
-  p.vertex_count = 4;
+  p.vertex_count = 8;
   p.frame_count = 11;
   for (int f = 0; f < 11; ++f) {
-    const double s = 0.1 * f * f;  // accelerating: not linear in time
-    for (Vec2 c : {Vec2{s, 0}, Vec2{20, s}, Vec2{20 - s, 20}, Vec2{0, 20 - s}}) p.points.push_back(c);
+    const double s = 2.0 + 0.1 * f * f;
+    for (Vec2 c : {Vec2{0, 0}, Vec2{s, 0}, Vec2{20, 0}, Vec2{20, s}, Vec2{20, 20}, Vec2{20 - s, 20}, Vec2{0, 20},
+                   Vec2{0, 20 - s}})
+      p.points.push_back(c);
   }
   const std::vector<Polygon> square(11, Polygon{{0, 0}, {20, 0}, {20, 20}, {0, 20}});
   EXPECT_EQ(pruneTemporal(p, square, {1.0, TemporalError::Boundary, {}}).keyframes, (std::vector<int>{0, 10}));
   EXPECT_GT(pruneTemporal(p, square, {1.0, TemporalError::Position, {}}).keyframes.size(), 2u);
+}
+
+TEST(PruneTemporal, AnEdgeCuttingAcrossAConcavityIsCaught) {
+  // A U whose slot-bottom vertices slide up the walls on the middle frame: every
+  // interpolated vertex stays on the walls, but the bottom edge cuts across the slot.
+  AnimatedPolygon p;
+  p.vertex_count = 8;
+  p.frame_count = 3;
+  std::vector<Polygon> boundaries;
+  for (int f = 0; f < 3; ++f) {
+    const double depth = f == 1 ? 30.0 : 2.0;  // the slot is deep only on the middle frame...
+    const double y = f == 1 ? 30.0 : 2.0;      // ...and its vertices follow the slot's bottom
+    const Polygon shape{{0, 0}, {10, 0}, {10, y}, {22, y}, {22, 0}, {32, 0}, {32, 40}, {0, 40}};
+    p.points.insert(p.points.end(), shape.begin(), shape.end());
+    boundaries.push_back({{0, 0}, {10, 0}, {10, depth}, {22, depth}, {22, 0}, {32, 0}, {32, 40}, {0, 40}});
+  }
+  // Interpolating frames 0 and 2 puts the 12 px wide slot's bottom at y = 2 on frame 1:
+  // vertices on the walls, the bottom edge's midpoint 6 px from the boundary.
+  EXPECT_EQ(pruneTemporal(p, boundaries, {3.0, TemporalError::Boundary, {}}).keyframes, (std::vector<int>{0, 1, 2}));
 }
 
 TEST(PruneTemporal, InBetweenCrossingForcesAKey) {

@@ -27,6 +27,15 @@ struct PipelineParams {
   TemporalPruneParams temporal;
 };
 
+// The paper's parameters (d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5,
+// theta_kf 3): its experiments ran at 1920x1080, so these are 1080p pixels.
+PipelineParams paperDefaults();
+
+// Tutrace's defaults for a shot of this size: the paper's pixel lengths scaled by
+// min(width, height) / 1080, so a shot gets the same relative tolerances at any
+// resolution (854x480 -> d_max 8.9, err_max 0.89, theta_kf 1.33); counts unchanged.
+PipelineParams productDefaults(int width, int height);
+
 enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };
 constexpr int kStageCount = 5;
 const char* stageName(Stage stage);

@@ -11,9 +11,11 @@
 namespace tutrace {
 
 enum class TemporalError {
-  // Default. Distance from each interpolated vertex to that frame's traced boundary
-  // (the normal error). Vertices slide 2-8 px a frame along the contour, which costs
-  // no raster error, so a position criterion would keep nearly every frame.
+  // Default. Distance from each interpolated vertex and edge midpoint to that frame's
+  // traced boundary (the normal error), beyond the same point's own distance on that
+  // frame. Vertices slide 2-8 px a frame along the contour, which costs no raster
+  // error, so a position criterion would keep nearly every frame; the midpoints catch
+  // edges that cut across a concavity while their vertices slide along its walls.
   Boundary,
   // Distance from each interpolated vertex to the same vertex's own position on that
   // frame (time-synchronised, per vertex).
