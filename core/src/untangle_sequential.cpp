@@ -71,12 +71,19 @@ class Carrier {
       return weight[i] * (dot(predicted_normal[i], to_normals[j]) < 0.5 ? d2 + normal_penalty : d2);
     };
 
-    // Cut point: the best-placed animated vertex and its key vertex.
+    // Cut point: the best-placed animated vertex and its key vertex; and each animated
+    // vertex's best key vertex, which centres the band the dynamic program searches.
     int anchor = 0, anchor_key = 0;
     double best = kInfinity;
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < n; ++j)
-        if (const double c = place(i, j); c < best) { best = c; anchor = i; anchor_key = j; }
+    std::vector<int> nearest(m, 0);
+    for (int i = 0; i < m; ++i) {
+      double best_i = kInfinity;
+      for (int j = 0; j < n; ++j) {
+        const double c = place(i, j);
+        if (c < best_i) { best_i = c; nearest[i] = j; }
+      }
+      if (best_i < best) { best = best_i; anchor = i; anchor_key = nearest[i]; }
+    }
 
     // Unwrapped key positions 0..n relative to the anchor's key vertex.
     auto keyAt = [&](int jj) { return (anchor_key + jj) % n; };
@@ -97,44 +104,73 @@ class Carrier {
       return w == 0 || (w <= window && skippable[static_cast<std::size_t>(from_jj) * window + (w - 1)]);
     };
 
+    // Band: row r searches key positions around its best key vertex (unwrapped relative
+    // to the anchor and made monotone from both ends), so a frame costs O(M * band *
+    // window) instead of O(M * n * window). A band that admits no solution (a detail
+    // closing far from every prediction) falls back to the whole grid.
+    const int band = std::max(16, 2 * window);
+    std::vector<int> centre_front(m), centre_back(m), lo(m), hi(m);
+    for (int r = 0; r < m; ++r) {
+      int jj = ((nearest[avAt(r)] - anchor_key) % n + n) % n;
+      if (jj + n / 2 < static_cast<int>(static_cast<long long>(r) * n / m)) jj += n;
+      centre_front[r] = centre_back[r] = std::min(jj, n);
+    }
+    for (int r = 1; r < m; ++r) centre_front[r] = std::max(centre_front[r], centre_front[r - 1]);
+    for (int r = m - 2; r >= 0; --r) centre_back[r] = std::min(centre_back[r], centre_back[r + 1]);
+    for (int r = 0; r < m; ++r) {
+      lo[r] = std::max(0, std::min(centre_front[r], centre_back[r]) - band);
+      hi[r] = std::min(n, std::max(centre_front[r], centre_back[r]) + band);
+    }
+    lo[0] = 0;
+
     // cost[r * (n + 1) + jj]: animated vertex r's last child sits on key jj.
     const std::size_t width = static_cast<std::size_t>(n) + 1;
-    std::vector<double> cost(static_cast<std::size_t>(m) * width, kInfinity);
+    std::vector<double> cost(static_cast<std::size_t>(m) * width);
     std::vector<int> back(cost.size(), -1);       // predecessor key position
     std::vector<char> by_split(cost.size(), 0);   // predecessor in the same row (a split)
     const double merge_penalty = 1.0;
-    for (int r = 0; r < m; ++r) {
-      const int i = avAt(r);
-      double* row = cost.data() + r * width;
-      const double* previous = r > 0 ? cost.data() + (r - 1) * width : nullptr;
-      for (int jj = 0; jj <= n; ++jj) {
-        const std::size_t at = r * width + jj;
-        const double here = place(i, keyAt(jj));
-        if (r == 0) {
-          if (jj == 0) row[0] = here;
-        } else {
-          for (int jp = std::max(0, jj - window); jp <= jj; ++jp) {
-            if (previous[jp] == kInfinity || !canJump(jp, jj)) continue;
-            const double c = previous[jp] + here + (jp == jj ? merge_penalty : 0.0);
-            if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 0; }
+    auto solve = [&](const std::vector<int>& row_lo, const std::vector<int>& row_hi) {
+      std::fill(cost.begin(), cost.end(), kInfinity);
+      for (int r = 0; r < m; ++r) {
+        const int i = avAt(r);
+        double* row = cost.data() + r * width;
+        const double* previous = r > 0 ? cost.data() + (r - 1) * width : nullptr;
+        for (int jj = row_lo[r]; jj <= row_hi[r]; ++jj) {
+          const std::size_t at = r * width + jj;
+          const double here = place(i, keyAt(jj));
+          if (r == 0) {
+            if (jj == 0) row[0] = here;
+          } else {
+            for (int jp = std::max(row_lo[r - 1], jj - window); jp <= std::min(jj, row_hi[r - 1]); ++jp) {
+              if (previous[jp] == kInfinity || !canJump(jp, jj)) continue;
+              const double c = previous[jp] + here + (jp == jj ? merge_penalty : 0.0);
+              if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 0; }
+            }
+          }
+          // A split: a further child of the same animated vertex.
+          for (int jp = std::max(row_lo[r], jj - window); jp < jj; ++jp) {
+            if (row[jp] == kInfinity || !canJump(jp, jj)) continue;
+            const double c = row[jp] + params_.split_penalty;
+            if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 1; }
           }
         }
-        // A split: a further child of the same animated vertex.
-        for (int jp = std::max(0, jj - window); jp < jj; ++jp) {
-          if (row[jp] == kInfinity || !canJump(jp, jj)) continue;
-          const double c = row[jp] + params_.split_penalty;
-          if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 1; }
-        }
       }
-    }
-    // Close the cycle: from the last animated vertex's key back round to the anchor's.
-    int end = -1;
-    double end_cost = kInfinity;
-    for (int jj = std::max(0, n - window); jj <= n; ++jj) {
-      const double c = cost[(m - 1) * width + jj];
-      if (c == kInfinity || !canJump(jj, n)) continue;
-      const double total = c + (jj == n ? merge_penalty : 0.0);
-      if (total < end_cost) { end_cost = total; end = jj; }
+      // Close the cycle: from the last animated vertex's key back round to the anchor's.
+      int end = -1;
+      double end_cost = kInfinity;
+      for (int jj = std::max(0, n - window); jj <= n; ++jj) {
+        const double c = cost[(m - 1) * width + jj];
+        if (c == kInfinity || !canJump(jj, n)) continue;
+        const double total = c + (jj == n ? merge_penalty : 0.0);
+        if (total < end_cost) { end_cost = total; end = jj; }
+      }
+      return end;
+    };
+    int end = solve(lo, hi);
+    if (end < 0) {
+      std::fill(lo.begin(), lo.end(), 0);
+      std::fill(hi.begin(), hi.end(), n);
+      end = solve(lo, hi);
     }
     if (end < 0) throw Error(ErrorKind::BadInput, "untangling: no order-preserving correspondence between frames " +
                                                       std::to_string(f) + " and " + std::to_string(f + 1));
