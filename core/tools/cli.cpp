@@ -17,6 +17,7 @@
 #include <string>
 
 #include "tutrace/atomic_file.h"
+#include "tutrace/export.h"
 #include "tutrace/metrics.h"
 #include "tutrace/pipeline.h"
 #include "tutrace/shape_json.h"
@@ -36,11 +37,31 @@ struct Options {
   std::string untangle_method = "sequential";
   double threshold = 0.5;
   long long untangle_cap = 0;
+  std::string format;                // format of -o when its extension does not say (.py)
+  std::vector<std::string> exports;  // FORMAT=PATH
+  std::string fps = "24";
+  std::optional<long long> first_frame_number;
   std::string report_json;
   std::string overlay_dir;
   bool quiet = false;
   PipelineParams params;
 };
+
+std::string exporterNames() {
+  std::string names;
+  for (const Exporter& e : exporters()) names += (names.empty() ? "" : ", ") + std::string(e.name);
+  return names + " (silhouette = fxs)";
+}
+
+void addExportOptions(CLI::App& app, Options& o) {
+  app.add_option("--format", o.format,
+                 "Format of -o when its extension does not decide it (.py: nuke or blender); one of " + exporterNames());
+  app.add_option("--export", o.exports,
+                 "Also write FORMAT=PATH (repeatable); FORMAT one of " + exporterNames() + "; svg-frames takes a folder");
+  app.add_option("--fps", o.fps, "Frame rate written to every export: 24, 25, 23.976 or 24000/1001")->capture_default_str();
+  app.add_option("--first-frame", o.first_frame_number,
+                 "Frame number of the first input file in the exports (default: the file's own number, e.g. 1001)");
+}
 
 void addPipelineOptions(CLI::App& app, Options& o) {
   app.add_option("INPUT", o.input, "Mask sequence: a folder of images or a printf pattern (shot.%04d.png)")->required();
@@ -83,6 +104,7 @@ void addPipelineOptions(CLI::App& app, Options& o) {
                  "Most animated vertices the paper untangler may generate (count; 0 = sized for about 512 MiB)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_flag("-q,--quiet", o.quiet, "No progress bar and no summary");
+  addExportOptions(app, o);
 }
 
 SequenceParams sequenceParams(const Options& o) {
@@ -133,6 +155,53 @@ void checkOutputFolder(const std::string& output) {
     throw Error(ErrorKind::OutputFailed, "cannot write " + output + ": " + parent.string() + " is not a folder", output);
   if (fs::is_directory(output, ec))
     throw Error(ErrorKind::OutputFailed, "cannot write " + output + ": it is a folder", output);
+}
+
+struct PlannedOutput {
+  const Exporter* exporter = nullptr;
+  std::string path;
+};
+
+// Every output of the command line, formats resolved, checked before any work is done.
+std::vector<PlannedOutput> planOutputs(const Options& o) {
+  std::vector<PlannedOutput> plan;
+  if (!o.output.empty()) {
+    const Exporter* chosen = nullptr;
+    if (!o.format.empty()) {
+      chosen = findExporter(o.format);
+      if (!chosen || chosen->writes_folder)
+        throw Error(ErrorKind::BadUsage, "--format expects a file format of " + exporterNames() + " (got \"" + o.format + "\")");
+    } else {
+      const std::vector<const Exporter*> candidates = exportersForPath(o.output);
+      if (candidates.size() == 1) {
+        chosen = candidates.front();
+      } else if (candidates.empty()) {
+        chosen = findExporter("json");  // any other extension: the shape JSON, as -o always wrote
+      } else {
+        std::string names;
+        for (const Exporter* e : candidates) names += (names.empty() ? "" : "|") + std::string(e->name);
+        throw Error(ErrorKind::BadUsage, "-o " + o.output + " needs --format " + names);
+      }
+    }
+    plan.push_back({chosen, o.output});
+  }
+  for (const std::string& spec : o.exports) {
+    const auto equals = spec.find('=');
+    const Exporter* exporter = equals == std::string::npos ? nullptr : findExporter(spec.substr(0, equals));
+    if (!exporter || equals + 1 >= spec.size())
+      throw Error(ErrorKind::BadUsage, "--export expects FORMAT=PATH with FORMAT one of " + exporterNames() +
+                                           " (got \"" + spec + "\")");
+    plan.push_back({exporter, spec.substr(equals + 1)});
+  }
+  for (const PlannedOutput& out : plan) {
+    std::error_code ec;
+    if (!out.exporter->writes_folder) {
+      checkOutputFolder(out.path);
+    } else if (std::filesystem::exists(out.path, ec) && !std::filesystem::is_directory(out.path, ec)) {
+      throw Error(ErrorKind::OutputFailed, "cannot write frames into " + out.path + ": it is not a folder", out.path);
+    }
+  }
+  return plan;
 }
 
 double peakMemoryMiB() {
@@ -200,11 +269,14 @@ int runCommand(const Options& o, bool evaluate) {
   Progress progress;
   progress.callback = [&bar](const std::string& stage, double fraction) { bar(stage, fraction); };
 
-  if (!o.output.empty()) checkOutputFolder(o.output);
+  const std::vector<PlannedOutput> outputs = planOutputs(o);
+  if (!evaluate && outputs.empty()) throw Error(ErrorKind::BadUsage, "run needs -o PATH or --export FORMAT=PATH");
+  const FrameRate fps = parseFrameRate(o.fps);
   auto masks = std::make_shared<MaskSequence>(loadMaskSequence(o.input, sequenceParams(o), progress.sub("loading", 0.0, 0.2)));
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) printReport(*masks);
-  if (!o.output.empty()) refuseOutputOverInput(o.output, *masks);
+  for (const PlannedOutput& out : outputs)
+    if (!out.exporter->writes_folder) refuseOutputOverInput(out.path, *masks);
 
   PipelineParams params = o.params;
   params.untangle.path_cap = o.untangle_cap;
@@ -216,11 +288,15 @@ int runCommand(const Options& o, bool evaluate) {
   PipelineResult result = pipeline.run(params, progress.sub("pipeline", 0.2, 1.0));
   result.shape.params["threshold"] = o.threshold;
 
-  if (!o.output.empty()) saveShape(o.output, result.shape);
+  result.shape.fps = fps.value();
+  if (o.first_frame_number) result.shape.source_first_frame = *o.first_frame_number;
+  const ExportSettings export_settings{fps, result.shape.source_first_frame};
+  for (const PlannedOutput& out : outputs) out.exporter->write(out.path, result.shape, export_settings);
   if (!o.quiet) {
     std::printf("loading     %.3fs\n", load_seconds);
     printSummary(*masks, result);
-    if (!o.output.empty()) std::printf("wrote       %s\n", o.output.c_str());
+    for (const PlannedOutput& out : outputs)
+      std::printf("wrote       %s (%s)\n", out.path.c_str(), std::string(out.exporter->name).c_str());
   }
   if (!evaluate) return 0;
 
@@ -293,12 +369,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "tutrace 0.1.0");
   app.require_subcommand(1);
   Options run_options, eval_options;
-  CLI::App* run = app.add_subcommand("run", "Trace a mask sequence and write the shape JSON");
+  CLI::App* run = app.add_subcommand("run", "Trace a mask sequence and write the shape JSON and/or exports");
   addPipelineOptions(*run, run_options);
-  run->add_option("-o,--output", run_options.output, "Shape JSON to write (atomic)")->required();
+  run->add_option("-o,--output", run_options.output,
+                  "Output, format by extension (longest wins): .json shape, .lottie.json Lottie, .fxs Silhouette, "
+                  ".svg animated SVG, .py with --format nuke|blender, anything else the shape JSON (atomic)");
   CLI::App* eval = app.add_subcommand("eval", "Run the pipeline and print metrics (error x1e4, N, K, crossings, time, memory)");
   addPipelineOptions(*eval, eval_options);
-  eval->add_option("-o,--output", eval_options.output, "Also write the shape JSON");
+  eval->add_option("-o,--output", eval_options.output, "Also write the shape (format by extension, as in run)");
   eval->add_option("--json", eval_options.report_json, "Write the metrics report as JSON");
   eval->add_option("--overlay", eval_options.overlay_dir, "Write one overlay PNG per frame into this folder");
 
