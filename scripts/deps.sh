@@ -5,6 +5,9 @@ set -euo pipefail
 
 TUTRACE_PACKAGES=(build-essential cmake pkg-config zlib1g-dev libstb-dev libgtest-dev
   nlohmann-json3-dev libeigen3-dev libnanoflann-dev libcli11-dev)
+# Real readers for the export round trips (tests fail without them): librlottie-dev
+# (Lottie), blender (Mask editor, about 170 packages), chromium (SVG), python3 (Nuke stand-in).
+TUTRACE_PACKAGES+=(librlottie-dev blender chromium python3)
 
 tutrace_install_deps() {
   local missing=()

@@ -11,3 +11,7 @@ add_dependencies(tutrace_tests tutrace)
 gtest_discover_tests(tutrace_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # White-box tests of private core helpers (e.g. core/src/knn.h).
 target_include_directories(tutrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# Exporter round trips render with Debian's librlottie (a real Lottie reader).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RLOTTIE REQUIRED IMPORTED_TARGET rlottie)
+target_link_libraries(tutrace_tests PRIVATE PkgConfig::RLOTTIE)

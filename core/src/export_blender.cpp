@@ -9,7 +9,10 @@
 // follows the winding, and only counter-clockwise on screen lands on the edges, so
 // the C++ side reverses the vertex order once when the first key is clockwise;
 // `render(animation=True)` draws frame f - 1 at f, so --render sets each frame and
-// renders a still. Mask space: 0..1, origin bottom-left, y up, the shorter side
+// renders a still. Blender fills a mask through its scanline filler, which returns
+// no triangles (only the anti-aliased outline is drawn) when consecutive points
+// coincide, as Tutrace's zero-length edges do: such points are moved 0.05 px apart
+// along the following edge, which keeps every key's outline. Mask space: 0..1, origin bottom-left, y up, the shorter side
 // squeezed around 0.5 by the aspect ratio.
 #include <algorithm>
 
@@ -19,6 +22,29 @@
 namespace tutrace {
 
 namespace {
+
+// Runs of coincident consecutive points spread along the edge that follows them,
+// 0.05 px apart (at most half that edge): each key keeps its exact outline, the
+// in-betweens move by at most 0.05 px per repeated point.
+Polygon separateCoincidentPoints(Polygon points) {
+  constexpr double kStepPx = 0.05;
+  const std::size_t n = points.size();
+  std::size_t start = 0;  // a point that differs from its predecessor, so no run wraps
+  while (start < n && points[start] == points[(start + n - 1) % n]) ++start;
+  if (start == n) return points;  // all points equal: nothing to separate along
+  const Polygon original = points;
+  for (std::size_t k = 0; k < n;) {
+    const std::size_t i = (start + k) % n;
+    std::size_t run = 1;
+    while (run < n && original[(i + run) % n] == original[i]) ++run;
+    const Vec2 from = original[i], to = original[(i + run) % n];
+    const double length = distance(from, to);
+    for (std::size_t r = 1; r < run; ++r)
+      points[(i + r) % n] = lerp(from, to, std::min(kStepPx * r / length, 0.5 * r / run));
+    k += run;
+  }
+  return points;
+}
 
 constexpr const char* kBlenderScriptBody = R"PY(
 
@@ -114,12 +140,14 @@ std::string exportBlenderScript(const AnimatedShape& shape, const ExportSettings
        "\nLAST_FRAME = " + std::to_string(settings.targetFrame(shape.last_frame)) +
        "\nCLOSED = " + (shape.closed ? "True" : "False") +
        "\n# (frame, [(x, y), ...]): Tutrace pixels, origin top-left, y down; counter-clockwise on screen" +
-       (clockwise_on_screen ? " (order reversed)" : "") + ".\nKEYS = [\n";
+       (clockwise_on_screen ? " (order reversed)" : "") + ";\n# coincident consecutive points spread 0.05 px along the next edge (Blender cannot fill them).\nKEYS = [\n";
   for (const Keyframe& key : shape.keyframes) {
     s += "    (" + std::to_string(settings.targetFrame(key.frame)) + ", [";
-    const std::size_t n = key.points.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2& p = key.points[clockwise_on_screen ? n - 1 - i : i];
+    Polygon points = key.points;
+    if (clockwise_on_screen) std::reverse(points.begin(), points.end());
+    points = separateCoincidentPoints(std::move(points));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2& p = points[i];
       s += (i ? ", (" : "(") + number(p.x) + ", " + number(p.y) + ")";
     }
     s += "]),\n";

@@ -1,0 +1,116 @@
+// Lottie export rendered back by a real reader: Debian's librlottie (C API), every
+// frame compared with the core rasterizer (rlottie's alpha thresholded at 128).
+// See ../shared/docs/export-formats.md section 4.
+#include <rlottie_capi.h>
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "export_test_support.h"
+#include "tutrace/atomic_file.h"
+#include "tutrace/export.h"
+
+namespace tutrace {
+namespace {
+
+using testing::TempDir;
+
+struct LottieDeleter {
+  void operator()(Lottie_Animation* a) const { lottie_animation_destroy(a); }
+};
+using LottiePtr = std::unique_ptr<Lottie_Animation, LottieDeleter>;
+
+// rlottie's frame k of the file, thresholded: ARGB32 with alpha in the top byte.
+BitMask renderLottieFrame(Lottie_Animation* animation, std::size_t k, int width, int height) {
+  std::vector<std::uint32_t> pixels(static_cast<std::size_t>(width) * height);
+  lottie_animation_render(animation, k, pixels.data(), width, height, width * 4);
+  return testing::thresholdPicture(width, height, [&](int x, int y) {
+    return static_cast<int>(pixels[static_cast<std::size_t>(y) * width + x] >> 24);
+  });
+}
+
+// Renders every frame of the lifetime and compares it with the shape at that frame;
+// returns the worst frame's disagreement (pixels) for the report.
+long long roundTrip(const std::string& lottie_path, const AnimatedShape& shape, long long first_number) {
+  const LottiePtr animation(lottie_animation_from_file(lottie_path.c_str()));
+  EXPECT_TRUE(animation) << lottie_path;
+  if (!animation) return -1;
+  const nlohmann::json document = nlohmann::json::parse(testing::readFile(lottie_path));
+  // Exact frame mapping: composition frame = file number; rlottie's frame k is ip + k.
+  EXPECT_EQ(document["ip"].get<long long>(), first_number + shape.first_frame);
+  EXPECT_EQ(document["op"].get<long long>(), first_number + shape.last_frame + 1);
+  const int frame_count = shape.last_frame - shape.first_frame + 1;
+  EXPECT_EQ(lottie_animation_get_totalframe(animation.get()), static_cast<std::size_t>(frame_count));
+  std::size_t width = 0, height = 0;
+  lottie_animation_get_size(animation.get(), &width, &height);
+  EXPECT_EQ(width, static_cast<std::size_t>(shape.width));
+  EXPECT_EQ(height, static_cast<std::size_t>(shape.height));
+
+  long long worst = 0, worst_bound = 0, neighbour_over_bound = 0;
+  for (int k = 0; k < frame_count; ++k) {
+    const int frame = shape.first_frame + k;
+    const BitMask picture = renderLottieFrame(animation.get(), static_cast<std::size_t>(k), shape.width, shape.height);
+    const testing::FrameDisagreement d = testing::compareWithRasterizer(picture, shape.evaluate(frame));
+    EXPECT_LE(d.pixels, d.bound) << "frame " << first_number + frame << " of " << lottie_path;
+    if (d.pixels >= worst) worst = d.pixels, worst_bound = d.bound;
+    // The check must be able to see an off-by-one frame mapping.
+    if (frame < shape.last_frame &&
+        testing::compareWithRasterizer(picture, shape.evaluate(frame + 1)).pixels > d.bound)
+      ++neighbour_over_bound;
+  }
+  EXPECT_GT(neighbour_over_bound, 0) << "the shot does not move enough to check the frame mapping";
+  std::printf("lottie round trip %s: %d frames, N = %d, worst frame %lld px off the rasterizer (bound %lld)\n",
+              lottie_path.c_str(), frame_count, shape.vertexCount(), worst, worst_bound);
+  return worst;
+}
+
+TEST(ExportLottie, SampleRendersLikeTheRasterizerOnEveryFrame) {
+  TempDir out;
+  const AnimatedShape shape = testing::exportEveryFormat(testing::sampleInput(), out);
+  EXPECT_GE(roundTrip(out.file("shape.lottie.json"), shape, 1001), 0);
+}
+
+TEST(ExportLottie, RealSequenceRendersLikeTheRasterizerOnEveryFrame) {
+  TempDir out;
+  const AnimatedShape shape = testing::exportEveryFormat(testing::realInput(), out);
+  EXPECT_GE(roundTrip(out.file("shape.lottie.json"), shape, 1001), 0);
+}
+
+TEST(ExportLottie, HoldsBeforeTheFirstAndAfterTheLastKey) {
+  TempDir out;
+  const AnimatedShape shape = testing::smallShot();
+  const ExportSettings settings = defaultExportSettings(shape);
+  writeFileAtomically(out.file("small.lottie.json"), exportLottie(shape, settings));
+  const LottiePtr animation(lottie_animation_from_file(out.file("small.lottie.json").c_str()));
+  ASSERT_TRUE(animation);
+  // rlottie's own picture at a key is the reference for the frames that hold it.
+  const auto render = [&](int k) { return renderLottieFrame(animation.get(), k, shape.width, shape.height); };
+  const BitMask first_key = render(3), last_key = render(8);
+  EXPECT_GT(first_key.countDifferent(render(5)), 1000u);
+  for (int k : {0, 1, 2}) EXPECT_EQ(render(k).countDifferent(first_key), 0u) << k;
+  for (int k : {9, 10, 11}) EXPECT_EQ(render(k).countDifferent(last_key), 0u) << k;
+  roundTrip(out.file("small.lottie.json"), shape, 1001);
+}
+
+TEST(ExportLottie, KeysAreLinearAndRationalRatesKept) {
+  const AnimatedShape shape = testing::smallShot();
+  const nlohmann::json doc = nlohmann::json::parse(exportLottie(shape, {parseFrameRate("24000/1001"), 1001}));
+  EXPECT_DOUBLE_EQ(doc["fr"].get<double>(), 24000.0 / 1001.0);
+  const nlohmann::json& keys = doc["layers"][0]["shapes"][0]["it"][0]["ks"]["k"];
+  ASSERT_EQ(keys.size(), 3u);
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    EXPECT_EQ(keys[k]["t"].get<long long>(), 1001 + shape.keyframes[k].frame);
+    EXPECT_EQ(keys[k]["s"][0]["v"].size(), 4u);
+    if (k + 1 < keys.size()) {  // timing handles on the diagonal
+      EXPECT_EQ(keys[k]["o"]["x"][0], 0);
+      EXPECT_EQ(keys[k]["o"]["y"][0], 0);
+      EXPECT_EQ(keys[k]["i"]["x"][0], 1);
+      EXPECT_EQ(keys[k]["i"]["y"][0], 1);
+    }
+  }
+  EXPECT_EQ(keys[2]["s"][0]["v"][0][0].get<double>(), 220.5);
+}
+
+}  // namespace
+}  // namespace tutrace
