@@ -1,0 +1,144 @@
+// SVG export: the animated SVG parsed back (keyTimes and path data at every key and
+// at both lifetime ends), the per-frame SVGs, and a real reader: headless Chromium
+// renders every frame of the sample (one page, one inline copy of the SVG per frame,
+// each seeked with setCurrentTime) and each is compared with the core rasterizer.
+// See ../shared/docs/export-formats.md section 5.
+#include <stb_image.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "export_test_support.h"
+#include "tutrace/atomic_file.h"
+#include "tutrace/export.h"
+
+namespace tutrace {
+namespace {
+
+using testing::TempDir;
+
+std::string attribute(const std::string& xml, const std::string& name) {
+  const auto at = xml.find(" " + name + "=\"");
+  if (at == std::string::npos) return {};
+  const auto begin = at + name.size() + 3;
+  return xml.substr(begin, xml.find('"', begin) - begin);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, separator);) parts.push_back(part);
+  return parts;
+}
+
+// "M x y L x y ... Z" -> points; numbers read back exactly (shortest round-trip text).
+Polygon parsePathData(const std::string& d) {
+  Polygon points;
+  std::stringstream stream(d);
+  for (std::string command; stream >> command;) {
+    if (command == "Z") break;
+    EXPECT_TRUE(command == "M" || command == "L") << command;
+    std::string x, y;
+    stream >> x >> y;
+    points.push_back({std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr)});
+  }
+  return points;
+}
+
+void expectSamePoints(const Polygon& a, const Polygon& b, const std::string& where) {
+  ASSERT_EQ(a.size(), b.size()) << where;
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i] == b[i]) << where << " point " << i;
+}
+
+void expectParsesBack(const std::string& svg, const AnimatedShape& shape) {
+  const std::string key_times = attribute(svg, "keyTimes"), values = attribute(svg, "values");
+  const std::string animate = svg.substr(svg.find("<animate"));
+  EXPECT_EQ(attribute(animate, "attributeName"), "d");
+  EXPECT_EQ(attribute(animate, "calcMode"), "linear");
+  EXPECT_EQ(attribute(animate, "fill"), "freeze");
+  const std::vector<std::string> times = split(key_times, ';'), paths = split(values, ';');
+  ASSERT_EQ(times.size(), paths.size());
+  ASSERT_GE(times.size(), 2u);
+  EXPECT_EQ(times.front(), "0");
+  EXPECT_EQ(times.back(), "1");
+  const int first = shape.first_frame, last = shape.last_frame;
+  // Both ends (the holds), then every key strictly inside, at its exact frame.
+  expectSamePoints(parsePathData(paths.front()), shape.evaluate(first), "first frame");
+  expectSamePoints(parsePathData(paths.back()), shape.evaluate(last), "last frame");
+  std::size_t v = 1;
+  for (const Keyframe& key : shape.keyframes) {
+    if (key.frame <= first || key.frame >= last) continue;
+    ASSERT_LT(v + 1, times.size());
+    EXPECT_NEAR(std::strtod(times[v].c_str(), nullptr) * (last - first) + first, key.frame, 1e-9);
+    expectSamePoints(parsePathData(paths[v]), key.points, "key " + std::to_string(key.frame));
+    ++v;
+  }
+  EXPECT_EQ(v + 1, times.size());
+}
+
+TEST(ExportSvg, AnimatedSvgParsesBackAtEveryKeyWithHolds) {
+  const AnimatedShape shape = testing::smallShot();
+  const std::string svg = exportSvg(shape, defaultExportSettings(shape));
+  expectParsesBack(svg, shape);
+  EXPECT_EQ(attribute(svg, "dur"), "0.4583333333333333s");  // 11 frames at 24 fps
+  EXPECT_EQ(attribute(svg, "keyTimes"), "0;0.2727272727272727;0.45454545454545453;0.7272727272727273;1");
+}
+
+TEST(ExportSvg, SampleSvgAndFramesParseBack) {
+  TempDir out;
+  const AnimatedShape shape = testing::exportEveryFormat(testing::sampleInput(), out);
+  expectParsesBack(testing::readFile(out.file("shape.svg")), shape);
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out.file("frames"))) (void)entry, ++files;
+  EXPECT_EQ(files, shape.last_frame - shape.first_frame + 1);
+  for (int f = shape.first_frame; f <= shape.last_frame; ++f) {
+    const std::string frame_svg = testing::readFile(out.file("frames/" + svgFrameFileName(1001 + f)));
+    expectSamePoints(parsePathData(attribute(frame_svg, "d")), shape.evaluate(f), "frame " + std::to_string(f));
+  }
+}
+
+TEST(ExportSvg, ChromiumRendersEveryFrameLikeTheRasterizer) {
+  ASSERT_TRUE(testing::haveProgram("chromium")) << "chromium is missing: run scripts/deps.sh";
+  TempDir out;
+  const AnimatedShape shape = testing::exportEveryFormat(testing::sampleInput(), out);
+  const std::string svg = testing::readFile(out.file("shape.svg"));
+  const std::string inline_svg = svg.substr(svg.find("<svg"));
+  const int frames = shape.last_frame - shape.first_frame + 1, columns = 6, rows = (frames + columns - 1) / columns;
+  const int w = shape.width, h = shape.height;
+  std::string html = "<!DOCTYPE html><html><body style=\"margin:0;background:#000\">";
+  for (int k = 0; k < frames; ++k)
+    html += "<div style=\"position:absolute;left:" + std::to_string(k % columns * w) + "px;top:" +
+            std::to_string(k / columns * h) + "px\">" +
+            std::string(inline_svg).replace(0, 4, "<svg id=\"f" + std::to_string(k) + "\" style=\"display:block\"") +
+            "</div>";
+  // Each outermost <svg> has its own timeline: frame k of the shot is t = k / fps.
+  html += "<script>for (let k = 0; k < " + std::to_string(frames) +
+          "; ++k) { const s = document.getElementById('f' + k); s.pauseAnimations(); s.setCurrentTime(k / 24); }"
+          "</script></body></html>";
+  writeFileAtomically(out.file("grid.html"), html);
+  const testing::CommandResult run = testing::runCommand(
+      "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --force-device-scale-factor=1 --window-size=" +
+      std::to_string(columns * w) + "," + std::to_string(rows * h) + " --screenshot=" +
+      testing::shellQuote(out.file("grid.png")) + " " + testing::shellQuote("file://" + out.file("grid.html")));
+  int width = 0, height = 0, channels = 0;
+  unsigned char* pixels = stbi_load(out.file("grid.png").c_str(), &width, &height, &channels, 1);
+  ASSERT_NE(pixels, nullptr) << run.output;
+  ASSERT_EQ(width, columns * w);
+  long long worst = 0;
+  for (int k = 0; k < frames; ++k) {
+    const int x0 = k % columns * w, y0 = k / columns * h;
+    const BitMask picture = testing::thresholdPicture(w, h, [&](int x, int y) {
+      return static_cast<int>(pixels[static_cast<std::size_t>(y0 + y) * width + x0 + x]);
+    });
+    const testing::FrameDisagreement d = testing::compareWithRasterizer(picture, shape.evaluate(shape.first_frame + k));
+    EXPECT_LE(d.pixels, d.bound) << "frame " << 1001 + shape.first_frame + k;
+    worst = std::max(worst, d.pixels);
+  }
+  stbi_image_free(pixels);
+  std::printf("chromium round trip: %d frames, N = %d, worst frame %lld px off the rasterizer (bound %d)\n", frames,
+              shape.vertexCount(), worst, std::max(2, shape.vertexCount()));
+}
+
+}  // namespace
+}  // namespace tutrace
