@@ -1,0 +1,197 @@
+// Nuke and Silhouette exports, for which no real reader runs here: golden files of
+// the exact output for a small shot (tests/export/golden; regenerate with
+// TUTRACE_UPDATE_GOLDEN=1 and review the diff), structural checks, the documented
+// coordinate mapping read back, and the Nuke script executed by python3 against the
+// stand-in `nuke` module in tests/export/nuke_stub (script errors, y flip, keys,
+// linear interpolation, and the fall-back to keying every frame).
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "export_test_support.h"
+#include "tutrace/atomic_file.h"
+#include "tutrace/error.h"
+#include "tutrace/export.h"
+
+namespace tutrace {
+namespace {
+
+using testing::TempDir;
+
+std::string goldenPath(const std::string& name) { return std::string(TUTRACE_SOURCE_DIR) + "/tests/export/golden/" + name; }
+
+void expectGolden(const std::string& name, const std::string& text) {
+  if (std::getenv("TUTRACE_UPDATE_GOLDEN")) writeFileAtomically(goldenPath(name), text);
+  EXPECT_EQ(text, testing::readFile(goldenPath(name))) << "golden file " << name;
+}
+
+TEST(ExportSilhouette, GoldenFileOfTheSmallShot) {
+  const AnimatedShape shape = testing::smallShot();
+  expectGolden("small.fxs", exportSilhouette(shape, defaultExportSettings(shape)));
+}
+
+// The triangle example of export-formats.md section 2, written from its pixel coordinates.
+TEST(ExportSilhouette, MatchesTheDocumentedExample) {
+  AnimatedShape shape;
+  shape.width = 1920;
+  shape.height = 1080;
+  shape.first_frame = 0;
+  shape.last_frame = 23;
+  shape.keyframes = {{0, {{420, 270}, {960, 270}, {690, 810}}}, {23, {{960, 270}, {1500, 270}, {1230, 810}}}};
+  const std::string fxs = exportSilhouette(shape, {FrameRate{24, 1}, 1001});
+  EXPECT_NE(fxs.find("<Silhouette width=\"1920\" height=\"1080\" workRangeStart=\"1001\" workRangeEnd=\"1024\" "
+                     "sessionStartFrame=\"1001\">"), std::string::npos);
+  EXPECT_NE(fxs.find("<Key frame=\"23\" interp=\"linear\">\n                <Path closed=\"True\" type=\"Bezier\">\n"
+                     "                  <Point>(0.000000,-0.250000),(0.000000,-0.250000),(0.000000,-0.250000)</Point>\n"
+                     "                  <Point>(0.500000,-0.250000),(0.500000,-0.250000),(0.500000,-0.250000)</Point>\n"
+                     "                  <Point>(0.250000,0.250000),(0.250000,0.250000),(0.250000,0.250000)</Point>"),
+            std::string::npos)
+      << fxs;
+}
+
+// Every key has N points, is linear, and maps back through x = px·H/aspect + W/2, y = py·H + H/2.
+TEST(ExportSilhouette, RealShotStructureAndCoordinatesRoundTrip) {
+  TempDir out;
+  const AnimatedShape shape = testing::exportEveryFormat(testing::realInput(), out);
+  const std::string fxs = testing::readFile(out.file("shape.fxs"));
+  const std::regex key_pattern("<Key frame=\"(-?\\d+)\" interp=\"([a-z]+)\">([\\s\\S]*?)</Key>");
+  const std::regex point_pattern("<Point>\\((-?[0-9.]+),(-?[0-9.]+)\\)");
+  std::size_t k = 0;
+  for (auto it = std::sregex_iterator(fxs.begin(), fxs.end(), key_pattern); it != std::sregex_iterator(); ++it, ++k) {
+    ASSERT_LT(k, shape.keyframes.size());
+    EXPECT_EQ(std::stoi((*it)[1]), shape.keyframes[k].frame);
+    EXPECT_EQ((*it)[2], "linear");
+    const std::string body = (*it)[3];
+    std::size_t i = 0;
+    for (auto p = std::sregex_iterator(body.begin(), body.end(), point_pattern);
+         p != std::sregex_iterator(); ++p, ++i) {
+      ASSERT_LT(i, shape.keyframes[k].points.size());
+      const Vec2 expected = shape.keyframes[k].points[i];
+      EXPECT_NEAR(std::stod((*p)[1]) * shape.height / shape.pixel_aspect + shape.width / 2.0, expected.x, 1e-6 * shape.height);
+      EXPECT_NEAR(std::stod((*p)[2]) * shape.height + shape.height / 2.0, expected.y, 1e-6 * shape.height);
+    }
+    EXPECT_EQ(static_cast<int>(i), shape.vertexCount());
+  }
+  EXPECT_EQ(k, shape.keyframes.size());
+  EXPECT_FALSE(std::regex_search(fxs, std::regex("[0-9][eE][-+]?[0-9]"))) << "numbers in %f notation, no exponent";
+}
+
+TEST(ExportNuke, GoldenFileOfTheSmallShot) {
+  const AnimatedShape shape = testing::smallShot();
+  expectGolden("small_nuke.py", exportNukeScript(shape, defaultExportSettings(shape)));
+}
+
+struct NukeRun {
+  testing::CommandResult result;
+  nlohmann::json state;
+};
+
+NukeRun runNukeScript(const std::string& script, const TempDir& out, const std::string& environment = "") {
+  const std::string saved = out.file("saved.json.nk");
+  NukeRun run;
+  run.result = testing::runCommand(environment + " PYTHONPATH=" +
+                                   testing::shellQuote(std::string(TUTRACE_SOURCE_DIR) + "/tests/export/nuke_stub") +
+                                   " python3 " + testing::shellQuote(script) + " " + testing::shellQuote(saved));
+  EXPECT_EQ(run.result.exit_code, 0) << run.result.output;
+  if (run.result.exit_code == 0) run.state = nlohmann::json::parse(testing::readFile(saved));
+  return run;
+}
+
+// The stand-in's curves, evaluated the way the stand-in interpolates, against the
+// shape in Nuke's convention (x, H - y) at every integer frame, holds included.
+void expectNukeShape(const nlohmann::json& state, const AnimatedShape& shape, long long first_number, bool every_frame) {
+  ASSERT_EQ(state["nodes"].size(), 1u);
+  const nlohmann::json& node = state["nodes"][0];
+  EXPECT_EQ(node["class"], "Roto");
+  EXPECT_EQ(node["format"]["width"], shape.width);
+  EXPECT_EQ(node["format"]["height"], shape.height);
+  EXPECT_EQ(state["root"]["first_frame"], first_number + shape.first_frame);
+  EXPECT_EQ(state["root"]["last_frame"], first_number + shape.last_frame);
+  EXPECT_GE(node["changed"].get<int>(), 1);
+  ASSERT_EQ(node["shapes"].size(), 1u);
+  const nlohmann::json& points = node["shapes"][0]["points"];
+  ASSERT_EQ(static_cast<int>(points.size()), shape.vertexCount());
+  for (int i = 0; i < shape.vertexCount(); ++i) {
+    for (int dimension = 0; dimension < 2; ++dimension) {
+      const nlohmann::json& keys = points[i][dimension];
+      const std::size_t expected_keys = every_frame
+          ? static_cast<std::size_t>(shape.keyframes.back().frame - shape.keyframes.front().frame + 1)
+          : shape.keyframes.size();
+      ASSERT_EQ(keys.size(), expected_keys);
+      for (const nlohmann::json& key : keys) EXPECT_EQ(key[2], 2) << "key interpolation is the linear code";
+      for (int f = shape.first_frame; f <= shape.last_frame; ++f) {
+        const double frame = static_cast<double>(first_number + f);
+        double value = keys.back()[1];
+        if (frame <= keys.front()[0].get<double>()) value = keys.front()[1];
+        for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+          if (frame >= keys[k][0].get<double>() && frame <= keys[k + 1][0].get<double>()) {
+            const double t = (frame - keys[k][0].get<double>()) / (keys[k + 1][0].get<double>() - keys[k][0].get<double>());
+            value = keys[k][1].get<double>() + t * (keys[k + 1][1].get<double>() - keys[k][1].get<double>());
+            break;
+          }
+        const Vec2 p = shape.evaluate(f)[i];
+        EXPECT_NEAR(value, dimension == 0 ? p.x : shape.height - p.y, 1e-9) << "point " << i << " frame " << frame;
+      }
+    }
+  }
+}
+
+TEST(ExportNuke, ScriptRunsAgainstTheStandInAndBuildsTheShape) {
+  TempDir out;
+  const AnimatedShape shape = testing::exportEveryFormat(testing::realInput(), out);
+  const NukeRun run = runNukeScript(out.file("shape_nuke.py"), out);
+  EXPECT_NE(run.result.output.find("linear"), std::string::npos) << run.result.output;
+  expectNukeShape(run.state, shape, 1001, false);
+}
+
+// A Nuke where the measured code is not linear: the script must notice between keys
+// and key every frame instead.
+TEST(ExportNuke, FallsBackToEveryFrameWhenKeysAreNotLinear) {
+  TempDir out;
+  const AnimatedShape shape = testing::smallShot();
+  writeFileAtomically(out.file("small_nuke.py"), exportNukeScript(shape, defaultExportSettings(shape)));
+  const NukeRun run = runNukeScript(out.file("small_nuke.py"), out, "TUTRACE_STUB_LINEAR_CODE=99");
+  EXPECT_NE(run.result.output.find("keyed every frame instead"), std::string::npos) << run.result.output;
+  ASSERT_EQ(run.state["nodes"].size(), 1u);
+  const nlohmann::json& keys = run.state["nodes"][0]["shapes"][0]["points"][0][0];
+  EXPECT_EQ(keys.size(), 6u);  // frames 1004..1009, the key span
+}
+
+TEST(ExportCli, OutputExtensionPicksTheFormat) {
+  EXPECT_EQ(exportersForPath("a/shot.lottie.json").size(), 1u);
+  EXPECT_EQ(exportersForPath("a/shot.lottie.json").front()->name, "lottie");
+  EXPECT_EQ(exportersForPath("shot.json").front()->name, "json");
+  EXPECT_EQ(exportersForPath("shot.fxs").front()->name, "fxs");
+  EXPECT_EQ(exportersForPath("shot.svg").front()->name, "svg");
+  EXPECT_EQ(exportersForPath("shot.py").size(), 2u);
+  EXPECT_TRUE(exportersForPath("shot.nk").empty());
+  EXPECT_EQ(findExporter("silhouette"), findExporter("fxs"));
+  EXPECT_EQ(parseFrameRate("24000/1001").numerator, 24000);
+  EXPECT_EQ(parseFrameRate("23.976").denominator, 125);  // 2997/125, as written
+  EXPECT_EQ(parseFrameRate("25").numerator, 25);
+  for (const char* bad : {"0", "-24", "24/0", "abc", "24.", "1/x"}) EXPECT_THROW(parseFrameRate(bad), tutrace::Error) << bad;
+  EXPECT_EQ(frameRateFromValue(24000.0 / 1001.0).denominator, 1001);
+}
+
+TEST(ExportCli, UsageErrorsAndWriteFailures) {
+  TempDir out;
+  const std::string cli = testing::shellQuote(TUTRACE_CLI_PATH) + " " + testing::shellQuote(testing::sampleInput()) + " -q ";
+  EXPECT_EQ(testing::runCommand(cli + "-o " + testing::shellQuote(out.file("s.py"))).exit_code, 2);
+  EXPECT_EQ(testing::runCommand(cli + "-o " + testing::shellQuote(out.file("s.py")) + " --format nuke").exit_code, 0);
+  EXPECT_EQ(testing::runCommand(cli + "--export maya=" + testing::shellQuote(out.file("s.ma"))).exit_code, 2);
+  EXPECT_EQ(testing::runCommand(cli + "--export json=" + testing::shellQuote(out.file("s.json")) + " --fps 0").exit_code, 2);
+  EXPECT_EQ(testing::runCommand(cli + "--export svg=" + testing::shellQuote(out.file("missing/s.svg"))).exit_code, 4);
+  const testing::CommandResult ntsc = testing::runCommand(
+      cli + "--fps 24000/1001 --first-frame 86400 --export lottie=" + testing::shellQuote(out.file("n.lottie.json")) +
+      " --export blender=" + testing::shellQuote(out.file("n.py")));
+  ASSERT_EQ(ntsc.exit_code, 0) << ntsc.output;
+  const nlohmann::json lottie = nlohmann::json::parse(testing::readFile(out.file("n.lottie.json")));
+  EXPECT_DOUBLE_EQ(lottie["fr"].get<double>(), 24000.0 / 1001.0);
+  EXPECT_EQ(lottie["ip"], 86400);
+  const std::string blender = testing::readFile(out.file("n.py"));
+  EXPECT_NE(blender.find("FPS = 24\nFPS_BASE = 1.001"), std::string::npos);
+  EXPECT_NE(blender.find("FIRST_FRAME = 86400\n"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tutrace
