@@ -19,6 +19,8 @@ struct Shot {
   std::function<MaskSequence()> make;
 };
 
+void PrintTo(const Shot& shot, std::ostream* os) { *os << shot.name; }
+
 class GeneratedShot : public ::testing::TestWithParam<Shot> {};
 
 TEST_P(GeneratedShot, SimpleOnEveryFrameAndCloseToTheDenseContours) {

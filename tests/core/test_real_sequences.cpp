@@ -36,6 +36,11 @@ TEST(RealSequences, AllSevenArePresent) {
 using Case = std::pair<std::string, UntangleMethod>;
 class FirstTenFrames : public ::testing::TestWithParam<Case> {};
 
+}  // namespace
+// Readable test names in ctest (gtest's PrintTo is found by argument-dependent lookup).
+void PrintTo(const UntangleMethod& method, std::ostream* os) { *os << untangleMethodName(method); }
+namespace {
+
 std::vector<Case> cases() {
   std::vector<Case> result;
   for (const std::string& name : realSequences())
