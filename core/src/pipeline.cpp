@@ -35,6 +35,9 @@ bool sameParams(const UntangleParams& a, const UntangleParams& b) {
 bool sameParams(const SpatialPruneParams& a, const SpatialPruneParams& b) {
   return a.l_max == b.l_max && a.w_base == b.w_base && a.forced == b.forced;
 }
+bool sameParams(const RefitParams& a, const RefitParams& b) {
+  return a.enabled == b.enabled && a.max_shift == b.max_shift;
+}
 bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
   return a.theta_kf == b.theta_kf && a.error == b.error && a.forced_keyframes == b.forced_keyframes;
 }
@@ -58,7 +61,11 @@ double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& 
 
 }  // namespace
 
-PipelineParams paperDefaults() { return PipelineParams{}; }
+PipelineParams paperDefaults() {
+  PipelineParams p;
+  p.refit.enabled = false;
+  return p;
+}
 
 PipelineParams productDefaults(int width, int height) {
   PipelineParams p = paperDefaults();
@@ -68,6 +75,8 @@ PipelineParams productDefaults(int width, int height) {
   p.spatial.w_base *= scale;
   p.temporal.theta_kf *= scale;
   p.untangle.skip_tolerance *= scale;
+  p.refit.enabled = true;
+  p.refit.max_shift = 2.0 * p.contour.err_max;
   return p;
 }
 
@@ -80,7 +89,7 @@ AnimatedShape buildShape(const MaskSequence& masks, const PipelineResult& result
   shape.source_first_frame = masks.source_first_frame;
   shape.first_frame = masks.first_frame;
   shape.last_frame = masks.lastFrame();
-  const AnimatedPolygon& polygon = result.spatial->polygon;
+  const AnimatedPolygon& polygon = result.fitted->polygon;
   for (int f : result.temporal->keyframes) shape.keyframes.push_back({masks.first_frame + f, polygon.frame(f)});
   shape.params = {{"d_max", params.contour.d_max},       {"err_max", params.contour.err_max},
                   {"n_iter", params.match.n_iter},       {"l_max", params.spatial.l_max},
@@ -97,7 +106,7 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       !have_[0] || !sameParams(params.contour, cached_params_.contour),
       !have_[1] || !sameParams(params.match, cached_params_.match),
       !have_[2] || !sameParams(params.untangle, cached_params_.untangle),
-      !have_[3] || !sameParams(params.spatial, cached_params_.spatial),
+      !have_[3] || !sameParams(params.spatial, cached_params_.spatial) || !sameParams(params.refit, cached_params_.refit),
       !have_[4] || !sameParams(params.temporal, cached_params_.temporal),
   };
   // Progress ranges by typical cost.
@@ -147,15 +156,19 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       }
       case Stage::PruneSpatial: {
         const AnimatedPolygon positions = cyclePositions(out.untangled->cycle, *out.complex);
-        out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub));
+        out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub.sub(stageName(stage), 0.0, 0.8)));
         out.mean_slide_px = meanSlide(out.spatial->polygon, *out.matches);
+        std::vector<Polygon> boundaries(frames);
+        for (int f = 0; f < frames; ++f) boundaries[f] = (*out.contours)[f].boundary;
+        out.fitted = std::make_shared<RefitResult>(
+            refitToBoundary(out.spatial->polygon, boundaries, params.refit, sub.sub(stageName(stage), 0.8, 1.0)));
         break;
       }
       case Stage::PruneTemporal: {
         std::vector<Polygon> boundaries(frames);
         for (int f = 0; f < frames; ++f) boundaries[f] = (*out.contours)[f].boundary;
         out.temporal = std::make_shared<TemporalPruneResult>(
-            pruneTemporal(out.spatial->polygon, boundaries, params.temporal, sub));
+            pruneTemporal(out.fitted->polygon, boundaries, params.temporal, sub));
         break;
       }
     }
@@ -167,7 +180,10 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       case Stage::Contour: cached_params_.contour = params.contour; break;
       case Stage::Match: cached_params_.match = params.match; break;
       case Stage::Untangle: cached_params_.untangle = params.untangle; break;
-      case Stage::PruneSpatial: cached_params_.spatial = params.spatial; break;
+      case Stage::PruneSpatial:
+        cached_params_.spatial = params.spatial;
+        cached_params_.refit = params.refit;
+        break;
       case Stage::PruneTemporal: cached_params_.temporal = params.temporal; break;
     }
     have_[s] = true;

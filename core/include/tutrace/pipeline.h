@@ -15,6 +15,7 @@
 #include "tutrace/progress.h"
 #include "tutrace/prune_spatial.h"
 #include "tutrace/prune_temporal.h"
+#include "tutrace/refit.h"
 #include "tutrace/untangle.h"
 
 namespace tutrace {
@@ -24,16 +25,19 @@ struct PipelineParams {
   MatchParams match;
   UntangleParams untangle;
   SpatialPruneParams spatial;
+  RefitParams refit;  // part of the spatial stage: re-places the kept vertices on every frame
   TemporalPruneParams temporal;
 };
 
 // The paper's parameters (d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5,
-// theta_kf 3): its experiments ran at 1920x1080, so these are 1080p pixels.
+// theta_kf 3): its experiments ran at 1920x1080, so these are 1080p pixels. Vertex
+// re-placement (not in the paper) is off.
 PipelineParams paperDefaults();
 
 // Tutrace's defaults for a shot of this size: the paper's pixel lengths scaled by
 // min(width, height) / 1080, so a shot gets the same relative tolerances at any
-// resolution (854x480 -> d_max 8.9, err_max 0.89, theta_kf 1.33); counts unchanged.
+// resolution (854x480 -> d_max 8.9, err_max 0.89, theta_kf 1.33); counts unchanged;
+// vertex re-placement on, within 2 x err_max.
 PipelineParams productDefaults(int width, int height);
 
 enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };
@@ -46,6 +50,7 @@ struct PipelineResult {
   std::shared_ptr<const TutraceComplex> complex;
   std::shared_ptr<const UntangleResult> untangled;
   std::shared_ptr<const SpatialPruneResult> spatial;
+  std::shared_ptr<const RefitResult> fitted;  // spatial->polygon re-placed on the boundary
   std::shared_ptr<const TemporalPruneResult> temporal;
   AnimatedShape shape;
   double stage_seconds[kStageCount] = {};  // time spent in this run (0 when cached)
