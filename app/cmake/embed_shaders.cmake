@@ -1,0 +1,15 @@
+# Writes OUTPUT: one C++ raw string per GLSL file in SHADER_DIR, named after the file
+# (plate.vert -> kShader_plate_vert), so the binary never reads shaders at run time.
+file(GLOB shaders "${SHADER_DIR}/*.vert" "${SHADER_DIR}/*.frag")
+list(SORT shaders)
+set(text "// Generated from shaders/ by app/cmake/embed_shaders.cmake; do not edit.\n#pragma once\n\nnamespace tutrace::shaders {\n")
+foreach(path IN LISTS shaders)
+  get_filename_component(name "${path}" NAME)
+  string(REPLACE "." "_" symbol "${name}")
+  file(READ "${path}" source)
+  string(APPEND text "inline constexpr const char* kShader_${symbol} = R\"glsl(${source})glsl\";\n")
+endforeach()
+string(APPEND text "}  // namespace tutrace::shaders\n")
+file(WRITE "${OUTPUT}.tmp" "${text}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")

@@ -1,0 +1,45 @@
+// The artist's edits applied to a pipeline result (no GL, no ImGui): the shape shown
+// and exported is the pipeline's shape plus every pin, and the keyframe edits.
+// Pins are remapped here when an upstream re-run changed the animated-vertex ids.
+#pragma once
+
+#include <vector>
+
+#include "tutrace/animated_shape.h"
+#include "tutrace/pipeline.h"
+#include "tutrace/project_file.h"
+
+namespace tutrace::app {
+
+// Index in the shape's control points of animated vertex `vertex`, or -1 when the
+// spatial pruning did not keep it.
+int controlPointOf(const PipelineResult& result, int vertex);
+
+// The pipeline position of control point `point` on frame `frame` (frame numbering).
+Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame);
+
+// The edited shape: a pinned frame becomes a key for every control point (the
+// unpinned ones at the pipeline's exact positions there), each pin overrides its
+// point, added frames become keys, deleted keys go (unless pinned; one key is
+// always left). Pins whose vertex is not kept (a result older than the pin) wait.
+AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& masks, const Project& project);
+
+// After the untangling re-ran: each pin moves to the nearest animated vertex of the
+// new cycle to its anchor on its frame within `radius` px (anchor updated); a pin
+// with none in reach, or whose nearest vertex another pin of that frame took first,
+// becomes orphaned. Orphans get another chance at every remap. Never drops a pin.
+std::vector<Pin> remapPins(const std::vector<Pin>& pins, const PipelineResult& result, int first_frame,
+                           double radius);
+
+// Default remap radius: half the densest contour spacing (d_max / 2), at least 2 px.
+double remapRadius(const PipelineParams& params);
+
+}  // namespace tutrace::app
+
+namespace tutrace::app {
+
+// [F-1] per frame pair f -> f+1: key vertices of either frame whose temporal edges
+// are not one-to-one (out-degree or in-degree other than 1). Marked on the timeline.
+std::vector<int> nonOneToOneCounts(const TutraceComplex& complex);
+
+}  // namespace tutrace::app

@@ -1,0 +1,322 @@
+// Side panels: parameters, layers with legend, diagnostics, complex debugger.
+#include <algorithm>
+#include <cstdio>
+
+#include "editor/edit_model.h"
+#include "editor/editor.h"
+#include "editor/theme.h"
+
+namespace tutrace::app {
+
+namespace {
+
+enum class Rerun { Live, OnRelease };
+
+// One parameter row: label with unit, slider (Ctrl+click types a value), tooltip.
+// Pruning parameters re-run live while dragging; upstream ones on release. Each
+// drag or typed edit is one undo entry.
+template <typename T>
+void parameterRow(Editor& editor, const char* label, const char* unit, const char* tip, T* value, T lo, T hi,
+                  const char* format, Rerun rerun) {
+  ImGui::PushID(label);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(label);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+  ImGui::SameLine(96);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 46);
+  constexpr ImGuiDataType type = std::is_same_v<T, int> ? ImGuiDataType_S32 : ImGuiDataType_Double;
+  const bool changed = ImGui::SliderScalar("##v", type, value, &lo, &hi, format, ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nCtrl+click to type a value", tip);
+  if (changed) {
+    editor.touch();
+    if (rerun == Rerun::Live) editor.requestRun();
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) editor.commit();
+  ImGui::SameLine();
+  ImGui::TextColored(theme::kTextDim, "%s", unit);
+  ImGui::PopID();
+}
+
+void sectionTitle(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, theme::kTextDim);
+  ImGui::TextUnformatted(text);
+  ImGui::PopStyleColor();
+  ImGui::Separator();
+}
+
+void legendSwatch(ImU32 color, bool square = true) {
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  if (square) dl->AddRectFilled(ImVec2(p.x, p.y + 3), ImVec2(p.x + h - 4, p.y + h - 1), color, 2.0f);
+  else dl->AddLine(ImVec2(p.x, p.y + h * 0.5f + 1), ImVec2(p.x + h - 4, p.y + h * 0.5f + 1), color, 2.0f);
+  ImGui::Dummy(ImVec2(h - 2, h));
+  ImGui::SameLine();
+}
+
+ImU32 toU32(const ImVec4& c) { return ImGui::ColorConvertFloat4ToU32(c); }
+
+}  // namespace
+
+void ParameterPanel::draw(Editor& editor) {
+  PipelineParams& p = editor.liveDocument().project.params;
+  const PipelineSnapshot* snap = editor.snapshot();
+  // Section title with the stage's state from the last run: cached, or its time.
+  auto header = [&](const char* title, Stage s) {
+    ImGui::TextColored(theme::kTextDim, "%s", title);
+    if (snap) {
+      const int i = static_cast<int>(s);
+      char badge[32];
+      if (snap->result.stage_cached[i]) std::snprintf(badge, sizeof badge, "cached");
+      else if (editor.config().screenshot_mode) std::snprintf(badge, sizeof badge, "ran");
+      else std::snprintf(badge, sizeof badge, "%.2f s", snap->result.stage_seconds[i]);
+      ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(badge).x);
+      ImGui::TextColored(theme::kTextDim, "%s", badge);
+    }
+    ImGui::Separator();
+  };
+  header("DENSE CONTOUR", Stage::Contour);
+  parameterRow(editor, "d_max", "px", "Longest edge the dense contour may have (paper 4.2)", &p.contour.d_max, 2.0,
+               100.0, "%.1f", Rerun::OnRelease);
+  parameterRow(editor, "err_max", "px", "Farthest a collapse may stray from the traced boundary", &p.contour.err_max,
+               0.1, 10.0, "%.2f", Rerun::OnRelease);
+  ImGui::Spacing();
+  header("MATCHING", Stage::Match);
+  parameterRow(editor, "n_iter", "it", "ICP iterations between consecutive contours (paper 5)", &p.match.n_iter, 1, 100,
+               "%d", Rerun::OnRelease);
+  ImGui::Spacing();
+  header("PRUNING", Stage::PruneTemporal);
+  parameterRow(editor, "l_max", "edges", "Most original edges one spatial shortcut may replace (paper 7.1)",
+               &p.spatial.l_max, 1, 20, "%d", Rerun::Live);
+  parameterRow(editor, "w_base", "px", "Weight per kept edge, against a shortcut's error: higher = fewer points",
+               &p.spatial.w_base, 0.0, 5.0, "%.2f", Rerun::Live);
+  parameterRow(editor, "theta_kf", "px", "\xce\xb8_kf: temporal RDP threshold, higher = fewer keyframes (paper 7.2)",
+               &p.temporal.theta_kf, 0.1, 20.0, "%.2f", Rerun::Live);
+  if (snap) {
+    ImGui::Spacing();
+    const AnimatedShape& s = editor.shape();
+    ImGui::TextColored(theme::kTextDim, "%d points  x  %d keys  =  %d control points", s.vertexCount(),
+                       s.keyframeCount(), s.vertexCount() * s.keyframeCount());
+    ImGui::TextColored(theme::kTextDim, "error %.2f e-4   crossing frames %d", snap->metrics.error_cleaned_e4,
+                       snap->metrics.crossing_frames);
+  }
+}
+
+void LayersPanel::draw(Editor& editor) {
+  LayerToggles& l = editor.layers();
+  CompositeSettings& c = editor.composite();
+  ImGui::Checkbox("Mask", &l.mask);
+  ImGui::SameLine(110);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##mask_opacity", &c.mask_opacity, 0.0f, 1.0f, "opacity %.2f");
+  ImGui::Checkbox("Plate", &l.plate);
+  ImGui::SameLine(110);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
+  ImGui::Checkbox("Dense contour  (D)", &l.contour);
+  ImGui::Checkbox("Tutrace complex  (C)", &l.complex);
+  ImGui::Checkbox("Trajectories  (T)", &l.trajectories);
+  ImGui::Checkbox("Animated shape", &l.shape);
+  ImGui::Checkbox("Onion skin  (O)", &l.onion);
+  ImGui::Checkbox("QC: shape vs mask  (Q)", &l.qc);
+  ImGui::Spacing();
+  sectionTitle("LEGEND");
+  legendSwatch(toU32(c.mask_color)); ImGui::TextUnformatted("mask (cleaned)");
+  legendSwatch(toU32(c.cleaned_color)); ImGui::TextUnformatted("raw pixels the cleaning dropped");
+  legendSwatch(theme::kShapeLine, false); ImGui::TextUnformatted("animated shape");
+  legendSwatch(theme::kKeyPoint); ImGui::TextUnformatted("point on a keyframe (circle: in-between)");
+  legendSwatch(theme::kPinned); ImGui::TextUnformatted("pinned point");
+  legendSwatch(theme::kSelected); ImGui::TextUnformatted("selected");
+  if (l.qc) {
+    legendSwatch(toU32(c.added_color)); ImGui::TextUnformatted("QC: shape adds (not in the mask)");
+    legendSwatch(toU32(c.missed_color)); ImGui::TextUnformatted("QC: shape misses (mask only)");
+  }
+  if (l.complex) {
+    legendSwatch(theme::kFrameColors[0]); ImGui::TextUnformatted("key cycle, previous frame");
+    legendSwatch(theme::kFrameColors[1]); ImGui::TextUnformatted("key cycle, this frame");
+    legendSwatch(theme::kFrameColors[2]); ImGui::TextUnformatted("key cycle, next frame");
+    legendSwatch(theme::kTemporalEdge, false); ImGui::TextUnformatted("temporal edges");
+  }
+  if (l.contour) { legendSwatch(theme::kContour, false); ImGui::TextUnformatted("dense contour"); }
+  if (l.trajectories) { legendSwatch(theme::kTrajectory, false); ImGui::TextUnformatted("vertex trajectories"); }
+  if (l.onion) {
+    legendSwatch(theme::kOnionPrev, false); ImGui::TextUnformatted("onion: previous frames");
+    legendSwatch(theme::kOnionNext, false); ImGui::TextUnformatted("onion: next frames");
+  }
+}
+
+void DiagnosticsPanel::draw(Editor& editor) {
+  const PipelineSnapshot* snap = editor.snapshot();
+  if (editor.lastError()) {
+    ImGui::PushTextWrapPos();
+    ImGui::TextColored(theme::kError, "%s", editor.lastError()->c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!snap) return;
+  // Orphaned pins first: the artist decides (reattach or delete), never silent.
+  const auto& pins = editor.document().project.pins;
+  int orphans = 0;
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    if (!pins[i].orphaned) continue;
+    ++orphans;
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::TextColored(theme::kWarning, "Orphaned pin: frame %d near (%.1f, %.1f)", pins[i].frame, pins[i].anchor.x,
+                       pins[i].anchor.y);
+    if (ImGui::SmallButton("Go")) editor.setFrame(pins[i].frame);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Reattach")) editor.reattachOrphan(i);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Delete")) editor.deletePin(i);
+    ImGui::PopID();
+  }
+  if (orphans) ImGui::Separator();
+  if (ImGui::BeginTable("diagnostics", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerH,
+                        ImVec2(0, ImGui::GetContentRegionAvail().y))) {
+    ImGui::TableSetupColumn("message", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("go", ImGuiTableColumnFlags_WidthFixed, 44);
+    int row = 0;
+    auto line = [&](Severity severity, const std::string& text, const std::vector<int>& frames) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::PushTextWrapPos();
+      const ImVec4 color = severity == Severity::Warning ? theme::kWarning
+                           : severity == Severity::Error ? theme::kError
+                                                         : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+      ImGui::TextColored(color, "%s", text.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::TableNextColumn();
+      ImGui::PushID(row++);
+      if (!frames.empty() && ImGui::SmallButton("Go")) {
+        // Cycle through the listed frames on repeated clicks.
+        const int frame = editor.frame();
+        auto it = std::upper_bound(frames.begin(), frames.end(), frame);
+        editor.setFrame(it == frames.end() ? frames.front() : *it);
+      }
+      if (!frames.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%zu frame(s); click again for the next", frames.size());
+      ImGui::PopID();
+    };
+    for (const Diagnostic& d : snap->masks->report) line(d.severity, d.message, d.frames);
+    const PipelineResult& r = snap->result;
+    char text[256];
+    if (r.untangled) {
+      std::snprintf(text, sizeof text, "Untangling: %d animated vertices (%d splits, %d retired, %d repaired)",
+                    r.untangled->cycle.vertexCount(), r.untangled->splits, r.untangled->retired, r.untangled->repaired);
+      line(Severity::Info, text, {});
+    }
+    if (r.spatial) {
+      std::snprintf(text, sizeof text, "Spatial pruning kept %zu of %d (%d shortcuts refused for crossings)",
+                    r.spatial->kept.size(), r.untangled ? r.untangled->cycle.vertexCount() : 0,
+                    r.spatial->forbidden_for_crossing);
+      line(Severity::Info, text, {});
+    }
+    if (r.temporal) {
+      std::vector<int> added;
+      for (int f : r.temporal->added_for_crossing) added.push_back(f + snap->masks->first_frame);
+      std::snprintf(text, sizeof text, "Temporal pruning: %zu keys, max deviation %.2f px, %zu added against crossings",
+                    r.temporal->keyframes.size(), r.temporal->max_deviation, added.size());
+      line(added.empty() ? Severity::Info : Severity::Warning, text, added);
+    }
+    std::vector<int> crossing;
+    for (const FrameMetrics& m : snap->metrics.frames)
+      if (m.crossings > 0) crossing.push_back(m.frame);
+    if (!crossing.empty()) line(Severity::Warning, "The edited shape crosses itself on some frames", crossing);
+    if (r.complex) {
+      std::vector<int> flagged;
+      const std::vector<int> counts = nonOneToOneCounts(*r.complex);
+      for (std::size_t g = 0; g < counts.size(); ++g)
+        if (counts[g] > 0) flagged.push_back(snap->masks->first_frame + static_cast<int>(g));
+      std::snprintf(text, sizeof text, "Matching not one-to-one between %zu frame pairs", flagged.size());
+      line(Severity::Info, text, flagged);
+    }
+    std::snprintf(text, sizeof text, "Mean slide along the contour %.2f px/frame", r.mean_slide_px);
+    line(Severity::Info, text, {});
+    ImGui::EndTable();
+  }
+}
+
+void ComplexDebugger::draw(Editor& editor) {
+  const PipelineSnapshot* snap = editor.snapshot();
+  if (!snap || !snap->result.complex || !snap->result.untangled) return;
+  const TutraceComplex& cx = *snap->result.complex;
+  const AnimatedCycle& cycle = snap->result.untangled->cycle;
+  ViewportView& vp = editor.viewport();
+  const int first = snap->masks->first_frame;
+  const int f = editor.frame() - first;
+  ImGui::TextColored(theme::kTextDim, "Frame %d: %d key vertices, %d animated vertices", editor.frame(),
+                     cx.cycleSize(f), cycle.vertexCount());
+  if (!editor.layers().complex) {
+    ImGui::TextWrapped("Turn on the complex layer (C) and click a key vertex in the viewer.");
+    if (ImGui::Button("Show complex")) editor.layers().complex = true;
+  }
+  if (vp.picked_frame < 0 || vp.picked_frame >= cx.frameCount() || vp.picked_key >= cx.cycleSize(vp.picked_frame)) {
+    ImGui::TextColored(theme::kTextDim, "No key vertex picked.");
+  } else {
+    const int pf = vp.picked_frame, pk = vp.picked_key;
+    const Vec2 pos = cx.key_cycles[pf][pk];
+    ImGui::Separator();
+    ImGui::Text("Key vertex %d of frame %d", pk, pf + first);
+    ImGui::TextColored(theme::kTextDim, "at (%.1f, %.1f)", pos.x, pos.y);
+    if (pf + first != editor.frame() && ImGui::SmallButton("Go to its frame")) editor.setFrame(pf + first);
+    if (ImGui::BeginTable("edges", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+      ImGui::TableSetupColumn("direction");
+      ImGui::TableSetupColumn("frame");
+      ImGui::TableSetupColumn("key vertex");
+      ImGui::TableHeadersRow();
+      if (pf > 0)
+        for (const TemporalEdge& e : cx.temporal[pf - 1])
+          if (e.to == pk) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn(); ImGui::TextUnformatted("from");
+            ImGui::TableNextColumn(); ImGui::Text("%d", pf - 1 + first);
+            ImGui::TableNextColumn(); ImGui::Text("%d", e.from);
+          }
+      if (pf + 1 < cx.frameCount())
+        for (auto* e = cx.outBegin(pf, pk); e != cx.outEnd(pf, pk); ++e) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn(); ImGui::TextUnformatted("to");
+          ImGui::TableNextColumn(); ImGui::Text("%d", pf + 1 + first);
+          ImGui::TableNextColumn(); ImGui::Text("%d", e->to);
+        }
+      ImGui::EndTable();
+    }
+    ImGui::Spacing();
+    ImGui::TextUnformatted("Animated vertices through it");
+    int through = 0;
+    for (int v = 0; v < cycle.vertexCount(); ++v) {
+      if (cycle.at(v, pf) != pk) continue;
+      ++through;
+      const int point = controlPointOf(snap->result, v);
+      ImGui::PushID(v);
+      char label[96];
+      if (point >= 0) std::snprintf(label, sizeof label, "animated %d  ->  control point %d", v, point);
+      else std::snprintf(label, sizeof label, "animated %d  (pruned)", v);
+      if (ImGui::Selectable(label, point >= 0 && vp.selection.count(point) > 0) && point >= 0) vp.selection = {point};
+      ImGui::PopID();
+    }
+    if (through == 0) ImGui::TextColored(theme::kWarning, "none: this key vertex is skipped by the animated cycle");
+  }
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::TextUnformatted("Frame pairs not one-to-one");
+  const std::vector<int> counts = nonOneToOneCounts(cx);
+  if (ImGui::BeginTable("pairs", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
+                        ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y)))) {
+    ImGui::TableSetupColumn("frames");
+    ImGui::TableSetupColumn("vertices");
+    ImGui::TableHeadersRow();
+    for (std::size_t g = 0; g < counts.size(); ++g) {
+      if (counts[g] == 0) continue;
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      char label[32];
+      std::snprintf(label, sizeof label, "%d -> %d", first + static_cast<int>(g), first + static_cast<int>(g) + 1);
+      if (ImGui::Selectable(label, editor.frame() == first + static_cast<int>(g), ImGuiSelectableFlags_SpanAllColumns))
+        editor.setFrame(first + static_cast<int>(g));
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", counts[g]);
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace tutrace::app

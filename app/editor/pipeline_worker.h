@@ -1,0 +1,104 @@
+// The pipeline never runs on the UI thread: PipelineWorker owns one thread, the
+// loaded sequence and the core Pipeline (with its per-stage cache). The UI posts
+// requests tagged with the document generation; the newest request wins, a running
+// job older than it is cancelled, and results come back as immutable snapshots.
+// A cancelled or failed job publishes no snapshot, so the last good one stays.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "editor/document.h"
+#include "tutrace/metrics.h"
+#include "tutrace/pipeline.h"
+
+namespace tutrace::app {
+
+struct PipelineRequest {
+  std::uint64_t generation = 0;
+  std::string input;
+  SequenceParams sequence;
+  Document document;  // params and pins (ids valid in document.pin_space)
+};
+
+// One finished run. Everything is immutable once published.
+struct PipelineSnapshot {
+  std::uint64_t generation = 0;
+  std::string input;
+  std::shared_ptr<const MaskSequence> masks;
+  PipelineResult result;
+  PipelineParams params;       // with the forced lists actually used
+  std::vector<Pin> pins;       // the request's pins, remapped when the ids changed
+  bool pins_remapped = false;  // pins differ from the request's (adopt them)
+  VertexIdSpace pin_space;
+  AnimatedShape shape;         // result + pins + keyframe edits
+  ShapeMetrics metrics;        // of `shape` against the masks
+  int run_count[kStageCount] = {};  // Pipeline::runCount after this run
+  double seconds = 0.0;        // wall time of the run
+};
+
+struct WorkerStatus {
+  bool busy = false;
+  std::string stage;
+  double fraction = 0.0;
+  std::uint64_t generation = 0;  // of the job running (busy) or last finished
+};
+
+class PipelineWorker {
+ public:
+  PipelineWorker();
+  ~PipelineWorker();
+  PipelineWorker(const PipelineWorker&) = delete;
+  PipelineWorker& operator=(const PipelineWorker&) = delete;
+
+  // Replaces any pending request; cancels the running job if it is older.
+  void request(PipelineRequest request);
+  // Cancels the running job and drops the pending one; the last result stays.
+  void cancel();
+  // The newest snapshot published since the last call, if any.
+  std::shared_ptr<const PipelineSnapshot> takeSnapshot();
+  // The newest failure since the last call ("" = none): message and its generation.
+  std::optional<std::pair<std::uint64_t, std::string>> takeError();
+  WorkerStatus status() const;
+  // Blocks until no job is pending or running (tests and headless mode only).
+  void waitIdle();
+  // Called on the worker thread whenever a job progresses or ends (e.g. to wake
+  // the UI's event loop). Set before the first request.
+  void setWakeCallback(std::function<void()> wake) { wake_ = std::move(wake); }
+
+ private:
+  void loop();
+  void runJob(const PipelineRequest& request);
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_worker_;
+  std::condition_variable idle_;
+  std::optional<PipelineRequest> pending_;
+  bool running_ = false;
+  bool quit_ = false;
+  std::uint64_t running_generation_ = 0;
+  std::atomic<bool> cancel_{false};
+  std::shared_ptr<const PipelineSnapshot> published_;
+  std::optional<std::pair<std::uint64_t, std::string>> error_;
+  std::string stage_;
+  double fraction_ = 0.0;
+  std::function<void()> wake_;
+
+  // Worker-thread state: the sequence loaded and the pipeline over it.
+  std::string loaded_input_;
+  SequenceParams loaded_sequence_;
+  std::shared_ptr<const MaskSequence> masks_;
+  std::unique_ptr<Pipeline> pipeline_;
+
+  std::thread thread_;  // last: starts after every member is constructed
+};
+
+}  // namespace tutrace::app

@@ -1,0 +1,211 @@
+// The timeline: transport, scrubbing, keyframe markers, pins of the selection,
+// matching / warning flags, and the per-frame error curve with jump-to-worst.
+#include <algorithm>
+#include <cmath>
+
+#include "editor/edit_model.h"
+#include "editor/editor.h"
+#include "editor/theme.h"
+
+namespace tutrace::app {
+
+namespace {
+
+void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline) {
+  const ImVec2 pts[4] = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
+  dl->AddConvexPolyFilled(pts, 4, fill);
+  dl->AddPolyline(pts, 4, outline, ImDrawFlags_Closed, 1.0f);
+}
+
+// Transport button drawn as an icon (no icon font needed).
+bool iconButton(const char* id, int icon, bool active = false) {
+  const float h = ImGui::GetFrameHeight();
+  if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+  const bool pressed = ImGui::Button(id, ImVec2(h * 1.25f, h));
+  if (active) ImGui::PopStyleColor();
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const ImVec2 c((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImU32 col = ImGui::GetColorU32(ImGuiCol_Text);
+  const float s = h * 0.22f;
+  auto tri = [&](float dir, float x) {
+    dl->AddTriangleFilled(ImVec2(x - dir * s, c.y - s), ImVec2(x - dir * s, c.y + s), ImVec2(x + dir * s, c.y), col);
+  };
+  switch (icon) {
+    case 0: dl->AddRectFilled(ImVec2(c.x - s - 2, c.y - s), ImVec2(c.x - s, c.y + s), col); tri(-1, c.x + 1); break;  // |<
+    case 1: tri(-1, c.x); break;                                                                                   // <
+    case 2: tri(1, c.x + 1); break;                                                                                // play
+    case 3:                                                                                                         // pause
+      dl->AddRectFilled(ImVec2(c.x - s, c.y - s), ImVec2(c.x - s * 0.3f, c.y + s), col);
+      dl->AddRectFilled(ImVec2(c.x + s * 0.3f, c.y - s), ImVec2(c.x + s, c.y + s), col);
+      break;
+    case 4: tri(1, c.x); break;                                                                                    // >
+    case 5: tri(1, c.x - 1); dl->AddRectFilled(ImVec2(c.x + s, c.y - s), ImVec2(c.x + s + 2, c.y + s), col); break;  // >|
+  }
+  return pressed;
+}
+
+}  // namespace
+
+void TimelineView::draw(Editor& editor) {
+  const PipelineSnapshot* snap = editor.snapshot();
+  const int first = editor.firstFrame(), last = editor.lastFrame();
+  const int frame = editor.frame();
+
+  // Transport row.
+  if (iconButton("##first", 0)) editor.setFrame(first);
+  ImGui::SameLine(0, 2);
+  if (iconButton("##prev", 1)) editor.setFrame(frame - 1);
+  ImGui::SameLine(0, 2);
+  if (iconButton("##play", editor.playing() ? 3 : 2, editor.playing())) editor.setPlaying(!editor.playing());
+  ImGui::SameLine(0, 2);
+  if (iconButton("##next", 4)) editor.setFrame(frame + 1);
+  ImGui::SameLine(0, 2);
+  if (iconButton("##last", 5)) editor.setFrame(last);
+  ImGui::SameLine(0, 12);
+  ImGui::SetNextItemWidth(90);
+  int typed = frame;
+  if (ImGui::InputInt("##frame", &typed, 1, 10)) editor.setFrame(typed);
+  ImGui::SameLine();
+  if (snap) {
+    ImGui::TextColored(theme::kTextDim, "%d - %d   file %lld   %.0f fps", first, last,
+                       snap->masks->source_first_frame + frame, editor.shape().fps);
+  } else {
+    ImGui::TextColored(theme::kTextDim, "no sequence");
+  }
+  ImGui::SameLine(0, 20);
+  if (ImGui::Button("Key +")) editor.addKeyframeHere();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a keyframe at this frame (K)");
+  ImGui::SameLine(0, 4);
+  if (ImGui::Button("Key -")) editor.deleteKeyframeHere();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the keyframe at this frame and its pins (Shift+K)");
+  int worst = -1;
+  if (snap) {
+    long long worst_error = -1;
+    for (const FrameMetrics& m : snap->metrics.frames)
+      if (m.error_pixels_cleaned > worst_error) { worst_error = m.error_pixels_cleaned; worst = m.frame; }
+  }
+  ImGui::SameLine(0, 20);
+  if (ImGui::Button("Worst frame") && worst >= 0) editor.setFrame(worst);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Jump to the frame with the largest shape-vs-mask error");
+
+  // Tracks.
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float label_w = 84.0f;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float ruler_h = 18, key_h = 18, sel_h = 17, flag_h = 15;
+  const float curve_h = std::max(20.0f, avail.y - ruler_h - key_h - sel_h - flag_h - 6);
+  const ImVec2 track_min(origin.x + label_w, origin.y);
+  const ImVec2 track_max(origin.x + avail.x - 8, origin.y + avail.y - 2);
+  dl->AddRectFilled(ImVec2(origin.x, origin.y), ImVec2(origin.x + avail.x, origin.y + avail.y),
+                    IM_COL32(26, 27, 30, 255), 3.0f);
+  ImGui::InvisibleButton("tracks", avail);
+  if (!snap || last < first) return;
+  const int span = std::max(1, last - first);
+  const float width = track_max.x - track_min.x;
+  auto xOf = [&](double f) { return track_min.x + static_cast<float>((f - first) / span) * width; };
+  if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    const float mx = ImGui::GetIO().MousePos.x;
+    editor.setFrame(first + static_cast<int>(std::lround((mx - track_min.x) / width * span)));
+    scrubbing = true;
+  } else {
+    scrubbing = false;
+  }
+
+  float y = origin.y;
+  const ImU32 dim = ImGui::GetColorU32(theme::kTextDim);
+  auto label = [&](const char* text, float row_y, float row_h) {
+    dl->AddText(ImVec2(origin.x + 8, row_y + (row_h - ImGui::GetFontSize()) * 0.5f), dim, text);
+  };
+  // Ruler: a tick per frame when there is room, labels every `step` frames.
+  int step = 1;
+  for (int s : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000})
+    if (width / span * s >= 42.0f) { step = s; break; }
+  for (int f = first; f <= last; ++f) {
+    const float x = xOf(f);
+    const bool major = (f - first) % step == 0;
+    if (width / span >= 4.0f || major)
+      dl->AddLine(ImVec2(x, y + ruler_h - (major ? 7 : 3)), ImVec2(x, y + ruler_h), IM_COL32(90, 92, 98, 255));
+    if (major) {
+      char t[16];
+      std::snprintf(t, sizeof t, "%d", f);
+      dl->AddText(ImVec2(x + 2, y), dim, t);
+    }
+  }
+  y += ruler_h;
+  dl->AddLine(ImVec2(track_min.x, y), ImVec2(track_max.x, y), IM_COL32(50, 52, 56, 255));
+
+  // Keyframes (pipeline keys, hand-added keys, pinned frames).
+  label("Keys", y, key_h);
+  const AnimatedShape& shape = editor.shape();
+  const Project& project = editor.document().project;
+  for (const Keyframe& k : shape.keyframes) {
+    const bool pinned = std::any_of(project.pins.begin(), project.pins.end(),
+                                    [&](const Pin& p) { return !p.orphaned && p.frame == k.frame; });
+    const bool added = std::find(project.added_keyframes.begin(), project.added_keyframes.end(), k.frame) !=
+                       project.added_keyframes.end();
+    diamond(dl, ImVec2(xOf(k.frame), y + key_h * 0.5f), 5.0f,
+            pinned ? theme::kPinned : added ? IM_COL32(255, 236, 150, 255) : theme::kKeyPoint, IM_COL32(0, 0, 0, 200));
+  }
+  y += key_h;
+  // Selected points: their own pins.
+  label("Selection", y, sel_h);
+  const auto& selection = editor.viewport().selection;
+  for (const Pin& p : project.pins) {
+    if (p.orphaned) continue;
+    const int point = controlPointOf(snap->result, p.vertex);
+    if (point >= 0 && selection.count(point))
+      diamond(dl, ImVec2(xOf(p.frame), y + sel_h * 0.5f), 4.0f, theme::kSelected, IM_COL32(0, 0, 0, 200));
+  }
+  y += sel_h;
+  // Flags: matching not one-to-one (between frames) and input warnings (on frames).
+  label("Flags", y, flag_h);
+  if (snap->result.complex) {
+    const std::vector<int> counts = nonOneToOneCounts(*snap->result.complex);
+    for (std::size_t g = 0; g < counts.size(); ++g)
+      if (counts[g] > 0) {
+        const float x0 = xOf(first + static_cast<double>(g)), x1 = xOf(first + static_cast<double>(g) + 1);
+        dl->AddRectFilled(ImVec2(x0 + 1, y + 2), ImVec2(std::max(x0 + 2, x1 - 1), y + flag_h * 0.5f),
+                          IM_COL32(160, 120, 255, 200));
+      }
+  }
+  for (const Diagnostic& d : snap->masks->report)
+    if (d.severity != Severity::Info)
+      for (int f : d.frames) {
+        const float x = xOf(f);
+        dl->AddRectFilled(ImVec2(x - 1.5f, y + flag_h * 0.5f + 1), ImVec2(x + 1.5f, y + flag_h), IM_COL32(240, 200, 80, 230));
+      }
+  y += flag_h + 2;
+  // Error curve: pixels differing from the cleaned mask, per frame.
+  label("Error", y, curve_h);
+  const auto& frames = snap->metrics.frames;
+  long long max_error = 1;
+  for (const FrameMetrics& m : frames) max_error = std::max(max_error, m.error_pixels_cleaned);
+  const float base = y + curve_h - 2;
+  if (!frames.empty()) {
+    std::vector<ImVec2> line;
+    for (const FrameMetrics& m : frames)
+      line.push_back(ImVec2(xOf(m.frame), base - (curve_h - 8) * static_cast<float>(m.error_pixels_cleaned) /
+                                                      static_cast<float>(max_error)));
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      dl->AddQuadFilled(ImVec2(line[i].x, base), line[i], line[i + 1], ImVec2(line[i + 1].x, base),
+                        IM_COL32(100, 150, 220, 60));
+    dl->AddPolyline(line.data(), static_cast<int>(line.size()), IM_COL32(120, 170, 240, 255), 0, 1.5f);
+    if (worst >= 0) {
+      const auto& w = frames[worst - first];
+      const ImVec2 p(xOf(worst), base - (curve_h - 8) * static_cast<float>(w.error_pixels_cleaned) / max_error);
+      dl->AddCircleFilled(p, 3.5f, IM_COL32(240, 90, 80, 255), 10);
+    }
+    char t[48];
+    std::snprintf(t, sizeof t, "max %lld px", max_error);
+    dl->AddText(ImVec2(track_max.x - ImGui::CalcTextSize(t).x - 4, y + 2), dim, t);
+  }
+  // Playhead across every track.
+  const float px = xOf(frame);
+  dl->AddLine(ImVec2(px, origin.y), ImVec2(px, track_max.y), ImGui::GetColorU32(theme::kAccent), 1.5f);
+  dl->AddTriangleFilled(ImVec2(px - 5, origin.y), ImVec2(px + 5, origin.y), ImVec2(px, origin.y + 7),
+                        ImGui::GetColorU32(theme::kAccent));
+}
+
+}  // namespace tutrace::app

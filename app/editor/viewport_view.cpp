@@ -1,0 +1,283 @@
+// The viewport: image layers (GPU), vector overlays (ImDrawList), pan/zoom, point
+// selection and drags (pins), and key-vertex picking for the complex debugger.
+#include <algorithm>
+#include <cmath>
+
+#include "editor/edit_model.h"
+#include "editor/editor.h"
+#include "editor/keys.h"
+#include "editor/theme.h"
+
+namespace tutrace::app {
+
+namespace {
+
+constexpr float kPickRadius = 7.0f;  // screen px around a control point
+
+ImU32 withAlpha(ImU32 color, float alpha) {
+  const ImU32 a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * ((color >> IM_COL32_A_SHIFT) & 0xFF));
+  return (color & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
+}
+
+void polyline(ImDrawList* dl, const ViewTransform& view, const Polygon& polygon, ImU32 color, float thickness,
+              bool closed = true) {
+  if (polygon.size() < 2) return;
+  std::vector<ImVec2> points(polygon.size());
+  for (std::size_t i = 0; i < polygon.size(); ++i) points[i] = view.toScreen(polygon[i]);
+  dl->AddPolyline(points.data(), static_cast<int>(points.size()), color, closed ? ImDrawFlags_Closed : 0, thickness);
+}
+
+}  // namespace
+
+void ViewportView::fit(ImVec2 canvas_size, int width, int height) {
+  const float margin = 24.0f;
+  const float zx = (canvas_size.x - 2 * margin) / static_cast<float>(width);
+  const float zy = (canvas_size.y - 2 * margin) / static_cast<float>(height);
+  view.zoom = std::max(0.05f, std::min(zx, zy));
+  view.pan = ImVec2((canvas_size.x - view.zoom * static_cast<float>(width)) * 0.5f,
+                    (canvas_size.y - view.zoom * static_cast<float>(height)) * 0.5f);
+}
+
+void ViewportView::draw(Editor& editor) {
+  ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  canvas_min = ImGui::GetCursorScreenPos();
+  const ImVec2 size = ImGui::GetContentRegionAvail();
+  canvas_max = ImVec2(canvas_min.x + size.x, canvas_min.y + size.y);
+  view.origin = canvas_min;
+  dl->AddRectFilled(canvas_min, canvas_max, IM_COL32(30, 31, 34, 255));
+
+  ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
+  const bool hovered = ImGui::IsItemHovered();
+  const PipelineSnapshot* snap = editor.snapshot();
+  if (!snap) {
+    const char* text = editor.worker().status().busy ? "Loading the sequence..." : "No sequence";
+    const ImVec2 t = ImGui::CalcTextSize(text);
+    dl->AddText(ImVec2(canvas_min.x + (size.x - t.x) * 0.5f, canvas_min.y + (size.y - t.y) * 0.5f),
+                ImGui::GetColorU32(theme::kTextDim), text);
+    return;
+  }
+  const MaskSequence& masks = *snap->masks;
+  if (fit_pending || (last_size.x != size.x || last_size.y != size.y)) {
+    if (fit_pending || last_size.x == 0) fit(size, masks.width, masks.height);
+    fit_pending = false;
+    last_size = size;
+  }
+
+  // Pan: middle drag, or left drag with Space held.
+  const bool space = ImGui::IsKeyDown(keys::kSpace);
+  if (hovered || ImGui::IsItemActive()) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || (space && ImGui::IsMouseDragging(ImGuiMouseButton_Left))) {
+      view.pan.x += io.MouseDelta.x;
+      view.pan.y += io.MouseDelta.y;
+    }
+  }
+  // Zoom at the cursor: the image point under the mouse stays put.
+  if (hovered && io.MouseWheel != 0.0f) {
+    const Vec2 before = view.toImage(io.MousePos);
+    view.zoom = std::clamp(view.zoom * std::pow(1.15f, io.MouseWheel), 0.05f, 64.0f);
+    const ImVec2 after = view.toScreen(before);
+    view.pan.x += io.MousePos.x - after.x;
+    view.pan.y += io.MousePos.y - after.y;
+  }
+
+  const ImVec2 image_min = view.toScreen({0, 0});
+  const ImVec2 image_max = view.toScreen({static_cast<double>(masks.width), static_cast<double>(masks.height)});
+  dl->PushClipRect(canvas_min, canvas_max, true);
+  dl->AddRect(ImVec2(image_min.x - 1, image_min.y - 1), ImVec2(image_max.x + 1, image_max.y + 1),
+              IM_COL32(70, 72, 78, 255));
+  LayerToggles& layers = editor.layers();
+  CompositeSettings composite = editor.composite();
+  if (!layers.mask) composite.mask_opacity = 0.0f;
+  if (!layers.plate) composite.plate_opacity = 0.0f;
+  composite.qc = layers.qc;
+  editor.renderer().draw(dl, image_min, image_max, composite);
+
+  const int frame = editor.frame();
+  const int f = frame - masks.first_frame;
+  const PipelineResult& result = snap->result;
+  const AnimatedShape& shape = editor.shape();
+
+  if (layers.onion && shape.vertexCount() > 0) {
+    for (int d = 2; d >= 1; --d) {
+      const float fade = d == 1 ? 1.0f : 0.5f;
+      if (frame - d >= masks.first_frame)
+        polyline(dl, view, shape.evaluate(frame - d), withAlpha(theme::kOnionPrev, fade), 1.2f);
+      if (frame + d <= masks.lastFrame())
+        polyline(dl, view, shape.evaluate(frame + d), withAlpha(theme::kOnionNext, fade), 1.2f);
+    }
+  }
+  if (layers.contour && result.contours && f < static_cast<int>(result.contours->size())) {
+    const Polygon& dense = (*result.contours)[f].vertices;
+    polyline(dl, view, dense, theme::kContour, 1.0f);
+    for (Vec2 p : dense) dl->AddCircleFilled(view.toScreen(p), 2.0f, theme::kContour, 8);
+  }
+  if (layers.complex && result.complex) {
+    const TutraceComplex& cx = *result.complex;
+    // Temporal edges to the neighbouring frames, then the three key cycles.
+    for (int g = std::max(0, f - 1); g <= std::min(f, cx.frameCount() - 2); ++g)
+      for (const TemporalEdge& e : cx.temporal[g])
+        dl->AddLine(view.toScreen(cx.key_cycles[g][e.from]), view.toScreen(cx.key_cycles[g + 1][e.to]),
+                    theme::kTemporalEdge, 1.0f);
+    for (int d = -1; d <= 1; ++d) {
+      const int g = f + d;
+      if (g < 0 || g >= cx.frameCount()) continue;
+      const ImU32 color = theme::kFrameColors[d + 1];
+      polyline(dl, view, cx.key_cycles[g], withAlpha(color, d == 0 ? 1.0f : 0.7f), d == 0 ? 1.4f : 1.0f);
+      for (Vec2 p : cx.key_cycles[g]) dl->AddCircleFilled(view.toScreen(p), d == 0 ? 2.6f : 2.0f, color, 8);
+    }
+    if (picked_frame >= 0 && picked_frame < cx.frameCount() && picked_key >= 0 &&
+        picked_key < cx.cycleSize(picked_frame)) {
+      const ImVec2 p = view.toScreen(cx.key_cycles[picked_frame][picked_key]);
+      if (picked_frame + 1 < cx.frameCount())
+        for (auto* e = cx.outBegin(picked_frame, picked_key); e != cx.outEnd(picked_frame, picked_key); ++e)
+          dl->AddLine(p, view.toScreen(cx.key_cycles[picked_frame + 1][e->to]), IM_COL32(250, 160, 50, 255), 2.0f);
+      if (picked_frame > 0)
+        for (const TemporalEdge& e : cx.temporal[picked_frame - 1])
+          if (e.to == picked_key)
+            dl->AddLine(view.toScreen(cx.key_cycles[picked_frame - 1][e.from]), p, IM_COL32(250, 160, 50, 255), 2.0f);
+      dl->AddCircle(p, 7.0f, IM_COL32(250, 160, 50, 255), 16, 2.0f);
+    }
+  }
+  if (layers.trajectories && result.spatial) {
+    const AnimatedPolygon& poly = result.spatial->polygon;
+    std::vector<ImVec2> track(static_cast<std::size_t>(poly.frame_count));
+    for (int v = 0; v < poly.vertex_count; ++v) {
+      for (int g = 0; g < poly.frame_count; ++g) track[g] = view.toScreen(poly.at(v, g));
+      const bool selected = selection.count(v) > 0;
+      dl->AddPolyline(track.data(), poly.frame_count, selected ? theme::kSelected : theme::kTrajectory, 0,
+                      selected ? 1.6f : 1.0f);
+    }
+  }
+
+  // The animated shape at this frame, with edits.
+  Polygon points;
+  if (shape.vertexCount() > 0) points = shape.evaluate(frame);
+  const bool on_key = std::any_of(shape.keyframes.begin(), shape.keyframes.end(),
+                                  [&](const Keyframe& k) { return k.frame == frame; });
+  std::vector<char> pinned(points.size(), 0);
+  for (const Pin& pin : editor.document().project.pins)
+    if (!pin.orphaned && pin.frame == frame) {
+      const int point = controlPointOf(result, pin.vertex);
+      if (point >= 0 && point < static_cast<int>(pinned.size())) pinned[point] = 1;
+    }
+
+  // Hover pick.
+  hovered_point = -1;
+  if (hovered && layers.shape) {
+    float best = kPickRadius * kPickRadius;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ImVec2 s = view.toScreen(points[i]);
+      const float dx = s.x - io.MousePos.x, dy = s.y - io.MousePos.y;
+      if (dx * dx + dy * dy <= best) { best = dx * dx + dy * dy; hovered_point = static_cast<int>(i); }
+    }
+  }
+
+  // Mouse: click selects, drag on a point pins, drag on empty space box-selects.
+  if (!space && ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    if (hovered_point >= 0) {
+      if (io.KeyCtrl) {
+        if (!selection.erase(hovered_point)) selection.insert(hovered_point);
+      } else if (io.KeyShift) {
+        selection.insert(hovered_point);
+      } else if (!selection.count(hovered_point)) {
+        selection = {hovered_point};
+      }
+      if (editor.canEdit() && selection.count(hovered_point)) {
+        dragging = true;
+        drag_moved = false;
+        drag_start_image = view.toImage(io.MousePos);
+        drag_start_positions.clear();
+        for (int p : selection) drag_start_positions.push_back(points[p]);
+      }
+    } else if (layers.complex && result.complex && f >= 0) {
+      // Pick the nearest key vertex of this frame (complex debugger).
+      const TutraceComplex& cx = *result.complex;
+      float best = 10.0f * 10.0f;
+      int pick = -1;
+      for (int i = 0; i < cx.cycleSize(f); ++i) {
+        const ImVec2 s = view.toScreen(cx.key_cycles[f][i]);
+        const float d2 = (s.x - io.MousePos.x) * (s.x - io.MousePos.x) + (s.y - io.MousePos.y) * (s.y - io.MousePos.y);
+        if (d2 < best) { best = d2; pick = i; }
+      }
+      if (pick >= 0) {
+        picked_frame = f;
+        picked_key = pick;
+        editor.setSideTab(2);
+      } else {
+        boxing = true;
+        box_start = io.MousePos;
+      }
+    } else {
+      boxing = true;
+      box_start = io.MousePos;
+    }
+  }
+  if (dragging) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      const Vec2 now = view.toImage(io.MousePos);
+      const Vec2 delta = now - drag_start_image;
+      if (delta.x != 0.0 || delta.y != 0.0) {
+        drag_moved = true;
+        std::size_t k = 0;
+        for (int p : selection) editor.pinPoint(p, drag_start_positions[k++] + delta);
+      }
+    } else {
+      dragging = false;
+      if (drag_moved) editor.commit();  // one undo entry per drag
+    }
+  }
+  if (boxing) {
+    const ImVec2 a(std::min(box_start.x, io.MousePos.x), std::min(box_start.y, io.MousePos.y));
+    const ImVec2 b(std::max(box_start.x, io.MousePos.x), std::max(box_start.y, io.MousePos.y));
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      dl->AddRectFilled(a, b, IM_COL32(90, 200, 255, 30));
+      dl->AddRect(a, b, IM_COL32(90, 200, 255, 180));
+    } else {
+      boxing = false;
+      const bool moved = b.x - a.x > 2 || b.y - a.y > 2;
+      if (!io.KeyShift && !io.KeyCtrl) selection.clear();
+      if (moved)
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          const ImVec2 s = view.toScreen(points[i]);
+          if (s.x >= a.x && s.x <= b.x && s.y >= a.y && s.y <= b.y) selection.insert(static_cast<int>(i));
+        }
+    }
+  }
+
+  if (layers.shape && !points.empty()) {
+    polyline(dl, view, points, IM_COL32(0, 0, 0, 120), 3.2f);  // dark halo keeps the line readable on white
+    polyline(dl, view, points, theme::kShapeLine, 1.5f);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const ImVec2 s = view.toScreen(points[i]);
+      const bool sel = selection.count(static_cast<int>(i)) > 0;
+      const bool hot = static_cast<int>(i) == hovered_point;
+      const float r = hot ? 4.5f : 3.5f;
+      const ImU32 fill = sel ? theme::kSelected : pinned[i] ? theme::kPinned : on_key ? theme::kKeyPoint : theme::kShapePoint;
+      if (on_key || pinned[i] || sel) {
+        // Keyed (or pinned) points: filled squares; in-between points: hollow circles.
+        dl->AddRectFilled(ImVec2(s.x - r - 1, s.y - r - 1), ImVec2(s.x + r + 1, s.y + r + 1), IM_COL32(0, 0, 0, 160));
+        dl->AddRectFilled(ImVec2(s.x - r, s.y - r), ImVec2(s.x + r, s.y + r), fill);
+      } else {
+        dl->AddCircleFilled(s, r + 1.0f, IM_COL32(0, 0, 0, 160), 12);
+        dl->AddCircle(s, r, fill, 12, 1.5f);
+      }
+    }
+  }
+  if (editor.stale()) {
+    const char* text = "stale: showing the previous result";
+    dl->AddText(ImVec2(canvas_min.x + 12, canvas_max.y - 22), ImGui::GetColorU32(theme::kWarning), text);
+  }
+  // Frame badge, top-left, like a viewer's HUD.
+  char hud[96];
+  std::snprintf(hud, sizeof hud, "frame %d   file %lld%s", frame, masks.source_first_frame + frame,
+                on_key ? "   KEY" : "");
+  dl->AddRectFilled(ImVec2(canvas_min.x + 10, canvas_min.y + 10),
+                    ImVec2(canvas_min.x + 20 + ImGui::CalcTextSize(hud).x, canvas_min.y + 14 + ImGui::GetFontSize()),
+                    IM_COL32(20, 21, 24, 200), 3.0f);
+  dl->AddText(ImVec2(canvas_min.x + 15, canvas_min.y + 12), on_key ? theme::kKeyPoint : IM_COL32(210, 212, 216, 255),
+              hud);
+  dl->PopClipRect();
+}
+
+}  // namespace tutrace::app

@@ -1,0 +1,96 @@
+// Headless mode: OSMesa context, wait for the pipeline, a few frames, PNG out.
+// Never calls glfwInit (it fails without a display).
+#include "host/headless.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "host/offscreen_host.h"
+
+namespace tutrace::app {
+
+int runHeadless(const HeadlessOptions& o) {
+  EditorConfig config;
+  config.screenshot_mode = true;
+  OffscreenHost host;
+  std::string error;
+  if (!host.create(o.width, o.height, config, &error)) {
+    std::fprintf(stderr, "tutrace-gui: headless: %s\n", error.c_str());
+    return 1;
+  }
+  Editor& editor = host.editor();
+  if (std::filesystem::path(o.input).extension() == ".tutrace") {
+    if (!editor.openProject(o.input)) {
+      std::fprintf(stderr, "tutrace-gui: cannot open the project %s\n", o.input.c_str());
+      return 1;
+    }
+  } else {
+    editor.openSequence(o.input);
+  }
+  LayerToggles& layers = editor.layers();
+  if (!o.layers.empty()) {
+    layers = LayerToggles{};
+    layers.shape = false;
+    for (const std::string& l : o.layers) {
+      if (l == "shape") layers.shape = true;
+      else if (l == "complex") layers.complex = true;
+      else if (l == "qc") layers.qc = true;
+      else if (l == "contour") layers.contour = true;
+      else if (l == "trajectories") layers.trajectories = true;
+      else if (l == "onion") layers.onion = true;
+      else if (l == "mask") layers.mask = true;
+      else {
+        std::fprintf(stderr, "tutrace-gui: unknown layer '%s' (shape, complex, qc, contour, trajectories, onion, mask)\n",
+                     l.c_str());
+        return 2;
+      }
+    }
+  }
+  host.settle();
+  if (editor.lastError() || !editor.snapshot()) {
+    std::fprintf(stderr, "tutrace-gui: %s\n", editor.lastError() ? editor.lastError()->c_str() : "no result");
+    return 1;
+  }
+  editor.setFrame(o.frame >= 0 ? o.frame : editor.firstFrame());
+  // The side panel follows the main layer shown (for documentation screenshots).
+  if (layers.complex) {
+    editor.setSideTab(2);
+    // Pick the key vertex nearest the image centre so the debugger has content.
+    const auto& cx = *editor.snapshot()->result.complex;
+    const int f = editor.frame() - editor.firstFrame();
+    const auto& cycle = cx.key_cycles[f];
+    int best = 0;
+    double best_y = 1e18;
+    for (int i = 0; i < static_cast<int>(cycle.size()); ++i)
+      if (cycle[i].y < best_y) { best_y = cycle[i].y; best = i; }  // the topmost key vertex
+    editor.viewport().picked_frame = f;
+    editor.viewport().picked_key = best;
+  } else if (layers.qc) {
+    editor.setSideTab(0);
+  }
+  host.settle(4);
+  double slowest = 0.0, total = 0.0;
+  for (int i = 0; i < o.bench_frames; ++i) {
+    // Scrub through the shot while timing, the heaviest interactive path (upload + raster).
+    editor.setFrame(editor.firstFrame() + i % (editor.lastFrame() - editor.firstFrame() + 1));
+    const double t = host.frame();
+    slowest = std::max(slowest, t);
+    total += t;
+  }
+  if (o.bench_frames > 0) {
+    editor.setFrame(o.frame >= 0 ? o.frame : editor.firstFrame());
+    host.settle(2);
+    std::printf("tutrace-gui: %d frames scrubbed: mean %.2f ms, slowest %.2f ms\n", o.bench_frames,
+                1e3 * total / o.bench_frames, 1e3 * slowest);
+  }
+  if (!o.screenshot.empty()) {
+    if (!OffscreenHost::writePng(o.screenshot, host.width(), host.height(), host.pixels())) {
+      std::fprintf(stderr, "tutrace-gui: cannot write %s\n", o.screenshot.c_str());
+      return 4;
+    }
+  }
+  return 0;
+}
+
+}  // namespace tutrace::app

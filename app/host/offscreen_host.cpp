@@ -1,0 +1,73 @@
+// Offscreen editor host (see offscreen_host.h).
+#include "host/offscreen_host.h"
+
+#include <chrono>
+
+#include <stb_image_write.h>
+
+#include "editor/keys.h"
+#include "editor/theme.h"
+#include "gl/gl_api.h"
+#include "imgui_impl_opengl3.h"
+
+namespace tutrace::app {
+
+OffscreenHost::~OffscreenHost() {
+  editor_.reset();  // GL objects go while the context is current
+  if (backend_) ImGui_ImplOpenGL3_Shutdown();
+  if (imgui_) ImGui::DestroyContext(imgui_);
+}
+
+bool OffscreenHost::create(int width, int height, EditorConfig config, std::string* error) {
+  if (!context_.create(width, height)) {
+    if (error) *error = context_.error();
+    return false;
+  }
+  IMGUI_CHECKVERSION();
+  imgui_ = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no layout state between runs
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.BackendPlatformName = "tutrace_offscreen";
+  keys::installKeyMap(io);
+  theme::apply();
+  theme::loadFonts();
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    if (error) *error = "the imgui OpenGL3 backend failed to initialise";
+    return false;
+  }
+  backend_ = true;
+  editor_ = std::make_unique<Editor>(std::move(config));
+  return editor_->initGraphics(error);
+}
+
+double OffscreenHost::frame() {
+  const auto start = std::chrono::steady_clock::now();
+  ImGuiIO& io = ImGui::GetIO();
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  editor_->draw();
+  ImGui::Render();
+  gl::api.Viewport(0, 0, context_.width(), context_.height());
+  gl::api.ClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  gl::api.Clear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  gl::api.Finish();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void OffscreenHost::settle(int extra_frames) {
+  // Several passes: a snapshot can trigger more work (e.g. remapped pins).
+  for (int pass = 0; pass < 4; ++pass) {
+    editor_->worker().waitIdle();
+    frame();
+  }
+  for (int i = 0; i < extra_frames; ++i) frame();
+}
+
+bool OffscreenHost::writePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
+  return stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4) != 0;
+}
+
+}  // namespace tutrace::app

@@ -1,0 +1,53 @@
+// The editor's project file ("tutrace-project", version 1, JSON): the input sequence,
+// the parameters and the artist's edits (pins and keyframe edits). Plain C++, no GL,
+// so the reader can be fuzzed on its own. A pin's `vertex` is an animated-vertex id
+// of the untangled cycle; the pipeline is deterministic, so ids stay valid for the
+// saved parameters. Paths are stored as written (the editor stores absolute paths).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tutrace/geometry.h"
+#include "tutrace/mask_sequence.h"
+#include "tutrace/pipeline.h"
+
+namespace tutrace {
+
+// One edit: animated vertex `vertex` sits at `position` on `frame` (absolute pixels).
+struct Pin {
+  int vertex = 0;       // id in the untangled cycle (UntangleResult::cycle)
+  int frame = 0;        // frame numbering of mask_sequence.h
+  Vec2 position;        // where the artist put it
+  Vec2 anchor;          // where the pipeline had it when pinned: remapping looks near here
+  bool orphaned = false;  // an upstream re-run found no animated vertex near the anchor
+  bool operator==(const Pin&) const = default;
+};
+
+struct Project {
+  std::string input;   // mask sequence: folder or printf pattern
+  std::string plate;   // optional backdrop image sequence ("" = none)
+  SequenceParams sequence;
+  PipelineParams params;          // the forced lists are derived from the pins, never stored
+  std::vector<Pin> pins;
+  std::vector<int> added_keyframes;    // frames made keys by hand
+  std::vector<int> deleted_keyframes;  // frames whose key was removed by hand
+  int current_frame = 0;
+};
+
+// Limits the reader enforces (a project is small; anything larger is corrupt).
+constexpr int kProjectMaxPins = 1 << 20;
+constexpr int kProjectMaxKeyframeEdits = 1 << 20;
+
+std::string projectToJson(const Project& project);
+
+// Throws Error(BadInput) naming `source_name` and the offending field for any
+// syntax error, missing or mistyped field, or out-of-range value. Never crashes.
+Project projectFromJson(const std::string& text, const std::string& source_name = "<project>");
+
+// Atomic write; throws Error(OutputFailed) naming the file.
+void saveProject(const std::string& path, const Project& project);
+// Throws Error(BadInput) when the file cannot be read or is not a valid project.
+Project loadProject(const std::string& path);
+
+}  // namespace tutrace
