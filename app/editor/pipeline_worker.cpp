@@ -108,7 +108,8 @@ void PipelineWorker::runJob(const PipelineRequest& job) {
   const auto start = std::chrono::steady_clock::now();
   Progress progress;
   progress.cancel_flag = &cancel_;
-  progress.callback = [this](const std::string& stage, double fraction) {
+  progress.callback = [this, generation = job.generation](const std::string& stage, double fraction) {
+    if (hook_) hook_(generation, stage);
     {
       std::lock_guard lock(mutex_);
       stage_ = stage;
@@ -154,8 +155,9 @@ void PipelineWorker::runJob(const PipelineRequest& job) {
   for (int s = 0; s < kStageCount; ++s) snapshot->run_count[s] = pipeline_->runCount(static_cast<Stage>(s));
   snapshot->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::lock_guard lock(mutex_);
-  // A newer request may have arrived meanwhile: publish anyway only if no newer
-  // snapshot exists; the UI also discards anything older than what it shows.
+  // Superseded while measuring: a newer request is pending, this result is stale.
+  if (cancel_) throw Cancelled{};
+  // The UI also discards anything older than what it shows.
   if (!published_ || published_->generation < snapshot->generation) published_ = std::move(snapshot);
 }
 

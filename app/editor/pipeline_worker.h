@@ -73,6 +73,9 @@ class PipelineWorker {
   // Called on the worker thread whenever a job progresses or ends (e.g. to wake
   // the UI's event loop). Set before the first request.
   void setWakeCallback(std::function<void()> wake) { wake_ = std::move(wake); }
+  // Test hook: called on the worker thread with (generation, stage) at every
+  // progress report, so a test can hold a job at a known point. Set before use.
+  void setProgressHook(std::function<void(std::uint64_t, const std::string&)> hook) { hook_ = std::move(hook); }
 
  private:
   void loop();
@@ -91,6 +94,7 @@ class PipelineWorker {
   std::string stage_;
   double fraction_ = 0.0;
   std::function<void()> wake_;
+  std::function<void(std::uint64_t, const std::string&)> hook_;
 
   // Worker-thread state: the sequence loaded and the pipeline over it.
   std::string loaded_input_;

@@ -138,6 +138,11 @@ void TimelineView::draw(Editor& editor) {
 
   // Keyframes (pipeline keys, hand-added keys, pinned frames).
   label("Keys", y, key_h);
+  track_x0 = track_min.x;
+  track_x1 = track_max.x;
+  keys_y = y + key_h * 0.5f;
+  track_first = first;
+  track_last = last;
   const AnimatedShape& shape = editor.shape();
   const Project& project = editor.document().project;
   for (const Keyframe& k : shape.keyframes) {

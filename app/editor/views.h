@@ -62,6 +62,9 @@ struct ViewportView {
 struct TimelineView {
   float height = 168.0f;
   bool scrubbing = false;
+  // Geometry of the last draw (screen px), for tests: x of a frame, y of the key row.
+  float track_x0 = 0, track_x1 = 0, keys_y = 0;
+  int track_first = 0, track_last = 0;
   void draw(Editor& editor);
 };
 

@@ -8,6 +8,8 @@
 #include "editor/keys.h"
 #include "editor/theme.h"
 #include "gl/gl_api.h"
+#include "tutrace/atomic_file.h"
+#include "tutrace/error.h"
 #include "imgui_impl_opengl3.h"
 
 namespace tutrace::app {
@@ -67,7 +69,18 @@ void OffscreenHost::settle(int extra_frames) {
 }
 
 bool OffscreenHost::writePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
-  return stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4) != 0;
+  // Encode in memory, then write atomically like every other Tutrace output.
+  std::string png;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, width, height, 4, rgba.data(), width * 4)) return false;
+  try {
+    writeFileAtomically(path, png);
+  } catch (const Error&) {
+    return false;
+  }
+  return true;
 }
 
 }  // namespace tutrace::app

@@ -1,0 +1,103 @@
+// GUI test support: fixture, synthetic input, image comparison.
+#include "gui_test_support.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include <stb_image.h>
+
+namespace tutrace::test {
+
+Image Image::crop(int x, int y, int w, int h) const {
+  Image out;
+  out.width = w;
+  out.height = h;
+  out.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  for (int r = 0; r < h; ++r)
+    std::copy_n(at(x, y + r), static_cast<std::size_t>(w) * 4, out.rgba.data() + static_cast<std::size_t>(r) * w * 4);
+  return out;
+}
+
+bool loadPng(const std::string& path, Image* image) {
+  int channels = 0;
+  stbi_uc* data = stbi_load(path.c_str(), &image->width, &image->height, &channels, 4);
+  if (!data) return false;
+  image->rgba.assign(data, data + static_cast<std::size_t>(image->width) * image->height * 4);
+  stbi_image_free(data);
+  return true;
+}
+
+Comparison compareImages(const Image& actual, const Image& expected, int tolerance) {
+  Comparison c;
+  c.same_size = actual.width == expected.width && actual.height == expected.height;
+  if (!c.same_size) return c;
+  c.diff = actual;
+  for (int y = 0; y < actual.height; ++y)
+    for (int x = 0; x < actual.width; ++x) {
+      const std::uint8_t* a = actual.at(x, y);
+      const std::uint8_t* e = expected.at(x, y);
+      int worst = 0;
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int{a[k]} - int{e[k]}));
+      std::uint8_t* d = c.diff.rgba.data() + (static_cast<std::size_t>(y) * actual.width + x) * 4;
+      if (worst > tolerance) {
+        ++c.differing;
+        d[0] = 255, d[1] = 0, d[2] = 0;
+      } else {
+        d[0] = static_cast<std::uint8_t>(a[0] / 4), d[1] = static_cast<std::uint8_t>(a[1] / 4),
+        d[2] = static_cast<std::uint8_t>(a[2] / 4);
+      }
+      d[3] = 255;
+    }
+  c.fraction = static_cast<double>(c.differing) / (static_cast<double>(actual.width) * actual.height);
+  return c;
+}
+
+EditorFixture::EditorFixture(int width, int height) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+  app::EditorConfig config;
+  config.screenshot_mode = true;
+  ok_ = host_.create(width, height, config, &error_);
+}
+
+bool EditorFixture::open(const std::string& input) {
+  if (!ok_) return false;
+  editor().openSequence(input);
+  host_.settle();
+  return editor().snapshot() != nullptr && !editor().lastError();
+}
+
+Image EditorFixture::capture() {
+  Image image;
+  image.width = host_.width();
+  image.height = host_.height();
+  image.rgba = host_.pixels();
+  return image;
+}
+
+void EditorFixture::mouseTo(float x, float y, bool left_down) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(x, y);
+  io.MouseDown[0] = left_down;
+  host_.frame();
+}
+
+void EditorFixture::key(int key_index, bool ctrl, bool shift) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyCtrl = ctrl;
+  io.KeyShift = shift;
+  io.KeysDown[key_index] = true;
+  host_.frame();
+  io.KeysDown[key_index] = false;
+  host_.frame();
+  io.KeyCtrl = io.KeyShift = false;
+}
+
+std::string sourcePath(const std::string& relative) { return std::string(TUTRACE_SOURCE_DIR) + "/" + relative; }
+
+std::string artifactPath(const std::string& name) {
+  std::filesystem::create_directories(TUTRACE_GUI_ARTIFACTS);
+  return std::string(TUTRACE_GUI_ARTIFACTS) + "/" + name;
+}
+
+}  // namespace tutrace::test

@@ -1,0 +1,181 @@
+// Interaction tests with synthetic ImGui input: a drag pins a vertex and keys its
+// frame, undo restores exactly, re-pruning keeps the pin, and a parameter change
+// re-runs only the stages it affects (Pipeline::runCount through the snapshot).
+#include <gtest/gtest.h>
+
+#include "editor/edit_model.h"
+#include "editor/keys.h"
+#include "gui_test_support.h"
+
+namespace tutrace::test {
+namespace {
+
+using app::keys::letter;
+
+class Interaction : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
+    editor().setFrame(kFrame);
+    fx.host().settle(2);
+    original = editor().shape();
+  }
+  app::Editor& editor() { return fx.editor(); }
+  int frameIsKey(const AnimatedShape& s, int frame) {
+    for (const Keyframe& k : s.keyframes)
+      if (k.frame == frame) return 1;
+    return 0;
+  }
+  // Drags control point `point` by (dx, dy) screen pixels in a few mouse moves.
+  Vec2 drag(int point, float dx, float dy) {
+    const Vec2 start = editor().shape().evaluate(kFrame)[point];
+    const ImVec2 s = editor().viewport().view.toScreen(start);
+    fx.mouseTo(s.x, s.y, false);
+    fx.mouseTo(s.x, s.y, true);
+    for (int i = 1; i <= 4; ++i) fx.mouseTo(s.x + dx * i / 4, s.y + dy * i / 4, true);
+    fx.mouseTo(s.x + dx, s.y + dy, false);
+    const float zoom = editor().viewport().view.zoom;
+    return {start.x + dx / zoom, start.y + dy / zoom};
+  }
+  static constexpr int kFrame = 10;
+  EditorFixture fx;
+  AnimatedShape original;
+};
+
+TEST_F(Interaction, DragPinsTheVertexAndKeysTheFrame) {
+  ASSERT_EQ(frameIsKey(original, kFrame), 0) << "pick a frame that is not a key for this test";
+  const std::vector<int> kept = editor().snapshot()->result.spatial->kept;
+  const Vec2 expected = drag(3, 24.0f, -16.0f);
+  ASSERT_EQ(editor().document().project.pins.size(), 1u);
+  const Pin& pin = editor().document().project.pins.front();
+  EXPECT_EQ(pin.frame, kFrame);
+  EXPECT_EQ(pin.vertex, kept[3]);
+  EXPECT_NEAR(pin.position.x, expected.x, 1e-3);
+  EXPECT_NEAR(pin.position.y, expected.y, 1e-3);
+  fx.host().settle(2);
+  const AnimatedShape& shape = editor().shape();
+  EXPECT_EQ(frameIsKey(shape, kFrame), 1);
+  const Vec2 shown = shape.evaluate(kFrame)[3];
+  EXPECT_NEAR(shown.x, expected.x, 1e-3);
+  EXPECT_NEAR(shown.y, expected.y, 1e-3);
+  // The worker forced the vertex and the frame into the pruning.
+  const PipelineParams& used = editor().snapshot()->params;
+  EXPECT_NE(std::find(used.spatial.forced.begin(), used.spatial.forced.end(), pin.vertex), used.spatial.forced.end());
+  EXPECT_NE(std::find(used.temporal.forced_keyframes.begin(), used.temporal.forced_keyframes.end(),
+                      kFrame - editor().firstFrame()),
+            used.temporal.forced_keyframes.end());
+  // Other points on the pinned frame sit at the pipeline's exact positions there.
+  const Vec2 other = shape.evaluate(kFrame)[0];
+  const Vec2 exact = app::pipelinePosition(editor().snapshot()->result, editor().firstFrame(), 0, kFrame);
+  EXPECT_EQ(other, exact);
+}
+
+TEST_F(Interaction, UndoRestoresExactlyAndRedoReapplies) {
+  drag(3, 24.0f, -16.0f);
+  fx.host().settle(2);
+  const AnimatedShape edited = editor().shape();
+  fx.key(letter('Z'), /*ctrl=*/true);
+  fx.host().settle(2);
+  EXPECT_TRUE(editor().document().project.pins.empty());
+  const AnimatedShape& restored = editor().shape();
+  ASSERT_EQ(restored.keyframeCount(), original.keyframeCount());
+  for (int k = 0; k < original.keyframeCount(); ++k) {
+    EXPECT_EQ(restored.keyframes[k].frame, original.keyframes[k].frame);
+    for (int v = 0; v < original.vertexCount(); ++v) EXPECT_EQ(restored.keyframes[k].points[v], original.keyframes[k].points[v]);
+  }
+  fx.key(letter('Z'), /*ctrl=*/true, /*shift=*/true);  // redo
+  fx.host().settle(2);
+  ASSERT_EQ(editor().document().project.pins.size(), 1u);
+  EXPECT_EQ(editor().shape().evaluate(kFrame)[3], edited.evaluate(kFrame)[3]);
+}
+
+TEST_F(Interaction, ThetaChangeKeepsThePinAndRerunsTemporalPruningOnly) {
+  const Vec2 expected = drag(3, 24.0f, -16.0f);
+  fx.host().settle(2);
+  int before[kStageCount];
+  std::copy(std::begin(editor().snapshot()->run_count), std::end(editor().snapshot()->run_count), before);
+  editor().liveDocument().project.params.temporal.theta_kf = 8.0;
+  editor().commit();
+  fx.host().settle(2);
+  const int* after = editor().snapshot()->run_count;
+  EXPECT_EQ(after[0], before[0]) << "contour";
+  EXPECT_EQ(after[1], before[1]) << "matching";
+  EXPECT_EQ(after[2], before[2]) << "untangling";
+  EXPECT_EQ(after[3], before[3]) << "spatial pruning";
+  EXPECT_EQ(after[4], before[4] + 1) << "temporal pruning";
+  ASSERT_EQ(editor().document().project.pins.size(), 1u);
+  EXPECT_FALSE(editor().document().project.pins.front().orphaned);
+  EXPECT_EQ(frameIsKey(editor().shape(), kFrame), 1);
+  EXPECT_NEAR(editor().shape().evaluate(kFrame)[3].x, expected.x, 1e-3);
+  EXPECT_NEAR(editor().shape().evaluate(kFrame)[3].y, expected.y, 1e-3);
+}
+
+TEST_F(Interaction, SpatialAndUpstreamChangesRerunTheExpectedStages) {
+  int before[kStageCount];
+  std::copy(std::begin(editor().snapshot()->run_count), std::end(editor().snapshot()->run_count), before);
+  editor().liveDocument().project.params.spatial.w_base = 1.0;
+  editor().commit();
+  fx.host().settle(2);
+  const int* mid = editor().snapshot()->run_count;
+  EXPECT_EQ(mid[0], before[0]);
+  EXPECT_EQ(mid[1], before[1]);
+  EXPECT_EQ(mid[2], before[2]);
+  EXPECT_EQ(mid[3], before[3] + 1);
+  EXPECT_EQ(mid[4], before[4] + 1);
+  editor().liveDocument().project.params.match.n_iter = 10;
+  editor().commit();
+  fx.host().settle(2);
+  const int* after = editor().snapshot()->run_count;
+  EXPECT_EQ(after[0], before[0]);
+  EXPECT_EQ(after[1], before[1] + 1);
+  EXPECT_EQ(after[2], before[2] + 1);
+}
+
+TEST_F(Interaction, UpstreamRerunRemapsPinsOrMarksThemOrphaned) {
+  drag(3, 20.0f, 0.0f);
+  fx.host().settle(2);
+  editor().liveDocument().project.params.contour.d_max = 12.0;
+  editor().commit();
+  fx.host().settle(2);
+  ASSERT_EQ(editor().document().project.pins.size(), 1u) << "a pin is never dropped";
+  const Pin& pin = editor().document().project.pins.front();
+  if (!pin.orphaned) {
+    const int point = app::controlPointOf(editor().snapshot()->result, pin.vertex);
+    ASSERT_GE(point, 0) << "a remapped pin's vertex is forced into the circuit";
+    EXPECT_EQ(editor().shape().evaluate(kFrame)[point], pin.position);
+  }
+  // Undo goes back to the old parameters with the old ids.
+  fx.key(letter('Z'), true);
+  fx.host().settle(2);
+  EXPECT_EQ(editor().document().project.params.contour.d_max, 20.0);
+  ASSERT_EQ(editor().document().project.pins.size(), 1u);
+  EXPECT_FALSE(editor().document().project.pins.front().orphaned);
+}
+
+TEST_F(Interaction, KeyboardStepsFramesAndTogglesLayers) {
+  fx.key(app::keys::kRight);
+  EXPECT_EQ(editor().frame(), kFrame + 1);
+  fx.key(app::keys::kLeft);
+  fx.key(app::keys::kLeft);
+  EXPECT_EQ(editor().frame(), kFrame - 1);
+  fx.key(app::keys::kHome);
+  EXPECT_EQ(editor().frame(), editor().firstFrame());
+  fx.key(app::keys::kEnd);
+  EXPECT_EQ(editor().frame(), editor().lastFrame());
+  const bool qc = editor().layers().qc;
+  fx.key(letter('Q'));
+  EXPECT_NE(editor().layers().qc, qc);
+}
+
+TEST_F(Interaction, AddedKeyframeIsForcedAndDeletedKeyframeGoes) {
+  ASSERT_EQ(frameIsKey(original, kFrame), 0);
+  fx.key(letter('K'));
+  fx.host().settle(2);
+  EXPECT_EQ(frameIsKey(editor().shape(), kFrame), 1);
+  fx.key(letter('K'), false, true);  // Shift+K
+  fx.host().settle(2);
+  EXPECT_EQ(frameIsKey(editor().shape(), kFrame), 0);
+}
+
+}  // namespace
+}  // namespace tutrace::test

@@ -1,0 +1,91 @@
+// Project file: round trip, and every malformed input gives an Error, never a crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gui_test_support.h"
+#include "tutrace/error.h"
+#include "tutrace/project_file.h"
+
+namespace tutrace::test {
+namespace {
+
+Project sampleProject() {
+  Project p;
+  p.input = "/shots/a/mask.%04d.png";
+  p.plate = "/shots/a/plate";
+  p.sequence.channel = ChannelMode::Luma;
+  p.sequence.threshold = 0.25;
+  p.sequence.on_gap = GapPolicy::Hold;
+  p.params.contour.d_max = 12.5;
+  p.params.spatial.l_max = 7;
+  p.params.temporal.theta_kf = 1.75;
+  p.params.temporal.error = TemporalError::Position;
+  p.pins = {{4, 10, {12.25, 40.5}, {11.0, 39.0}, false}, {9, 3, {1, 2}, {3, 4}, true}};
+  p.added_keyframes = {5, 7};
+  p.deleted_keyframes = {12};
+  p.current_frame = 10;
+  return p;
+}
+
+TEST(ProjectFile, RoundTripsEveryField) {
+  const Project p = sampleProject();
+  const Project q = projectFromJson(projectToJson(p));
+  EXPECT_EQ(q.input, p.input);
+  EXPECT_EQ(q.plate, p.plate);
+  EXPECT_EQ(q.sequence.channel, p.sequence.channel);
+  EXPECT_EQ(q.sequence.threshold, p.sequence.threshold);
+  EXPECT_EQ(q.sequence.on_gap, p.sequence.on_gap);
+  EXPECT_EQ(q.params.contour.d_max, p.params.contour.d_max);
+  EXPECT_EQ(q.params.spatial.l_max, p.params.spatial.l_max);
+  EXPECT_EQ(q.params.temporal.theta_kf, p.params.temporal.theta_kf);
+  EXPECT_EQ(q.params.temporal.error, p.params.temporal.error);
+  EXPECT_EQ(q.pins, p.pins);
+  EXPECT_EQ(q.added_keyframes, p.added_keyframes);
+  EXPECT_EQ(q.deleted_keyframes, p.deleted_keyframes);
+  EXPECT_EQ(q.current_frame, p.current_frame);
+}
+
+TEST(ProjectFile, SaveAndLoadThroughAFile) {
+  const std::string path = artifactPath("roundtrip.tutrace");
+  saveProject(path, sampleProject());
+  EXPECT_EQ(loadProject(path).pins, sampleProject().pins);
+  EXPECT_THROW(loadProject(artifactPath("missing.tutrace")), Error);
+}
+
+TEST(ProjectFile, MalformedInputsAreErrorsNamingTheField) {
+  const std::string good = projectToJson(sampleProject());
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {"", "syntax"},
+      {"[]", "object"},
+      {"{\"format\": \"tutrace-shape\", \"version\": 1}", "format"},
+      {replaced("\"version\": 1", "\"version\": 2"), "version"},
+      {replaced("\"d_max\": 12.5", "\"d_max\": -1"), "params.d_max"},
+      {replaced("\"d_max\": 12.5", "\"d_max\": \"big\""), "params.d_max"},
+      {replaced("\"l_max\": 7", "\"l_max\": 1e300"), "params.l_max"},
+      {replaced("\"l_max\": 7", "\"l_max\": 99999999999999999999"), "params.l_max"},
+      {replaced("\"channel\": \"luma\"", "\"channel\": \"blue\""), "sequence.channel"},
+      {replaced("\"vertex\": 4", "\"vertex\": -4"), "pins[0].vertex"},
+      {replaced("\"added_keyframes\": [", "\"added_keyframes\": [\"x\","), "added_keyframes[0]"},
+      {good.substr(0, good.size() / 2), "syntax"},
+  };
+  for (const auto& [text, field] : cases) {
+    try {
+      projectFromJson(text, "case.tutrace");
+      ADD_FAILURE() << "accepted: " << text.substr(0, 80);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("case.tutrace"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tutrace::test

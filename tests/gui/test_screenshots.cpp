@@ -1,0 +1,108 @@
+// Screenshot tests: the viewport against committed goldens (tolerance +-2 per channel
+// on at most 0.5 % of pixels; a failure writes actual and diff images), and
+// structural checks of the whole window. TUTRACE_REGEN_GOLDENS=1 rewrites the goldens
+// (scripts/regen_gui_goldens.sh).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "gui_test_support.h"
+
+namespace tutrace::test {
+namespace {
+
+constexpr int kTolerance = 2;
+constexpr double kMaxFraction = 0.005;
+
+Image viewportImage(EditorFixture& fx) {
+  const app::ViewportView& vp = fx.editor().viewport();
+  const Image whole = fx.capture();
+  return whole.crop(static_cast<int>(vp.canvas_min.x), static_cast<int>(vp.canvas_min.y),
+                    static_cast<int>(vp.canvas_max.x - vp.canvas_min.x), static_cast<int>(vp.canvas_max.y - vp.canvas_min.y));
+}
+
+void expectGolden(const Image& actual, const std::string& name) {
+  const std::string golden = sourcePath("tests/gui/golden/" + name + ".png");
+  const char* regen = std::getenv("TUTRACE_REGEN_GOLDENS");
+  if (regen && std::string(regen) == "1") {
+    ASSERT_TRUE(app::OffscreenHost::writePng(golden, actual.width, actual.height, actual.rgba)) << golden;
+  }
+  Image expected;
+  ASSERT_TRUE(loadPng(golden, &expected)) << "missing golden " << golden << " (run scripts/regen_gui_goldens.sh)";
+  const Comparison c = compareImages(actual, expected, kTolerance);
+  if (!c.same_size || c.fraction > kMaxFraction) {
+    app::OffscreenHost::writePng(artifactPath(name + ".actual.png"), actual.width, actual.height, actual.rgba);
+    if (c.same_size) app::OffscreenHost::writePng(artifactPath(name + ".diff.png"), c.diff.width, c.diff.height, c.diff.rgba);
+  }
+  ASSERT_TRUE(c.same_size) << name << ": " << actual.width << "x" << actual.height << " vs golden " << expected.width
+                           << "x" << expected.height;
+  EXPECT_LE(c.fraction, kMaxFraction) << name << ": " << c.differing << " pixels differ; see "
+                                      << artifactPath(name + ".diff.png");
+}
+
+class Screenshots : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
+    fx.editor().setFrame(10);
+  }
+  EditorFixture fx;
+};
+
+TEST_F(Screenshots, ViewportShapeMatchesGolden) {
+  fx.host().settle(3);
+  expectGolden(viewportImage(fx), "viewport_shape");
+}
+
+TEST_F(Screenshots, ViewportQcMatchesGolden) {
+  fx.editor().layers().qc = true;
+  fx.host().settle(3);
+  expectGolden(viewportImage(fx), "viewport_qc");
+}
+
+TEST_F(Screenshots, ViewportComplexMatchesGolden) {
+  fx.editor().layers().complex = true;
+  fx.editor().layers().shape = false;
+  fx.host().settle(3);
+  expectGolden(viewportImage(fx), "viewport_complex");
+}
+
+TEST_F(Screenshots, WindowHasPanelsAndTimelineMarkersAtKeyframes) {
+  fx.host().settle(3);
+  const Image image = fx.capture();
+  app::Editor& editor = fx.editor();
+  // The viewer, the inspector and the timeline tile the window below the menu bar.
+  const app::ViewportView& vp = editor.viewport();
+  EXPECT_GT(vp.canvas_max.x - vp.canvas_min.x, 600);
+  EXPECT_GT(vp.canvas_max.y - vp.canvas_min.y, 400);
+  const std::uint8_t* inspector = image.at(image.width - 20, 300);
+  const std::uint8_t* viewer = image.at(static_cast<int>(vp.canvas_min.x) + 4, static_cast<int>(vp.canvas_min.y) + 200);
+  EXPECT_NE(inspector[0], viewer[0]) << "inspector and viewer backgrounds should differ";
+  // A key marker (orange-yellow diamond) at every keyframe's position on the timeline.
+  const app::TimelineView& tl = editor.timeline();
+  const AnimatedShape& shape = editor.shape();
+  ASSERT_GE(shape.keyframeCount(), 2);
+  const double span = std::max(1, tl.track_last - tl.track_first);
+  for (const Keyframe& k : shape.keyframes) {
+    const int x = static_cast<int>(std::lround(tl.track_x0 + (k.frame - tl.track_first) / span * (tl.track_x1 - tl.track_x0)));
+    const int y = static_cast<int>(std::lround(tl.keys_y));
+    // Skip the playhead column (frame 10 may be a key): look one pixel to the side.
+    const std::uint8_t* p = image.at(k.frame == editor.frame() ? x + 3 : x, y);
+    EXPECT_GT(p[0], 200) << "no key marker at frame " << k.frame;
+    EXPECT_GT(p[1], 150) << "no key marker at frame " << k.frame;
+    EXPECT_LT(p[2], 120) << "no key marker at frame " << k.frame;
+  }
+  // And none halfway between two keys that are far apart.
+  for (std::size_t i = 0; i + 1 < shape.keyframes.size(); ++i) {
+    const int a = shape.keyframes[i].frame, b = shape.keyframes[i + 1].frame;
+    if (b - a < 3 || (a + b) / 2 == editor.frame()) continue;
+    const double mid = 0.5 * (a + b);
+    const int x = static_cast<int>(std::lround(tl.track_x0 + (mid - tl.track_first) / span * (tl.track_x1 - tl.track_x0)));
+    const std::uint8_t* p = image.at(x, static_cast<int>(std::lround(tl.keys_y)));
+    EXPECT_LT(p[0], 120) << "unexpected marker between frames " << a << " and " << b;
+  }
+}
+
+}  // namespace
+}  // namespace tutrace::test
