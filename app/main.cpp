@@ -3,6 +3,10 @@
 // touches GLFW, which cannot initialise without a display.
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -13,6 +17,7 @@
 #include "editor/theme.h"
 #include "gl/gl_api.h"
 #include "host/headless.h"
+#include "host/offscreen_host.h"
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_opengl3.h"
 
@@ -21,10 +26,18 @@ namespace {
 const char* kUsage =
     "usage: tutrace-gui [SEQUENCE | PROJECT.tutrace]\n"
     "       tutrace-gui --headless [--size 1280x800] [--frame N] [--layers shape,complex,qc,...]\n"
-    "                   [--bench N] --screenshot out.png SEQUENCE\n"
+    "                   [--zoom Z] [--bench N] --screenshot out.png SEQUENCE\n"
+    "Window smoke test: --exit-after SECONDS [--screenshot out.png] grabs the window and quits.\n"
     "SEQUENCE is a folder of mask images or a printf pattern (shots/a.%04d.png).\n";
 
 tutrace::app::Editor* g_editor = nullptr;  // GLFW's C callbacks carry no user data we own
+std::atomic<bool> g_terminate{false};      // SIGINT / SIGTERM: quit cleanly (autosave)
+
+struct WindowOptions {
+  std::string input;
+  double exit_after = 0.0;  // > 0: quit after this many seconds
+  std::string screenshot;   // with exit_after: grab the last frame
+};
 
 void onDrop(GLFWwindow*, int count, const char** paths) {
   std::vector<std::string> list(paths, paths + count);
@@ -33,7 +46,8 @@ void onDrop(GLFWwindow*, int count, const char** paths) {
 
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
-int runWindow(const std::string& input) {
+int runWindow(const WindowOptions& options) {
+  const std::string& input = options.input;
   glfwSetErrorCallback([](int, const char* message) { std::fprintf(stderr, "tutrace-gui: GLFW: %s\n", message); });
   if (!glfwInit()) {
     std::fprintf(stderr,
@@ -78,7 +92,12 @@ int runWindow(const std::string& input) {
         if (input.size() > 8 && input.compare(input.size() - 8, 8, ".tutrace") == 0) editor.openProject(input);
         else editor.openSequence(input);
       }
+      std::signal(SIGINT, [](int) { g_terminate = true; });
+      std::signal(SIGTERM, [](int) { g_terminate = true; });
+      const double start = glfwGetTime();
       while (!editor.quitRequested()) {
+        if (g_terminate) editor.quit();
+        const bool last = options.exit_after > 0.0 && glfwGetTime() - start >= options.exit_after;
         // Idle: wait for input or a worker wake-up; poll while anything animates.
         if (editor.animating()) glfwPollEvents(); else glfwWaitEventsTimeout(0.1);
         if (glfwWindowShouldClose(window)) editor.quit();
@@ -94,6 +113,17 @@ int runWindow(const std::string& input) {
         glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (last) {
+          if (!options.screenshot.empty()) {
+            std::vector<std::uint8_t> rows(static_cast<std::size_t>(w) * h * 4), flipped(rows.size());
+            glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+            for (int y = 0; y < h; ++y)  // GL rows come bottom-up
+              std::copy_n(rows.data() + static_cast<std::size_t>(h - 1 - y) * w * 4, static_cast<std::size_t>(w) * 4,
+                          flipped.data() + static_cast<std::size_t>(y) * w * 4);
+            if (!tutrace::app::OffscreenHost::writePng(options.screenshot, w, h, flipped)) status = 4;
+          }
+          editor.quit();
+        }
         glfwSwapBuffers(window);
       }
     }
@@ -111,6 +141,7 @@ int runWindow(const std::string& input) {
 
 int main(int argc, char** argv) {
   tutrace::app::HeadlessOptions headless;
+  WindowOptions window;
   bool is_headless = false;
   std::string input;
   for (int i = 1; i < argc; ++i) {
@@ -148,6 +179,10 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--screenshot") {
       headless.screenshot = value();
+    } else if (a == "--zoom") {
+      headless.zoom = std::atof(value().c_str());
+    } else if (a == "--exit-after") {
+      window.exit_after = std::atof(value().c_str());
     } else if (a == "--bench") {
       headless.bench_frames = std::atoi(value().c_str());
     } else if (!a.empty() && a[0] == '-') {
@@ -168,5 +203,7 @@ int main(int argc, char** argv) {
     headless.input = input;
     return tutrace::app::runHeadless(headless);
   }
-  return runWindow(input);
+  window.input = input;
+  window.screenshot = headless.screenshot;
+  return runWindow(window);
 }

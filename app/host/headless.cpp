@@ -10,6 +10,8 @@
 
 namespace tutrace::app {
 
+
+
 int runHeadless(const HeadlessOptions& o) {
   EditorConfig config;
   config.screenshot_mode = true;
@@ -69,20 +71,42 @@ int runHeadless(const HeadlessOptions& o) {
   } else if (layers.qc) {
     editor.setSideTab(0);
   }
+  host.settle(1);
+  if (o.zoom > 0.0) {
+    ViewportView& vp = editor.viewport();
+    Vec2 focus{editor.snapshot()->masks->width * 0.5, editor.snapshot()->masks->height * 0.5};
+    if (vp.picked_frame >= 0) focus = editor.snapshot()->result.complex->key_cycles[vp.picked_frame][vp.picked_key];
+    vp.view.zoom = static_cast<float>(o.zoom);
+    vp.view.pan = ImVec2(vp.last_size.x * 0.5f - static_cast<float>(focus.x) * vp.view.zoom,
+                         vp.last_size.y * 0.5f - static_cast<float>(focus.y) * vp.view.zoom);
+  }
   host.settle(4);
-  double slowest = 0.0, total = 0.0;
+  double still_slowest = 0.0, still_total = 0.0;
+  for (int i = 0; i < o.bench_frames; ++i) {  // idle redraws: UI and GL cost only
+    const double t = host.frame();
+    still_slowest = std::max(still_slowest, t);
+    still_total += t;
+  }
+  double slowest = 0.0, total = 0.0, ui_slowest = 0.0, ui_total = 0.0;
   for (int i = 0; i < o.bench_frames; ++i) {
     // Scrub through the shot while timing, the heaviest interactive path (upload + raster).
     editor.setFrame(editor.firstFrame() + i % (editor.lastFrame() - editor.firstFrame() + 1));
     const double t = host.frame();
     slowest = std::max(slowest, t);
     total += t;
+    ui_slowest = std::max(ui_slowest, host.lastUiSeconds());
+    ui_total += host.lastUiSeconds();
   }
   if (o.bench_frames > 0) {
     editor.setFrame(o.frame >= 0 ? o.frame : editor.firstFrame());
     host.settle(2);
+    std::printf("tutrace-gui: %d still frames: mean %.2f ms, slowest %.2f ms\n", o.bench_frames,
+                1e3 * still_total / o.bench_frames, 1e3 * still_slowest);
     std::printf("tutrace-gui: %d frames scrubbed: mean %.2f ms, slowest %.2f ms\n", o.bench_frames,
                 1e3 * total / o.bench_frames, 1e3 * slowest);
+    std::printf("tutrace-gui: of which UI thread work (draw + uploads, without GL rasterisation): mean %.2f ms, "
+                "slowest %.2f ms\n", 1e3 * ui_total / o.bench_frames, 1e3 * ui_slowest);
+    std::fflush(stdout);
   }
   if (!o.screenshot.empty()) {
     if (!OffscreenHost::writePng(o.screenshot, host.width(), host.height(), host.pixels())) {

@@ -51,6 +51,7 @@ double OffscreenHost::frame() {
   ImGui::NewFrame();
   editor_->draw();
   ImGui::Render();
+  last_ui_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   gl::api.Viewport(0, 0, context_.width(), context_.height());
   gl::api.ClearColor(0.1f, 0.1f, 0.11f, 1.0f);
   gl::api.Clear(GL_COLOR_BUFFER_BIT);

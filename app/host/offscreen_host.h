@@ -28,6 +28,9 @@ class OffscreenHost {
   // One UI frame: NewFrame (DeltaTime 1/60 s), editor draw, render. Returns the
   // wall time of the frame in seconds (reported by benches, never asserted).
   double frame();
+  // Of the last frame: seconds spent building the UI (editor draw + ImGui::Render,
+  // including texture uploads), without the GL rasterisation that follows.
+  double lastUiSeconds() const { return last_ui_seconds_; }
   // Waits for the worker, then renders frames until the result is on screen.
   void settle(int extra_frames = 3);
   std::vector<std::uint8_t> pixels() const { return context_.readPixels(); }
@@ -40,6 +43,7 @@ class OffscreenHost {
   gl::OffscreenContext context_;
   ImGuiContext* imgui_ = nullptr;
   bool backend_ = false;
+  double last_ui_seconds_ = 0.0;
   std::unique_ptr<Editor> editor_;
 };
 
