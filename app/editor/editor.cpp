@@ -367,6 +367,9 @@ void Editor::handleShortcuts() {
     return;
   }
   if (ctrl) return;
+  // Space toggles play on release, unless it was held to pan the viewer.
+  if (ImGui::IsKeyPressed(keys::kSpace, false)) viewport_.space_panned = false;
+  if (ImGui::IsKeyReleased(keys::kSpace) && !viewport_.space_panned) playing_ = !playing_;
   if (keyPressed(keys::kLeft)) setFrame(frame_ - 1);
   if (keyPressed(keys::kRight)) setFrame(frame_ + 1);
   if (keyPressed(keys::kHome)) setFrame(firstFrame());

@@ -67,6 +67,7 @@ void ViewportView::draw(Editor& editor) {
   // Pan: middle drag, or left drag with Space held.
   const bool space = ImGui::IsKeyDown(keys::kSpace);
   if (hovered || ImGui::IsItemActive()) {
+    if (space && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) space_panned = true;
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || (space && ImGui::IsMouseDragging(ImGuiMouseButton_Left))) {
       view.pan.x += io.MouseDelta.x;
       view.pan.y += io.MouseDelta.y;

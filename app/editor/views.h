@@ -49,6 +49,7 @@ struct ViewportView {
   std::vector<Vec2> drag_start_positions;  // per selected point, in selection order
   // Box selection.
   bool boxing = false;
+  bool space_panned = false;  // Space was used to pan: its release does not toggle play
   ImVec2 box_start{0, 0};
   // Complex debugger pick: key vertex (frame, index) or frame -1.
   int picked_frame = -1;

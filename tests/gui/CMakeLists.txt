@@ -13,6 +13,6 @@ gtest_discover_tests(tutrace_gui_tests DISCOVERY_TIMEOUT 60
 # The documented headless command itself, end to end (no display needed).
 add_test(NAME gui_headless_screenshot
   COMMAND tutrace-gui --headless --size 1280x800 --frame 10 --layers shape,complex,qc
-          --screenshot ${CMAKE_CURRENT_BINARY_DIR}/artifacts/headless.png ${PROJECT_SOURCE_DIR}/assets/sample)
+          --screenshot ${CMAKE_CURRENT_BINARY_DIR}/headless.png ${PROJECT_SOURCE_DIR}/assets/sample)
 set_tests_properties(gui_headless_screenshot PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1;DISPLAY=;WAYLAND_DISPLAY=")

@@ -162,6 +162,10 @@ TEST_F(Interaction, KeyboardStepsFramesAndTogglesLayers) {
   EXPECT_EQ(editor().frame(), editor().firstFrame());
   fx.key(app::keys::kEnd);
   EXPECT_EQ(editor().frame(), editor().lastFrame());
+  fx.key(app::keys::kSpace);
+  EXPECT_TRUE(editor().playing());
+  fx.key(app::keys::kSpace);
+  EXPECT_FALSE(editor().playing());
   const bool qc = editor().layers().qc;
   fx.key(letter('Q'));
   EXPECT_NE(editor().layers().qc, qc);
