@@ -7,3 +7,7 @@ target_link_libraries(tutrace_alloc_tracker PRIVATE tutrace_warnings)
 
 add_executable(tutrace-bench-untangle untangle_scaling.cpp $<TARGET_OBJECTS:tutrace_alloc_tracker>)
 target_link_libraries(tutrace-bench-untangle PRIVATE tutrace_synthetic tutrace_warnings)
+
+add_executable(tutrace-bench-e2e end_to_end.cpp $<TARGET_OBJECTS:tutrace_alloc_tracker>)
+target_link_libraries(tutrace-bench-e2e PRIVATE tutrace_synthetic tutrace_warnings)
+target_compile_definitions(tutrace-bench-e2e PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
