@@ -1,5 +1,5 @@
 // The Export menu's list: each exporter writes the edited shape to a file, atomically.
-// Exporters the core adds (Nuke, Silhouette, ...) get one entry each here.
+// Built from the core exporter table (core/include/tutrace/export.h).
 #pragma once
 
 #include <functional>
