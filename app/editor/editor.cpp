@@ -81,6 +81,13 @@ void Editor::openSequence(const std::string& input) {
   const fs::path absolute = fs::absolute(input, ec);
   project.input = ec ? input : absolute.lexically_normal().string();
   if (!project.input.empty() && project.input.back() == '/' && project.input.size() > 1) project.input.pop_back();
+  // Size-dependent product defaults; an unreadable first frame is reported by the load.
+  try {
+    const FrameSize size = probeFrameSize(project.input);
+    project.params = productDefaults(size.width, size.height);
+  } catch (const Error&) {
+    project.params = productDefaults(0, 0);
+  }
   startDocument(std::move(project), "");
   addRecent(doc_.project.input);
 }

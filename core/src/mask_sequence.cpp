@@ -28,6 +28,8 @@
 #include <optional>
 #include <thread>
 
+#include <stb_image.h>
+
 #include "mask_decode.h"
 #include "tutrace/mask_cleaning.h"
 
@@ -542,6 +544,22 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
   seq.raw = std::move(raw);
   seq.paths = std::move(paths);
   return seq;
+}
+
+}  // namespace tutrace
+
+namespace tutrace {
+
+FrameSize probeFrameSize(const std::string& input) {
+  const SequenceListing listing = listSequence(input);
+  const SequenceFile& first = listing.files.front();
+  FrameSize size;
+  int channels = 0;
+  if (!stbi_info(first.path.c_str(), &size.width, &size.height, &channels))
+    throw Error(ErrorKind::BadInput, first.path + " (frame " + std::to_string(first.frame) +
+                                         "): not a readable image (" + stbi_failure_reason() + ")",
+                first.path, first.frame);
+  return size;
 }
 
 }  // namespace tutrace

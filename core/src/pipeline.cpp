@@ -61,20 +61,21 @@ double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& 
 
 }  // namespace
 
-PipelineParams paperDefaults() {
-  PipelineParams p;
-  p.refit.enabled = false;
-  return p;
-}
+PipelineParams paperDefaults() { return PipelineParams{}; }
 
 PipelineParams productDefaults(int width, int height) {
+  // Tuned once on the seven 854x480 DAVIS sequences (README, Evaluation): the paper's
+  // d_max / err_max / l_max / w_base with vertex re-placement, and theta_kf halved
+  // since re-placed keys leave the interpolation as the main error. Lengths grow with
+  // the frame (relative tolerances keep the raster error, a fraction of the image),
+  // but never shrink below their 480p values: finer than that traces pixel noise.
   PipelineParams p = paperDefaults();
-  const double scale = std::max(1, std::min(width, height)) / 1080.0;
-  p.contour.d_max *= scale;
-  p.contour.err_max *= scale;
-  p.spatial.w_base *= scale;
-  p.temporal.theta_kf *= scale;
-  p.untangle.skip_tolerance *= scale;
+  const double scale = std::max(1.0, std::min(width, height) / 480.0);
+  p.contour.d_max = 20.0 * scale;
+  p.contour.err_max = 2.0 * scale;
+  p.spatial.w_base = 0.5 * scale;
+  p.temporal.theta_kf = 1.5 * scale;
+  p.untangle.skip_tolerance = 1.0 * scale;
   p.refit.enabled = true;
   p.refit.max_shift = 2.0 * p.contour.err_max;
   return p;

@@ -106,6 +106,8 @@ std::string projectToJson(const Project& p) {
                  {"l_max", p.params.spatial.l_max},
                  {"w_base", p.params.spatial.w_base},
                  {"theta_kf", p.params.temporal.theta_kf},
+                 {"refit_shift", p.params.refit.enabled ? p.params.refit.max_shift : 0.0},
+                 {"skip_tolerance", p.params.untangle.skip_tolerance},
                  {"temporal_error", temporalKey(p.params.temporal.error)}};
   json pins = json::array();
   for (const Pin& pin : p.pins)
@@ -167,6 +169,10 @@ Project projectFromJson(const std::string& text, const std::string& source_name)
   p.params.spatial.l_max = r.integer(param("l_max"), pp + "l_max", 1, 100000);
   p.params.spatial.w_base = r.number(param("w_base"), pp + "w_base", 0.0, 1e6);
   p.params.temporal.theta_kf = r.number(param("theta_kf"), pp + "theta_kf", 0.0, 1e6);
+  const double refit_shift = r.number(param("refit_shift"), pp + "refit_shift", 0.0, 1e6);
+  p.params.refit.enabled = refit_shift > 0.0;
+  p.params.refit.max_shift = refit_shift > 0.0 ? refit_shift : p.params.refit.max_shift;
+  p.params.untangle.skip_tolerance = r.number(param("skip_tolerance"), pp + "skip_tolerance", 0.0, 1e6);
   const std::string terr = r.string(param("temporal_error"), pp + "temporal_error");
   if (terr == "boundary") p.params.temporal.error = TemporalError::Boundary;
   else if (terr == "position") p.params.temporal.error = TemporalError::Position;

@@ -78,16 +78,16 @@ void addExportOptions(CLI::App& app, Options& o) {
 void addPipelineOptions(CLI::App& app, Options& o) {
   app.add_option("INPUT", o.input, "Mask sequence: a folder of images or a printf pattern (shot.%04d.png)")->required();
   app.add_option("--preset", o.preset,
-                 "Defaults for the parameters not typed: product (the paper's pixel lengths scaled by "
-                 "min(width, height) / 1080, e.g. d_max 8.9 px at 854x480) or paper (1080p pixels as published)")
+                 "Defaults for the parameters not typed: product (tuned at 480p, vertex re-placement on, "
+                 "lengths scaled up by min(width, height) / 480 above 480p) or paper (as published, no re-placement)")
       ->capture_default_str()->check(CLI::IsMember({"product", "paper"}));
   addParameter(app, o, "--d-max", o.params.contour.d_max,
-               "Dense contour: no edge longer than this (px; paper 4.2 d_max; default 20 x min(W,H)/1080)",
+               "Dense contour: no edge longer than this (px; paper 4.2 d_max; default 20, x min(W,H)/480 above 480p)",
                [](const PipelineParams& from, PipelineParams& to) { to.contour.d_max = from.contour.d_max; })
       ->check(CLI::PositiveNumber);
   addParameter(app, o, "--err-max", o.params.contour.err_max,
                "Dense contour: no collapse whose new edge strays farther than this from the traced boundary "
-               "(px; paper err_max; default 2 x min(W,H)/1080)",
+               "(px; paper err_max; default 2, scaled like d_max)",
                [](const PipelineParams& from, PipelineParams& to) { to.contour.err_max = from.contour.err_max; })
       ->check(CLI::PositiveNumber);
   addParameter(app, o, "--n-iter", o.params.match.n_iter, "Matching: ICP iterations (paper 5 n_iter; default 20)",
@@ -100,12 +100,20 @@ void addPipelineOptions(CLI::App& app, Options& o) {
       ->check(CLI::Range(1, 1000));
   addParameter(app, o, "--w-base", o.params.spatial.w_base,
                "Spatial pruning: weight of each kept edge, traded against the shortcut's error in px "
-               "(paper w_base; default 0.5 x min(W,H)/1080)",
+               "(paper w_base; default 0.5, scaled like d_max)",
                [](const PipelineParams& from, PipelineParams& to) { to.spatial.w_base = from.spatial.w_base; })
       ->check(CLI::NonNegativeNumber);
   addParameter(app, o, "--theta-kf", o.params.temporal.theta_kf,
-               "Temporal pruning: RDP threshold over keyframes (px; paper 7.2 theta_kf; default 3 x min(W,H)/1080)",
+               "Temporal pruning: RDP threshold over keyframes (px; paper 7.2 theta_kf, 3; default 1.5, scaled like d_max)",
                [](const PipelineParams& from, PipelineParams& to) { to.temporal.theta_kf = from.temporal.theta_kf; })
+      ->check(CLI::NonNegativeNumber);
+  addParameter(app, o, "--refit-shift", o.params.refit.max_shift,
+               "Vertex re-placement: farthest a kept vertex may move onto the fitted edges (px; 0 = off; "
+               "default 2 x err_max, off with --preset paper)",
+               [](const PipelineParams& from, PipelineParams& to) {
+                 to.refit.max_shift = from.refit.max_shift;
+                 to.refit.enabled = from.refit.max_shift > 0.0;
+               })
       ->check(CLI::NonNegativeNumber);
   app.add_option("--temporal-error", o.temporal_error,
                  "Temporal pruning deviation: boundary (distance of each interpolated vertex to that frame's traced "
@@ -136,7 +144,7 @@ void addPipelineOptions(CLI::App& app, Options& o) {
                })
       ->check(CLI::Range(0.0, 1.0));
   addParameter(app, o, "--skip-tolerance", o.params.untangle.skip_tolerance,
-               "Sequential untangling: px a skipped key vertex may lie from the chord (advanced; default 1 x min(W,H)/1080)",
+               "Sequential untangling: px a skipped key vertex may lie from the chord (advanced; default 1, scaled like d_max)",
                [](const PipelineParams& from, PipelineParams& to) { to.untangle.skip_tolerance = from.untangle.skip_tolerance; })
       ->check(CLI::NonNegativeNumber);
   app.add_option("--untangle-cap", o.untangle_cap,

@@ -86,4 +86,12 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
 
 const char* channelModeName(ChannelMode mode);
 
+// Width and height of the first frame of INPUT, read from its header only (e.g. to
+// pick size-dependent defaults before loading). Throws Error(BadInput) like loading.
+struct FrameSize {
+  int width = 0;
+  int height = 0;
+};
+FrameSize probeFrameSize(const std::string& input);
+
 }  // namespace tutrace

@@ -20,6 +20,7 @@
 
 namespace tutrace {
 
+// Default-constructed, these are the paper's parameters (paperDefaults()).
 struct PipelineParams {
   ContourParams contour;
   MatchParams match;
@@ -34,10 +35,10 @@ struct PipelineParams {
 // re-placement (not in the paper) is off.
 PipelineParams paperDefaults();
 
-// Tutrace's defaults for a shot of this size: the paper's pixel lengths scaled by
-// min(width, height) / 1080, so a shot gets the same relative tolerances at any
-// resolution (854x480 -> d_max 8.9, err_max 0.89, theta_kf 1.33); counts unchanged;
-// vertex re-placement on, within 2 x err_max.
+// Tutrace's defaults for a shot of this size, tuned on the 480p DAVIS sequences:
+// d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5, theta_kf 1.5 and vertex
+// re-placement within 2 x err_max; pixel lengths scaled by min(width, height) / 480
+// when that is above 1 (1920x1080 -> d_max 45, theta_kf 3.4), never below.
 PipelineParams productDefaults(int width, int height);
 
 enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };

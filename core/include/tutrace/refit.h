@@ -14,7 +14,7 @@
 namespace tutrace {
 
 struct RefitParams {
-  bool enabled = true;
+  bool enabled = false;  // not in the paper: productDefaults() turns it on
   double max_shift = 2.0;  // px: farthest a vertex may move from its position on the contour
 };
 
