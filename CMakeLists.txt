@@ -10,6 +10,23 @@ endif()
 
 option(TUTRACE_BUILD_TESTS "Build the GoogleTest suite" ON)
 
+# Reliability builds (README "Reliability"). One clang tree can have both: the test
+# suite then runs under ASan+UBSan and the fuzz targets are built beside it.
+option(TUTRACE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer; any report aborts" OFF)
+option(TUTRACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(TUTRACE_SANITIZE)
+  # no-recover: a UBSan report would otherwise print and carry on, leaving CI green.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(TUTRACE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TUTRACE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback for all code; only the fuzz targets link libFuzzer's main().
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Warnings are errors for project code only (third-party headers come in as SYSTEM).
 add_library(tutrace_warnings INTERFACE)
 # -Wrestrict/-Wstringop-overflow: GCC 12 false positives inside libstdc++ string code (GCC bug 105329).
@@ -23,3 +40,9 @@ if(TUTRACE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(TUTRACE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# Built with everything, run by hand only (never by ctest or CI): see bench/README.md.
+add_subdirectory(bench)

@@ -125,7 +125,13 @@ std::uint32_t crc32(const unsigned char* data, std::size_t size) {
 
 DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, double threshold,
                          std::int64_t max_pixels) {
-  std::vector<unsigned char> data = readWholeFile(path, frame);
+  return decodeFrameFromMemory(readWholeFile(path, frame), path, frame, mode, threshold, max_pixels);
+}
+
+DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::string& path, int frame,
+                                   ChannelMode mode, double threshold, std::int64_t max_pixels) {
+  if (data.empty()) fail(path, frame, "empty file (0 bytes)");
+  if (data.size() > INT_MAX) fail(path, frame, "file too large to decode (" + std::to_string(data.size()) + " bytes)");
   checkPngChunks(data, path, frame);
   const int len = static_cast<int>(data.size());
   // Masks are never flipped, whatever another part of the program set globally.

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tutrace/bitmask.h"
 #include "tutrace/mask_sequence.h"
@@ -31,6 +32,11 @@ struct DecodedFrame {
 // with a bad CRC, which stb_image does not check), truncated, or over `max_pixels`.
 DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, double threshold,
                          std::int64_t max_pixels);
+
+// The same on the file's bytes, already read (`path` only names it in messages); the
+// entry point of the mask loader fuzz target. `data` is consumed (freed before binarizing).
+DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::string& path, int frame,
+                                   ChannelMode mode, double threshold, std::int64_t max_pixels);
 
 // CRC-32 (ISO 3309, as used by PNG and zlib) of `size` bytes.
 std::uint32_t crc32(const unsigned char* data, std::size_t size);

@@ -155,32 +155,16 @@ std::string formatNumber(long long number, std::size_t width) {
   return s;
 }
 
-Listing listDetailed(const std::string& input) {
+// Everything listSequence does after reading the folder: filter, number, order, find
+// the gaps. `names` are the regular files of `dir`, in any order. No disk access, so
+// the sequence scanner fuzz target drives it directly (via listSequenceNames).
+Listing orderNames(const std::string& input, const fs::path& dir, const std::optional<Pattern>& pattern,
+                   const std::vector<std::string>& names) {
   Listing listing;
-  std::error_code ec;
-  const fs::path in(input);
-  const bool is_dir = fs::is_directory(in, ec);
-  std::optional<Pattern> pattern;
-  if (is_dir) {
-    listing.dir = in;
-  } else if (in.filename().string().find('%') != std::string::npos) {
-    listing.dir = in.has_parent_path() ? in.parent_path() : fs::path(".");
-    pattern = parsePattern(in.filename().string(), input);
-    if (!fs::is_directory(listing.dir, ec))
-      badInput("input folder not found: " + listing.dir.string() + " (from pattern " + input + ")", input);
-  } else if (fs::exists(in, ec)) {
-    badInput("input " + input + " is a file; give its folder or a pattern such as dir/shot.%04d.png", input);
-  } else {
-    badInput("input folder not found: " + input, input);
-  }
-
-  fs::directory_iterator it(listing.dir, ec);
-  if (ec) badInput("cannot list folder " + listing.dir.string() + ": " + ec.message(), listing.dir.string());
-  for (const fs::directory_entry& de : it) {
-    std::error_code fec;
-    if (!de.is_regular_file(fec)) continue;
+  listing.dir = dir;
+  for (const std::string& name : names) {
     Entry e;
-    e.name = de.path().filename().string();
+    e.name = name;
     if (e.name.empty() || e.name[0] == '.') continue;
     e.file.path = (listing.dir / e.name).string();
     if (pattern) {
@@ -197,7 +181,7 @@ Listing listDetailed(const std::string& input) {
       e.digit_pos = p.prefix.size();
       e.digit_len = digits.size();
     } else {
-      if (!isImageExtension(de.path())) continue;
+      if (!isImageExtension(fs::path(e.name))) continue;
       findNumber(e);
     }
     listing.entries.push_back(std::move(e));
@@ -263,6 +247,35 @@ Listing listDetailed(const std::string& input) {
   return listing;
 }
 
+Listing listDetailed(const std::string& input) {
+  std::error_code ec;
+  const fs::path in(input);
+  const bool is_dir = fs::is_directory(in, ec);
+  fs::path dir;
+  std::optional<Pattern> pattern;
+  if (is_dir) {
+    dir = in;
+  } else if (in.filename().string().find('%') != std::string::npos) {
+    dir = in.has_parent_path() ? in.parent_path() : fs::path(".");
+    pattern = parsePattern(in.filename().string(), input);
+    if (!fs::is_directory(dir, ec))
+      badInput("input folder not found: " + dir.string() + " (from pattern " + input + ")", input);
+  } else if (fs::exists(in, ec)) {
+    badInput("input " + input + " is a file; give its folder or a pattern such as dir/shot.%04d.png", input);
+  } else {
+    badInput("input folder not found: " + input, input);
+  }
+
+  fs::directory_iterator it(dir, ec);
+  if (ec) badInput("cannot list folder " + dir.string() + ": " + ec.message(), dir.string());
+  std::vector<std::string> names;
+  for (const fs::directory_entry& de : it) {
+    std::error_code fec;
+    if (de.is_regular_file(fec)) names.push_back(de.path().filename().string());
+  }
+  return orderNames(input, dir, pattern, names);
+}
+
 // "3-5, 9" for {3, 4, 5, 9}.
 std::string formatFrames(const std::vector<int>& frames) {
   std::string s;
@@ -309,6 +322,17 @@ const char* channelModeName(ChannelMode mode) {
 }
 
 SequenceListing listSequence(const std::string& input) { return listDetailed(input).pub; }
+
+SequenceListing listSequenceNames(const std::string& input, const std::vector<std::string>& names) {
+  const fs::path in(input);
+  std::optional<Pattern> pattern;
+  fs::path dir = in;
+  if (in.filename().string().find('%') != std::string::npos) {
+    dir = in.has_parent_path() ? in.parent_path() : fs::path(".");
+    pattern = parsePattern(in.filename().string(), input);
+  }
+  return orderNames(input, dir, pattern, names).pub;
+}
 
 MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& params, const Progress& progress) {
   if (!(params.threshold >= 0.0 && params.threshold <= 1.0))

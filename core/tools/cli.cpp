@@ -36,6 +36,7 @@ struct Options {
   std::string untangle_method = "sequential";
   double threshold = 0.5;
   long long untangle_cap = 0;
+  long long max_frame_pixels = SequenceParams{}.max_frame_pixels;
   std::string report_json;
   std::string overlay_dir;
   bool quiet = false;
@@ -82,6 +83,9 @@ void addPipelineOptions(CLI::App& app, Options& o) {
   app.add_option("--untangle-cap", o.untangle_cap,
                  "Most animated vertices the paper untangler may generate (count; 0 = sized for about 512 MiB)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--max-frame-pixels", o.max_frame_pixels,
+                 "Largest frame accepted (width x height, pixels); a larger frame is refused before it is decoded")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_flag("-q,--quiet", o.quiet, "No progress bar and no summary");
 }
 
@@ -94,6 +98,7 @@ SequenceParams sequenceParams(const Options& o) {
   p.threshold = o.threshold;
   p.on_gap = o.on_gap == "hold" ? GapPolicy::Hold : GapPolicy::Stop;
   p.on_empty = o.on_empty == "hold" ? EmptyPolicy::Hold : EmptyPolicy::Stop;
+  p.max_frame_pixels = o.max_frame_pixels;
   if (!o.frames.empty()) {
     const auto colon = o.frames.find(':');
     try {

@@ -60,6 +60,12 @@ struct SequenceListing {
 // Error(BadInput) when the folder does not exist or holds no image.
 SequenceListing listSequence(const std::string& input);
 
+// listSequence without reading the disk: `names` are the file names (no folder) of
+// the regular files in the folder, in any order; `input` is that folder, or a printf
+// pattern when its last component contains '%'. Same filtering, numbering, order,
+// gaps and errors as listSequence (which calls the same code).
+SequenceListing listSequenceNames(const std::string& input, const std::vector<std::string>& names);
+
 struct MaskSequence {
   int width = 0;
   int height = 0;

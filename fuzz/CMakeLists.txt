@@ -1,0 +1,11 @@
+# libFuzzer targets (TUTRACE_FUZZ=ON, clang). Seed corpora: fuzz/corpus/<target>/.
+# scripts/fuzz.sh runs each for a fixed time; any crash, leak, sanitizer report or
+# timeout makes it fail.
+set(TUTRACE_FUZZ_TARGETS fuzz_mask_decode fuzz_sequence_names fuzz_shape_json fuzz_contour)
+foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE tutrace_core tutrace_warnings)
+  # The mask loader target drives the private decoder (core/src/mask_decode.h).
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
