@@ -9,3 +9,7 @@ foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# Writes the committed seed corpora (plain executable, not a fuzzer).
+add_executable(tutrace-fuzz-seeds make_seeds.cpp)
+target_link_libraries(tutrace-fuzz-seeds PRIVATE tutrace_core tutrace_warnings tutrace_stb)

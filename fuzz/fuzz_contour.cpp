@@ -23,8 +23,11 @@ void checkContour(const DenseContour& c, const BitMask& mask, const ContourParam
   if (c.corners.empty()) return;
   FUZZ_CHECK(c.boundary.size() == c.corners.size() && signedArea(c.boundary) > 0.0);
   FUZZ_CHECK(c.vertices.size() >= 3 && isSimple(c.vertices) && signedArea(c.vertices) > 0.0);
+  // Inside the image grown by err_max: a collapse may place its vertex up to err_max
+  // off the collapsed edge (towards a true corner), so a border corner can sit outside.
+  const double margin = params.err_max + 1e-9;
   for (Vec2 p : c.vertices)
-    FUZZ_CHECK(p.x >= 0.0 && p.y >= 0.0 && p.x <= mask.width() && p.y <= mask.height());
+    FUZZ_CHECK(p.x >= -margin && p.y >= -margin && p.x <= mask.width() + margin && p.y <= mask.height() + margin);
   // Every traced point within err_max of the result (the decimation's promise).
   for (Vec2 p : c.boundary) {
     double best = INFINITY;

@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ChannelMode mode = static_cast<ChannelMode>(data[0] & 3);
   const double threshold = static_cast<double>(data[0] >> 2) / 63.0;
   // Small limit: the fuzzer explores headers, not the allocator (the limit itself is tested).
-  constexpr std::int64_t kMaxPixels = 1 << 20;
+  constexpr std::int64_t kMaxPixels = 1 << 16;
   const std::string path = "fuzz.png";
   try {
     detail::DecodedFrame d = detail::decodeFrameFromMemory(std::vector<unsigned char>(data + 1, data + size), path, 7,

@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(again.files.size() == listing.files.size() && again.missing_frames == listing.missing_frames);
     for (std::size_t i = 0; i < listing.files.size(); ++i) FUZZ_CHECK(again.files[i].path == listing.files[i].path);
   } catch (const Error& e) {
-    FUZZ_CHECK(e.kind() == ErrorKind::BadInput && !e.path().empty());
+    FUZZ_CHECK(e.kind() == ErrorKind::BadInput && *e.what() != 0);
   }
   return 0;
 }

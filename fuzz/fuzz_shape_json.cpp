@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fuzz_check.h"
+#include "tutrace/error.h"
 #include "tutrace/shape_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

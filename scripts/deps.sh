@@ -18,3 +18,7 @@ tutrace_install_deps() {
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
+
+# Only for the reliability builds (scripts/sanitize.sh, fuzz.sh, tsan.sh, called by
+# .ci/run): clang, and its sanitizer and libFuzzer run-time libraries.
+TUTRACE_RELIABILITY_PACKAGES=(clang libclang-rt-14-dev)

@@ -80,7 +80,9 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
     if (is_key[b]) { stack.push_back({a, b}); a = b; }
   int visited = 0;
   while (!stack.empty()) {
-    auto [a, b] = stack.back();
+    // Plain ints, not a structured binding: clang 14 (the sanitizer/fuzz compiler)
+    // cannot capture a binding in the lambda below.
+    const int a = stack.back().first, b = stack.back().second;
     stack.pop_back();
     if (b - a < 2) continue;
     if (progress.cancelled()) throw Cancelled{};

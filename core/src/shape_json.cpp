@@ -1,6 +1,8 @@
 #include "tutrace/shape_json.h"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -41,6 +43,30 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
   auto fail = [&](const std::string& what) -> AnimatedShape {
     throw Error(ErrorKind::BadInput, source_name + ": not a valid tutrace-shape: " + what, source_name);
   };
+  // Integer fields must hold integral values in range: get<int>() on 1e20 is a
+  // float-to-int overflow, undefined behaviour (found by fuzz/fuzz_shape_json).
+  // An integral float (854.0, from another writer) is accepted.
+  auto integer = [&](const json& object, const char* key, long long lo = std::numeric_limits<int>::min(),
+                     long long hi = std::numeric_limits<int>::max()) {
+    const json& v = object.at(key);
+    long long value = 0;
+    bool fits = false;
+    if (v.is_number_unsigned()) {
+      fits = v.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<long long>::max());
+      value = fits ? static_cast<long long>(v.get<unsigned long long>()) : 0;
+    } else if (v.is_number_integer()) {
+      fits = true;
+      value = v.get<long long>();
+    } else if (v.is_number_float()) {
+      const double d = v.get<double>();
+      fits = d == std::floor(d) && std::abs(d) < 9.2e18;  // within long long, so the cast is defined
+      value = fits ? static_cast<long long>(d) : 0;
+    }
+    if (!fits || value < lo || value > hi)
+      fail(std::string("\"") + key + "\" must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+           "], got " + v.dump());
+    return value;
+  };
   json j;
   try {
     j = json::parse(text);
@@ -49,17 +75,18 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
   }
   try {
     if (!j.is_object() || j.value("format", "") != "tutrace-shape") return fail("\"format\" is not \"tutrace-shape\"");
-    if (j.at("version").get<int>() != 1) return fail("unsupported version " + j.at("version").dump());
+    if (integer(j, "version") != 1) return fail("unsupported version " + j.at("version").dump());
     AnimatedShape shape;
-    shape.width = j.at("width").get<int>();
-    shape.height = j.at("height").get<int>();
+    shape.width = static_cast<int>(integer(j, "width"));
+    shape.height = static_cast<int>(integer(j, "height"));
     shape.pixel_aspect = j.at("pixel_aspect").get<double>();
     shape.fps = j.at("fps").get<double>();
-    shape.source_first_frame = j.at("source_first_frame").get<long long>();
-    shape.first_frame = j.at("first_frame").get<int>();
-    shape.last_frame = j.at("last_frame").get<int>();
+    shape.source_first_frame =
+        integer(j, "source_first_frame", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+    shape.first_frame = static_cast<int>(integer(j, "first_frame"));
+    shape.last_frame = static_cast<int>(integer(j, "last_frame"));
     shape.closed = j.at("closed").get<bool>();
-    const int n = j.at("vertex_count").get<int>();
+    const int n = static_cast<int>(integer(j, "vertex_count"));
     if (shape.width <= 0 || shape.height <= 0) return fail("width and height must be positive");
     if (!(shape.pixel_aspect > 0) || !(shape.fps > 0)) return fail("pixel_aspect and fps must be positive");
     if (shape.last_frame < shape.first_frame) return fail("last_frame is before first_frame");
@@ -68,7 +95,7 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
     if (!keys.is_array() || keys.empty()) return fail("\"keyframes\" must be a non-empty array");
     for (const json& k : keys) {
       Keyframe key;
-      key.frame = k.at("frame").get<int>();
+      key.frame = static_cast<int>(integer(k, "frame"));
       if (!shape.keyframes.empty() && key.frame <= shape.keyframes.back().frame)
         return fail("keyframes are not sorted by frame (frame " + std::to_string(key.frame) + ")");
       const json& points = k.at("points");
