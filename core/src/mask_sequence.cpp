@@ -498,8 +498,18 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
                   expectedPath(listing, gap_held.front()) + "), held the previous frame", gap_held);
 
   // Empty frames: trim head and tail, stop or hold in mid-shot.
+  // Full frames are legal but usually a wrong threshold or channel: say so.
   std::vector<char> empty(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) empty[i] = raw[i].countSet() == 0;
+  std::vector<int> full;
+  const std::size_t frame_pixels = static_cast<std::size_t>(seq.width) * static_cast<std::size_t>(seq.height);
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const std::size_t set = raw[i].countSet();
+    empty[i] = set == 0;
+    if (set == frame_pixels) full.push_back(start + static_cast<int>(i));
+  }
+  if (!full.empty())
+    warn(seq, "every pixel is foreground on " + plural(full) + formatFrames(full) +
+                  ": the shape there is the frame border (check --channel and --threshold)", full);
   auto first_ne = std::find(empty.begin(), empty.end(), 0);
   if (first_ne == empty.end())
     badInput("every frame is empty (no pixel passes " + std::string(test) + " >= " + t + ") in " + listing.pub.pattern +
