@@ -44,5 +44,5 @@ endif()
 if(TUTRACE_FUZZ)
   add_subdirectory(fuzz)
 endif()
-# Built with everything, run by hand only (never by ctest or CI): see bench/README.md.
+# Built with everything, run by hand only (never by ctest or CI): README "Reliability".
 add_subdirectory(bench)

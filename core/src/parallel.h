@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include "tutrace/progress.h"
+
 namespace tutrace::detail {
 
 template <typename Body>
@@ -34,5 +36,26 @@ void parallelFor(int count, Body&& body) {
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
 }
+
+// Progress from parallelFor bodies, one call per finished item. The callback need not
+// be thread-safe (the CLI's progress bar is not; the race was found by scripts/tsan.sh),
+// so calls are serialised, and counted under the same lock so fractions stay monotone.
+class CountedProgress {
+ public:
+  // Reports scale * (items done) / total.
+  CountedProgress(const Progress& progress, int total, double scale = 1.0)
+      : progress_(progress), total_(std::max(1, total)), scale_(scale) {}
+  void itemDone() {
+    std::lock_guard lock(mutex_);
+    progress_.report(scale_ * static_cast<double>(++done_) / static_cast<double>(total_));
+  }
+
+ private:
+  const Progress& progress_;
+  const int total_;
+  const double scale_;
+  std::mutex mutex_;
+  int done_ = 0;
+};
 
 }  // namespace tutrace::detail

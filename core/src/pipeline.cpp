@@ -103,22 +103,22 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
     switch (stage) {
       case Stage::Contour: {
         auto contours = std::make_shared<std::vector<DenseContour>>(frames);
-        std::atomic<int> done{0};
+        detail::CountedProgress counted(sub, frames);
         detail::parallelFor(frames, [&](int f) {
           if (sub.cancelled()) throw Cancelled{};
           (*contours)[f] = extractDenseContour(masks.cleaned[f], params.contour);
-          sub.report(static_cast<double>(++done) / frames);
+          counted.itemDone();
         });
         out.contours = std::move(contours);
         break;
       }
       case Stage::Match: {
         auto matches = std::make_shared<std::vector<FrameMatch>>(frames - 1);
-        std::atomic<int> done{0};
+        detail::CountedProgress counted(sub, frames - 1);
         detail::parallelFor(frames - 1, [&](int f) {
           if (sub.cancelled()) throw Cancelled{};
           (*matches)[f] = matchContours((*out.contours)[f].vertices, (*out.contours)[f + 1].vertices, params.match);
-          sub.report(static_cast<double>(++done) / std::max(1, frames - 1));
+          counted.itemDone();
         });
         out.matches = std::move(matches);
         break;

@@ -77,7 +77,7 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
   // u..u+s-1 and may touch its neighbours' endpoints only). Frames are independent.
   const std::size_t slots = static_cast<std::size_t>(n) * max_step;
   std::vector<char> crosses(static_cast<std::size_t>(frames) * slots, 0);
-  std::atomic<int> frames_done{0};
+  detail::CountedProgress counted(progress, frames, 0.8);
   detail::parallelFor(frames, [&](int f) {
     if (progress.cancelled()) throw Cancelled{};
     char* flags = crosses.data() + static_cast<std::size_t>(f) * slots;
@@ -85,7 +85,7 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
       for (int s = 2; s <= max_step; ++s)
         flags[static_cast<std::size_t>(u) * max_step + (s - 1)] =
             grids[f].crossesOutside(polygon.at(u, f), polygon.at((u + s) % n, f), u, s);
-    progress.report(0.8 * (++frames_done) / frames);
+    counted.itemDone();
   });
   // A shortcut may not skip a forced vertex.
   std::vector<char> is_forced(n, 0);
