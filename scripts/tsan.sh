@@ -8,7 +8,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${TUTRACE_TSAN_BUILD:-$root/build-tsan}"
-filter="${1:-Pipeline*:MaskSequence*:RealSequences*:Davis*:BadInputs*:Cli*}"
+filter="${1:-Pipeline*:Threads*:MaskSequence*:RealSequences*:Davis*:BadInputs*:Cli*:AtomicWrite*}"
 source "$root/scripts/deps.sh"
 tutrace_install_deps "${TUTRACE_RELIABILITY_PACKAGES[@]}"
 source "$root/scripts/sanitizer_env.sh"
