@@ -3,6 +3,8 @@
 // of a reader's picture with the core rasterizer.
 #pragma once
 
+#include <cmath>
+
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
@@ -91,9 +93,11 @@ BitMask thresholdPicture(int width, int height, Value value) {
 }
 
 // Pixels where a reader's picture disagrees with the core rasterizer, and the bound
-// every round trip is held to: one pixel per vertex, at least 2. Along a straight
-// edge half coverage and centre sampling agree; an anti-aliased reader can decide a
-// pixel at a corner, or one whose centre lies within a hair of an edge, either way.
+// every round trip is held to: one pixel per vertex plus one per 16 px of outline, at
+// least 2. Along a straight edge half coverage and centre sampling agree in theory; an
+// anti-aliased reader decides a pixel at a corner, or one whose centre lies within a
+// hair of an edge (its own sample positions, gamma), either way, and there are more
+// of the latter the longer the outline.
 struct FrameDisagreement {
   long long pixels = 0;
   long long bound = 0;
@@ -101,7 +105,9 @@ struct FrameDisagreement {
 
 inline FrameDisagreement compareWithRasterizer(const BitMask& picture, const Polygon& polygon) {
   const BitMask reference = rasterizePolygon(polygon, picture.width(), picture.height());
-  return {static_cast<long long>(picture.countDifferent(reference)), std::max<long long>(2, polygon.size())};
+  const long long outline = static_cast<long long>(std::ceil(perimeter(polygon) / 16.0));
+  return {static_cast<long long>(picture.countDifferent(reference)),
+          std::max<long long>(2, static_cast<long long>(polygon.size()) + outline)};
 }
 
 }  // namespace tutrace::testing

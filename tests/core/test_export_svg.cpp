@@ -136,8 +136,8 @@ TEST(ExportSvg, ChromiumRendersEveryFrameLikeTheRasterizer) {
     worst = std::max(worst, d.pixels);
   }
   stbi_image_free(pixels);
-  std::printf("chromium round trip: %d frames, N = %d, worst frame %lld px off the rasterizer (bound %d)\n", frames,
-              shape.vertexCount(), worst, std::max(2, shape.vertexCount()));
+  std::printf("chromium round trip: %d frames, N = %d, worst frame %lld px off the rasterizer "
+              "(bound N + outline / 16 px)\n", frames, shape.vertexCount(), worst);
 }
 
 }  // namespace

@@ -16,7 +16,14 @@ class Interaction : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
-    editor().setFrame(kFrame);
+    fx.host().settle(2);
+    // The tests edit a frame that is not a key of the pipeline's result, mid-shot.
+    const AnimatedShape& shape = editor().shape();
+    frame_ = -1;
+    for (int f = (shape.first_frame + shape.last_frame) / 2; f < shape.last_frame && frame_ < 0; ++f)
+      if (!frameIsKey(shape, f)) frame_ = f;
+    ASSERT_GE(frame_, 0) << "every frame of the sample is a key";
+    editor().setFrame(frame_);
     fx.host().settle(2);
     original = editor().shape();
   }
@@ -28,7 +35,7 @@ class Interaction : public ::testing::Test {
   }
   // Drags control point `point` by (dx, dy) screen pixels in a few mouse moves.
   Vec2 drag(int point, float dx, float dy) {
-    const Vec2 start = editor().shape().evaluate(kFrame)[point];
+    const Vec2 start = editor().shape().evaluate(frame_)[point];
     const ImVec2 s = editor().viewport().view.toScreen(start);
     fx.mouseTo(s.x, s.y, false);
     fx.mouseTo(s.x, s.y, true);
@@ -37,36 +44,36 @@ class Interaction : public ::testing::Test {
     const float zoom = editor().viewport().view.zoom;
     return {start.x + dx / zoom, start.y + dy / zoom};
   }
-  static constexpr int kFrame = 10;
+  int frame_ = -1;  // a mid-shot frame that is not a key (SetUp)
   EditorFixture fx;
   AnimatedShape original;
 };
 
 TEST_F(Interaction, DragPinsTheVertexAndKeysTheFrame) {
-  ASSERT_EQ(frameIsKey(original, kFrame), 0) << "pick a frame that is not a key for this test";
+  ASSERT_EQ(frameIsKey(original, frame_), 0);
   const std::vector<int> kept = editor().snapshot()->result.spatial->kept;
   const Vec2 expected = drag(3, 24.0f, -16.0f);
   ASSERT_EQ(editor().document().project.pins.size(), 1u);
   const Pin& pin = editor().document().project.pins.front();
-  EXPECT_EQ(pin.frame, kFrame);
+  EXPECT_EQ(pin.frame, frame_);
   EXPECT_EQ(pin.vertex, kept[3]);
   EXPECT_NEAR(pin.position.x, expected.x, 1e-3);
   EXPECT_NEAR(pin.position.y, expected.y, 1e-3);
   fx.host().settle(2);
   const AnimatedShape& shape = editor().shape();
-  EXPECT_EQ(frameIsKey(shape, kFrame), 1);
-  const Vec2 shown = shape.evaluate(kFrame)[3];
+  EXPECT_EQ(frameIsKey(shape, frame_), 1);
+  const Vec2 shown = shape.evaluate(frame_)[3];
   EXPECT_NEAR(shown.x, expected.x, 1e-3);
   EXPECT_NEAR(shown.y, expected.y, 1e-3);
   // The worker forced the vertex and the frame into the pruning.
   const PipelineParams& used = editor().snapshot()->params;
   EXPECT_NE(std::find(used.spatial.forced.begin(), used.spatial.forced.end(), pin.vertex), used.spatial.forced.end());
   EXPECT_NE(std::find(used.temporal.forced_keyframes.begin(), used.temporal.forced_keyframes.end(),
-                      kFrame - editor().firstFrame()),
+                      frame_ - editor().firstFrame()),
             used.temporal.forced_keyframes.end());
   // Other points on the pinned frame sit at the pipeline's exact positions there.
-  const Vec2 other = shape.evaluate(kFrame)[0];
-  const Vec2 exact = app::pipelinePosition(editor().snapshot()->result, editor().firstFrame(), 0, kFrame);
+  const Vec2 other = shape.evaluate(frame_)[0];
+  const Vec2 exact = app::pipelinePosition(editor().snapshot()->result, editor().firstFrame(), 0, frame_);
   EXPECT_EQ(other, exact);
 }
 
@@ -86,7 +93,7 @@ TEST_F(Interaction, UndoRestoresExactlyAndRedoReapplies) {
   fx.key(letter('Z'), /*ctrl=*/true, /*shift=*/true);  // redo
   fx.host().settle(2);
   ASSERT_EQ(editor().document().project.pins.size(), 1u);
-  EXPECT_EQ(editor().shape().evaluate(kFrame)[3], edited.evaluate(kFrame)[3]);
+  EXPECT_EQ(editor().shape().evaluate(frame_)[3], edited.evaluate(frame_)[3]);
 }
 
 TEST_F(Interaction, ThetaChangeKeepsThePinAndRerunsTemporalPruningOnly) {
@@ -105,9 +112,9 @@ TEST_F(Interaction, ThetaChangeKeepsThePinAndRerunsTemporalPruningOnly) {
   EXPECT_EQ(after[4], before[4] + 1) << "temporal pruning";
   ASSERT_EQ(editor().document().project.pins.size(), 1u);
   EXPECT_FALSE(editor().document().project.pins.front().orphaned);
-  EXPECT_EQ(frameIsKey(editor().shape(), kFrame), 1);
-  EXPECT_NEAR(editor().shape().evaluate(kFrame)[3].x, expected.x, 1e-3);
-  EXPECT_NEAR(editor().shape().evaluate(kFrame)[3].y, expected.y, 1e-3);
+  EXPECT_EQ(frameIsKey(editor().shape(), frame_), 1);
+  EXPECT_NEAR(editor().shape().evaluate(frame_)[3].x, expected.x, 1e-3);
+  EXPECT_NEAR(editor().shape().evaluate(frame_)[3].y, expected.y, 1e-3);
 }
 
 TEST_F(Interaction, SpatialAndUpstreamChangesRerunTheExpectedStages) {
@@ -142,7 +149,7 @@ TEST_F(Interaction, UpstreamRerunRemapsPinsOrMarksThemOrphaned) {
   if (!pin.orphaned) {
     const int point = app::controlPointOf(editor().snapshot()->result, pin.vertex);
     ASSERT_GE(point, 0) << "a remapped pin's vertex is forced into the circuit";
-    EXPECT_EQ(editor().shape().evaluate(kFrame)[point], pin.position);
+    EXPECT_EQ(editor().shape().evaluate(frame_)[point], pin.position);
   }
   // Undo goes back to the old parameters with the old ids.
   fx.key(letter('Z'), true);
@@ -154,10 +161,10 @@ TEST_F(Interaction, UpstreamRerunRemapsPinsOrMarksThemOrphaned) {
 
 TEST_F(Interaction, KeyboardStepsFramesAndTogglesLayers) {
   fx.key(app::keys::kRight);
-  EXPECT_EQ(editor().frame(), kFrame + 1);
+  EXPECT_EQ(editor().frame(), frame_ + 1);
   fx.key(app::keys::kLeft);
   fx.key(app::keys::kLeft);
-  EXPECT_EQ(editor().frame(), kFrame - 1);
+  EXPECT_EQ(editor().frame(), frame_ - 1);
   fx.key(app::keys::kHome);
   EXPECT_EQ(editor().frame(), editor().firstFrame());
   fx.key(app::keys::kEnd);
@@ -172,13 +179,13 @@ TEST_F(Interaction, KeyboardStepsFramesAndTogglesLayers) {
 }
 
 TEST_F(Interaction, AddedKeyframeIsForcedAndDeletedKeyframeGoes) {
-  ASSERT_EQ(frameIsKey(original, kFrame), 0);
+  ASSERT_EQ(frameIsKey(original, frame_), 0);
   fx.key(letter('K'));
   fx.host().settle(2);
-  EXPECT_EQ(frameIsKey(editor().shape(), kFrame), 1);
+  EXPECT_EQ(frameIsKey(editor().shape(), frame_), 1);
   fx.key(letter('K'), false, true);  // Shift+K
   fx.host().settle(2);
-  EXPECT_EQ(frameIsKey(editor().shape(), kFrame), 0);
+  EXPECT_EQ(frameIsKey(editor().shape(), frame_), 0);
 }
 
 }  // namespace

@@ -87,8 +87,8 @@ TEST_F(Screenshots, WindowHasPanelsAndTimelineMarkersAtKeyframes) {
   for (const Keyframe& k : shape.keyframes) {
     const int x = static_cast<int>(std::lround(tl.track_x0 + (k.frame - tl.track_first) / span * (tl.track_x1 - tl.track_x0)));
     const int y = static_cast<int>(std::lround(tl.keys_y));
-    // Skip the playhead column (frame 10 may be a key): look one pixel to the side.
-    const std::uint8_t* p = image.at(k.frame == editor.frame() ? x + 3 : x, y);
+    // Skip the playhead column (the current frame may be a key): look beside it.
+    const std::uint8_t* p = image.at(k.frame == editor.frame() ? x + 2 : x, y);
     EXPECT_GT(p[0], 200) << "no key marker at frame " << k.frame;
     EXPECT_GT(p[1], 150) << "no key marker at frame " << k.frame;
     EXPECT_LT(p[2], 120) << "no key marker at frame " << k.frame;
