@@ -75,7 +75,7 @@ PipelineParams productDefaults(int width, int height) {
   p.contour.err_max = 2.0 * scale;
   p.spatial.w_base = 0.5 * scale;
   p.temporal.theta_kf = 1.5 * scale;
-  p.untangle.skip_tolerance = 1.0 * scale;
+  p.untangle.skip_tolerance = 0.5 * scale;
   p.refit.enabled = true;
   p.refit.max_shift = 2.0 * p.contour.err_max;
   return p;

@@ -145,7 +145,7 @@ void addPipelineOptions(CLI::App& app, Options& o) {
                })
       ->check(CLI::Range(0.0, 1.0));
   addParameter(app, o, "--skip-tolerance", o.params.untangle.skip_tolerance,
-               "Sequential untangling: px a skipped key vertex may lie from the chord (advanced; default 1, scaled like d_max)",
+               "Sequential untangling: px a skipped key vertex may lie from the chord (advanced; default 0.5, scaled like d_max; 1 with --preset paper)",
                [](const PipelineParams& from, PipelineParams& to) { to.untangle.skip_tolerance = from.untangle.skip_tolerance; })
       ->check(CLI::NonNegativeNumber);
   app.add_option("--untangle-cap", o.untangle_cap,

@@ -36,9 +36,10 @@ struct PipelineParams {
 PipelineParams paperDefaults();
 
 // Tutrace's defaults for a shot of this size, tuned on the 480p DAVIS sequences:
-// d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5, theta_kf 1.5 and vertex
-// re-placement within 2 x err_max; pixel lengths scaled by min(width, height) / 480
-// when that is above 1 (1920x1080 -> d_max 45, theta_kf 3.4), never below.
+// d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5, theta_kf 1.5, untangling skip
+// tolerance 0.5, and vertex re-placement within 2 x err_max; pixel lengths scaled by
+// min(width, height) / 480 when that is above 1 (1920x1080 -> d_max 45, theta_kf 3.4),
+// never below.
 PipelineParams productDefaults(int width, int height);
 
 enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };
