@@ -345,7 +345,27 @@ FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchPara
   int unused_count = 0;
   result.backward = matchDirection(to, to_normals, from, from_normals, from_tree,
                                    result.transform.inverse(), params, &unused_sum, &unused_count);
-  result.rms_residual = accepted > 0 ? std::sqrt(sum_sq / accepted) : 0.0;
+  // Length guard: the median aligned match length of the pair, both directions.
+  const FastTransform forward_motion(result.transform);
+  auto length = [&](int i, int j) { return distance(forward_motion.apply(from[i]), to[j]); };
+  std::vector<double> lengths;
+  for (std::size_t i = 0; i < from.size(); ++i)
+    if (result.forward[i] >= 0) lengths.push_back(length(static_cast<int>(i), result.forward[i]));
+  for (std::size_t j = 0; j < to.size(); ++j)
+    if (result.backward[j] >= 0) lengths.push_back(length(result.backward[j], static_cast<int>(j)));
+  if (!lengths.empty()) {
+    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    const double limit = std::max(params.length_factor * lengths[lengths.size() / 2], params.length_floor);
+    for (std::size_t i = 0; i < from.size(); ++i)
+      if (result.forward[i] >= 0 && length(static_cast<int>(i), result.forward[i]) > limit) {
+        sum_sq -= std::pow(length(static_cast<int>(i), result.forward[i]), 2);
+        --accepted;
+        result.forward[i] = -1;
+      }
+    for (std::size_t j = 0; j < to.size(); ++j)
+      if (result.backward[j] >= 0 && length(result.backward[j], static_cast<int>(j)) > limit) result.backward[j] = -1;
+  }
+  result.rms_residual = accepted > 0 ? std::sqrt(std::max(0.0, sum_sq) / accepted) : 0.0;
   return result;
 }
 

@@ -24,8 +24,9 @@ namespace {
 
 bool sameParams(const ContourParams& a, const ContourParams& b) { return a.d_max == b.d_max && a.err_max == b.err_max; }
 bool sameParams(const MatchParams& a, const MatchParams& b) {
-  return std::tie(a.n_iter, a.similarity, a.trim_fraction, a.min_normal_dot, a.candidates) ==
-         std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot, b.candidates);
+  return std::tie(a.n_iter, a.similarity, a.trim_fraction, a.min_normal_dot, a.length_factor, a.length_floor,
+                  a.candidates) == std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot,
+                                            b.length_factor, b.length_floor, b.candidates);
 }
 bool sameParams(const UntangleParams& a, const UntangleParams& b) {
   return std::tie(a.method, a.path_cap, a.memory_budget_bytes, a.split_penalty, a.tangential_weight, a.normal_penalty, a.spare_weight, a.skip_tolerance, a.max_skip,

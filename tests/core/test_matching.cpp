@@ -265,3 +265,31 @@ TEST(MatchContours, EmptyContours) {
 
 }  // namespace
 }  // namespace tutrace
+
+namespace tutrace {
+namespace {
+
+TEST(MatchContours, MatchesFarLongerThanTheMedianAreRejected) {
+  // The same square twice, but the second lacks three consecutive vertices: the middle
+  // one's nearest counterpart is two spacings (8 px) away while every other match has
+  // length 0, so it is a jump, not motion.
+  Polygon from;
+  for (int side = 0; side < 4; ++side)
+    for (int k = 0; k < 10; ++k) {
+      const Vec2 corner[4] = {{0, 0}, {40, 0}, {40, 40}, {0, 40}};
+      const Vec2 dir[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+      from.push_back(corner[side] + 4.0 * k * dir[side]);
+    }
+  Polygon to;
+  for (std::size_t i = 0; i < from.size(); ++i)
+    if (i < 4 || i > 6) to.push_back(from[i]);  // without (16,0), (20,0), (24,0)
+  const FrameMatch m = matchContours(from, to, {});
+  EXPECT_EQ(m.forward[5], -1);  // (20, 0): nearest left is 8 px away
+  EXPECT_EQ(m.forward[0], 0);
+  MatchParams lenient;
+  lenient.length_floor = 10.0;
+  EXPECT_GE(matchContours(from, to, lenient).forward[5], 0);
+}
+
+}  // namespace
+}  // namespace tutrace

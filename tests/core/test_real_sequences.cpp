@@ -77,6 +77,32 @@ TEST_P(FirstTenFrames, GivesASimpleValidShape) {
               shape.keyframeCount(), metrics.error_cleaned_e4, static_cast<long long>(result.untangled->path_count));
 }
 
+// Both untanglers on the same ten frames: the same invariants (checked above) and
+// comparable error; the sequential one may not be much worse than the paper's.
+class BothUntanglers : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BothUntanglers, ComparableErrorOnTheFirstTenFrames) {
+  SequenceParams sequence;
+  sequence.frames = FrameRange{0, 9};
+  auto masks = std::make_shared<MaskSequence>(loadMaskSequence((realDataFolder() / GetParam()).string(), sequence));
+  double error[2] = {};
+  for (UntangleMethod method : {UntangleMethod::Paper, UntangleMethod::Sequential}) {
+    PipelineParams params;
+    params.untangle.method = method;
+    const PipelineResult r = Pipeline(masks).run(params);
+    error[static_cast<int>(method == UntangleMethod::Sequential)] = measureShape(r.shape, *masks).error_cleaned_e4;
+  }
+  std::printf("%s: paper %.2f, sequential %.2f (x1e-4)\n", GetParam().c_str(), error[0], error[1]);
+  EXPECT_LE(error[1], 1.25 * error[0] + 1.0) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Davis, BothUntanglers, ::testing::ValuesIn(realSequences()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
 INSTANTIATE_TEST_SUITE_P(Davis, FirstTenFrames, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            std::string name = info.param.first + "_" + untangleMethodName(info.param.second);

@@ -15,6 +15,10 @@ struct MatchParams {
   bool similarity = false;       // also estimate a uniform scale (objects change size)
   double trim_fraction = 0.1;    // worst pairs dropped from each ICP solve
   double min_normal_dot = 0.5;   // cos 60 deg: a match whose contour normals disagree more is rejected
+  // A match much longer than the frame pair's median match (after alignment) is a
+  // jump, not motion: rejected past max(length_factor x median, length_floor px).
+  double length_factor = 5.0;
+  double length_floor = 3.0;
   int candidates = 8;            // nearest vertices examined per match before giving up (-1)
 };
 
