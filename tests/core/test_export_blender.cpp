@@ -19,7 +19,7 @@ using testing::TempDir;
 using testing::shellQuote;
 
 void blenderRoundTrip(const std::string& script, const AnimatedShape& shape, long long first_number,
-                      const TempDir& out, int allowed_fill_failures = 0) {
+                      const TempDir& out) {
   ASSERT_TRUE(testing::haveProgram("blender")) << "blender is missing: run scripts/deps.sh";
   const std::string render_dir = out.file("blender_render"), blend = out.file("shape.blend");
   const testing::CommandResult run = testing::runCommand(
@@ -42,10 +42,10 @@ void blenderRoundTrip(const std::string& script, const AnimatedShape& shape, lon
         width, height, [&](int x, int y) { return static_cast<int>(pixels[static_cast<std::size_t>(y) * width + x]); });
     stbi_image_free(pixels);
     const testing::FrameDisagreement d = testing::compareWithRasterizer(picture, shape.evaluate(frame));
-    // Blender's scanline filler sometimes returns no triangles for part of a
-    // near-degenerate in-between polygon (measured: 1 frame of blackswan's 50), and
-    // then only the anti-aliased outline is drawn. Such frames are counted and
-    // reported, never hidden: at most `allowed_fill_failures`, and never a key.
+    // Blender's scanline filler can return no triangles for part of a near-degenerate
+    // polygon, and then only the anti-aliased outline is drawn (seen once on an
+    // in-between frame of blackswan before vertex re-placement; none since). Such
+    // frames are counted and reported, never hidden, and none is allowed.
     const bool fill_failed = d.pixels > 10 * d.bound;
     if (fill_failed) {
       fill_failures.push_back(first_number + frame);
@@ -63,7 +63,7 @@ void blenderRoundTrip(const std::string& script, const AnimatedShape& shape, lon
               "frames Blender did not fill:%s\n",
               script.c_str(), shape.last_frame - shape.first_frame + 1, shape.vertexCount(), worst, worst_bound,
               fill_failures.empty() ? " none" : failed_frames.c_str());
-  EXPECT_LE(static_cast<int>(fill_failures.size()), allowed_fill_failures) << "frames not filled:" << failed_frames;
+  EXPECT_TRUE(fill_failures.empty()) << "frames Blender did not fill:" << failed_frames;
 
   // The saved scene, reopened: 2 F-curves per point (co x, y), K LINEAR keys each, at the file numbers.
   const std::string check =
@@ -96,7 +96,7 @@ TEST(ExportBlender, SampleRendersLikeTheRasterizerOnEveryFrame) {
 TEST(ExportBlender, RealSequenceRendersLikeTheRasterizerOnEveryFrame) {
   TempDir out;
   const AnimatedShape shape = testing::exportEveryFormat(testing::realInput(), out);
-  blenderRoundTrip(out.file("shape_blender.py"), shape, 1001, out, /*allowed_fill_failures=*/1);
+  blenderRoundTrip(out.file("shape_blender.py"), shape, 1001, out);
 }
 
 // Holds before the first and after the last key, a portrait frame (the other aspect
