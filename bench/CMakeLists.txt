@@ -11,3 +11,21 @@ target_link_libraries(tutrace-bench-untangle PRIVATE tutrace_synthetic tutrace_w
 add_executable(tutrace-bench-e2e end_to_end.cpp $<TARGET_OBJECTS:tutrace_alloc_tracker>)
 target_link_libraries(tutrace-bench-e2e PRIVATE tutrace_synthetic tutrace_warnings)
 target_compile_definitions(tutrace-bench-e2e PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Quality and speed evaluation against frame-by-frame tracers (issue 3): libpotrace
+# in-process (Debian libpotrace-dev, no pkg-config file), VTracer through Node
+# (bench/vtracer/trace_polygons.mjs). The library is also linked by the tests.
+find_path(POTRACE_INCLUDE_DIR potracelib.h REQUIRED)
+find_library(POTRACE_LIBRARY potrace REQUIRED)
+add_library(tutrace_baselines STATIC baselines/paths.cpp baselines/potrace_baseline.cpp baselines/process.cpp
+  baselines/vtracer_baseline.cpp compare_table.cpp)
+target_include_directories(tutrace_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tutrace_baselines SYSTEM PRIVATE ${POTRACE_INCLUDE_DIR})
+target_link_libraries(tutrace_baselines PUBLIC tutrace_core
+  PRIVATE ${POTRACE_LIBRARY} tutrace_stb nlohmann_json::nlohmann_json tutrace_warnings)
+
+add_executable(tutrace-bench-compare compare.cpp)
+target_link_libraries(tutrace-bench-compare PRIVATE tutrace_baselines tutrace_synthetic CLI11::CLI11 tutrace_warnings)
+target_compile_definitions(tutrace-bench-compare PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TUTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}" TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
+add_dependencies(tutrace-bench-compare tutrace)

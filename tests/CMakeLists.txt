@@ -21,3 +21,5 @@ target_include_directories(tutrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RLOTTIE REQUIRED IMPORTED_TARGET rlottie)
 target_link_libraries(tutrace_tests PRIVATE PkgConfig::RLOTTIE)
+# The evaluation instrument (bench/): Potrace baseline, VTracer SVG reader, table generator.
+target_link_libraries(tutrace_tests PRIVATE tutrace_baselines)

@@ -1,0 +1,316 @@
+// tutrace-bench-compare: Tutrace against frame-by-frame Potrace and VTracer on every
+// real sequence (../shared/data/real) and the bundled sample, on the same decoded and
+// cleaned masks; prints a markdown report (table, versions and options, the per-sequence
+// fidelity-vs-simplicity sweep with its SVG plot, timing rows). See --help.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "baselines/process.h"
+#include "compare_table.h"
+#include "synthetic_shots.h"
+
+namespace {
+
+using namespace tutrace;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string fmt(const char* format, double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+// A PBM (P4) of one mask, the input the potrace CLI reads without conversion.
+void writePbm(const BitMask& mask, const fs::path& path) {
+  std::ofstream out(path, std::ios::binary);
+  out << "P4\n" << mask.width() << ' ' << mask.height() << '\n';
+  std::vector<unsigned char> row(static_cast<std::size_t>((mask.width() + 7) / 8));
+  for (int y = 0; y < mask.height(); ++y) {
+    std::fill(row.begin(), row.end(), 0);
+    for (int x = 0; x < mask.width(); ++x)
+      if (mask.get(x, y)) row[static_cast<std::size_t>(x / 8)] |= static_cast<unsigned char>(0x80 >> (x % 8));
+    out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size()));
+  }
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+struct WallRow {
+  std::string name;
+  int frames = 0;
+  double tutrace_s = 0.0;
+  double potrace_s = 0.0;
+};
+
+// Wall time from files, min of `repeats`: the tutrace CLI on the whole shot, against the
+// potrace CLI once per frame on PBMs of the raw masks written beforehand (not timed).
+WallRow wallTimes(const std::string& name, const std::string& input, const MaskSequence& masks, int repeats,
+                  const fs::path& tmp) {
+  WallRow row{name, masks.frameCount()};
+  const fs::path pbm_dir = tmp / "pbm";
+  fs::create_directories(pbm_dir);
+  std::vector<std::string> pbms;
+  for (std::size_t i = 0; i < masks.raw.size(); ++i) {
+    pbms.push_back((pbm_dir / (std::to_string(i) + ".pbm")).string());
+    writePbm(masks.raw[i], pbms.back());
+  }
+  const std::string json = (tmp / "shape.json").string(), svg = (tmp / "frame.svg").string();
+  row.tutrace_s = row.potrace_s = std::numeric_limits<double>::max();
+  for (int r = 0; r < repeats; ++r) {
+    auto start = Clock::now();
+    if (baselines::runProcess({TUTRACE_CLI_PATH, "run", input, "-o", json, "-q"}, false).exit_code != 0)
+      throw std::runtime_error(std::string("tutrace CLI failed on ") + input);
+    row.tutrace_s = std::min(row.tutrace_s, secondsSince(start));
+    start = Clock::now();
+    for (const std::string& pbm : pbms)
+      if (baselines::runProcess({"potrace", "-a", "0", "-n", "--svg", "-o", svg, pbm}, false).exit_code != 0)
+        throw std::runtime_error("potrace CLI failed on " + pbm);
+    row.potrace_s = std::min(row.potrace_s, secondsSince(start));
+  }
+  fs::remove_all(tmp);
+  return row;
+}
+
+// Pruning-only re-runs on a generated 1920x1080 shot: every earlier stage cached.
+// (Not fastMover(50): in memory its last 3 frames are empty, which the generator does
+// not trim.)
+std::string pruningRerun(int repeats) {
+  auto masks = std::make_shared<MaskSequence>(synthetic::bendingBump(50, 1920, 1080));
+  const PipelineParams base = productDefaults(masks->width, masks->height);
+  Pipeline pipeline(masks);
+  const PipelineResult first = pipeline.run(base);
+  double full = 0.0;
+  for (double s : first.stage_seconds) full += s;
+  std::ostringstream out;
+  out << "Pruning-only re-run, generated shot synthetic::bendingBump(50, 1920, 1080) (" << masks->frameCount() << " frames "
+      << masks->width << "x" << masks->height << ", N = " << first.shape.vertexCount() << ", K = "
+      << first.shape.keyframeCount() << "; first full run " << fmt("%.3f", full) << " s), min of " << repeats
+      << " wall times of Pipeline::run:\n\n| change | stages re-run | min (ms) |\n|---|---|---|\n";
+  struct Case {
+    const char* label;
+    void (*apply)(PipelineParams&, int);
+  };
+  const Case cases[] = {
+      {"theta_kf x1.5 / back", [](PipelineParams& p, int i) { if (i % 2 == 0) p.temporal.theta_kf *= 1.5; }},
+      {"l_max +1 / back", [](PipelineParams& p, int i) { if (i % 2 == 0) p.spatial.l_max += 1; }},
+  };
+  for (const Case& c : cases) {
+    double best = std::numeric_limits<double>::max();
+    std::string rerun;
+    for (int i = 0; i < repeats; ++i) {
+      PipelineParams p = base;
+      c.apply(p, i);
+      const auto start = Clock::now();
+      const PipelineResult r = pipeline.run(p);
+      best = std::min(best, secondsSince(start));
+      rerun.clear();
+      for (int s = 0; s < kStageCount; ++s)
+        if (!r.stage_cached[s]) rerun += std::string(rerun.empty() ? "" : ", ") + stageName(static_cast<Stage>(s));
+    }
+    out << "| " << c.label << " | " << rerun << " | " << fmt("%.1f", best * 1e3) << " |\n";
+  }
+  return out.str();
+}
+
+std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Tutrace against frame-by-frame Potrace and VTracer: markdown table, plots, timing rows"};
+  std::string data = (fs::path(TUTRACE_SOURCE_DIR) / ".." / "shared" / "data" / "real").lexically_normal().string();
+  std::string sample = (fs::path(TUTRACE_SOURCE_DIR) / "assets" / "sample").string();
+  std::string plots = (fs::path(TUTRACE_BINARY_DIR) / "bench-plots").string();
+  std::string cache = (fs::path(TUTRACE_BINARY_DIR) / "vtracer-node").string();
+  std::string only, out_file;
+  bool no_vtracer = false, no_sweep = false, no_timing = false;
+  int repeats = 3;
+  app.add_option("--data", data, "Folder of real sequences, one sub-folder each")->capture_default_str();
+  app.add_option("--sample", sample, "The bundled sample (\"\" to leave it out)")->capture_default_str();
+  app.add_option("--only", only, "Comma-separated sequence names to run (e.g. blackswan,sample); default all");
+  app.add_option("-o,--out", out_file, "Also write the whole report (markdown) to this file");
+  app.add_option("--plots", plots, "Folder for the per-sequence SVG plots")->capture_default_str();
+  app.add_option("--vtracer-cache", cache, "Where the npm package is installed on demand")->capture_default_str();
+  app.add_option("--repeats", repeats, "Wall-time rows: min of this many runs")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_flag("--no-vtracer", no_vtracer, "Skip VTracer");
+  app.add_flag("--no-sweep", no_sweep, "Skip the fidelity-vs-simplicity sweep and plots");
+  app.add_flag("--no-timing", no_timing, "Skip the wall-time and pruning re-run rows");
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<std::pair<std::string, std::string>> inputs;  // (name, folder)
+  if (fs::is_directory(data))
+    for (const auto& entry : fs::directory_iterator(data))
+      if (entry.is_directory()) inputs.emplace_back(entry.path().filename().string(), entry.path().string());
+  std::sort(inputs.begin(), inputs.end());
+  if (!sample.empty()) inputs.emplace_back("sample", sample);
+  if (!only.empty()) {
+    std::vector<std::string> wanted;
+    std::stringstream list(only);
+    for (std::string n; std::getline(list, n, ',');) wanted.push_back(n);
+    for (const std::string& n : wanted)
+      if (std::none_of(inputs.begin(), inputs.end(), [&](const auto& in) { return in.first == n; })) {
+        std::cerr << "tutrace-bench-compare: no sequence named " << n << "\n";
+        return 2;
+      }
+    std::erase_if(inputs, [&](const auto& in) { return std::find(wanted.begin(), wanted.end(), in.first) == wanted.end(); });
+  }
+  if (inputs.empty()) {
+    std::cerr << "tutrace-bench-compare: no sequence found (--data " << data << ")\n";
+    return 2;
+  }
+
+  bench::CompareOptions options;
+  options.run_vtracer = !no_vtracer;
+  const fs::path tmp = fs::temp_directory_path() / ("tutrace_compare_" + std::to_string(::getpid()));
+  options.vtracer = {(fs::path(TUTRACE_SOURCE_DIR) / "bench" / "vtracer" / "trace_polygons.mjs").string(), cache,
+                     (tmp / "vtracer").string()};
+  if (!no_sweep) {
+    options.sweep_theta_kf = {0.75, 1.0, 1.5, 2.0, 3.0, 4.0};
+    options.sweep_l_max = {3, 5, 8};
+  }
+
+  std::vector<bench::SequenceResult> results;
+  std::vector<std::vector<bench::SweepPoint>> sweeps;
+  std::vector<std::shared_ptr<const MaskSequence>> loaded;
+  for (const auto& [name, folder] : inputs) {
+    std::cerr << "tutrace-bench-compare: " << name << "\n";
+    auto masks = std::make_shared<const MaskSequence>(loadMaskSequence(folder, {}));
+    bench::Evaluation eval = bench::evaluateSequence(name, masks, options);
+    results.push_back(eval.result);
+    sweeps.push_back(std::move(eval.sweep));
+    loaded.push_back(masks);
+  }
+
+  std::ostringstream report;
+  report << "### Quality: every method on the same cleaned masks\n\n" << bench::markdownTable(results) << "\n";
+  const PipelineParams shown = productDefaults(results.front().width, results.front().height);
+  report << "- Tutrace (product defaults): `productDefaults(w, h)` of this build (at " << results.front().width << "x"
+         << results.front().height << ": d_max " << fmt("%.3g", shown.contour.d_max) << ", err_max "
+         << fmt("%.3g", shown.contour.err_max) << ", n_iter " << shown.match.n_iter << ", l_max " << shown.spatial.l_max
+         << ", w_base " << fmt("%.3g", shown.spatial.w_base) << ", theta_kf " << fmt("%.3g", shown.temporal.theta_kf)
+         << ", vertex re-placement " << (shown.refit.enabled ? "on" : "off") << "); Tutrace (paper defaults): `paperDefaults()`.\n"
+         << "- Potrace: " << baselines::potraceVersion() << " (libpotrace, in-process), " << baselines::potraceOptionsText()
+         << "; vertices = corner points (one per polygon-mode segment); all paths filled even-odd.\n";
+  std::string vt_info;
+  for (const auto& r : results)
+    if (!r.vtracer_info.empty()) vt_info = r.vtracer_info;
+  report << "- VTracer: " << (vt_info.empty() ? std::string("not run") : vt_info)
+         << " (filterSpeckle is an area in px in this package), frames passed as 8-bit PNGs (foreground black); "
+            "all subpaths filled even-odd.\n"
+         << "- Errors: mean |mask - raster| over all pixels and frames x 1e4, raster = core `rasterizePolygon` (even-odd, "
+            "pixel centres); \"cleaned\" = one 8-connected component, holes filled (what Tutrace represents); cleaning floor = "
+            "raw vs cleaned. Control points: Tutrace N x K, baselines the sum of vertices over frames. Dense err: the dense "
+            "contours (stage 1) at the same d_max / err_max.\n"
+         << "- Time: Tutrace = sum of stage_seconds (per-frame stages on 2 threads); Potrace = libpotrace over all frames "
+            "(bitmap conversion included, 1 thread); VTracer = time inside to_svg (the Node process took longer: start-up, "
+            "PNG decode).\n"
+         << "- Win: product error vs cleaned < VTracer's, and N x K < both baselines' control points.\n\n";
+  int wins = 0, judged = 0;
+  for (const auto& r : results)
+    if (r.name != "sample" && r.win()) {
+      ++judged;
+      wins += *r.win() ? 1 : 0;
+    }
+  report << "Wins with the product defaults on the real sequences: " << wins << " of " << judged << ".\n\n";
+
+  if (!no_sweep) {
+    fs::create_directories(plots);
+    report << "### Fidelity vs simplicity (theta_kf 0.75, 1, 1.5, 2, 3, 4 px x l_max 3, 5, 8 around the product defaults; "
+              "only pruning re-runs)\n\n"
+           << "| sequence | plot | best point (theta_kf, l_max) | control points | err cleaned x1e4 | beats VTracer with fewer "
+              "points than both | miss factor |\n|---|---|---|---|---|---|---|\n";
+    int sweep_wins = 0, sweep_judged = 0;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const fs::path plot = fs::path(plots) / (results[i].name + ".svg");
+      std::ofstream(plot) << bench::plotSvg(results[i], sweeps[i]);
+      // The plotted figures, for reading them exactly.
+      std::ofstream csv(fs::path(plots) / (results[i].name + ".csv"));
+      csv << "series,theta_kf,l_max,control_points,error_cleaned_e4\n";
+      for (const bench::SweepPoint& p : sweeps[i])
+        csv << (p.product_default ? "tutrace_product" : "tutrace_sweep") << ',' << p.theta_kf << ',' << p.l_max << ','
+            << p.control_points << ',' << p.error_cleaned_e4 << '\n';
+      for (const bench::MethodResult* m : {&results[i].paper, &results[i].potrace, &results[i].vtracer})
+        if (m->ran) csv << '"' << m->method << "\",,," << m->control_points << ',' << m->error_cleaned_e4 << '\n';
+      const auto best = bench::bestPoint(results[i], sweeps[i]);
+      report << "| " << results[i].name << " | `" << plot.string() << "` (+ .csv) | ";
+      if (!best) {
+        report << "n/a (no baseline) | | | | |\n";
+        continue;
+      }
+      if (results[i].name != "sample") {
+        ++sweep_judged;
+        sweep_wins += best->wins ? 1 : 0;
+      }
+      report << fmt("%g", best->point.theta_kf) << ", " << best->point.l_max << (best->point.product_default ? " (product)" : "")
+             << " | " << best->point.control_points << " | " << fmt("%.2f", best->point.error_cleaned_e4) << " | "
+             << (best->wins ? "**yes**" : "no (closest)") << " | " << fmt("%.2f", best->miss_factor) << " |\n";
+    }
+    report << "\nmiss factor = max(error / VTracer error, control points / fewer baseline control points): below 1 wins.\n"
+           << "Wins with a setting per sequence (best sweep point) on the real sequences: " << sweep_wins << " of "
+           << sweep_judged << ".\n\n";
+  }
+
+  report << "### Timing\n\n(a) Algorithm time from decoded masks in memory:\n\n"
+         << "| sequence | frames | Tutrace stages (s) | Tutrace CPU (s) | libpotrace (s) | Tutrace / Potrace |\n|---|---|---|---|---|---|\n";
+  double sum_t = 0.0, sum_p = 0.0, sum_c = 0.0;
+  for (const auto& r : results) {
+    report << "| " << r.name << " | " << r.frames << " | " << fmt("%.3f", r.product.seconds) << " | "
+           << fmt("%.3f", r.product.cpu_seconds) << " | " << fmt("%.3f", r.potrace.seconds) << " | "
+           << fmt("%.2f", r.product.seconds / r.potrace.seconds) << "x |\n";
+    sum_t += r.product.seconds;
+    sum_p += r.potrace.seconds;
+    sum_c += r.product.cpu_seconds;
+  }
+  report << "| **all** | | " << fmt("%.3f", sum_t) << " | " << fmt("%.3f", sum_c) << " | " << fmt("%.3f", sum_p) << " | "
+         << fmt("%.2f", sum_t / sum_p) << "x |\n\n";
+
+  if (!no_timing) {
+    const bool have_potrace = baselines::programAvailable("potrace");
+    const std::string potrace_cli = have_potrace ? firstLine(baselines::runProcess({"potrace", "--version"}, true).out) : "";
+    report << "(b) Wall time from files, min of " << repeats << ": `" << TUTRACE_CLI_PATH
+           << " run SEQ -o tmp.json -q` on the whole shot against the potrace CLI (" << (have_potrace ? potrace_cli : "absent")
+           << ") run once per frame, `potrace -a 0 -n --svg -o tmp.svg FRAME.pbm`, on PBMs of the raw masks written "
+              "beforehand (not timed):\n\n";
+    if (!have_potrace) {
+      report << "potrace CLI not found in PATH (Debian: apt-get install potrace): row (b) skipped.\n\n";
+    } else {
+      report << "| sequence | frames | tutrace CLI (s) | potrace CLI x frames (s) | Tutrace / Potrace |\n|---|---|---|---|---|\n";
+      double st = 0.0, sp = 0.0;
+      for (std::size_t i = 0; i < inputs.size(); ++i) {
+        std::cerr << "tutrace-bench-compare: wall time " << inputs[i].first << "\n";
+        const WallRow row = wallTimes(inputs[i].first, inputs[i].second, *loaded[i], repeats, tmp / "wall");
+        report << "| " << row.name << " | " << row.frames << " | " << fmt("%.3f", row.tutrace_s) << " | "
+               << fmt("%.3f", row.potrace_s) << " | " << fmt("%.2f", row.tutrace_s / row.potrace_s) << "x |\n";
+        st += row.tutrace_s;
+        sp += row.potrace_s;
+      }
+      report << "| **all** | | " << fmt("%.3f", st) << " | " << fmt("%.3f", sp) << " | " << fmt("%.2f", st / sp) << "x |\n\n";
+    }
+    report << pruningRerun(5) << "\n";
+  }
+  fs::remove_all(tmp);
+
+  std::cout << report.str();
+  if (!out_file.empty()) {
+    std::ofstream out(out_file);
+    out << report.str();
+    if (!out) {
+      std::cerr << "tutrace-bench-compare: cannot write " << out_file << "\n";
+      return 4;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,95 @@
+// The evaluation behind tutrace-bench-compare: Tutrace (product and paper defaults) and
+// the frame-by-frame baselines (Potrace, VTracer) on the same decoded, cleaned masks,
+// every polygon rasterized by the core rasterizer; the markdown table, the
+// fidelity-vs-simplicity sweep and its SVG plot.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "baselines/potrace_baseline.h"
+#include "baselines/vtracer_baseline.h"
+#include "tutrace/mask_sequence.h"
+#include "tutrace/pipeline.h"
+
+namespace tutrace::bench {
+
+struct MethodResult {
+  std::string method;
+  bool ran = false;
+  std::string note;              // why it did not run
+  double error_cleaned_e4 = 0.0;  // mean |cleaned - raster| over all pixels and frames, x 1e4
+  double error_raw_e4 = 0.0;      // same against the raw (binarized, uncleaned) masks
+  double mean_vertices = 0.0;     // per frame (Tutrace: N)
+  long long control_points = 0;   // sum over frames (Tutrace: N x K)
+  double seconds = 0.0;           // algorithm time, masks in memory (see the table notes)
+  // Tutrace rows only.
+  bool is_tutrace = false;
+  int n = 0;
+  int k = 0;
+  double slide_px = 0.0;          // PipelineResult::mean_slide_px
+  double dense_e4 = 0.0;          // dense contours vs cleaned, at the same d_max / err_max
+  double cpu_seconds = 0.0;       // process CPU time of the run (its per-frame stages use 2 threads)
+};
+
+struct SequenceResult {
+  std::string name;
+  int frames = 0;
+  int width = 0;
+  int height = 0;
+  double cleaning_floor_e4 = 0.0;  // raw vs cleaned: what one component without holes costs
+  MethodResult product, paper, potrace, vtracer;
+  std::string vtracer_info;            // package and Node versions, to_svg options (when it ran)
+  double vtracer_wall_seconds = 0.0;   // the whole Node process, PNG decode and SVG writing included
+  // Product error below VTracer's and N x K below both baselines' totals; empty when
+  // VTracer did not run.
+  std::optional<bool> win() const;
+};
+
+struct SweepPoint {
+  double theta_kf = 0.0;
+  int l_max = 0;
+  long long control_points = 0;
+  double error_cleaned_e4 = 0.0;
+  bool product_default = false;  // the product defaults' own point
+};
+
+struct CompareOptions {
+  baselines::PotraceOptions potrace;
+  bool run_vtracer = true;
+  baselines::VtracerSetup vtracer;  // work_dir: a fresh temporary folder per sequence
+  // Fidelity-vs-simplicity grid around the product defaults (empty: no sweep).
+  std::vector<double> sweep_theta_kf;
+  std::vector<int> sweep_l_max;
+};
+
+struct Evaluation {
+  SequenceResult result;
+  std::vector<SweepPoint> sweep;
+};
+
+// Runs every method on `masks`. The sweep re-uses the product run's Pipeline cache, so
+// only the pruning stages re-run.
+Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const MaskSequence>& masks,
+                            const CompareOptions& options);
+
+// One row per sequence and method, then a notes line per sequence for a method that
+// did not run.
+std::string markdownTable(const std::vector<SequenceResult>& results);
+
+// The sweep point that wins (error below VTracer's, control points below both
+// baselines') with the lowest error; when none wins, the closest: the smallest
+// max(error / VTracer error, control points / fewer baseline control points).
+struct BestPoint {
+  SweepPoint point;
+  bool wins = false;
+  double miss_factor = 0.0;  // that max(...) (< 1 exactly when it wins)
+};
+std::optional<BestPoint> bestPoint(const SequenceResult& result, const std::vector<SweepPoint>& sweep);
+
+// Log-x (total control points) / linear-y (error x 1e4 vs cleaned) plot, standalone SVG.
+std::string plotSvg(const SequenceResult& result, const std::vector<SweepPoint>& sweep);
+
+}  // namespace tutrace::bench

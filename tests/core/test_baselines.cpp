@@ -1,0 +1,181 @@
+// The evaluation instrument of tutrace-bench-compare (bench/): the Potrace baseline,
+// the VTracer SVG reader (on output captured from the real vtracer-wasm 0.1.0 package,
+// so no Node is needed here), and the table, best-point and plot generators.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "baselines/potrace_baseline.h"
+#include "baselines/vtracer_baseline.h"
+#include "compare_table.h"
+#include "synthetic_shots.h"
+
+namespace tutrace {
+namespace {
+
+using baselines::PathSet;
+
+BitMask rectangle(int width, int height, int x0, int y0, int x1, int y1) {
+  BitMask m(width, height);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) m.set(x, y);
+  return m;
+}
+
+// The same polygon up to the starting vertex and orientation.
+bool sameCycle(Polygon a, Polygon b) {
+  if (a.size() != b.size()) return false;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t shift = 0; shift < a.size(); ++shift) {
+      bool equal = true;
+      for (std::size_t i = 0; i < a.size() && equal; ++i) equal = a[(i + shift) % a.size()] == b[i];
+      if (equal) return true;
+    }
+    std::reverse(a.begin(), a.end());
+  }
+  return false;
+}
+
+TEST(PotraceBaseline, TracesARectangleIntoItsFourCorners) {
+  const BitMask mask = rectangle(24, 16, 3, 2, 15, 9);
+  const PathSet paths = baselines::tracePotrace(mask);
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_EQ(paths[0].size(), 4u);
+  EXPECT_TRUE(sameCycle(paths[0], {{3, 2}, {15, 2}, {15, 9}, {3, 9}}));
+  EXPECT_EQ(baselines::evenOddDifference(paths, mask), 0);
+}
+
+TEST(PotraceBaseline, KeepsHolesAsEvenOddPathsAndDropsSpecksUpToTurdsize) {
+  BitMask mask = rectangle(32, 32, 2, 2, 22, 22);
+  for (int y = 8; y < 14; ++y)
+    for (int x = 8; x < 14; ++x) mask.set(x, y, false);
+  mask.set(28, 28);  // one pixel: below potrace's default turdsize 2
+  const PathSet paths = baselines::tracePotrace(mask);
+  ASSERT_EQ(paths.size(), 2u);
+  EXPECT_EQ(baselines::vertexCount(paths), 8);
+  EXPECT_EQ(baselines::evenOddDifference(paths, mask), 1);  // only the dropped speck
+}
+
+std::string readTestData(const std::string& name) {
+  std::ifstream in(std::string(TUTRACE_SOURCE_DIR) + "/tests/data/" + name);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// tests/data/vtracer_ring_and_l.svg: vtracer-wasm 0.1.0 (binary, polygon, filterSpeckle
+// 16) on a 24x16 frame holding a square ring, an L and a one-pixel speck.
+TEST(VtracerBaseline, ParsesTheRealPackagesPolygonSvg) {
+  const std::string svg = readTestData("vtracer_ring_and_l.svg");
+  ASSERT_FALSE(svg.empty());
+  const PathSet paths = baselines::parseVtracerSvg(svg);
+  ASSERT_EQ(paths.size(), 3u);
+  EXPECT_TRUE(sameCycle(paths[0], {{16, 2}, {19, 2}, {19, 11}, {23, 11}, {23, 14}, {16, 14}}));  // the L, translated
+  EXPECT_TRUE(sameCycle(paths[1], {{1, 1}, {13, 1}, {13, 13}, {1, 13}}));                        // ring, outside
+  EXPECT_TRUE(sameCycle(paths[2], {{4, 4}, {4, 10}, {10, 10}, {10, 4}}));                        // ring, hole
+
+  BitMask mask(24, 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 24; ++x) {
+      const bool ring = x >= 1 && x < 13 && y >= 1 && y < 13 && !(x >= 4 && x < 10 && y >= 4 && y < 10);
+      const bool l = (x >= 16 && x < 19 && y >= 2 && y < 14) || (x >= 16 && x < 23 && y >= 11 && y < 14);
+      mask.set(x, y, ring || l || (x == 22 && y == 1));
+    }
+  EXPECT_EQ(baselines::evenOddDifference(paths, mask), 1);  // the speck VTracer filtered
+}
+
+TEST(VtracerBaseline, ReadsRelativeAndAxisCommandsAndRefusesCurves) {
+  const PathSet paths = baselines::parseVtracerSvg(R"svg(<svg><path d="m1 1 h4 v3 l-4,0 z" transform="translate(2, 3)"/></svg>)svg");
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_TRUE(sameCycle(paths[0], {{3, 4}, {7, 4}, {7, 7}, {3, 7}}));
+  EXPECT_THROW(baselines::parseVtracerSvg(R"svg(<path d="M0,0 C1,1 2,2 3,3 Z"/>)svg"), std::runtime_error);
+  EXPECT_THROW(baselines::parseVtracerSvg(R"svg(<path d="M0,0 L1,0 L1,1 Z" transform="scale(2)"/>)svg"), std::runtime_error);
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
+int cells(const std::string& row) { return static_cast<int>(std::count(row.begin(), row.end(), '|')) - 1; }
+
+TEST(CompareTable, OneRowPerMethodOnATinyGeneratedShot) {
+  auto masks = std::make_shared<const MaskSequence>(synthetic::noseProfile(6, 160, 120));
+  bench::CompareOptions options;
+  options.run_vtracer = false;  // no Node needed: the VTracer row says why it is empty
+  options.sweep_theta_kf = {1.0, 2.0};
+  options.sweep_l_max = {5};
+  const bench::Evaluation eval = bench::evaluateSequence("tiny", masks, options);
+  const bench::SequenceResult& r = eval.result;
+
+  EXPECT_TRUE(r.product.ran && r.paper.ran && r.potrace.ran);
+  EXPECT_FALSE(r.vtracer.ran);
+  EXPECT_FALSE(r.win().has_value());
+  EXPECT_EQ(r.product.control_points, static_cast<long long>(r.product.n) * r.product.k);
+  EXPECT_GT(r.potrace.control_points, 0);
+  EXPECT_GE(r.product.error_raw_e4, 0.0);
+  ASSERT_EQ(eval.sweep.size(), 3u);  // 2 x 1 grid + the product point
+  EXPECT_TRUE(eval.sweep.back().product_default);
+
+  const std::vector<std::string> table = lines(bench::markdownTable({r}));
+  ASSERT_GE(table.size(), 6u);
+  EXPECT_NE(table[0].find("| sequence | frames | method | err cleaned x1e4 | err raw x1e4 | cleaning floor x1e4 |"),
+            std::string::npos);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(cells(table[static_cast<std::size_t>(i)]), 14) << table[static_cast<std::size_t>(i)];
+  const char* methods[] = {"Tutrace (product defaults)", "Tutrace (paper defaults)", "Potrace (polygon)", "VTracer (polygon)"};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(table[static_cast<std::size_t>(i + 2)].rfind("| tiny | 6 | " + std::string(methods[i]) + " |", 0), 0u)
+        << table[static_cast<std::size_t>(i + 2)];
+  }
+  EXPECT_NE(table[2].find("| n/a |"), std::string::npos);  // win undecided without VTracer
+  EXPECT_NE(bench::markdownTable({r}).find("tiny: VTracer not run"), std::string::npos);
+}
+
+bench::SequenceResult handMade(double tutrace_error, long long tutrace_points) {
+  bench::SequenceResult r;
+  r.name = "hand";
+  r.frames = 10;
+  r.product = {"Tutrace (product defaults)", true, "", tutrace_error, tutrace_error, 20, tutrace_points, 0.1, true, 20, 5};
+  r.paper = r.product;
+  r.potrace = {"Potrace (polygon)", true, "", 1.0, 1.0, 50, 500, 0.01};
+  r.vtracer = {"VTracer (polygon)", true, "", 5.0, 5.0, 60, 600, 0.02};
+  return r;
+}
+
+TEST(CompareTable, WinNeedsLowerErrorThanVtracerAndFewerPointsThanBoth) {
+  EXPECT_EQ(handMade(4.0, 400).win(), true);
+  EXPECT_EQ(handMade(6.0, 400).win(), false);  // error above VTracer's
+  EXPECT_EQ(handMade(4.0, 550).win(), false);  // more points than Potrace
+  EXPECT_NE(bench::markdownTable({handMade(4.0, 400)}).find("| **yes** |"), std::string::npos);
+}
+
+TEST(CompareTable, BestPointIsTheLowestWinningErrorElseTheClosest) {
+  const bench::SequenceResult r = handMade(4.0, 400);
+  const std::vector<bench::SweepPoint> winners = {{1, 5, 450, 2.0}, {2, 5, 300, 3.0}, {3, 5, 200, 6.0}};
+  const auto best = bench::bestPoint(r, winners);
+  ASSERT_TRUE(best);
+  EXPECT_TRUE(best->wins);
+  EXPECT_EQ(best->point.control_points, 450);
+  const std::vector<bench::SweepPoint> losers = {{1, 5, 1000, 2.0}, {2, 5, 600, 5.5}, {3, 5, 200, 9.0}};
+  const auto closest = bench::bestPoint(r, losers);
+  ASSERT_TRUE(closest);
+  EXPECT_FALSE(closest->wins);
+  EXPECT_EQ(closest->point.control_points, 600);  // misses by 1.2x, the others by 2x and 1.8x
+  EXPECT_DOUBLE_EQ(closest->miss_factor, 1.2);
+
+  const std::string svg = bench::plotSvg(r, winners);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 10, true);
+  std::size_t circles = 0;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  EXPECT_EQ(circles, winners.size() + 1);  // each sweep point, plus the one l_max legend mark
+}
+
+}  // namespace
+}  // namespace tutrace
