@@ -13,8 +13,10 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <unistd.h>
+#include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include "baselines/process.h"
 #include "compare_table.h"
@@ -127,6 +129,20 @@ std::string pruningRerun(int repeats) {
 
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
+// Paths under the source tree are printed relative to it (the report goes into the README).
+std::string displayPath(const fs::path& path) {
+  const fs::path rel = fs::weakly_canonical(path).lexically_relative(fs::weakly_canonical(TUTRACE_SOURCE_DIR));
+  return rel.empty() || *rel.begin() == ".." ? path.string() : rel.string();
+}
+
+// The 1-, 5- and 15-minute load averages: the 2 cores may be shared, which the timings show.
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  in >> a >> b >> c;
+  return in ? fmt("%.2f", a) + " " + fmt("%.2f", b) + " " + fmt("%.2f", c) : "unknown";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,6 +198,7 @@ int main(int argc, char** argv) {
     options.sweep_l_max = {3, 5, 8};
   }
 
+  const std::string load_before = loadAverage();
   std::vector<bench::SequenceResult> results;
   std::vector<std::vector<bench::SweepPoint>> sweeps;
   std::vector<std::shared_ptr<const MaskSequence>> loaded;
@@ -245,7 +262,7 @@ int main(int argc, char** argv) {
       for (const bench::MethodResult* m : {&results[i].paper, &results[i].potrace, &results[i].vtracer})
         if (m->ran) csv << '"' << m->method << "\",,," << m->control_points << ',' << m->error_cleaned_e4 << '\n';
       const auto best = bench::bestPoint(results[i], sweeps[i]);
-      report << "| " << results[i].name << " | `" << plot.string() << "` (+ .csv) | ";
+      report << "| " << results[i].name << " | `" << displayPath(plot) << "` (+ .csv) | ";
       if (!best) {
         report << "n/a (no baseline) | | | | |\n";
         continue;
@@ -263,7 +280,9 @@ int main(int argc, char** argv) {
            << sweep_judged << ".\n\n";
   }
 
-  report << "### Timing\n\n(a) Algorithm time from decoded masks in memory:\n\n"
+  report << "### Timing\n\nLoad average before the run " << load_before << ", after the quality and sweep runs "
+         << loadAverage() << " (" << std::thread::hardware_concurrency() << " cores).\n\n"
+         << "(a) Algorithm time from decoded masks in memory:\n\n"
          << "| sequence | frames | Tutrace stages (s) | Tutrace CPU (s) | libpotrace (s) | Tutrace / Potrace |\n|---|---|---|---|---|---|\n";
   double sum_t = 0.0, sum_p = 0.0, sum_c = 0.0;
   for (const auto& r : results) {
@@ -280,7 +299,7 @@ int main(int argc, char** argv) {
   if (!no_timing) {
     const bool have_potrace = baselines::programAvailable("potrace");
     const std::string potrace_cli = have_potrace ? firstLine(baselines::runProcess({"potrace", "--version"}, true).out) : "";
-    report << "(b) Wall time from files, min of " << repeats << ": `" << TUTRACE_CLI_PATH
+    report << "(b) Wall time from files, min of " << repeats << ": `" << displayPath(TUTRACE_CLI_PATH)
            << " run SEQ -o tmp.json -q` on the whole shot against the potrace CLI (" << (have_potrace ? potrace_cli : "absent")
            << ") run once per frame, `potrace -a 0 -n --svg -o tmp.svg FRAME.pbm`, on PBMs of the raw masks written "
               "beforehand (not timed):\n\n";
@@ -299,7 +318,7 @@ int main(int argc, char** argv) {
       }
       report << "| **all** | | " << fmt("%.3f", st) << " | " << fmt("%.3f", sp) << " | " << fmt("%.2f", st / sp) << "x |\n\n";
     }
-    report << pruningRerun(5) << "\n";
+    report << pruningRerun(5) << "\nLoad average at the end " << loadAverage() << ".\n";
   }
   fs::remove_all(tmp);
 
