@@ -132,6 +132,12 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         detail::parallelFor(frames, [&](int f) {
           if (sub.cancelled()) throw Cancelled{};
           (*contours)[f] = extractDenseContour(masks.cleaned[f], params.contour);
+          // loadMaskSequence trims or holds empty frames; a sequence built otherwise may not.
+          if ((*contours)[f].vertices.size() < 3)
+            throw Error(ErrorKind::BadInput,
+                        "frame " + std::to_string(masks.first_frame + f) + " has no foreground to trace" +
+                            (f < static_cast<int>(masks.paths.size()) ? " (" + masks.paths[f] + ")" : ""),
+                        f < static_cast<int>(masks.paths.size()) ? masks.paths[f] : "", masks.first_frame + f);
           counted.itemDone();
         });
         out.contours = std::move(contours);

@@ -86,6 +86,19 @@ TEST(Pipeline, ProgressIsMonotoneAndCancellationIsNotCached) {
   EXPECT_EQ(pipeline.runCount(Stage::Contour), contour_runs + 1);
 }
 
+TEST(Pipeline, AnEmptyFrameBuiltByHandIsBadInputNotACrash) {
+  auto masks = sample();
+  masks->cleaned[5] = BitMask(masks->width, masks->height);
+  try {
+    Pipeline(masks).run({});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(e.frame(), 5);
+    EXPECT_NE(std::string(e.what()).find("frame 5"), std::string::npos);
+  }
+}
+
 TEST(Pipeline, DeterministicAcrossRuns) {
   auto masks = sample();
   const AnimatedShape a = Pipeline(masks).run({}).shape;

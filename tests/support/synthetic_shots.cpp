@@ -161,7 +161,9 @@ MaskSequence crawlingWorm(int frames, int width, int height) {
 MaskSequence fastMover(int frames, int width, int height) {
   std::vector<BitMask> out;
   for (int f = 0; f < frames; ++f) {
-    const double cx = 200 + 40.0 * f, cy = height * 0.5 + 120 * std::sin(f / 6.0);
+    // Right at 40 px a frame, bouncing off the far side so the shape never leaves.
+    const double travel = std::max(1.0, width - 400.0), along = std::fmod(40.0 * f, 2 * travel);
+    const double cx = 200 + (along < travel ? along : 2 * travel - along), cy = height * 0.5 + 120 * std::sin(f / 6.0);
     const double angle = 3.0 * kPi / 180 * f, a = 170, b = 95;
     out.push_back(render(width, height, static_cast<int>(cx - a - 2), static_cast<int>(cy - a - 2),
                          static_cast<int>(cx + a + 2), static_cast<int>(cy + a + 2), [&](double x, double y) {
