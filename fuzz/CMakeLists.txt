@@ -1,7 +1,7 @@
 # libFuzzer targets (TUTRACE_FUZZ=ON, clang). Seed corpora: fuzz/corpus/<target>/.
 # scripts/fuzz.sh runs each for a fixed time; any crash, leak, sanitizer report or
 # timeout makes it fail.
-set(TUTRACE_FUZZ_TARGETS fuzz_mask_decode fuzz_sequence_names fuzz_shape_json fuzz_contour)
+set(TUTRACE_FUZZ_TARGETS fuzz_mask_decode fuzz_sequence_names fuzz_shape_json fuzz_project_file fuzz_contour)
 foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE tutrace_core tutrace_warnings)

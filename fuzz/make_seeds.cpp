@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tutrace/pipeline.h"
+#include "tutrace/project_file.h"
 #include "tutrace/shape_json.h"
 
 namespace {
@@ -105,6 +107,18 @@ void contourSeeds(const fs::path& dir) {
   put(dir / "pixel", std::string("\x00\x00\x10\x10\x01\x01", 6));
 }
 
+void projectSeeds(const fs::path& dir) {
+  fs::create_directories(dir);
+  tutrace::Project project;
+  project.input = "shots/a.%04d.png";
+  put(dir / "defaults.tutrace", tutrace::projectToJson(project));
+  project.params = tutrace::productDefaults(854, 480);
+  project.pins.push_back({3, 10, {120.5, 64.25}, {118.0, 63.0}, false});
+  project.added_keyframes = {4};
+  project.deleted_keyframes = {7};
+  put(dir / "pinned.tutrace", tutrace::projectToJson(project));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -117,5 +131,6 @@ int main(int argc, char** argv) {
   nameSeeds(root / "fuzz_sequence_names");
   jsonSeeds(root / "fuzz_shape_json");
   contourSeeds(root / "fuzz_contour");
+  projectSeeds(root / "fuzz_project_file");
   return 0;
 }
