@@ -20,8 +20,9 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   cell_ = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;
   // Keep the grid at most ~4096 cells a side whatever the spread.
   cell_ = std::max({cell_, (max_x - min_x_) / 4096.0, (max_y - min_y_) / 4096.0, 1e-6});
-  columns_ = cellX(max_x) + 1;
-  rows_ = cellY(max_y) + 1;
+  // Not cellX/cellY: they clamp to the grid, whose size is what is computed here.
+  columns_ = static_cast<std::int64_t>(std::floor((max_x - min_x_) / cell_)) + 1;
+  rows_ = static_cast<std::int64_t>(std::floor((max_y - min_y_) / cell_)) + 1;
   std::vector<int> count(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
   auto forCells = [&](int i, auto&& fn) {
     Vec2 a = polygon[i], b = polygon[(i + 1) % n];
