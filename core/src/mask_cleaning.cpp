@@ -1,35 +1,66 @@
-// Mask cleaning: 8-connected labelling (two-pass union-find), hole filling (iterative
-// 4-connected flood fill from the border) and the choice of one component per frame.
-// Everything is linear in the pixel count and uses explicit stacks, never recursion,
-// so a 16k x 16k frame cannot overflow the call stack.
+// Mask cleaning: 8-connected labelling, hole filling and the choice of one component
+// per frame. Both work on runs (maximal horizontal spans) rather than pixels: a blob
+// has a few runs per row, so union-find over runs of consecutive rows is linear in the
+// run count, and the bits are read a 64-bit word at a time. No recursion anywhere, so
+// a 16k x 16k frame cannot overflow the call stack.
 #include "tutrace/mask_cleaning.h"
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
-#include <numeric>
 
 namespace tutrace {
 namespace {
 
-// Unpacks a mask to one byte per pixel (0/1): the inner loops below then index a
-// plain array instead of shifting bits.
-std::vector<std::uint8_t> unpack(const BitMask& mask) {
-  const int w = mask.width(), h = mask.height();
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  const auto& words = mask.words();
-  const int wpr = mask.wordsPerRow();
+struct Run {
+  int y = 0;
+  int x0 = 0;  // first pixel
+  int x1 = 0;  // one past the last pixel
+};
+
+// Runs of pixels equal to `value` in each row, in raster order; row_start[y] indexes
+// the first run of row y (row_start has h + 1 entries).
+void extractRuns(const BitMask& mask, bool value, std::vector<Run>& runs, std::vector<int>& row_start) {
+  const int w = mask.width(), h = mask.height(), wpr = mask.wordsPerRow();
+  runs.clear();
+  row_start.assign(static_cast<std::size_t>(h) + 1, 0);
+  const std::uint64_t tail = (w & 63) ? (std::uint64_t{1} << (w & 63)) - 1 : ~std::uint64_t{0};
   for (int y = 0; y < h; ++y) {
-    const std::uint64_t* row = words.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(wpr);
-    std::uint8_t* dst = out.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-    for (int x = 0; x < w; ++x) dst[x] = static_cast<std::uint8_t>((row[x >> 6] >> (x & 63)) & 1u);
+    row_start[y] = static_cast<int>(runs.size());
+    const std::uint64_t* row = mask.words().data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(wpr);
+    int open = -1;  // start of the run in progress
+    for (int k = 0; k < wpr; ++k) {
+      std::uint64_t bits = value ? row[k] : ~row[k];
+      if (k == wpr - 1) bits &= tail;
+      const int base = k * 64;
+      const int width = std::min(64, w - base);
+      int x = 0;
+      while (x < width) {
+        const std::uint64_t rest = bits >> x;
+        if (open < 0) {
+          if (rest == 0) break;
+          x += std::countr_zero(rest);
+          open = base + x;
+        } else {
+          const std::uint64_t gaps = ~rest & (x == 0 ? ~std::uint64_t{0} : (~std::uint64_t{0} >> x));
+          if (gaps == 0) break;
+          x += std::countr_zero(gaps);
+          if (x >= width) break;
+          runs.push_back({y, open, base + x});
+          open = -1;
+        }
+      }
+    }
+    if (open >= 0) runs.push_back({y, open, w});
   }
-  return out;
+  row_start[h] = static_cast<int>(runs.size());
 }
 
 int findRoot(std::vector<int>& parent, int i) {
   int root = i;
   while (parent[static_cast<std::size_t>(root)] != root) root = parent[static_cast<std::size_t>(root)];
   while (parent[static_cast<std::size_t>(i)] != root) {  // path compression
-    int next = parent[static_cast<std::size_t>(i)];
+    const int next = parent[static_cast<std::size_t>(i)];
     parent[static_cast<std::size_t>(i)] = root;
     i = next;
   }
@@ -39,101 +70,76 @@ int findRoot(std::vector<int>& parent, int i) {
 void unite(std::vector<int>& parent, int a, int b) {
   a = findRoot(parent, a);
   b = findRoot(parent, b);
-  // The smaller provisional label stays root; provisional labels follow raster order.
+  // The smaller run index stays root: runs are in raster order.
   if (a < b) parent[static_cast<std::size_t>(b)] = a; else if (b < a) parent[static_cast<std::size_t>(a)] = b;
+}
+
+// Unions the runs of consecutive rows that touch: `reach` 1 joins diagonal neighbours
+// (8-connectivity), 0 only overlapping ones (4-connectivity).
+std::vector<int> connectRuns(const std::vector<Run>& runs, const std::vector<int>& row_start, int reach) {
+  std::vector<int> parent(runs.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  const int h = static_cast<int>(row_start.size()) - 1;
+  for (int y = 1; y < h; ++y) {
+    int a = row_start[y - 1];
+    const int a_end = row_start[y];
+    for (int b = row_start[y]; b < row_start[y + 1]; ++b) {
+      // Runs above that end before this one starts (within reach) never touch later ones.
+      while (a < a_end && runs[a].x1 + reach <= runs[b].x0) ++a;
+      for (int k = a; k < a_end && runs[k].x0 < runs[b].x1 + reach; ++k) unite(parent, k, b);
+    }
+  }
+  return parent;
 }
 
 }  // namespace
 
 ComponentLabels labelComponents8(const BitMask& mask) {
-  const int w = mask.width(), h = mask.height();
-  const std::vector<std::uint8_t> fg = unpack(mask);
+  const int w = mask.width();
+  std::vector<Run> runs;
+  std::vector<int> row_start;
+  extractRuns(mask, true, runs, row_start);
+  std::vector<int> parent = connectRuns(runs, row_start, 1);
   ComponentLabels result;
-  result.label.assign(fg.size(), -1);
-  std::vector<int> parent;
-  auto at = [w](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
-  // Pass 1: provisional labels from the already visited neighbours W, NW, N, NE.
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      if (!fg[at(x, y)]) continue;
-      int current = -1;
-      const int nx[4] = {x - 1, x - 1, x, x + 1};
-      const int ny[4] = {y, y - 1, y - 1, y - 1};
-      for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w) continue;
-        int l = result.label[at(nx[k], ny[k])];
-        if (l < 0) continue;
-        if (current < 0) current = l; else unite(parent, current, l);
-      }
-      if (current < 0) {
-        current = static_cast<int>(parent.size());
-        parent.push_back(current);
-      }
-      result.label[at(x, y)] = current;
-    }
-  }
-  // Pass 2: final ids in raster order of each component's first pixel.
-  std::vector<int> final_id(parent.size(), -1);
-  for (std::size_t i = 0; i < result.label.size(); ++i) {
-    int l = result.label[i];
-    if (l < 0) continue;
-    int root = findRoot(parent, l);
-    int& id = final_id[static_cast<std::size_t>(root)];
+  result.label.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(mask.height()), -1);
+  // Final ids in raster order of each component's first pixel: the first run of a
+  // component is its root, and roots are met in raster order.
+  std::vector<int> id_of_root(runs.size(), -1);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const int root = findRoot(parent, static_cast<int>(i));
+    int& id = id_of_root[static_cast<std::size_t>(root)];
     if (id < 0) {
       id = result.count();
       result.area.push_back(0);
     }
-    result.label[i] = id;
-    ++result.area[static_cast<std::size_t>(id)];
+    const Run& r = runs[i];
+    result.area[static_cast<std::size_t>(id)] += r.x1 - r.x0;
+    std::fill_n(result.label.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r.y) * static_cast<std::size_t>(w) + r.x0),
+                r.x1 - r.x0, id);
   }
   return result;
 }
 
 BitMask fillHoles(const BitMask& mask, int* r_hole_count) {
   const int w = mask.width(), h = mask.height();
-  // 0 = foreground, 1 = background not yet reached, 2 = background reached from outside.
-  std::vector<std::uint8_t> state = unpack(mask);
-  for (auto& s : state) s = s ? 0 : 1;
-  auto at = [w](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
-  struct Pixel { int x, y; };  // coordinates, not an index: no division in the hot loop
-  std::vector<Pixel> stack;
-  // 4-connected flood fill from (sx, sy) over pixels in state `from`, marking them `to`.
-  auto flood = [&](int sx, int sy, std::uint8_t from, std::uint8_t to) {
-    state[at(sx, sy)] = to;
-    stack.push_back({sx, sy});
-    while (!stack.empty()) {
-      const Pixel p = stack.back();
-      stack.pop_back();
-      const Pixel next[4] = {{p.x - 1, p.y}, {p.x + 1, p.y}, {p.x, p.y - 1}, {p.x, p.y + 1}};
-      for (const Pixel& q : next) {
-        if (q.x < 0 || q.y < 0 || q.x >= w || q.y >= h) continue;
-        std::uint8_t& s = state[at(q.x, q.y)];
-        if (s != from) continue;
-        s = to;
-        stack.push_back(q);
-      }
-    }
-  };
-  for (int x = 0; x < w; ++x) {
-    if (state[at(x, 0)] == 1) flood(x, 0, 1, 2);
-    if (h > 1 && state[at(x, h - 1)] == 1) flood(x, h - 1, 1, 2);
+  std::vector<Run> runs;
+  std::vector<int> row_start;
+  extractRuns(mask, false, runs, row_start);
+  std::vector<int> parent = connectRuns(runs, row_start, 0);
+  // Background reaching the border is outside; every other 4-connected piece is a hole.
+  std::vector<char> outside(runs.size(), 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    if (r.y == 0 || r.y == h - 1 || r.x0 == 0 || r.x1 == w) outside[static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)))] = 1;
   }
-  for (int y = 0; y < h; ++y) {
-    if (state[at(0, y)] == 1) flood(0, y, 1, 2);
-    if (w > 1 && state[at(w - 1, y)] == 1) flood(w - 1, y, 1, 2);
-  }
-  // What is still 1 is enclosed: count its 4-connected components and fill them.
   BitMask out = mask;
+  std::vector<char> counted(runs.size(), 0);
   int holes = 0;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      std::size_t i = at(x, y);
-      if (state[i] == 1) {
-        ++holes;
-        flood(x, y, 1, 3);
-      }
-      if (state[i] == 3) out.set(x, y);
-    }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto root = static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)));
+    if (outside[root]) continue;
+    if (!counted[root]) { counted[root] = 1; ++holes; }
+    for (int x = runs[i].x0; x < runs[i].x1; ++x) out.set(x, runs[i].y);
   }
   if (r_hole_count) *r_hole_count = holes;
   return out;
