@@ -1,4 +1,5 @@
-// Running the `tutrace` executable from a test: exit code, signal, combined output.
+// Running programs from a test (the `tutrace` executable, python3, blender, chromium):
+// exit code, whether a signal killed it, and the combined output.
 #pragma once
 
 #include <sys/wait.h>
@@ -8,11 +9,12 @@
 
 namespace tutrace::testing {
 
-struct CliResult {
+struct CommandResult {
   int exit_code = -1;
   bool signalled = false;  // killed by a signal: never acceptable
   std::string output;      // stdout and stderr
 };
+using CliResult = CommandResult;
 
 inline std::string shellQuote(const std::string& s) {
   std::string q = "'";
@@ -20,11 +22,10 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-// `args` is shell text: quote paths with shellQuote.
-inline CliResult runCli(const std::string& args) {
-  CliResult r;
-  const std::string command = shellQuote(TUTRACE_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
+// `command` is shell text: quote paths with shellQuote.
+inline CommandResult runCommand(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return r;
   char buffer[4096];
   while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
@@ -35,5 +36,8 @@ inline CliResult runCli(const std::string& args) {
   if (r.exit_code >= 128) r.signalled = true;
   return r;
 }
+
+// The tutrace CLI with `args` (shell text).
+inline CliResult runCli(const std::string& args) { return runCommand(shellQuote(TUTRACE_CLI_PATH) + " " + args); }
 
 }  // namespace tutrace::testing

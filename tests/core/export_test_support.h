@@ -5,8 +5,6 @@
 
 #include <cmath>
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_test_support.h"
 #include "mask_test_support.h"
 #include "tutrace/animated_shape.h"
 #include "tutrace/bitmask.h"
@@ -22,28 +21,6 @@
 #include "tutrace/shape_json.h"
 
 namespace tutrace::testing {
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-inline std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-inline CommandResult runCommand(const std::string& command) {
-  CommandResult r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 // A reader the test needs; missing means the test fails (scripts/deps.sh installs it).
 inline bool haveProgram(const std::string& name) {

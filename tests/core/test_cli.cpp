@@ -1,11 +1,10 @@
 // The `tutrace` executable end to end: exit codes and messages for good and bad input.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
 
+#include "cli_test_support.h"
 #include "mask_test_support.h"
 #include "tutrace/shape_json.h"
 
@@ -16,30 +15,10 @@ using testing::Image;
 using testing::TempDir;
 using testing::writePng;
 
-struct CliResult {
-  int exit_code = -1;
-  bool signalled = false;
-  std::string output;  // stdout and stderr
-};
+using testing::CliResult;
+using testing::runCli;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliResult runCli(const std::string& args) {
-  CliResult r;
-  const std::string command = quote(TUTRACE_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.signalled = WIFSIGNALED(status);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+std::string quote(const std::string& s) { return testing::shellQuote(s); }
 
 // Frames of a square moving right; `size` 64 x 48 unless changed.
 void writeSequence(const TempDir& dir, int frames, int first_number = 0) {
