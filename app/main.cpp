@@ -40,8 +40,7 @@ struct WindowOptions {
 };
 
 void onDrop(GLFWwindow*, int count, const char** paths) {
-  std::vector<std::string> list(paths, paths + count);
-  if (g_editor) g_editor->onDrop(list);
+  if (g_editor) g_editor->onDrop(count, paths);
 }
 
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }

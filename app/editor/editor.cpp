@@ -35,6 +35,11 @@ std::string stateDirectory(const EditorConfig& config) {
 
 bool keyPressed(int key) { return ImGui::IsKeyPressed(key, true); }
 
+ImVec2 itemCenter() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+}
+
 }  // namespace
 
 Editor::Editor(EditorConfig config) : config_(std::move(config)), worker_(std::make_unique<PipelineWorker>()) {
@@ -155,6 +160,11 @@ void Editor::setPlate(const std::string& input) {
   } catch (const Error& e) {
     notify(std::string("Plate: ") + e.what(), true);
   }
+}
+
+void Editor::onDrop(int count, const char** paths) {
+  if (count <= 0 || !paths) return;
+  onDrop(std::vector<std::string>(paths, paths + count));
 }
 
 void Editor::onDrop(const std::vector<std::string>& paths) {
@@ -322,28 +332,30 @@ bool Editor::animating() const {
 
 void Editor::uploadFrame() {
   if (!graphics_ready_ || !snapshot_) return;
-  const AnimatedShape& s = shape();
-  if (uploaded_frame_ == frame_ && uploaded_version_ == live_version_) return;
   const MaskSequence& masks = *snapshot_->masks;
-  const int index = frame_ - masks.first_frame;
-  const int w = masks.width, h = masks.height;
-  const BitMask raster = rasterizePolygon(s.evaluate(frame_), w, h);
-  std::vector<std::uint8_t> layers(static_cast<std::size_t>(w) * h * 4, 0);
-  const BitMask& raw = masks.raw[index];
-  const BitMask& cleaned = masks.cleaned[index];
-  for (int y = 0; y < h; ++y) {
-    std::uint8_t* row = layers.data() + static_cast<std::size_t>(y) * w * 4;
-    for (int x = 0; x < w; ++x) {
-      row[4 * x + 0] = raw.get(x, y) ? 255 : 0;
-      row[4 * x + 1] = cleaned.get(x, y) ? 255 : 0;
-      row[4 * x + 2] = raster.get(x, y) ? 255 : 0;
-      row[4 * x + 3] = 255;
+  if (uploaded_frame_ != frame_ || uploaded_version_ != live_version_) {
+    const AnimatedShape& s = shape();
+    const int index = frame_ - masks.first_frame;
+    const int w = masks.width, h = masks.height;
+    const BitMask raster = rasterizePolygon(s.evaluate(frame_), w, h);
+    std::vector<std::uint8_t> layers(static_cast<std::size_t>(w) * h * 4, 0);
+    const BitMask& raw = masks.raw[index];
+    const BitMask& cleaned = masks.cleaned[index];
+    for (int y = 0; y < h; ++y) {
+      std::uint8_t* row = layers.data() + static_cast<std::size_t>(y) * w * 4;
+      for (int x = 0; x < w; ++x) {
+        row[4 * x + 0] = raw.get(x, y) ? 255 : 0;
+        row[4 * x + 1] = cleaned.get(x, y) ? 255 : 0;
+        row[4 * x + 2] = raster.get(x, y) ? 255 : 0;
+        row[4 * x + 3] = 255;
+      }
     }
+    renderer_.uploadLayers(w, h, layers);
+    uploaded_frame_ = frame_;
+    uploaded_version_ = live_version_;
   }
-  renderer_.uploadLayers(w, h, layers);
-  uploaded_frame_ = frame_;
-  uploaded_version_ = live_version_;
-  // Plate: the file with the same frame number, decoded on demand.
+  // Plate: the file with the same frame number, decoded on demand (also right after
+  // File > Load Plate, when the mask layers themselves did not change).
   const long long number = masks.source_first_frame + frame_ - plate_first_number_;
   if (!plate_paths_.empty() && plate_uploaded_frame_ != frame_ && number >= 0 &&
       number < static_cast<long long>(plate_paths_.size()) && !plate_paths_[number].empty()) {
@@ -630,12 +642,15 @@ void Editor::drawStatusBar(float y, float height) {
 }
 
 void Editor::drawModals() {
+  recover_button_ = discard_button_ = ImVec2(-1, -1);
   if (recovery_path_) ImGui::OpenPopup("Recover unsaved edits?");
   if (ImGui::BeginPopupModal("Recover unsaved edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("An autosave newer than this document exists:");
     ImGui::TextColored(theme::kTextDim, "%s", recovery_path_ ? recovery_path_->c_str() : "");
     ImGui::Spacing();
-    if (ImGui::Button("Recover", ImVec2(120, 0))) {
+    const bool recover = ImGui::Button("Recover", ImVec2(120, 0));
+    recover_button_ = itemCenter();
+    if (recover) {
       try {
         Project p = loadProject(*recovery_path_);
         const std::string keep_path = project_path_;
@@ -652,7 +667,9 @@ void Editor::drawModals() {
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(120, 0))) {
+    const bool discard = ImGui::Button("Discard", ImVec2(120, 0));
+    discard_button_ = itemCenter();
+    if (discard) {
       std::error_code ec;
       fs::remove(*recovery_path_, ec);
       recovery_path_.reset();

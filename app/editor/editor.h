@@ -44,6 +44,8 @@ class Editor {
   bool exportShape(const std::string& path, int exporter);
   void setPlate(const std::string& input);
   void onDrop(const std::vector<std::string>& paths);
+  // The GLFW drop callback's arguments as they come (main.cpp forwards them here).
+  void onDrop(int count, const char** paths);
 
   void draw();  // one UI frame
   void quit();  // autosave, then quitRequested() turns true
@@ -92,6 +94,13 @@ class Editor {
   int sideTab() const { return side_tab_; }
   void setSideTab(int tab) { side_tab_ = tab; }
   FileBrowser& browser() { return browser_; }
+  // Where the autosave of this document goes (beside the project, or under the state directory).
+  std::string autosavePath() const;
+  // The autosave offered for recovery (the modal is open while this is set).
+  const std::optional<std::string>& recoveryOffered() const { return recovery_path_; }
+  // Screen centres of the recovery modal's buttons in the last frame (for tests), or (-1, -1).
+  ImVec2 recoverButton() const { return recover_button_; }
+  ImVec2 discardButton() const { return discard_button_; }
 
   // Pins: add or move the pin of control point `point` on the current frame.
   void pinPoint(int point, Vec2 position);
@@ -112,7 +121,6 @@ class Editor {
   void drawModals();
   void drawProgressOverlay();
   void autosave(bool force);
-  std::string autosavePath() const;
   void offerRecovery();
   void addRecent(const std::string& path);
   void loadRecent();
@@ -161,6 +169,7 @@ class Editor {
   bool dirty_ = false;             // edits since the last save
   double since_autosave_ = 0.0;
   std::optional<std::string> recovery_path_;  // an autosave to offer
+  ImVec2 recover_button_{-1, -1}, discard_button_{-1, -1};
   bool quit_requested_ = false;
   bool show_about_ = false;
   int side_tab_ = 0;

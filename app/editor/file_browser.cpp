@@ -118,13 +118,16 @@ void FileBrowser::draw(Editor& editor) {
   const bool saving = mode == Mode::SaveProject || mode == Mode::Export;
   const float footer = ImGui::GetFrameHeightWithSpacing() * (saving ? 3.2f : 2.2f) + 44;
   if (ImGui::BeginChild("entries", ImVec2(0, -footer), true)) {
-    for (const Entry& e : entries) {
+    for (Entry& e : entries) {
       const fs::path full = fs::path(directory) / e.name;
       char label[600];
       if (e.is_dir && e.images > 0) std::snprintf(label, sizeof label, "[seq]  %s   (%d images)", e.name.c_str(), e.images);
       else if (e.is_dir) std::snprintf(label, sizeof label, "[dir]  %s", e.name.c_str());
       else std::snprintf(label, sizeof label, "       %s", e.name.c_str());
-      if (ImGui::Selectable(label, selected == full.string(), ImGuiSelectableFlags_AllowDoubleClick)) {
+      const bool clicked = ImGui::Selectable(label, selected == full.string(), ImGuiSelectableFlags_AllowDoubleClick);
+      e.center = ImVec2((ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) * 0.5f,
+                        (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) * 0.5f);
+      if (clicked) {
         selected = full.string();
         if (e.is_dir && e.images > 0) describe(selected);
         else info.clear();
@@ -156,7 +159,10 @@ void FileBrowser::draw(Editor& editor) {
   if (!error.empty()) ImGui::TextColored(theme::kError, "%s", error.c_str());
   const char* action = saving ? "Save" : "Open";
   bool done = false;
-  if (ImGui::Button(action, ImVec2(110, 0))) {
+  const bool act = ImGui::Button(action, ImVec2(110, 0));
+  action_center = ImVec2((ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) * 0.5f,
+                         (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) * 0.5f);
+  if (act) {
     const std::string target = saving ? (fs::path(directory) / file_name).string() : (selected.empty() ? directory : selected);
     switch (mode) {
       case Mode::OpenSequence: editor.openSequence(target); done = true; break;

@@ -97,9 +97,11 @@ struct FileBrowser {
   std::string selected;    // entry chosen in the list
   std::string info;        // what the selected entry is (sequence pattern, range, size)
   std::string error;
-  struct Entry { std::string name; bool is_dir = false; int images = 0; };
+  // center: where the last draw put the entry on screen (for tests), or (-1, -1).
+  struct Entry { std::string name; bool is_dir = false; int images = 0; ImVec2 center{-1, -1}; };
   std::vector<Entry> entries;
   std::string listed_directory;
+  ImVec2 action_center{-1, -1};  // the Open / Save button of the last draw (for tests)
 
   void open(Mode m, const std::string& start_directory, const std::string& name = {});
   void draw(Editor& editor);

@@ -43,10 +43,10 @@ bool OffscreenHost::create(int width, int height, EditorConfig config, std::stri
   return editor_->initGraphics(error);
 }
 
-double OffscreenHost::frame() {
+double OffscreenHost::frame(double delta_seconds) {
   const auto start = std::chrono::steady_clock::now();
   ImGuiIO& io = ImGui::GetIO();
-  io.DeltaTime = 1.0f / 60.0f;
+  io.DeltaTime = static_cast<float>(delta_seconds);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   editor_->draw();

@@ -25,9 +25,11 @@ class OffscreenHost {
   bool create(int width, int height, EditorConfig config, std::string* error);
   Editor& editor() { return *editor_; }
 
-  // One UI frame: NewFrame (DeltaTime 1/60 s), editor draw, render. Returns the
+  // One UI frame: NewFrame (DeltaTime `delta_seconds`), editor draw, render. Returns the
   // wall time of the frame in seconds (reported by benches, never asserted).
-  double frame();
+  // `delta_seconds` is the frame's io.DeltaTime, the editor's clock (playback,
+  // autosave timer): tests pass 30 s to fire the autosave without waiting.
+  double frame(double delta_seconds = 1.0 / 60.0);
   // Of the last frame: seconds spent building the UI (editor draw + ImGui::Render,
   // including texture uploads), without the GL rasterisation that follows.
   double lastUiSeconds() const { return last_ui_seconds_; }

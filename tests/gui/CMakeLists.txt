@@ -2,7 +2,7 @@
 # offscreen with OSMesa (llvmpipe), so they run in ctest with no display.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(tutrace_gui_tests test_screenshots.cpp test_interaction.cpp test_worker.cpp test_project_file.cpp
+add_executable(tutrace_gui_tests test_screenshots.cpp test_interaction.cpp test_worker.cpp test_project_file.cpp test_files.cpp
   gui_test_support.cpp)
 target_link_libraries(tutrace_gui_tests PRIVATE tutrace_editor tutrace_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(tutrace_gui_tests PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

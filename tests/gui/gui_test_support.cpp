@@ -53,11 +53,19 @@ Comparison compareImages(const Image& actual, const Image& expected, int toleran
   return c;
 }
 
-EditorFixture::EditorFixture(int width, int height) {
-  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+namespace {
+app::EditorConfig screenshotConfig() {
   app::EditorConfig config;
   config.screenshot_mode = true;
-  ok_ = host_.create(width, height, config, &error_);
+  return config;
+}
+}  // namespace
+
+EditorFixture::EditorFixture(int width, int height) : EditorFixture(width, height, screenshotConfig()) {}
+
+EditorFixture::EditorFixture(int width, int height, app::EditorConfig config) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+  ok_ = host_.create(width, height, std::move(config), &error_);
 }
 
 bool EditorFixture::open(const std::string& input) {
@@ -91,6 +99,19 @@ void EditorFixture::key(int key_index, bool ctrl, bool shift) {
   io.KeysDown[key_index] = false;
   host_.frame();
   io.KeyCtrl = io.KeyShift = false;
+}
+
+void EditorFixture::click(ImVec2 at) {
+  mouseTo(at.x, at.y, false);
+  mouseTo(at.x, at.y, true);
+  mouseTo(at.x, at.y, false);
+}
+
+std::string freshDirectory(const std::string& name) {
+  const std::string path = artifactPath(name);
+  std::filesystem::remove_all(path);
+  std::filesystem::create_directories(path);
+  return path;
 }
 
 std::string sourcePath(const std::string& relative) { return std::string(TUTRACE_SOURCE_DIR) + "/" + relative; }

@@ -32,6 +32,9 @@ Comparison compareImages(const Image& actual, const Image& expected, int toleran
 class EditorFixture {
  public:
   EditorFixture(int width = 1280, int height = 800);
+  // With `config` as given (e.g. screenshot_mode off and a temp state_directory, to
+  // test recent files and autosave).
+  EditorFixture(int width, int height, app::EditorConfig config);
   bool open(const std::string& input);
   app::OffscreenHost& host() { return host_; }
   app::Editor& editor() { return host_.editor(); }
@@ -41,6 +44,7 @@ class EditorFixture {
   // Input: each call renders one frame with the given state.
   void mouseTo(float x, float y, bool left_down);
   void key(int key_index, bool ctrl = false, bool shift = false);  // press and release
+  void click(ImVec2 at);  // move there, press, release (three frames)
 
  private:
   app::OffscreenHost host_;
@@ -50,5 +54,7 @@ class EditorFixture {
 
 std::string sourcePath(const std::string& relative);
 std::string artifactPath(const std::string& name);  // created on demand
+// A fresh empty folder under the artifacts (removed first if it exists).
+std::string freshDirectory(const std::string& name);
 
 }  // namespace tutrace::test
