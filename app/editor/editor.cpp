@@ -35,6 +35,28 @@ std::string stateDirectory(const EditorConfig& config) {
 
 bool keyPressed(int key) { return ImGui::IsKeyPressed(key, true); }
 
+// Writes mask bit (x, y) as 255 / 0 into byte `channel` of the RGBA pixel (x, y).
+void expandBits(const BitMask& mask, std::uint8_t* rgba, int channel) {
+  const int w = mask.width(), per_row = mask.wordsPerRow();
+  const std::uint64_t* words = mask.words().data();
+  for (int y = 0; y < mask.height(); ++y) {
+    std::uint8_t* row = rgba + static_cast<std::size_t>(y) * w * 4 + channel;
+    const std::uint64_t* bits = words + static_cast<std::size_t>(y) * per_row;
+    for (int x0 = 0, k = 0; x0 < w; x0 += 64, ++k) {
+      const std::uint64_t word = bits[k];
+      const int n = std::min(64, w - x0);
+      std::uint8_t* p = row + 4 * x0;
+      if (word == 0) {
+        for (int i = 0; i < n; ++i) p[4 * i] = 0;
+      } else if (word == ~std::uint64_t{0}) {
+        for (int i = 0; i < n; ++i) p[4 * i] = 255;
+      } else {
+        for (int i = 0; i < n; ++i) p[4 * i] = static_cast<std::uint8_t>(0u - ((word >> i) & 1u));
+      }
+    }
+  }
+}
+
 ImVec2 itemCenter() {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   return ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
@@ -232,6 +254,7 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
     undo_.amend(doc_);
   }
   if (first) {
+    uploaded_frame_ = -1;  // other masks: the raw and cleaned channels are rebuilt
     frame_ = std::clamp(frame_, snapshot_->masks->first_frame, snapshot_->masks->lastFrame());
     viewport_.fit_pending = true;
   }
@@ -334,23 +357,23 @@ void Editor::uploadFrame() {
   if (!graphics_ready_ || !snapshot_) return;
   const MaskSequence& masks = *snapshot_->masks;
   if (uploaded_frame_ != frame_ || uploaded_version_ != live_version_) {
-    const AnimatedShape& s = shape();
-    const int index = frame_ - masks.first_frame;
+    // The layer texture is rebuilt in place (no per-frame allocation), 64 pixels per
+    // mask word; the raw and cleaned channels only when the frame changed (an edit or
+    // a new result changes the shape raster alone).
     const int w = masks.width, h = masks.height;
-    const BitMask raster = rasterizePolygon(s.evaluate(frame_), w, h);
-    std::vector<std::uint8_t> layers(static_cast<std::size_t>(w) * h * 4, 0);
-    const BitMask& raw = masks.raw[index];
-    const BitMask& cleaned = masks.cleaned[index];
-    for (int y = 0; y < h; ++y) {
-      std::uint8_t* row = layers.data() + static_cast<std::size_t>(y) * w * 4;
-      for (int x = 0; x < w; ++x) {
-        row[4 * x + 0] = raw.get(x, y) ? 255 : 0;
-        row[4 * x + 1] = cleaned.get(x, y) ? 255 : 0;
-        row[4 * x + 2] = raster.get(x, y) ? 255 : 0;
-        row[4 * x + 3] = 255;
-      }
+    const std::size_t bytes = static_cast<std::size_t>(w) * h * 4;
+    const bool resized = layer_pixels_.size() != bytes || layer_pixels_masks_ != snapshot_->masks.get();
+    if (resized) {
+      layer_pixels_.assign(bytes, 255);
+      layer_pixels_masks_ = snapshot_->masks.get();
     }
-    renderer_.uploadLayers(w, h, layers);
+    const int index = frame_ - masks.first_frame;
+    if (resized || uploaded_frame_ != frame_) {
+      expandBits(masks.raw[index], layer_pixels_.data(), 0);
+      expandBits(masks.cleaned[index], layer_pixels_.data(), 1);
+    }
+    expandBits(rasterizePolygon(shape().evaluate(frame_), w, h), layer_pixels_.data(), 2);
+    renderer_.uploadLayers(w, h, layer_pixels_);
     uploaded_frame_ = frame_;
     uploaded_version_ = live_version_;
   }

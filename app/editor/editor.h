@@ -144,6 +144,8 @@ class Editor {
   double play_accumulator_ = 0.0;
   int uploaded_frame_ = -1;
   std::uint64_t uploaded_version_ = 0;
+  std::vector<std::uint8_t> layer_pixels_;  // the layer texture's pixels, reused
+  const void* layer_pixels_masks_ = nullptr;  // the sequence they were built for
 
   // Plate (optional backdrop) frames: paths by frame.
   std::vector<std::string> plate_paths_;

@@ -81,31 +81,55 @@ int runHeadless(const HeadlessOptions& o) {
                          vp.last_size.y * 0.5f - static_cast<float>(focus.y) * vp.view.zoom);
   }
   host.settle(4);
-  double still_slowest = 0.0, still_total = 0.0;
-  for (int i = 0; i < o.bench_frames; ++i) {  // idle redraws: UI and GL cost only
-    const double t = host.frame();
-    still_slowest = std::max(still_slowest, t);
-    still_total += t;
-  }
-  double slowest = 0.0, total = 0.0, ui_slowest = 0.0, ui_total = 0.0;
+  // --bench: whole frames (UI + llvmpipe rasterisation + glFinish) and the UI thread's
+  // own work (editor draw + uploads + ImGui::Render) in wall and thread-CPU time.
+  struct Times {
+    double total = 0, slowest = 0, ui_total = 0, ui_slowest = 0, cpu_total = 0, cpu_slowest = 0;
+    int n = 0;
+    void add(double t, const OffscreenHost& h) {
+      ++n;
+      total += t, slowest = std::max(slowest, t);
+      ui_total += h.lastUiSeconds(), ui_slowest = std::max(ui_slowest, h.lastUiSeconds());
+      cpu_total += h.lastUiCpuSeconds(), cpu_slowest = std::max(cpu_slowest, h.lastUiCpuSeconds());
+    }
+    void print(const char* what) const {
+      if (n == 0) return;
+      std::printf("tutrace-gui: %d frames %s: mean %.2f ms, slowest %.2f ms; UI thread work: mean %.2f ms, "
+                  "slowest %.2f ms (CPU time: mean %.2f ms, slowest %.2f ms)\n",
+                  n, what, 1e3 * total / n, 1e3 * slowest, 1e3 * ui_total / n, 1e3 * ui_slowest, 1e3 * cpu_total / n,
+                  1e3 * cpu_slowest);
+    }
+  };
+  Times still, scrubbed, busy;
+  for (int i = 0; i < o.bench_frames; ++i) still.add(host.frame(), host);  // idle redraws
+  const int frames = editor.lastFrame() - editor.firstFrame() + 1;
   for (int i = 0; i < o.bench_frames; ++i) {
     // Scrub through the shot while timing, the heaviest interactive path (upload + raster).
-    editor.setFrame(editor.firstFrame() + i % (editor.lastFrame() - editor.firstFrame() + 1));
-    const double t = host.frame();
-    slowest = std::max(slowest, t);
-    total += t;
-    ui_slowest = std::max(ui_slowest, host.lastUiSeconds());
-    ui_total += host.lastUiSeconds();
+    editor.setFrame(editor.firstFrame() + i % frames);
+    scrubbed.add(host.frame(), host);
+  }
+  // While the pipeline computes: an upstream change (d_max, so every stage re-runs)
+  // whenever the worker is idle, scrubbing meanwhile; snapshots arrive between frames.
+  int runs = 0;
+  const double d_max = editor.document().project.params.contour.d_max;
+  for (int i = 0; i < o.bench_frames; ++i) {
+    if (!editor.worker().status().busy) {
+      editor.liveDocument().project.params.contour.d_max = d_max * (runs % 2 ? 1.0 : 1.05);
+      editor.commit();
+      ++runs;
+    }
+    editor.setFrame(editor.firstFrame() + i % frames);
+    busy.add(host.frame(), host);
   }
   if (o.bench_frames > 0) {
+    editor.liveDocument().project.params.contour.d_max = d_max;
+    editor.commit();
     editor.setFrame(o.frame >= 0 ? o.frame : editor.firstFrame());
     host.settle(2);
-    std::printf("tutrace-gui: %d still frames: mean %.2f ms, slowest %.2f ms\n", o.bench_frames,
-                1e3 * still_total / o.bench_frames, 1e3 * still_slowest);
-    std::printf("tutrace-gui: %d frames scrubbed: mean %.2f ms, slowest %.2f ms\n", o.bench_frames,
-                1e3 * total / o.bench_frames, 1e3 * slowest);
-    std::printf("tutrace-gui: of which UI thread work (draw + uploads, without GL rasterisation): mean %.2f ms, "
-                "slowest %.2f ms\n", 1e3 * ui_total / o.bench_frames, 1e3 * ui_slowest);
+    still.print("still");
+    scrubbed.print("scrubbed");
+    const std::string what = "scrubbed while the pipeline computes (" + std::to_string(runs) + " runs from the contours)";
+    busy.print(what.c_str());
     std::fflush(stdout);
   }
   if (!o.screenshot.empty()) {

@@ -2,6 +2,7 @@
 #include "host/offscreen_host.h"
 
 #include <chrono>
+#include <ctime>
 
 #include <stb_image_write.h>
 
@@ -13,6 +14,14 @@
 #include "imgui_impl_opengl3.h"
 
 namespace tutrace::app {
+
+namespace {
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
 
 OffscreenHost::~OffscreenHost() {
   editor_.reset();  // GL objects go while the context is current
@@ -45,6 +54,7 @@ bool OffscreenHost::create(int width, int height, EditorConfig config, std::stri
 
 double OffscreenHost::frame(double delta_seconds) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuSeconds();
   ImGuiIO& io = ImGui::GetIO();
   io.DeltaTime = static_cast<float>(delta_seconds);
   ImGui_ImplOpenGL3_NewFrame();
@@ -52,6 +62,7 @@ double OffscreenHost::frame(double delta_seconds) {
   editor_->draw();
   ImGui::Render();
   last_ui_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  last_ui_cpu_seconds_ = threadCpuSeconds() - cpu_start;
   gl::api.Viewport(0, 0, context_.width(), context_.height());
   gl::api.ClearColor(0.1f, 0.1f, 0.11f, 1.0f);
   gl::api.Clear(GL_COLOR_BUFFER_BIT);

@@ -33,6 +33,9 @@ class OffscreenHost {
   // Of the last frame: seconds spent building the UI (editor draw + ImGui::Render,
   // including texture uploads), without the GL rasterisation that follows.
   double lastUiSeconds() const { return last_ui_seconds_; }
+  // The same span in CPU time of the UI thread: without the time other threads (the
+  // worker, llvmpipe, other processes on the machine) held the cores.
+  double lastUiCpuSeconds() const { return last_ui_cpu_seconds_; }
   // Waits for the worker, then renders frames until the result is on screen.
   void settle(int extra_frames = 3);
   std::vector<std::uint8_t> pixels() const { return context_.readPixels(); }
@@ -46,6 +49,7 @@ class OffscreenHost {
   ImGuiContext* imgui_ = nullptr;
   bool backend_ = false;
   double last_ui_seconds_ = 0.0;
+  double last_ui_cpu_seconds_ = 0.0;
   std::unique_ptr<Editor> editor_;
 };
 

@@ -61,6 +61,32 @@ TEST_F(Screenshots, ViewportQcMatchesGolden) {
   expectGolden(viewportImage(fx), "viewport_qc");
 }
 
+// The layer texture is updated in place: a live edit redraws the shape raster only,
+// a frame change the masks too; undoing either gives the golden back.
+TEST_F(Screenshots, ViewportQcFollowsLiveEditsAndFrameChanges) {
+  app::Editor& editor = fx.editor();
+  editor.layers().qc = true;
+  fx.host().settle(3);
+  expectGolden(viewportImage(fx), "viewport_qc");
+  ASSERT_TRUE(editor.canEdit());
+  const Vec2 p = editor.shape().evaluate(10)[3];
+  editor.pinPoint(3, {p.x + 15.0, p.y + 10.0});  // live: no re-run, the raster changes
+  fx.host().frame();
+  Image golden;
+  ASSERT_TRUE(loadPng(sourcePath("tests/gui/golden/viewport_qc.png"), &golden));
+  EXPECT_GT(compareImages(viewportImage(fx), golden, kTolerance).differing, 20) << "the QC layer shows the moved point";
+  editor.liveDocument().project.pins.clear();
+  editor.touch();
+  fx.host().frame();
+  expectGolden(viewportImage(fx), "viewport_qc");
+  editor.setFrame(11);
+  fx.host().frame();
+  EXPECT_GT(compareImages(viewportImage(fx), golden, kTolerance).differing, 20) << "frame 11 differs from frame 10";
+  editor.setFrame(10);
+  fx.host().frame();
+  expectGolden(viewportImage(fx), "viewport_qc");
+}
+
 TEST_F(Screenshots, ViewportComplexMatchesGolden) {
   fx.editor().layers().complex = true;
   fx.editor().layers().shape = false;
