@@ -26,7 +26,7 @@ namespace {
 const char* kUsage =
     "usage: tutrace-gui [SEQUENCE | PROJECT.tutrace]\n"
     "       tutrace-gui --headless [--size 1280x800] [--frame N] [--layers shape,complex,qc,...]\n"
-    "                   [--zoom Z] [--bench N] --screenshot out.png SEQUENCE\n"
+    "                   [--zoom Z] [--plate PLATE_SEQUENCE] [--bench N] --screenshot out.png SEQUENCE\n"
     "Window smoke test: --exit-after SECONDS [--screenshot out.png] grabs the window and quits.\n"
     "SEQUENCE is a folder of mask images or a printf pattern (shots/a.%04d.png).\n";
 
@@ -182,6 +182,8 @@ int main(int argc, char** argv) {
       headless.zoom = std::atof(value().c_str());
     } else if (a == "--exit-after") {
       window.exit_after = std::atof(value().c_str());
+    } else if (a == "--plate") {
+      headless.plate = value();
     } else if (a == "--bench") {
       headless.bench_frames = std::atoi(value().c_str());
     } else if (!a.empty() && a[0] == '-') {

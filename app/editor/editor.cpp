@@ -167,6 +167,8 @@ bool Editor::exportShape(const std::string& path, int exporter) {
 }
 
 void Editor::setPlate(const std::string& input) {
+  plate_decoder_.clear();  // frames of the previous plate
+  plate_requested_frame_ = -1;
   doc_.project.plate = input;
   plate_paths_.clear();
   plate_uploaded_frame_ = -1;
@@ -350,7 +352,7 @@ void Editor::notify(std::string text, bool error) {
 // --- per-frame -----------------------------------------------------------------
 
 bool Editor::animating() const {
-  return playing_ || viewport_.dragging || viewport_.boxing || worker_->status().busy;
+  return playing_ || viewport_.dragging || viewport_.boxing || plateLoading() || worker_->status().busy;
 }
 
 void Editor::uploadFrame() {
@@ -377,15 +379,18 @@ void Editor::uploadFrame() {
     uploaded_frame_ = frame_;
     uploaded_version_ = live_version_;
   }
-  // Plate: the file with the same frame number, decoded on demand (also right after
-  // File > Load Plate, when the mask layers themselves did not change).
+  // Plate: the file with the same frame number, decoded on the decoder's thread (a
+  // photo takes milliseconds); the previous plate stays until the new one is ready.
+  if (std::optional<PlateImage> image = plate_decoder_.take()) {
+    if (image->ok) renderer_.uploadPlate(image->width, image->height, image->rgba);
+    plate_uploaded_frame_ = image->frame;
+    plate_requested_frame_ = -1;
+  }
   const long long number = masks.source_first_frame + frame_ - plate_first_number_;
-  if (!plate_paths_.empty() && plate_uploaded_frame_ != frame_ && number >= 0 &&
+  if (!plate_paths_.empty() && plate_uploaded_frame_ != frame_ && plate_requested_frame_ != frame_ && number >= 0 &&
       number < static_cast<long long>(plate_paths_.size()) && !plate_paths_[number].empty()) {
-    std::vector<std::uint8_t> rgba;
-    int pw = 0, ph = 0;
-    if (loadPlateImage(plate_paths_[number], &rgba, &pw, &ph)) renderer_.uploadPlate(pw, ph, rgba);
-    plate_uploaded_frame_ = frame_;
+    plate_decoder_.request(plate_paths_[number], frame_);
+    plate_requested_frame_ = frame_;
   }
 }
 

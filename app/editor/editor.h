@@ -12,6 +12,7 @@
 
 #include "editor/document.h"
 #include "editor/pipeline_worker.h"
+#include "editor/plate_image.h"
 #include "editor/views.h"
 #include "render/viewport_renderer.h"
 
@@ -43,6 +44,9 @@ class Editor {
   bool saveProject(const std::string& path);
   bool exportShape(const std::string& path, int exporter);
   void setPlate(const std::string& input);
+  // Plate frames decode off the UI thread; the last one stays shown meanwhile.
+  bool plateLoading() const { return plate_decoder_.busy(); }
+  void waitForPlate() const { plate_decoder_.waitIdle(); }
   void onDrop(const std::vector<std::string>& paths);
   // The GLFW drop callback's arguments as they come (main.cpp forwards them here).
   void onDrop(int count, const char** paths);
@@ -151,6 +155,8 @@ class Editor {
   std::vector<std::string> plate_paths_;
   long long plate_first_number_ = 0;
   int plate_uploaded_frame_ = -1;
+  PlateDecoder plate_decoder_;
+  int plate_requested_frame_ = -1;  // sent to the decoder, not uploaded yet
 
   LayerToggles layers_;
   CompositeSettings composite_;

@@ -30,6 +30,7 @@ int runHeadless(const HeadlessOptions& o) {
   } else {
     editor.openSequence(o.input);
   }
+  if (!o.plate.empty()) editor.setPlate(o.plate);
   LayerToggles& layers = editor.layers();
   if (!o.layers.empty()) {
     layers = LayerToggles{};

@@ -13,6 +13,7 @@ struct HeadlessOptions {
   std::vector<std::string> layers;  // shape, complex, qc, contour, trajectories, onion, mask
   std::string screenshot;         // PNG path
   std::string input;              // sequence or .tutrace project
+  std::string plate;              // optional backdrop sequence (File > Load Plate)
   double zoom = 0.0;              // > 0: zoom on the picked key vertex (complex) or the image centre
   int bench_frames = 0;           // extra frames to time (reports the slowest)
 };

@@ -75,6 +75,7 @@ void OffscreenHost::settle(int extra_frames) {
   // Several passes: a snapshot can trigger more work (e.g. remapped pins).
   for (int pass = 0; pass < 4; ++pass) {
     editor_->worker().waitIdle();
+    editor_->waitForPlate();
     frame();
   }
   for (int i = 0; i < extra_frames; ++i) frame();

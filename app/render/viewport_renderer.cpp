@@ -99,7 +99,13 @@ void ViewportRenderer::uploadLayers(int width, int height, const std::vector<std
 void ViewportRenderer::uploadPlate(int width, int height, const std::vector<std::uint8_t>& rgba) {
   glBindTexture(GL_TEXTURE_2D, plate_tex_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  if (width != plate_w_ || height != plate_h_) {  // new storage only when the size changes
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    plate_w_ = width;
+    plate_h_ = height;
+  } else {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  }
   has_plate_ = true;
 }
 

@@ -49,6 +49,7 @@ class ViewportRenderer {
   unsigned int program_ = 0, vao_ = 0, vbo_ = 0;
   unsigned int layers_tex_ = 0, plate_tex_ = 0;
   int layers_w_ = 0, layers_h_ = 0;
+  int plate_w_ = 0, plate_h_ = 0;
   bool has_plate_ = false;
   bool has_layers_ = false;
   // What the pending callback draws (one viewport per frame).

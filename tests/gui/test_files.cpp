@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -272,6 +273,15 @@ TEST(Plate, BackdropSequenceIsDrawnUnderTheMask) {
   editor.setFrame(11);
   fx.host().settle(1);
   expectNear(pixelAtImageCentre(), plateColor(11), "frame 11 follows");
+  // Decoding runs off the UI thread: on the very next frame the backdrop is the
+  // previous plate or the new one, never missing.
+  editor.setFrame(12);
+  fx.host().frame();
+  const std::array<int, 3> next = pixelAtImageCentre();
+  EXPECT_TRUE(std::abs(next[0] - plateColor(11)[0]) <= 2 || std::abs(next[0] - plateColor(12)[0]) <= 2) << next[0];
+  EXPECT_NEAR(next[1], 180, 2);
+  fx.host().settle(1);
+  expectNear(pixelAtImageCentre(), plateColor(12), "frame 12 once decoded");
   editor.layers().plate = false;
   fx.host().settle(1);
   expectNear(pixelAtImageCentre(), empty, "plate hidden");
