@@ -35,6 +35,33 @@ std::string stateDirectory(const EditorConfig& config) {
 
 bool keyPressed(int key) { return ImGui::IsKeyPressed(key, true); }
 
+// Writes mask bit (x, y) as 255 / 0 into byte `channel` of the RGBA pixel (x, y).
+void expandBits(const BitMask& mask, std::uint8_t* rgba, int channel) {
+  const int w = mask.width(), per_row = mask.wordsPerRow();
+  const std::uint64_t* words = mask.words().data();
+  for (int y = 0; y < mask.height(); ++y) {
+    std::uint8_t* row = rgba + static_cast<std::size_t>(y) * w * 4 + channel;
+    const std::uint64_t* bits = words + static_cast<std::size_t>(y) * per_row;
+    for (int x0 = 0, k = 0; x0 < w; x0 += 64, ++k) {
+      const std::uint64_t word = bits[k];
+      const int n = std::min(64, w - x0);
+      std::uint8_t* p = row + 4 * x0;
+      if (word == 0) {
+        for (int i = 0; i < n; ++i) p[4 * i] = 0;
+      } else if (word == ~std::uint64_t{0}) {
+        for (int i = 0; i < n; ++i) p[4 * i] = 255;
+      } else {
+        for (int i = 0; i < n; ++i) p[4 * i] = static_cast<std::uint8_t>(0u - ((word >> i) & 1u));
+      }
+    }
+  }
+}
+
+ImVec2 itemCenter() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+}
+
 }  // namespace
 
 Editor::Editor(EditorConfig config) : config_(std::move(config)), worker_(std::make_unique<PipelineWorker>()) {
@@ -140,6 +167,8 @@ bool Editor::exportShape(const std::string& path, int exporter) {
 }
 
 void Editor::setPlate(const std::string& input) {
+  plate_decoder_.clear();  // frames of the previous plate
+  plate_requested_frame_ = -1;
   doc_.project.plate = input;
   plate_paths_.clear();
   plate_uploaded_frame_ = -1;
@@ -155,6 +184,11 @@ void Editor::setPlate(const std::string& input) {
   } catch (const Error& e) {
     notify(std::string("Plate: ") + e.what(), true);
   }
+}
+
+void Editor::onDrop(int count, const char** paths) {
+  if (count <= 0 || !paths) return;
+  onDrop(std::vector<std::string>(paths, paths + count));
 }
 
 void Editor::onDrop(const std::vector<std::string>& paths) {
@@ -222,6 +256,7 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
     undo_.amend(doc_);
   }
   if (first) {
+    uploaded_frame_ = -1;  // other masks: the raw and cleaned channels are rebuilt
     frame_ = std::clamp(frame_, snapshot_->masks->first_frame, snapshot_->masks->lastFrame());
     viewport_.fit_pending = true;
   }
@@ -317,40 +352,45 @@ void Editor::notify(std::string text, bool error) {
 // --- per-frame -----------------------------------------------------------------
 
 bool Editor::animating() const {
-  return playing_ || viewport_.dragging || viewport_.boxing || worker_->status().busy;
+  return playing_ || viewport_.dragging || viewport_.boxing || plateLoading() || worker_->status().busy;
 }
 
 void Editor::uploadFrame() {
   if (!graphics_ready_ || !snapshot_) return;
-  const AnimatedShape& s = shape();
-  if (uploaded_frame_ == frame_ && uploaded_version_ == live_version_) return;
   const MaskSequence& masks = *snapshot_->masks;
-  const int index = frame_ - masks.first_frame;
-  const int w = masks.width, h = masks.height;
-  const BitMask raster = rasterizePolygon(s.evaluate(frame_), w, h);
-  std::vector<std::uint8_t> layers(static_cast<std::size_t>(w) * h * 4, 0);
-  const BitMask& raw = masks.raw[index];
-  const BitMask& cleaned = masks.cleaned[index];
-  for (int y = 0; y < h; ++y) {
-    std::uint8_t* row = layers.data() + static_cast<std::size_t>(y) * w * 4;
-    for (int x = 0; x < w; ++x) {
-      row[4 * x + 0] = raw.get(x, y) ? 255 : 0;
-      row[4 * x + 1] = cleaned.get(x, y) ? 255 : 0;
-      row[4 * x + 2] = raster.get(x, y) ? 255 : 0;
-      row[4 * x + 3] = 255;
+  if (uploaded_frame_ != frame_ || uploaded_version_ != live_version_) {
+    // The layer texture is rebuilt in place (no per-frame allocation), 64 pixels per
+    // mask word; the raw and cleaned channels only when the frame changed (an edit or
+    // a new result changes the shape raster alone).
+    const int w = masks.width, h = masks.height;
+    const std::size_t bytes = static_cast<std::size_t>(w) * h * 4;
+    const bool resized = layer_pixels_.size() != bytes || layer_pixels_masks_ != snapshot_->masks.get();
+    if (resized) {
+      layer_pixels_.assign(bytes, 255);
+      layer_pixels_masks_ = snapshot_->masks.get();
     }
+    const int index = frame_ - masks.first_frame;
+    if (resized || uploaded_frame_ != frame_) {
+      expandBits(masks.raw[index], layer_pixels_.data(), 0);
+      expandBits(masks.cleaned[index], layer_pixels_.data(), 1);
+    }
+    expandBits(rasterizePolygon(shape().evaluate(frame_), w, h), layer_pixels_.data(), 2);
+    renderer_.uploadLayers(w, h, layer_pixels_);
+    uploaded_frame_ = frame_;
+    uploaded_version_ = live_version_;
   }
-  renderer_.uploadLayers(w, h, layers);
-  uploaded_frame_ = frame_;
-  uploaded_version_ = live_version_;
-  // Plate: the file with the same frame number, decoded on demand.
+  // Plate: the file with the same frame number, decoded on the decoder's thread (a
+  // photo takes milliseconds); the previous plate stays until the new one is ready.
+  if (std::optional<PlateImage> image = plate_decoder_.take()) {
+    if (image->ok) renderer_.uploadPlate(image->width, image->height, image->rgba);
+    plate_uploaded_frame_ = image->frame;
+    plate_requested_frame_ = -1;
+  }
   const long long number = masks.source_first_frame + frame_ - plate_first_number_;
-  if (!plate_paths_.empty() && plate_uploaded_frame_ != frame_ && number >= 0 &&
+  if (!plate_paths_.empty() && plate_uploaded_frame_ != frame_ && plate_requested_frame_ != frame_ && number >= 0 &&
       number < static_cast<long long>(plate_paths_.size()) && !plate_paths_[number].empty()) {
-    std::vector<std::uint8_t> rgba;
-    int pw = 0, ph = 0;
-    if (loadPlateImage(plate_paths_[number], &rgba, &pw, &ph)) renderer_.uploadPlate(pw, ph, rgba);
-    plate_uploaded_frame_ = frame_;
+    plate_decoder_.request(plate_paths_[number], frame_);
+    plate_requested_frame_ = frame_;
   }
 }
 
@@ -630,12 +670,15 @@ void Editor::drawStatusBar(float y, float height) {
 }
 
 void Editor::drawModals() {
+  recover_button_ = discard_button_ = ImVec2(-1, -1);
   if (recovery_path_) ImGui::OpenPopup("Recover unsaved edits?");
   if (ImGui::BeginPopupModal("Recover unsaved edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("An autosave newer than this document exists:");
     ImGui::TextColored(theme::kTextDim, "%s", recovery_path_ ? recovery_path_->c_str() : "");
     ImGui::Spacing();
-    if (ImGui::Button("Recover", ImVec2(120, 0))) {
+    const bool recover = ImGui::Button("Recover", ImVec2(120, 0));
+    recover_button_ = itemCenter();
+    if (recover) {
       try {
         Project p = loadProject(*recovery_path_);
         const std::string keep_path = project_path_;
@@ -652,7 +695,9 @@ void Editor::drawModals() {
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(120, 0))) {
+    const bool discard = ImGui::Button("Discard", ImVec2(120, 0));
+    discard_button_ = itemCenter();
+    if (discard) {
       std::error_code ec;
       fs::remove(*recovery_path_, ec);
       recovery_path_.reset();

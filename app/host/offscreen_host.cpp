@@ -2,6 +2,7 @@
 #include "host/offscreen_host.h"
 
 #include <chrono>
+#include <ctime>
 
 #include <stb_image_write.h>
 
@@ -13,6 +14,14 @@
 #include "imgui_impl_opengl3.h"
 
 namespace tutrace::app {
+
+namespace {
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
 
 OffscreenHost::~OffscreenHost() {
   editor_.reset();  // GL objects go while the context is current
@@ -43,15 +52,17 @@ bool OffscreenHost::create(int width, int height, EditorConfig config, std::stri
   return editor_->initGraphics(error);
 }
 
-double OffscreenHost::frame() {
+double OffscreenHost::frame(double delta_seconds) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuSeconds();
   ImGuiIO& io = ImGui::GetIO();
-  io.DeltaTime = 1.0f / 60.0f;
+  io.DeltaTime = static_cast<float>(delta_seconds);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   editor_->draw();
   ImGui::Render();
   last_ui_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  last_ui_cpu_seconds_ = threadCpuSeconds() - cpu_start;
   gl::api.Viewport(0, 0, context_.width(), context_.height());
   gl::api.ClearColor(0.1f, 0.1f, 0.11f, 1.0f);
   gl::api.Clear(GL_COLOR_BUFFER_BIT);
@@ -64,6 +75,7 @@ void OffscreenHost::settle(int extra_frames) {
   // Several passes: a snapshot can trigger more work (e.g. remapped pins).
   for (int pass = 0; pass < 4; ++pass) {
     editor_->worker().waitIdle();
+    editor_->waitForPlate();
     frame();
   }
   for (int i = 0; i < extra_frames; ++i) frame();

@@ -25,12 +25,17 @@ class OffscreenHost {
   bool create(int width, int height, EditorConfig config, std::string* error);
   Editor& editor() { return *editor_; }
 
-  // One UI frame: NewFrame (DeltaTime 1/60 s), editor draw, render. Returns the
+  // One UI frame: NewFrame (DeltaTime `delta_seconds`), editor draw, render. Returns the
   // wall time of the frame in seconds (reported by benches, never asserted).
-  double frame();
+  // `delta_seconds` is the frame's io.DeltaTime, the editor's clock (playback,
+  // autosave timer): tests pass 30 s to fire the autosave without waiting.
+  double frame(double delta_seconds = 1.0 / 60.0);
   // Of the last frame: seconds spent building the UI (editor draw + ImGui::Render,
   // including texture uploads), without the GL rasterisation that follows.
   double lastUiSeconds() const { return last_ui_seconds_; }
+  // The same span in CPU time of the UI thread: without the time other threads (the
+  // worker, llvmpipe, other processes on the machine) held the cores.
+  double lastUiCpuSeconds() const { return last_ui_cpu_seconds_; }
   // Waits for the worker, then renders frames until the result is on screen.
   void settle(int extra_frames = 3);
   std::vector<std::uint8_t> pixels() const { return context_.readPixels(); }
@@ -44,6 +49,7 @@ class OffscreenHost {
   ImGuiContext* imgui_ = nullptr;
   bool backend_ = false;
   double last_ui_seconds_ = 0.0;
+  double last_ui_cpu_seconds_ = 0.0;
   std::unique_ptr<Editor> editor_;
 };
 
