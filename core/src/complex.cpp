@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace tutrace {
 
@@ -11,11 +12,11 @@ std::vector<int> TutraceComplex::inDegrees(int f) const {
   return degree;
 }
 
-TutraceComplex buildComplex(const std::vector<Polygon>& key_cycles, const std::vector<FrameMatch>& matches) {
+TutraceComplex buildComplex(std::vector<Polygon> key_cycles, const std::vector<FrameMatch>& matches) {
   if (!key_cycles.empty() && matches.size() + 1 != key_cycles.size())
     throw std::logic_error("buildComplex: need one FrameMatch per consecutive frame pair");
   TutraceComplex complex;
-  complex.key_cycles = key_cycles;
+  complex.key_cycles = std::move(key_cycles);
   const int frames = complex.frameCount();
   complex.temporal.resize(frames > 0 ? frames - 1 : 0);
   complex.out_offset.resize(complex.temporal.size());
@@ -33,7 +34,7 @@ TutraceComplex buildComplex(const std::vector<Polygon>& key_cycles, const std::v
                             [](TemporalEdge a, TemporalEdge b) { return a.from == b.from && a.to == b.to; }),
                 edges.end());
     std::vector<int>& offset = complex.out_offset[f];
-    offset.assign(key_cycles[f].size() + 1, 0);
+    offset.assign(complex.key_cycles[f].size() + 1, 0);
     for (const TemporalEdge& e : edges) ++offset[e.from + 1];
     for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
   }

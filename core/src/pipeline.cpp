@@ -43,6 +43,14 @@ bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
   return a.theta_kf == b.theta_kf && a.error == b.error && a.forced_keyframes == b.forced_keyframes;
 }
 
+// The traced boundary of every frame, which re-placement and temporal pruning measure against.
+std::vector<Polygon> frameBoundaries(const std::vector<DenseContour>& contours) {
+  std::vector<Polygon> boundaries;
+  boundaries.reserve(contours.size());
+  for (const DenseContour& c : contours) boundaries.push_back(c.boundary);
+  return boundaries;
+}
+
 double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {
   const int n = polygon.vertex_count;
   double sum = 0.0;
@@ -157,7 +165,7 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       case Stage::Untangle: {
         std::vector<Polygon> cycles(frames);
         for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
-        auto complex = std::make_shared<TutraceComplex>(buildComplex(cycles, *out.matches));
+        auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
         out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
         out.complex = std::move(complex);
         break;
@@ -166,17 +174,13 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         const AnimatedPolygon positions = cyclePositions(out.untangled->cycle, *out.complex);
         out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub.sub(stageName(stage), 0.0, 0.8)));
         out.mean_slide_px = meanSlide(out.spatial->polygon, *out.matches);
-        std::vector<Polygon> boundaries(frames);
-        for (int f = 0; f < frames; ++f) boundaries[f] = (*out.contours)[f].boundary;
         out.fitted = std::make_shared<RefitResult>(
-            refitToBoundary(out.spatial->polygon, boundaries, params.refit, sub.sub(stageName(stage), 0.8, 1.0)));
+            refitToBoundary(out.spatial->polygon, frameBoundaries(*out.contours), params.refit, sub.sub(stageName(stage), 0.8, 1.0)));
         break;
       }
       case Stage::PruneTemporal: {
-        std::vector<Polygon> boundaries(frames);
-        for (int f = 0; f < frames; ++f) boundaries[f] = (*out.contours)[f].boundary;
         out.temporal = std::make_shared<TemporalPruneResult>(
-            pruneTemporal(out.fitted->polygon, boundaries, params.temporal, sub));
+            pruneTemporal(out.fitted->polygon, frameBoundaries(*out.contours), params.temporal, sub));
         break;
       }
     }

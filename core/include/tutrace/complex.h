@@ -33,7 +33,7 @@ struct TutraceComplex {
 
 // Both match directions become temporal edges: (f,i)->(f+1,j) when forward[i] == j
 // or backward[j] == i, so reading the shot backwards gives the same complex.
-TutraceComplex buildComplex(const std::vector<Polygon>& key_cycles, const std::vector<FrameMatch>& matches);
+TutraceComplex buildComplex(std::vector<Polygon> key_cycles, const std::vector<FrameMatch>& matches);
 
 // An animated cycle: N animated vertices in circular order, each a key vertex per frame.
 struct AnimatedCycle {
