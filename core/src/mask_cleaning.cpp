@@ -92,31 +92,48 @@ std::vector<int> connectRuns(const std::vector<Run>& runs, const std::vector<int
   return parent;
 }
 
+// 8-connected components as runs: each foreground run's component id (raster order of
+// each component's first pixel) and each component's area. What cleaning needs without
+// a per-pixel label image.
+struct RunComponents {
+  std::vector<Run> runs;
+  std::vector<int> row_start;
+  std::vector<int> id;          // [run]
+  std::vector<long long> area;  // [component]
+};
+
+RunComponents componentsOfRuns(const BitMask& mask) {
+  RunComponents c;
+  extractRuns(mask, true, c.runs, c.row_start);
+  std::vector<int> parent = connectRuns(c.runs, c.row_start, 1);
+  // The first run of a component is its root, and roots are met in raster order.
+  c.id.assign(c.runs.size(), -1);
+  std::vector<int> id_of_root(c.runs.size(), -1);
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    int& id = id_of_root[static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)))];
+    if (id < 0) {
+      id = static_cast<int>(c.area.size());
+      c.area.push_back(0);
+    }
+    c.id[i] = id;
+    c.area[static_cast<std::size_t>(id)] += c.runs[i].x1 - c.runs[i].x0;
+  }
+  return c;
+}
+
 }  // namespace
 
 ComponentLabels labelComponents8(const BitMask& mask) {
   const int w = mask.width();
-  std::vector<Run> runs;
-  std::vector<int> row_start;
-  extractRuns(mask, true, runs, row_start);
-  std::vector<int> parent = connectRuns(runs, row_start, 1);
+  RunComponents c = componentsOfRuns(mask);
   ComponentLabels result;
   result.label.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(mask.height()), -1);
-  // Final ids in raster order of each component's first pixel: the first run of a
-  // component is its root, and roots are met in raster order.
-  std::vector<int> id_of_root(runs.size(), -1);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const int root = findRoot(parent, static_cast<int>(i));
-    int& id = id_of_root[static_cast<std::size_t>(root)];
-    if (id < 0) {
-      id = result.count();
-      result.area.push_back(0);
-    }
-    const Run& r = runs[i];
-    result.area[static_cast<std::size_t>(id)] += r.x1 - r.x0;
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    const Run& r = c.runs[i];
     std::fill_n(result.label.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r.y) * static_cast<std::size_t>(w) + r.x0),
-                r.x1 - r.x0, id);
+                r.x1 - r.x0, c.id[i]);
   }
+  result.area = std::move(c.area);
   return result;
 }
 
@@ -139,7 +156,7 @@ BitMask fillHoles(const BitMask& mask, int* r_hole_count) {
     const auto root = static_cast<std::size_t>(findRoot(parent, static_cast<int>(i)));
     if (outside[root]) continue;
     if (!counted[root]) { counted[root] = 1; ++holes; }
-    for (int x = runs[i].x0; x < runs[i].x1; ++x) out.set(x, runs[i].y);
+    out.setSpan(runs[i].y, runs[i].x0, runs[i].x1);
   }
   if (r_hole_count) *r_hole_count = holes;
   return out;
@@ -148,44 +165,43 @@ BitMask fillHoles(const BitMask& mask, int* r_hole_count) {
 CleanResult cleanMask(const BitMask& raw, const BitMask* previous) {
   const int w = raw.width(), h = raw.height();
   CleanResult result;
-  ComponentLabels labels = labelComponents8(raw);
-  result.component_count = labels.count();
-  if (labels.count() == 0) {
+  const RunComponents components = componentsOfRuns(raw);
+  const int count = static_cast<int>(components.area.size());
+  result.component_count = count;
+  if (count == 0) {
     // No foreground: an all-background mask of the same size (not a 0x0 mask), so
     // callers can still compare sizes.
     result.cleaned = BitMask(w, h);
     return result;
   }
+  const std::vector<long long>& area = components.area;
   int largest = 0;
-  for (int c = 1; c < labels.count(); ++c)
-    if (labels.area[static_cast<std::size_t>(c)] > labels.area[static_cast<std::size_t>(largest)]) largest = c;
+  for (int c = 1; c < count; ++c)
+    if (area[static_cast<std::size_t>(c)] > area[static_cast<std::size_t>(largest)]) largest = c;
   int chosen = largest;
-  if (previous && previous->width() == w && previous->height() == h && labels.count() > 1) {
-    std::vector<long long> overlap(labels.area.size(), 0);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        int l = labels.label[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
-        if (l >= 0 && previous->get(x, y)) ++overlap[static_cast<std::size_t>(l)];
-      }
+  if (previous && previous->width() == w && previous->height() == h && count > 1) {
+    std::vector<long long> overlap(area.size(), 0);
+    for (std::size_t i = 0; i < components.runs.size(); ++i) {
+      const Run& r = components.runs[i];
+      overlap[static_cast<std::size_t>(components.id[i])] += previous->countSpan(r.y, r.x0, r.x1);
+    }
     int best = -1;
-    for (int c = 0; c < labels.count(); ++c) {
+    for (int c = 0; c < count; ++c) {
       auto cu = static_cast<std::size_t>(c);
       if (overlap[cu] == 0) continue;
       if (best < 0 || overlap[cu] > overlap[static_cast<std::size_t>(best)] ||
-          (overlap[cu] == overlap[static_cast<std::size_t>(best)] && labels.area[cu] > labels.area[static_cast<std::size_t>(best)]))
+          (overlap[cu] == overlap[static_cast<std::size_t>(best)] && area[cu] > area[static_cast<std::size_t>(best)]))
         best = c;
     }
     if (best >= 0) chosen = best;  // none overlapping: fall back to the largest
   }
   // "Not the largest" means strictly smaller: an equal-area tie is not a flip.
-  result.chose_non_largest = labels.area[static_cast<std::size_t>(chosen)] < labels.area[static_cast<std::size_t>(largest)];
+  result.chose_non_largest = area[static_cast<std::size_t>(chosen)] < area[static_cast<std::size_t>(largest)];
   // The usual case, a single component, needs no copy-out.
-  BitMask component = labels.count() == 1 ? raw : BitMask(w, h);
-  if (labels.count() > 1)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        if (labels.label[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] == chosen)
-          component.set(x, y);
+  BitMask component = count == 1 ? raw : BitMask(w, h);
+  if (count > 1)
+    for (std::size_t i = 0; i < components.runs.size(); ++i)
+      if (components.id[i] == chosen) component.setSpan(components.runs[i].y, components.runs[i].x0, components.runs[i].x1);
   result.cleaned = fillHoles(component, &result.hole_count);
   return result;
 }

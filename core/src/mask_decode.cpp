@@ -5,6 +5,10 @@
 
 #include <stb_image.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -71,39 +75,78 @@ std::int64_t cutoff(double threshold, double scale) {
   return static_cast<std::int64_t>(std::ceil(threshold * scale - 1e-9));
 }
 
-template <typename T>
-void binarize(const T* pixels, DecodedFrame& out, ChannelMode mode, double threshold, std::int64_t full) {
-  const int w = out.width, h = out.height, n = out.channels;
-  const bool alpha = out.has_alpha;
-  const std::int64_t cut = cutoff(threshold, static_cast<double>(full));
-  // Rec.709 weights scaled by 10000 keep the luma test in integers.
-  const std::int64_t luma_cut = cutoff(threshold, static_cast<double>(full) * 10000.0);
-  const bool want_alpha_mask = (mode == ChannelMode::Alpha && alpha) || (mode == ChannelMode::Auto && alpha);
+// The per-pixel tests, on integer channel values.
+struct Thresholds {
+  int cut;       // channel value >= cut passes
+  int luma_cut;  // Rec.709 weights x 10000: integer luma test (65535 x 10000 fits in an int)
+};
+
+// One image with N channels of type T. Mode and channel count are fixed per call so the
+// inner loop is branch-light; each 64-pixel word is built in a register and stored once.
+template <typename T, int N>
+void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresholds t, int full) {
+  constexpr bool kAlpha = N == 2 || N == 4;
+  const int w = out.width, h = out.height;
+  const bool want_alpha_mask = kAlpha && (mode == ChannelMode::Alpha || mode == ChannelMode::Auto);
   const bool want_color_mask = mode != ChannelMode::Alpha;
+  const bool luma = mode == ChannelMode::Luma;
   out.color = BitMask(w, h);
   if (want_alpha_mask && mode == ChannelMode::Auto) out.alpha = BitMask(w, h);
   BitMask& alpha_target = mode == ChannelMode::Auto ? out.alpha : out.color;
-  bool non_opaque = false;
+  int min_alpha = full;
   for (int y = 0; y < h; ++y) {
-    const T* p = pixels + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * static_cast<std::size_t>(n);
-    for (int x = 0; x < w; ++x, p += n) {
-      std::int64_t r = p[0], g = n >= 3 ? p[1] : p[0], b = n >= 3 ? p[2] : p[0];
-      if (alpha) {
-        std::int64_t a = p[n - 1];
-        if (a < full) non_opaque = true;
-        if (want_alpha_mask && a >= cut) alpha_target.set(x, y);
+    const T* p = pixels + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * N;
+    std::uint64_t* color_row = out.color.row(y);
+    std::uint64_t* alpha_row = want_alpha_mask ? alpha_target.row(y) : nullptr;
+    for (int x0 = 0; x0 < w; x0 += 64) {
+      const int count = std::min(64, w - x0);
+      std::uint64_t color_bits = 0, alpha_bits = 0;
+      int i = 0;
+#if defined(__SSE2__)
+      // 8-bit grey, the usual mask file: 16 pixels per compare (SSE2 is baseline on x86-64).
+      if constexpr (N == 1 && sizeof(T) == 1) {
+        if (t.cut >= 1 && t.cut <= 255) {
+          const __m128i cut = _mm_set1_epi8(static_cast<char>(t.cut));
+          for (; i + 16 <= count; i += 16, p += 16) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+            const __m128i passes = _mm_cmpeq_epi8(_mm_max_epu8(v, cut), v);  // unsigned v >= cut
+            color_bits |= std::uint64_t{static_cast<std::uint16_t>(_mm_movemask_epi8(passes))} << i;
+          }
+        }
       }
-      if (!want_color_mask) continue;
-      bool fg = mode == ChannelMode::Luma ? (2126 * r + 7152 * g + 722 * b >= luma_cut)
-                                          : (std::max({r, g, b}) >= cut);
-      if (fg) out.color.set(x, y);
+#endif
+      for (; i < count; ++i, p += N) {
+        const int r = p[0], g = N >= 3 ? p[1] : p[0], b = N >= 3 ? p[2] : p[0];
+        if constexpr (kAlpha) {
+          const int a = p[N - 1];
+          min_alpha = std::min(min_alpha, a);
+          alpha_bits |= std::uint64_t{a >= t.cut} << i;
+        }
+        const bool fg = luma ? 2126 * r + 7152 * g + 722 * b >= t.luma_cut : std::max({r, g, b}) >= t.cut;
+        color_bits |= std::uint64_t{fg} << i;
+      }
+      if (want_color_mask) color_row[x0 >> 6] = color_bits;
+      if (want_alpha_mask) alpha_row[x0 >> 6] = alpha_bits;
     }
   }
   // Alpha mode on a file without alpha: the whole image is opaque, so all foreground.
-  if (mode == ChannelMode::Alpha && !alpha)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) out.color.set(x, y);
-  out.alpha_non_opaque = non_opaque;
+  if (mode == ChannelMode::Alpha && !kAlpha)
+    for (int y = 0; y < h; ++y) out.color.setSpan(y, 0, w);
+  out.alpha_non_opaque = kAlpha && min_alpha < full;
+}
+
+template <typename T>
+void binarize(const T* pixels, DecodedFrame& out, ChannelMode mode, double threshold, int full) {
+  // Thresholds outside [0, 1] clamp to "everything" / "nothing" without overflowing.
+  const auto clampCut = [](std::int64_t c, std::int64_t top) { return static_cast<int>(std::clamp<std::int64_t>(c, 0, top + 1)); };
+  const Thresholds t{clampCut(cutoff(threshold, full), full),
+                     clampCut(cutoff(threshold, full * 10000.0), std::int64_t{full} * 10000)};
+  switch (out.channels) {
+    case 1: binarizeImage<T, 1>(pixels, out, mode, t, full); break;
+    case 2: binarizeImage<T, 2>(pixels, out, mode, t, full); break;
+    case 3: binarizeImage<T, 3>(pixels, out, mode, t, full); break;
+    default: binarizeImage<T, 4>(pixels, out, mode, t, full); break;
+  }
 }
 
 }  // namespace

@@ -13,6 +13,26 @@ BitMask rect(int w, int h, int x0, int y0, int x1, int y1, BitMask m = {}) {
   return m;
 }
 
+// The word-at-a-time span helpers cleaning uses, against pixel-by-pixel references,
+// on spans that start, end and cross 64-pixel word boundaries.
+TEST(BitMaskSpans, SetAndCountMatchPixelLoops) {
+  const int w = 200;
+  for (int x0 : {0, 1, 63, 64, 65, 127, 150}) {
+    for (int x1 : {x0, x0 + 1, 64, 128, 129, 199, 200}) {
+      if (x1 < x0) continue;
+      BitMask by_span(w, 2), by_pixel(w, 2);
+      by_span.setSpan(1, x0, x1);
+      for (int x = x0; x < x1; ++x) by_pixel.set(x, 1);
+      EXPECT_EQ(by_span, by_pixel) << x0 << ".." << x1;
+      BitMask pattern(w, 2);
+      for (int x = 0; x < w; x += 3) pattern.set(x, 1);
+      int expected = 0;
+      for (int x = x0; x < x1; ++x) expected += pattern.get(x, 1) ? 1 : 0;
+      EXPECT_EQ(pattern.countSpan(1, x0, x1), expected) << x0 << ".." << x1;
+    }
+  }
+}
+
 TEST(MaskCleaning, DiagonalPairIsOneComponent) {
   BitMask m(4, 4);
   m.set(1, 1);

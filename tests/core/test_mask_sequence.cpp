@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "mask_test_support.h"
@@ -395,6 +396,37 @@ TEST(MaskSequence, Threshold) {
   EXPECT_EQ(seq.report[0].message.rfind("binarization: channel any (max(R,G,B) >= 0.3)", 0), 0u);
   p.threshold = 1.5;
   EXPECT_THROW(loadMaskSequence(dir.str(), p), Error);
+}
+
+// Every grey level on rows wider than one 64-pixel word and not a multiple of 16, so
+// the 16-pixels-at-a-time path, its scalar tail and word boundaries all decide pixels;
+// each threshold must give exactly the pixels whose value passes it.
+TEST(MaskSequence, GreyThresholdPixelExact) {
+  TempDir dir;
+  const int w = 141, h = 5;
+  Image img(w, h, 1, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.setPixel(x, y, {static_cast<std::uint8_t>((x * 7 + y * 31) % 256)});
+  ASSERT_TRUE(writePng(dir.file("m.png"), img));
+  for (double threshold : {0.0, 1.0 / 255.0, 0.3, 0.5, 127.5 / 255.0, 254.0 / 255.0, 1.0}) {
+    SequenceParams p;
+    p.threshold = threshold;
+    p.on_empty = EmptyPolicy::Hold;
+    MaskSequence seq;
+    try {
+      seq = loadMaskSequence(dir.str(), p);
+    } catch (const Error&) {
+      // Only a threshold nothing passes may leave the frame empty.
+      EXPECT_EQ(threshold, 1.0);
+      continue;
+    }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int value = (x * 7 + y * 31) % 256;
+        EXPECT_EQ(seq.raw[0].get(x, y), value >= std::ceil(threshold * 255.0 - 1e-9))
+            << "value " << value << " threshold " << threshold << " at " << x << "," << y;
+      }
+  }
 }
 
 TEST(MaskSequence, CleaningWarnings) {

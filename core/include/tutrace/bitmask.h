@@ -36,6 +36,14 @@ class BitMask {
 
   const std::vector<std::uint64_t>& words() const { return words_; }
   int wordsPerRow() const { return words_per_row_; }
+  // Row y's words, bit k of word i being pixel x = 64 i + k. Writers must leave the
+  // bits past the width clear (countSet and operator== rely on it).
+  const std::uint64_t* row(int y) const { return words_.data() + index(y, 0); }
+  std::uint64_t* row(int y) { return words_.data() + index(y, 0); }
+  // Sets pixels [x0, x1) of row y, a word at a time.
+  void setSpan(int y, int x0, int x1);
+  // Number of set pixels in [x0, x1) of row y.
+  int countSpan(int y, int x0, int x1) const;
 
  private:
   std::size_t index(int y, int x) const {
