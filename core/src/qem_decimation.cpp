@@ -13,7 +13,6 @@
 // evaluation scans O(d_max) boundary points: O(n log n) for a perimeter of n cracks.
 #include "qem_decimation.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -52,6 +51,26 @@ struct Quadric {
   }
   // Gradient / 2 at p: A p + b.
   Vec2 halfGradient(Vec2 p) const { return {a11 * p.x + a12 * p.y + b1, a12 * p.x + a22 * p.y + b2}; }
+  // A^+ r with the eigenvalues of A below 1e-6 of the largest treated as zero (what a
+  // thresholded SVD gives; A is symmetric, so its eigen-decomposition is its SVD and
+  // has a closed form in 2-D).
+  Vec2 pseudoInverseTimes(Vec2 r) const {
+    const double mean = 0.5 * (a11 + a22), half_diff = 0.5 * (a11 - a22);
+    const double radius = std::sqrt(half_diff * half_diff + a12 * a12);
+    const double l1 = mean + radius, l2 = mean - radius;  // l1 >= l2
+    const double largest = std::max(std::abs(l1), std::abs(l2));
+    if (!(largest > 0.0)) return {0.0, 0.0};
+    // Unit eigenvector of l1, from whichever of two parallel forms is better conditioned.
+    Vec2 u = half_diff >= 0.0 ? Vec2{half_diff + radius, a12} : Vec2{a12, radius - half_diff};
+    const double u_len = norm(u);
+    u = u_len > 0.0 ? (1.0 / u_len) * u : Vec2{1.0, 0.0};  // radius 0: A = l1 I
+    const Vec2 u2{-u.y, u.x};
+    const double threshold = 1e-6 * largest;
+    Vec2 x{0.0, 0.0};
+    if (std::abs(l1) > threshold) x = x + (dot(u, r) / l1) * u;
+    if (std::abs(l2) > threshold) x = x + (dot(u2, r) / l2) * u2;
+    return x;
+  }
 };
 
 int orientation(Vec2 a, Vec2 b, Vec2 c) {
@@ -245,16 +264,11 @@ class Decimator {
       points[0] = points[1] = pv;
     } else {
       // Unconstrained optimum, solved relative to the edge midpoint with a thresholded
-      // SVD (pseudo-inverse): parallel lines give a singular A, and the minimum-norm
-      // solution then stays near the edge instead of running off along the lines.
+      // pseudo-inverse: parallel lines give a singular A, and the minimum-norm solution
+      // then stays near the edge instead of running off along the lines.
       const Vec2 mid = lerp(pv, pw, 0.5);
-      Eigen::Matrix2d a;
-      a << q.a11, q.a12, q.a12, q.a22;
       const Vec2 g = q.halfGradient(mid);
-      Eigen::JacobiSVD<Eigen::Matrix2d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      svd.setThreshold(1e-6);
-      const Eigen::Vector2d x = svd.solve(Eigen::Vector2d(-g.x, -g.y));
-      Vec2 p2 = mid + Vec2{x.x(), x.y()};
+      Vec2 p2 = mid + q.pseudoInverseTimes({-g.x, -g.y});
       // Clamp to the collapsed edge: the projection onto [v, w], and at most err_max off
       // it (the optimum may sit off the line, e.g. at the true corner of a rectangle).
       const double len = std::sqrt(len2);
@@ -312,24 +326,34 @@ class Decimator {
     const int ka = key_[a];
     int kb = key_[b];
     if (kb <= ka) kb += n_;
-    const int m = kb - ka;
-    scratch_.resize(static_cast<std::size_t>(m) + 1);
-    bool vertex_near = false;
     const double err2 = err_max_ * err_max_;  // the loops compare squared distances
-    // Suffix maxima of the distance to (p, b), scratch_[j - ka] for j in [ka, kb).
-    scratch_[static_cast<std::size_t>(m)] = 0.0;
-    for (int j = kb - 1; j >= ka; --j) {
-      const Vec2 o = at(j);
-      const double d2 = squaredSegmentDistance(o, p, pb);
-      scratch_[static_cast<std::size_t>(j - ka)] = std::max(d2, scratch_[static_cast<std::size_t>(j - ka + 1)]);
-      if (!vertex_near) vertex_near = squaredSegmentDistance(p, o, at(j + 1)) <= err2;
+    // Both scans stop at the first point too far from their edge: that point bounds the
+    // split, and most candidates that fail, fail within a few points.
+    // prefix_[j - ka]: max distance to (a, p) over [ka, j], for j in [ka, hi).
+    prefix_.resize(static_cast<std::size_t>(kb - ka) + 1);
+    suffix_.resize(static_cast<std::size_t>(kb - ka) + 1);
+    int hi = ka;  // [ka, hi) within err_max of (a, p); point kb - 1 always goes to (p, b)
+    for (double run = 0.0; hi < kb - 1; ++hi) {
+      const double d2 = squaredSegmentDistance(at(hi), pa, p);
+      if (d2 > err2) break;
+      run = std::max(run, d2);
+      prefix_[static_cast<std::size_t>(hi - ka)] = run;
     }
-    if (!vertex_near) return false;
-    double prefix = squaredSegmentDistance(at(ka), pa, p);
+    if (hi == ka) return false;  // point ka always goes to (a, p)
+    // suffix_[j - ka]: max distance to (p, b) over [j, kb), for j in [lo, kb).
+    int lo = kb;  // [lo, kb) within err_max of (p, b); point ka always goes to (a, p)
+    for (double run = 0.0; lo > ka + 1; --lo) {
+      const double d2 = squaredSegmentDistance(at(lo - 1), p, pb);
+      if (d2 > err2) break;
+      run = std::max(run, d2);
+      suffix_[static_cast<std::size_t>(lo - 1 - ka)] = run;
+    }
+    const int first = std::max(lo, ka + 1), last = std::min(hi, kb - 1);
+    if (first > last) return false;  // no split keeps both edges within err_max
     double best_err = std::numeric_limits<double>::infinity(), best_gap = 0.0;
     int best = -1;
-    for (int s = ka + 1; s < kb; ++s) {  // edge (a, p) takes [ka, s), edge (p, b) takes [s, kb)
-      const double err = std::max(prefix, scratch_[static_cast<std::size_t>(s - ka)]);
+    for (int s = first; s <= last; ++s) {  // edge (a, p) takes [ka, s), edge (p, b) takes [s, kb)
+      const double err = std::max(prefix_[static_cast<std::size_t>(s - 1 - ka)], suffix_[static_cast<std::size_t>(s - ka)]);
       const double gap = squaredNorm(at(s) - p);
       // Ties (common on straight runs): the split nearest the new vertex.
       if (best < 0 || err < best_err - 1e-12 || (err <= best_err + 1e-12 && gap < best_gap)) {
@@ -337,10 +361,13 @@ class Decimator {
         best_gap = gap;
         best = s;
       }
-      prefix = std::max(prefix, squaredSegmentDistance(at(s), pa, p));
-      if (prefix > err2) break;  // every later split keeps this point on (a, p)
     }
-    if (best < 0 || best_err > err2) return false;
+    // The new vertex near the traced boundary: usually next to the split point, so
+    // those two cracks go first.
+    auto near = [&](int j) { return squaredSegmentDistance(p, at(j), at(j + 1)) <= err2; };
+    bool vertex_near = near(best - 1) || near(best);
+    for (int j = ka; !vertex_near && j < kb; ++j) vertex_near = near(j);
+    if (!vertex_near) return false;
     split = best % n_;
     return true;
   }
@@ -405,7 +432,7 @@ class Decimator {
   double area_;
   EdgeGrid grid_;
   std::priority_queue<Candidate, std::vector<Candidate>, CandidateAfter> queue_;
-  std::vector<double> scratch_;
+  std::vector<double> prefix_, suffix_;  // eligible's distance maxima, kept to avoid allocations
 };
 
 }  // namespace
