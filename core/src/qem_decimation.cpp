@@ -1,28 +1,42 @@
 // Constrained 2-D QEM edge collapse (paper section 4.2; Garland and Heckbert 1997
-// reduced to lines in the plane). Starts from the crack-midpoint polygon and collapses
-// edges, cheapest first, while the constraints hold:
-//  (a) both new edges are <= d_max (the paper's density constraint);
-//  (b) every traced boundary point the new edges replace stays within err_max of them,
-//      and the new vertex within err_max of the traced boundary (distances, see eligible);
-//  (c) the new edges touch no other edge of the polygon (grid of the current edges);
-//  (d) at least 3 vertices, positive area, no zero-width spike.
-// Each vertex quadric starts from the lines of its two adjacent edges weighted by their
-// length; a collapse sums the two quadrics. Lazy priority queue: an entry carries its
-// vertex's version and is dropped when that version moved on. Ties go to the lower vertex
-// index, so the result is deterministic. Each collapse re-evaluates 4 edges and each
-// evaluation scans O(d_max) boundary points: O(n log n) for a perimeter of n cracks.
+// reduced to lines in the plane) of the crack-midpoint polygon, in two steps:
+//  1. A linear pre-pass keeps only the ends of greedy straight runs (every skipped
+//     point within 0.49 px of its chord, see straightRunVertices): on a 480p mask about
+//     one crack midpoint in ten. Each vertex quadric starts as the length-weighted lines
+//     of all the boundary edges its two edges stand for, i.e. what the full run would
+//     have summed after collapsing the skipped, nearly free, points.
+//  2. Edge collapse, cheapest first, while the constraints hold:
+//   (a) both new edges are <= d_max (the paper's density constraint);
+//   (b) every traced boundary point the new edges replace stays within err_max of them,
+//       and the new vertex within err_max of the traced boundary (distances, see
+//       eligible): checked against the boundary points themselves, so the pre-pass
+//       costs no fidelity;
+//   (c) the new edges touch no other edge of the polygon (grid of the current edges);
+//   (d) at least 3 vertices, positive area, no zero-width spike.
+// A collapse sums the two quadrics; the point is the quadric's clamped optimum (closed
+// form 2x2 pseudo-inverse) or the 1-D optimum along the edge. Lazy priority queue: an
+// entry carries its vertex's version and is dropped when that version moved on; the
+// constraints are only checked for entries that reach the top still current. Ties go to
+// the lower vertex index, so the result is deterministic. Each check scans the O(d_max)
+// boundary points the two new edges replace: O(n log n) for a perimeter of n cracks.
 #include "qem_decimation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <queue>
 #include <vector>
 
 namespace tutrace {
 
 namespace {
+
+// Pre-pass tolerance (px), capped at err_max / 4 so the decimator's choices stay its
+// own. Crack midpoints of a digital line sit up to about 0.5 px off it, so the
+// tolerance has to come close: on the real masks 0.4 px doubles the decimation's cost
+// and 0.25 px keeps the same points as exact collinearity. Under 0.5 so that no chord
+// can run down the middle of a 1 px wide part, 0.5 px from both its sides.
+constexpr double kStraightRunTolerance = 0.49;
 
 // Sum of squared distances to weighted lines: q(p) = p^T A p + 2 b^T p + c.
 struct Quadric {
@@ -166,7 +180,12 @@ struct Candidate {
   int v = 0;                // the edge (v, next[v]) collapses into v's slot
   std::uint32_t version = 0;
   Vec2 p;                   // new position
-  int split = 0;            // key of the new vertex (see Decimator::key_)
+  int option = 0;           // 0: the cheaper of the edge's two candidate points, 1: the other
+};
+
+struct CollapseOptions {  // the two candidate points of an edge collapse, cheaper first
+  Vec2 p[2];
+  double cost[2] = {0.0, 0.0};
 };
 
 struct CandidateAfter {  // priority_queue is a max-heap: "after" puts the cheapest on top
@@ -177,43 +196,76 @@ struct CandidateAfter {  // priority_queue is a max-heap: "after" puts the cheap
 
 class Decimator {
  public:
-  Decimator(const Polygon& boundary, double d_max, double err_max)
-      : orig_(boundary), n_(static_cast<int>(boundary.size())), d_max_(d_max), err_max_(err_max),
-        pos_(boundary), next_(n_), prev_(n_), key_(n_), version_(n_, 0), quadric_(n_), alive_(n_, 1),
-        count_(n_), area_(signedArea(boundary)), grid_(makeGrid(boundary, d_max, err_max)) {
-    for (int i = 0; i < n_; ++i) {
-      next_[i] = (i + 1) % n_;
-      prev_[i] = (i + n_ - 1) % n_;
-      key_[i] = i;
+  // Starts from the boundary points `kept` (increasing indices, the first 0): vertex i
+  // sits on boundary point kept[i] and stands for the boundary points up to the next
+  // kept one, so key_[i] = kept[i].
+  Decimator(const Polygon& boundary, const std::vector<int>& kept, double d_max, double err_max)
+      : orig_(boundary), n_(static_cast<int>(boundary.size())), vertices_(static_cast<int>(kept.size())),
+        d_max_(d_max), err_max_(err_max), pos_(kept.size()), next_(kept.size()), prev_(kept.size()), key_(kept),
+        version_(kept.size(), 0), quadric_(kept.size()), alive_(kept.size(), 1), count_(vertices_),
+        grid_(makeGrid(boundary, d_max, err_max)) {
+    for (int i = 0; i < vertices_; ++i) {
+      pos_[i] = orig_[static_cast<std::size_t>(key_[i])];
+      next_[i] = (i + 1) % vertices_;
+      prev_[i] = (i + vertices_ - 1) % vertices_;
     }
-    // Each vertex starts with the lines of its two adjacent edges, weighted by length.
-    for (int i = 0; i < n_; ++i) {
-      Vec2 a = pos_[i], b = pos_[next_[i]];
-      double w = distance(a, b);
-      quadric_[i].addLine(a, b, w);
-      quadric_[next_[i]].addLine(a, b, w);
-      grid_.insert(i, a, b);
+    area_ = signedArea(pos_);
+    // Each vertex starts with the length-weighted lines of the boundary edges its two
+    // adjacent edges stand for: the quadric the full run from the boundary polygon
+    // would have summed after collapsing the skipped points into their neighbours.
+    for (int i = 0; i < vertices_; ++i) {
+      const int end = i + 1 < vertices_ ? key_[i + 1] : n_;
+      Quadric lines;
+      for (int j = key_[i]; j < end; ++j) {
+        const Vec2 o0 = at(j), o1 = at(j + 1);
+        lines.addLine(o0, o1, distance(o0, o1));
+      }
+      quadric_[i] += lines;
+      quadric_[next_[i]] += lines;
+      grid_.insert(i, pos_[i], pos_[next_[i]]);
     }
   }
 
+  // The starting polygon touches itself (only possible when the pre-pass cut across
+  // a thin part of the boundary): checks every pair of edges that share a grid cell.
+  bool startTouchesItself() {
+    for (int i = 0; i < vertices_; ++i) {
+      const int i1 = next_[i];
+      const Vec2 s0 = pos_[i], s1 = pos_[i1];
+      if (foldsBack(s1, s0, pos_[next_[i1]])) return true;
+      if (grid_.any(s0, s1, [&](int e) {
+            const int e1 = next_[e];
+            if (e == i || e1 == i || e == i1) return false;  // itself and its neighbours
+            return segmentsTouch(s0, s1, pos_[e], pos_[e1]);
+          }))
+        return true;
+    }
+    return false;
+  }
+
   Polygon run() {
-    for (int v = 0; v < n_; ++v) pushCandidate(v, false);
+    queue_.reserve(static_cast<std::size_t>(4 * vertices_));
+    for (int v = 0; v < vertices_; ++v) pushCandidate(v, 0);
     while (!queue_.empty() && count_ > 3) {
-      Candidate c = queue_.top();
-      queue_.pop();
+      std::pop_heap(queue_.begin(), queue_.end(), CandidateAfter{});
+      const Candidate c = queue_.back();
+      queue_.pop_back();
       if (!alive_[c.v] || version_[c.v] != c.version) continue;  // stale (lazy invalidation)
-      // The crossing test depends on edges far along the polygon that do not bump this
-      // edge's version, so it is (re)done when the candidate comes out of the queue.
-      if (crossesOthers(c.v, c.p)) {
-        ++version_[c.v];
-        pushCandidate(c.v, true);
+      // The constraints are checked when a candidate comes out of the queue, not when it
+      // goes in: most entries go stale first (a neighbour collapses), and their checks
+      // would be wasted. The local constraints depend only on the window (prev, v, w,
+      // next) that the version pins; the crossing test also depends on edges far along
+      // the polygon, which is why it too must wait until now.
+      int split = 0;
+      if (!eligible(c.v, c.p, split) || crossesOthers(c.v, c.p)) {
+        if (c.option == 0) pushCandidate(c.v, 1);  // the costlier point, in its turn
         continue;
       }
-      collapse(c);
+      collapse(c, split);
     }
     // Output from the vertex with the lowest key, i.e. nearest the trace's start.
     int start = -1;
-    for (int i = 0; i < n_; ++i)
+    for (int i = 0; i < vertices_; ++i)
       if (alive_[i] && (start < 0 || key_[i] < key_[start])) start = i;
     Polygon out;
     out.reserve(static_cast<std::size_t>(count_));
@@ -243,14 +295,17 @@ class Decimator {
     return EdgeGrid(lo - margin, hi + margin, cell);
   }
 
-  void pushCandidate(int v, bool check_crossings) {
-    Candidate c;
-    if (evaluate(v, check_crossings, c)) queue_.push(c);
+  // Queues collapsing edge (v, next[v]) into its candidate point `option`.
+  void pushCandidate(int v, int option) {
+    if (count_ <= 3) return;  // (d) keep a polygon
+    const CollapseOptions o = collapseOptions(v);
+    if (option == 1 && o.p[1] == o.p[0]) return;  // nothing new to try
+    queue_.push_back({o.cost[option], v, version_[v], o.p[option], option});
+    std::push_heap(queue_.begin(), queue_.end(), CandidateAfter{});
   }
 
-  // Cost and new point of collapsing edge (v, next[v]), or false when not eligible.
-  bool evaluate(int v, bool check_crossings, Candidate& out) {
-    if (count_ <= 3) return false;  // (d) keep a polygon
+  // The quadric's optimum on the collapsed edge and the 1-D optimum along it.
+  CollapseOptions collapseOptions(int v) const {
     const int w = next_[v];
     const Vec2 pv = pos_[v], pw = pos_[w];
     Quadric q = quadric_[v];
@@ -258,10 +313,9 @@ class Decimator {
 
     const Vec2 e = pw - pv;
     const double len2 = squaredNorm(e);
-    Vec2 points[2];
-    double costs[2];
+    CollapseOptions o;
     if (len2 <= 0.0) {
-      points[0] = points[1] = pv;
+      o.p[0] = o.p[1] = pv;
     } else {
       // Unconstrained optimum, solved relative to the edge midpoint with a thresholded
       // pseudo-inverse: parallel lines give a singular A, and the minimum-norm solution
@@ -277,27 +331,22 @@ class Decimator {
       double off = std::isfinite(p2.x) && std::isfinite(p2.y) ? dot(p2 - pv, normal) : 0.0;
       off = std::clamp(off, -err_max_, err_max_);
       if (!std::isfinite(t)) t = 0.5;
-      points[0] = pv + t * e + off * normal;
+      o.p[0] = pv + t * e + off * normal;
       // 1-D optimum along the segment: q(pv + t e) is a convex quadratic in t.
       const Vec2 ge = q.halfGradient(pv);
       const double slope = dot(e, ge);
       const double curvature = q.a11 * e.x * e.x + 2.0 * q.a12 * e.x * e.y + q.a22 * e.y * e.y;
       double t1 = curvature > 1e-300 ? std::clamp(-slope / curvature, 0.0, 1.0)
                                      : (slope > 0.0 ? 0.0 : (slope < 0.0 ? 1.0 : 0.5));
-      points[1] = pv + t1 * e;
+      o.p[1] = pv + t1 * e;
     }
-    costs[0] = q.eval(points[0]);
-    costs[1] = q.eval(points[1]);
-    // The cheaper of the two points; when it breaks a constraint the other is tried.
-    const int order[2] = {costs[1] < costs[0] ? 1 : 0, costs[1] < costs[0] ? 0 : 1};
-    for (int k : order) {
-      int split = 0;
-      if (!eligible(v, points[k], split)) continue;
-      if (check_crossings && crossesOthers(v, points[k])) continue;
-      out = {costs[k], v, version_[v], points[k], split};
-      return true;
+    o.cost[0] = q.eval(o.p[0]);
+    o.cost[1] = q.eval(o.p[1]);
+    if (o.cost[1] < o.cost[0]) {
+      std::swap(o.p[0], o.p[1]);
+      std::swap(o.cost[0], o.cost[1]);
     }
-    return false;
+    return o;
   }
 
   // Boundary point of an unrolled index in [0, 2n) (avoids % in the hot loops).
@@ -392,7 +441,7 @@ class Decimator {
     return false;
   }
 
-  void collapse(const Candidate& c) {
+  void collapse(const Candidate& c, int split) {
     const int v = c.v, w = next_[v], a = prev_[v], b = next_[w];
     grid_.remove(a, pos_[a], pos_[v]);
     grid_.remove(v, pos_[v], pos_[w]);
@@ -400,7 +449,7 @@ class Decimator {
     area_ += 0.5 * (cross(pos_[a], c.p) + cross(c.p, pos_[b]) - cross(pos_[a], pos_[v]) - cross(pos_[v], pos_[w]) -
                     cross(pos_[w], pos_[b]));
     pos_[v] = c.p;
-    key_[v] = c.split;
+    key_[v] = split;
     quadric_[v] += quadric_[w];
     next_[v] = b;
     prev_[b] = v;
@@ -413,12 +462,13 @@ class Decimator {
     for (int i = 0; i < 4; ++i) {
       if (std::find(touched, touched + i, touched[i]) != touched + i) continue;  // tiny polygons
       ++version_[touched[i]];
-      pushCandidate(touched[i], false);
+      pushCandidate(touched[i], 0);
     }
   }
 
   const Polygon& orig_;
-  int n_;
+  int n_;         // boundary points
+  int vertices_;  // starting vertices
   double d_max_, err_max_;
   std::vector<Vec2> pos_;
   std::vector<int> next_, prev_;
@@ -431,15 +481,79 @@ class Decimator {
   int count_;
   double area_;
   EdgeGrid grid_;
-  std::priority_queue<Candidate, std::vector<Candidate>, CandidateAfter> queue_;
+  std::vector<Candidate> queue_;  // a heap (CandidateAfter), a vector to reserve it
   std::vector<double> prefix_, suffix_;  // eligible's distance maxima, kept to avoid allocations
 };
 
 }  // namespace
 
+std::vector<int> straightRunVertices(const Polygon& boundary, double tolerance, double max_length) {
+  const int n = static_cast<int>(boundary.size());
+  std::vector<int> kept;
+  if (n == 0) return kept;
+  kept.push_back(0);
+  const double tolerance2 = tolerance * tolerance, max_length2 = max_length * max_length;
+  // Greedy: from each kept point s, the run goes on while some chord from s stays
+  // within `tolerance` of every point it skips. Those chords form a cone of directions
+  // from s (each point p at distance r allows the directions within asin(tolerance / r)
+  // of s -> p), narrowed point by point; the run ends at the last point whose own
+  // direction was still inside the cone when it was reached. About linear time: the
+  // scan past that point stops when the cone empties or at max_length.
+  for (int s = 0;;) {
+    const Vec2 ps = boundary[static_cast<std::size_t>(s)];
+    Vec2 cw_bound, ccw_bound;  // the cone, clockwise and counterclockwise limits
+    bool bounded = false;
+    double reach2 = 0.0;  // squared distance of the farthest point so far
+    int end = s + 1;      // the next point is always reachable
+    for (int j = s + 1; j <= n; ++j) {
+      const Vec2 d = boundary[static_cast<std::size_t>(j == n ? 0 : j)] - ps;
+      const double r2 = squaredNorm(d);
+      if (j > s + 1) {
+        if (r2 > max_length2) break;
+        // An end must be the farthest point so far: then every skipped point projects
+        // inside the chord (the cone is narrower than 90 degrees each side) and its
+        // distance to the chord's line is its distance to the chord.
+        const bool inside = !bounded || (cross(cw_bound, d) >= 0.0 && cross(d, ccw_bound) >= 0.0);
+        if (inside && r2 >= reach2) end = j;
+      }
+      reach2 = std::max(reach2, r2);
+      if (j == n) break;
+      if (r2 > tolerance2) {  // nearer points allow every direction
+        const double sin_a = tolerance / std::sqrt(r2), cos_a = std::sqrt(1.0 - sin_a * sin_a);
+        const Vec2 cw{d.x * cos_a + d.y * sin_a, d.y * cos_a - d.x * sin_a};
+        const Vec2 ccw{d.x * cos_a - d.y * sin_a, d.y * cos_a + d.x * sin_a};
+        if (!bounded || cross(cw_bound, cw) > 0.0) cw_bound = cw;
+        if (!bounded || cross(ccw, ccw_bound) > 0.0) ccw_bound = ccw;
+        bounded = true;
+        if (cross(cw_bound, ccw_bound) < 0.0) break;  // empty cone: no chord gets past j
+      }
+    }
+    if (end >= n) break;
+    kept.push_back(end);
+    s = end;
+  }
+  return kept;
+}
+
 Polygon decimateBoundaryQem(const Polygon& boundary, double d_max, double err_max) {
   if (boundary.size() < 4) return boundary;
-  Decimator decimator(boundary, d_max, err_max);
+  // Pre-pass: start from the ends of the boundary's straight runs instead of every
+  // crack midpoint. Most collapses of the full run only merge nearly collinear points
+  // (cost about 0); skipping them keeps the cost of the rest, since each vertex quadric
+  // still sums the lines of every boundary edge it stands for.
+  const double tolerance = std::min(kStraightRunTolerance, 0.25 * err_max);
+  std::vector<int> kept = straightRunVertices(boundary, tolerance, d_max);
+  if (kept.size() >= 4) {
+    Decimator decimator(boundary, kept, d_max, err_max);
+    if (!decimator.startTouchesItself()) return decimator.run();
+  }
+  // A chord cut across a thin part: exactly collinear points only (the same polygon).
+  kept = straightRunVertices(boundary, 0.0, d_max);
+  if (kept.size() < 4) {  // not reached for crack midpoints (no three consecutive turns)
+    kept.resize(boundary.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = static_cast<int>(i);
+  }
+  Decimator decimator(boundary, kept, d_max, err_max);
   return decimator.run();
 }
 

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
 #include "contour_test_util.h"
+#include "qem_decimation.h"
 #include "tutrace/raster.h"
 
 namespace tutrace {
@@ -228,6 +230,102 @@ TEST(Contour, FullFrameBlobIsValid) {
   ContourParams params;
   DenseContour c = extractDenseContour(mask, params);
   expectValidContour(c, params);
+}
+
+// The straight-run pre-pass of the decimation: increasing indices from 0; every point a
+// chord skips within `tolerance` of it; chords at most max_length unless they join
+// consecutive points.
+void expectStraightRuns(const Polygon& boundary, const std::vector<int>& kept, double tolerance, double max_length) {
+  ASSERT_FALSE(kept.empty());
+  EXPECT_EQ(kept.front(), 0);
+  const int n = static_cast<int>(boundary.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const int from = kept[i], to = i + 1 < kept.size() ? kept[i + 1] : n;
+    ASSERT_LT(from, to);
+    const Vec2 a = boundary[static_cast<std::size_t>(from)], b = boundary[static_cast<std::size_t>(to % n)];
+    if (to > from + 1) {
+      EXPECT_LE(distance(a, b), max_length + 1e-9) << "chord " << i;
+    }
+    for (int j = from + 1; j < to; ++j)
+      EXPECT_LE(pointSegmentDistance(boundary[static_cast<std::size_t>(j)], a, b), tolerance + 1e-9)
+          << "point " << j << " on chord " << i;
+  }
+}
+
+Polygon keptPoints(const Polygon& boundary, const std::vector<int>& kept) {
+  Polygon out;
+  for (int k : kept) out.push_back(boundary[static_cast<std::size_t>(k)]);
+  return out;
+}
+
+TEST(StraightRuns, RectangleIsAnOctagon) {
+  // The crack midpoints of a rectangle: four straight sides, each corner cut by one
+  // diagonal edge.
+  const Polygon boundary = crackMidpoints(traceBoundaryCorners(testutil::rectangleMask(64, 48, 10, 8, 40, 30)));
+  const std::vector<int> exact = straightRunVertices(boundary, 0.0, 1000.0);
+  expectStraightRuns(boundary, exact, 0.0, 1000.0);
+  EXPECT_EQ(exact.size(), 8u);
+  EXPECT_DOUBLE_EQ(signedArea(keptPoints(boundary, exact)), signedArea(boundary));  // the same polygon
+  for (double max_length : {5.0, 20.0, 1000.0}) {
+    const std::vector<int> kept = straightRunVertices(boundary, 0.5, max_length);
+    expectStraightRuns(boundary, kept, 0.5, max_length);
+    EXPECT_LE(kept.size(), exact.size() + static_cast<std::size_t>(perimeter(boundary) / max_length) + 4);
+  }
+}
+
+TEST(StraightRuns, StaircaseNeedsTheTolerance) {
+  // A parallelogram with slope 1/3 sides: exactly collinear runs are one stair long,
+  // while 0.5 px chords span several stairs.
+  BitMask mask = maskFrom(80, 60, [](int x, int y) { return x >= 5 && x < 65 && 3 * y >= x + 25 && 3 * y < x + 85; });
+  const Polygon boundary = crackMidpoints(traceBoundaryCorners(mask));
+  const std::vector<int> exact = straightRunVertices(boundary, 0.0, 1000.0);
+  const std::vector<int> loose = straightRunVertices(boundary, 0.5, 1000.0);
+  expectStraightRuns(boundary, exact, 0.0, 1000.0);
+  expectStraightRuns(boundary, loose, 0.5, 1000.0);
+  EXPECT_GE(exact.size(), 40u);  // two per stair on the slanted sides
+  EXPECT_LE(loose.size(), 16u);
+  EXPECT_TRUE(strictlySimple(keptPoints(boundary, loose)));
+  for (double d_max : {5.0, 20.0, 60.0})
+    for (double err_max : {0.5, 1.0, 2.0}) {
+      ContourParams params{d_max, err_max};
+      SCOPED_TRACE(testing::Message() << "d_max " << d_max << " err_max " << err_max);
+      expectValidContour(extractDenseContour(mask, params), params);
+    }
+}
+
+TEST(StraightRuns, ChordsThatTouchFallBackToExactRuns) {
+  // A strip whose two sides are interleaved zigzags (a zipper, about 0.1 px apart at
+  // the closest): each side's chord runs along its tips, 0.4 px from its other points,
+  // and passes the other side's tips, so the pre-pass polygon touches itself. The
+  // decimation must then start from the exact runs and still return a strictly simple
+  // polygon within err_max.
+  Polygon boundary;
+  for (int x = 0; x <= 40; ++x) boundary.push_back({static_cast<double>(x), x % 2 == 0 ? 0.4 : 0.0});
+  for (int x = 40; x >= 0; --x) boundary.push_back({static_cast<double>(x) + 0.5, x % 2 == 0 ? 0.3 : 0.8});
+  if (signedArea(boundary) < 0.0) std::reverse(boundary.begin(), boundary.end());
+  ASSERT_TRUE(strictlySimple(boundary));
+  EXPECT_FALSE(strictlySimple(keptPoints(boundary, straightRunVertices(boundary, 0.49, 20.0))));
+  for (double err_max : {0.5, 2.0}) {
+    SCOPED_TRACE(testing::Message() << "err_max " << err_max);
+    const Polygon out = decimateBoundaryQem(boundary, 20.0, err_max);
+    EXPECT_TRUE(strictlySimple(out));
+    EXPECT_GT(signedArea(out), 0.0);
+    EXPECT_LE(maxEdge(out), 20.0 + 1e-9);
+    for (Vec2 p : boundary) EXPECT_LE(distanceToPolygon(p, out), err_max + 1e-9);
+  }
+}
+
+TEST(StraightRuns, RealisticBoundaries) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Polygon boundary = crackMidpoints(traceBoundaryCorners(testutil::randomBlob(300, 240, 90.0, seed, 6, 0.3)));
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const std::vector<int> exact = straightRunVertices(boundary, 0.0, 20.0);
+    const std::vector<int> loose = straightRunVertices(boundary, 0.5, 20.0);
+    expectStraightRuns(boundary, exact, 0.0, 20.0);
+    expectStraightRuns(boundary, loose, 0.5, 20.0);
+    EXPECT_LT(loose.size(), exact.size());
+    EXPECT_LT(4 * loose.size(), boundary.size());
+  }
 }
 
 }  // namespace
