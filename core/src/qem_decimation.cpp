@@ -157,8 +157,9 @@ class EdgeGrid {
   }
 
  private:
-  int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo_.x) / cell_)), 0, columns_ - 1); }
-  int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo_.y) / cell_)), 0, rows_ - 1); }
+  // Truncation instead of floor: they differ only below 0, which clamps to 0 either way.
+  int column(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, columns_ - 1); }
+  int row(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, rows_ - 1); }
   template <class F>
   bool forCells(Vec2 a, Vec2 b, F f) {
     int c0 = column(std::min(a.x, b.x)), c1 = column(std::max(a.x, b.x));
