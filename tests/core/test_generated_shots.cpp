@@ -1,10 +1,12 @@
 // The default pipeline on generated shots that stress the untangling: closing slots,
 // details appearing and vanishing, long shots, fast motion, border contact, noise.
 // Each must give a shape with no crossing on any frame whose error stays within twice
-// the per-frame dense contours' error (what matching, untangling and pruning may lose)
-// and within the range frame-by-frame VTracer reaches on such shots (< 20 x 1e-4).
+// the per-frame dense contours' error, or 4e-4 above it if that is more (what matching,
+// untangling and pruning may lose), and within the range frame-by-frame VTracer reaches
+// on such shots (< 20 x 1e-4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "synthetic_shots.h"
@@ -43,7 +45,10 @@ TEST_P(GeneratedShot, SimpleOnEveryFrameAndCloseToTheDenseContours) {
               masks->frameCount(), shape.vertexCount(), dense_max, shape.keyframeCount(), metrics.error_cleaned_e4,
               dense_error);
   EXPECT_EQ(metrics.crossing_frames, 0);
-  EXPECT_LE(metrics.error_cleaned_e4, 2.0 * dense_error);
+  // Twice the dense error, with an absolute floor of 4e-4 above it: on straight tilted
+  // edges (closing_slot) the dense contours now come within about 2.3e-4 of the masks,
+  // where 2x would leave the later stages only a few px^2 per frame.
+  EXPECT_LE(metrics.error_cleaned_e4, std::max(2.0 * dense_error, dense_error + 4.0));
   EXPECT_LT(metrics.error_cleaned_e4, 20.0);
   EXPECT_LE(shape.vertexCount(), 2 * static_cast<int>(dense_max));
 }
