@@ -296,13 +296,19 @@ class Decimator {
     return EdgeGrid(lo - margin, hi + margin, cell);
   }
 
-  // Queues collapsing edge (v, next[v]) into its candidate point `option`.
+  // Queues collapsing edge (v, next[v]) into its candidate point `option`, or into the
+  // other one when this one already breaks a constraint that depends only on the window
+  // the entry's version pins: that entry would only come out of the queue to be dropped.
   void pushCandidate(int v, int option) {
     if (count_ <= 3) return;  // (d) keep a polygon
     const CollapseOptions o = collapseOptions(v);
-    if (option == 1 && o.p[1] == o.p[0]) return;  // nothing new to try
-    queue_.push_back({o.cost[option], v, version_[v], o.p[option], option});
-    std::push_heap(queue_.begin(), queue_.end(), CandidateAfter{});
+    for (; option < 2; ++option) {
+      if (option == 1 && o.p[1] == o.p[0]) return;  // nothing new to try
+      if (!withinWindow(v, o.p[option])) continue;
+      queue_.push_back({o.cost[option], v, version_[v], o.p[option], option});
+      std::push_heap(queue_.begin(), queue_.end(), CandidateAfter{});
+      return;
+    }
   }
 
   // The quadric's optimum on the collapsed edge and the 1-D optimum along it.
@@ -353,18 +359,26 @@ class Decimator {
   // Boundary point of an unrolled index in [0, 2n) (avoids % in the hot loops).
   Vec2 at(int j) const { return orig_[static_cast<std::size_t>(j >= n_ ? j - n_ : j)]; }
 
-  // Local constraints (a), (b), (d) and the area / fold checks for moving edge (v, w) to p.
-  bool eligible(int v, Vec2 p, int& split) {
+  // The cheap local constraints for moving edge (v, w) to p, checked before queueing.
+  bool withinWindow(int v, Vec2 p) const {
     const int w = next_[v], a = prev_[v], b = next_[w];
     const Vec2 pa = pos_[a], pb = pos_[b];
     // (a) density: both new edges no longer than d_max.
     if (squaredNorm(pa - p) > d_max_ * d_max_ || squaredNorm(p - pb) > d_max_ * d_max_) return false;
-    // Orientation and non-degeneracy: the area must stay positive.
+    // (d) no zero-width spikes at the three vertices whose edges change.
+    return !foldsBack(pa, pos_[prev_[a]], p) && !foldsBack(p, pa, pb) && !foldsBack(pb, p, pos_[next_[b]]);
+  }
+
+  // The other local constraints, (b) and (d)'s area, for moving edge (v, w) to p, and
+  // the split key of the new vertex. withinWindow(v, p) holds (checked when queued).
+  bool eligible(int v, Vec2 p, int& split) {
+    const int w = next_[v], a = prev_[v], b = next_[w];
+    const Vec2 pa = pos_[a], pb = pos_[b];
+    // Orientation and non-degeneracy: the area must stay positive (area_ changes with
+    // every collapse, so this waits until the entry comes out of the queue).
     const double new_area =
         area_ + 0.5 * (cross(pa, p) + cross(p, pb) - cross(pa, pos_[v]) - cross(pos_[v], pos_[w]) - cross(pos_[w], pb));
     if (!(new_area > 0.0)) return false;
-    // No zero-width spikes at the three vertices whose edges change.
-    if (foldsBack(pa, pos_[prev_[a]], p) || foldsBack(p, pa, pb) || foldsBack(pb, p, pos_[next_[b]])) return false;
 
     // (b) fidelity. The paper thresholds the contraction (quadric) error, but the
     // quadric sums squared distances over every line merged so far and so grows with
