@@ -4,7 +4,8 @@
 //     point within 0.49 px of its chord, see straightRunVertices): on a 480p mask about
 //     one crack midpoint in ten. Each vertex quadric starts as the length-weighted lines
 //     of all the boundary edges its two edges stand for, i.e. what the full run would
-//     have summed after collapsing the skipped, nearly free, points.
+//     have summed after collapsing the skipped, nearly free, points. When chords from
+//     two sides of a thin part touch, the frame starts from the exactly collinear runs.
 //  2. Edge collapse, cheapest first, while the constraints hold:
 //   (a) both new edges are <= d_max (the paper's density constraint);
 //   (b) every traced boundary point the new edges replace stays within err_max of them,
@@ -15,10 +16,12 @@
 //   (d) at least 3 vertices, positive area, no zero-width spike.
 // A collapse sums the two quadrics; the point is the quadric's clamped optimum (closed
 // form 2x2 pseudo-inverse) or the 1-D optimum along the edge. Lazy priority queue: an
-// entry carries its vertex's version and is dropped when that version moved on; the
-// constraints are only checked for entries that reach the top still current. Ties go to
-// the lower vertex index, so the result is deterministic. Each check scans the O(d_max)
-// boundary points the two new edges replace: O(n log n) for a perimeter of n cracks.
+// entry carries its vertex's version and is dropped when that version moved on. The
+// constraints that depend only on the edge's window (density, folds) are checked when
+// an entry is queued, the others only for entries that reach the top still current.
+// Ties go to the lower vertex index, so the result is deterministic. Each fidelity check
+// scans the O(d_max) boundary points the two new edges replace: O(n log n) for a
+// perimeter of n cracks.
 #include "qem_decimation.h"
 
 #include <algorithm>
@@ -252,11 +255,11 @@ class Decimator {
       const Candidate c = queue_.back();
       queue_.pop_back();
       if (!alive_[c.v] || version_[c.v] != c.version) continue;  // stale (lazy invalidation)
-      // The constraints are checked when a candidate comes out of the queue, not when it
-      // goes in: most entries go stale first (a neighbour collapses), and their checks
-      // would be wasted. The local constraints depend only on the window (prev, v, w,
-      // next) that the version pins; the crossing test also depends on edges far along
-      // the polygon, which is why it too must wait until now.
+      // The costly constraints are checked when a candidate comes out of the queue, not
+      // when it goes in: most entries go stale first (a neighbour collapses), and their
+      // checks would be wasted. Fidelity depends only on the window (prev, v, w, next)
+      // that the version pins; the area and crossing tests also depend on the rest of
+      // the polygon, which is why they must wait until now anyway.
       int split = 0;
       if (!eligible(c.v, c.p, split) || crossesOthers(c.v, c.p)) {
         if (c.option == 0) pushCandidate(c.v, 1);  // the costlier point, in its turn
