@@ -28,17 +28,6 @@ RigidTransform RigidTransform::inverse() const {
 
 namespace {
 
-// Rotation + scale with precomputed sin/cos: apply() recomputes them per call,
-// which is measurable in the per-vertex loops below.
-struct FastTransform {
-  double c, s, scale;
-  Vec2 t;
-  explicit FastTransform(const RigidTransform& r)
-      : c(std::cos(r.angle)), s(std::sin(r.angle)), scale(r.scale), t(r.translation) {}
-  Vec2 rotate(Vec2 v) const { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
-  Vec2 apply(Vec2 p) const { return scale * rotate(p) + t; }
-};
-
 // Centroid of the contour as a uniform wire (each edge weighted by its length),
 // i.e. each vertex weighted by half its two adjacent edges. Unlike the plain vertex
 // mean it does not drift towards densely sampled parts, so two samplings of the
@@ -125,7 +114,7 @@ RigidTransform solveProcrustes(const Polygon& source, std::span<const Pair> pair
 
 // Sum of squared residuals of `transform` over `pairs`.
 double pairResidual(const Polygon& source, std::span<const Pair> pairs, const RigidTransform& transform) {
-  const FastTransform fast(transform);
+  const PreparedTransform fast(transform);
   double sum = 0.0;
   for (const Pair& p : pairs) sum += squaredNorm(fast.apply(source[p.source]) - p.target);
   return sum;
@@ -172,7 +161,7 @@ RigidTransform registerWithTree(const Polygon& source, const Polygon& target, co
   std::vector<Pair> pairs(n);
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
   auto pairUp = [&](const RigidTransform& t) {
-    const FastTransform fast(t);
+    const PreparedTransform fast(t);
     for (int i = 0; i < n; ++i) {
       const Vec2 p = fast.apply(source[i]);
       const int hint = nearest_vertex[i];
@@ -259,7 +248,7 @@ std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& fr
                                 const MatchParams& params, double* sum_sq, int* accepted) {
   std::vector<int> match(from.size(), -1);
   if (to.empty()) return match;
-  const FastTransform fast(transform);
+  const PreparedTransform fast(transform);
   std::vector<Neighbor> candidates;
   for (std::size_t i = 0; i < from.size(); ++i) {
     const Vec2 normal = fast.rotate(from_normals[i]);
@@ -346,7 +335,7 @@ FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchPara
   result.backward = matchDirection(to, to_normals, from, from_normals, from_tree,
                                    result.transform.inverse(), params, &unused_sum, &unused_count);
   // Length guard: the median aligned match length of the pair, both directions.
-  const FastTransform forward_motion(result.transform);
+  const PreparedTransform forward_motion(result.transform);
   auto length = [&](int i, int j) { return distance(forward_motion.apply(from[i]), to[j]); };
   std::vector<double> lengths;
   for (std::size_t i = 0; i < from.size(); ++i)

@@ -19,6 +19,7 @@
 // At the end, animated vertices that stay within `retire_tolerance` of their
 // neighbours' chord on every frame carry no shape and are retired, which bounds N.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <queue>
 
@@ -36,168 +37,299 @@ struct FrameNodes {
   std::vector<int> parent;  // node index on the previous frame (-1 on the first frame)
 };
 
+// Cost of placing an animated vertex (prediction p with normal p_normal, weight w) on a
+// key vertex k with normal k_normal. Sliding along the contour costs no shape, moving
+// off it does: the offset is split along the key vertex's normal and tangent and the
+// tangent part down-weighted.
+inline double placementCost(Vec2 p, Vec2 p_normal, double w, Vec2 k, Vec2 k_normal, double tangential,
+                            double normal_penalty) {
+  const Vec2 d = p - k;
+  const double along_normal = dot(d, k_normal);
+  const double d2 = along_normal * along_normal + tangential * (squaredNorm(d) - along_normal * along_normal);
+  return w * (dot(p_normal, k_normal) < 0.5 ? d2 + normal_penalty : d2);
+}
+
 class Carrier {
  public:
-  Carrier(const TutraceComplex& complex, const UntangleParams& params) : complex_(complex), params_(params) {}
+  Carrier(const TutraceComplex& complex, const UntangleParams& params) : complex_(complex), params_(params) {
+    // Each key cycle is the target of one step and the source of the next: normals once per frame.
+    normals_.reserve(complex.key_cycles.size());
+    for (const Polygon& cycle : complex.key_cycles) normals_.push_back(vertexNormals(cycle));
+  }
 
   // Nodes of frame f+1 from those of frame f; r_splits counts added animated vertices.
-  FrameNodes step(int f, const FrameNodes& current, int* r_splits) const {
+  // Not const: it reuses the work buffers below, so a step allocates almost nothing.
+  FrameNodes step(int f, const FrameNodes& current, int* r_splits) {
     const Polygon& from = complex_.key_cycles[f];
     const Polygon& to = complex_.key_cycles[f + 1];
+    const std::vector<Vec2>& from_normals = normals_[f];
+    const std::vector<Vec2>& to_normals = normals_[f + 1];
     const int m = static_cast<int>(current.key.size());
     const int n = static_cast<int>(to.size());
     const int window = std::max(1, params_.max_skip);
-    const RigidTransform& motion = complex_.motion[f];
-    const std::vector<Vec2> from_normals = vertexNormals(from);
-    const std::vector<Vec2> to_normals = vertexNormals(to);
-    std::vector<Vec2> predicted(m), predicted_normal(m);
+    const PreparedTransform motion(complex_.motion[f]);
+    predicted_.resize(m);
+    predicted_normal_.resize(m);
+    weight_.assign(m, 1.0);
     for (int i = 0; i < m; ++i) {
-      predicted[i] = motion.apply(from[current.key[i]]);
-      predicted_normal[i] = motion.rotate(from_normals[current.key[i]]);
+      predicted_[i] = motion.apply(from[current.key[i]]);
+      predicted_normal_[i] = motion.rotate(from_normals[current.key[i]]);
+      // An animated vertex sharing its key vertex with the previous one carries no shape
+      // on this frame: it may move cheaply to where detail appears instead of a split.
+      if (current.key[i] == current.key[(i + m - 1) % m]) weight_[i] = params_.spare_weight;
     }
-    const double normal_penalty = params_.normal_penalty;
-    // An animated vertex sharing its key vertex with the previous one carries no shape
-    // on this frame: it may move cheaply to where detail appears instead of a split.
-    std::vector<double> weight(m, 1.0);
-    for (int i = 0; i < m; ++i)
-      if (current.key[i] == current.key[(i + m - 1) % m]) weight[i] = params_.spare_weight;
-    // Sliding along the contour costs no shape, moving off it does: the offset is
-    // split along the key vertex's normal and tangent and the tangent part down-weighted.
     const double tangential = params_.tangential_weight;
+    const double normal_penalty = params_.normal_penalty;
     auto place = [&](int i, int j) {
-      const Vec2 d = predicted[i] - to[j];
-      const double along_normal = dot(d, to_normals[j]);
-      const double d2 = along_normal * along_normal + tangential * (squaredNorm(d) - along_normal * along_normal);
-      return weight[i] * (dot(predicted_normal[i], to_normals[j]) < 0.5 ? d2 + normal_penalty : d2);
+      return placementCost(predicted_[i], predicted_normal_[i], weight_[i], to[j], to_normals[j], tangential,
+                           normal_penalty);
     };
 
     // Cut point: the best-placed animated vertex and its key vertex; and each animated
     // vertex's best key vertex, which centres the band the dynamic program searches.
+    nearest_.assign(m, 0);
     int anchor = 0, anchor_key = 0;
     double best = kInfinity;
-    std::vector<int> nearest(m, 0);
-    for (int i = 0; i < m; ++i) {
-      double best_i = kInfinity;
-      for (int j = 0; j < n; ++j) {
-        const double c = place(i, j);
-        if (c < best_i) { best_i = c; nearest[i] = j; }
-      }
-      if (best_i < best) { best = best_i; anchor = i; anchor_key = nearest[i]; }
-    }
+    findNearest(to, place);
+    for (int i = 0; i < m; ++i)
+      if (nearest_cost_[i] < best) { best = nearest_cost_[i]; anchor = i; anchor_key = nearest_[i]; }
 
-    // Unwrapped key positions 0..n relative to the anchor's key vertex.
-    auto keyAt = [&](int jj) { return (anchor_key + jj) % n; };
+    // From here on, rows r = 0..m-1 are the animated vertices from the anchor on, and
+    // unwrapped key positions jj = 0..n the key vertices from the anchor's key vertex on.
     auto avAt = [&](int r) { return (anchor + r) % m; };
-    // skippable[jj * window + w - 1]: the key vertices strictly between jj and jj + w
-    // lie within skip_tolerance of the chord.
-    std::vector<char> skippable(static_cast<std::size_t>(n + 1) * window, 0);
+    key_at_.resize(n + 1);
+    key_pos_.resize(n + 1);
+    key_normal_.resize(n + 1);
     for (int jj = 0; jj <= n; ++jj) {
-      for (int w = 1; w <= window && jj + w <= n + window; ++w) {
-        bool ok = true;
-        const Vec2 a = to[keyAt(jj)], b = to[keyAt(jj + w)];
-        for (int k = 1; k < w && ok; ++k) ok = pointSegmentDistance(to[keyAt(jj + k)], a, b) <= params_.skip_tolerance;
-        skippable[static_cast<std::size_t>(jj) * window + (w - 1)] = ok;
-      }
+      key_at_[jj] = (anchor_key + jj) % n;
+      key_pos_[jj] = to[key_at_[jj]];
+      key_normal_[jj] = to_normals[key_at_[jj]];
     }
-    auto canJump = [&](int from_jj, int to_jj) {
-      const int w = to_jj - from_jj;
-      return w == 0 || (w <= window && skippable[static_cast<std::size_t>(from_jj) * window + (w - 1)]);
+    row_pos_.resize(m);
+    row_normal_.resize(m);
+    row_weight_.resize(m);
+    for (int r = 0; r < m; ++r) {
+      row_pos_[r] = predicted_[avAt(r)];
+      row_normal_[r] = predicted_normal_[avAt(r)];
+      row_weight_[r] = weight_[avAt(r)];
+    }
+    auto placeAt = [&](int r, int jj) {
+      return placementCost(row_pos_[r], row_normal_[r], row_weight_[r], key_pos_[jj], key_normal_[jj], tangential,
+                           normal_penalty);
     };
+    buildJumps(n, window);
 
     // Band: row r searches key positions around its best key vertex (unwrapped relative
     // to the anchor and made monotone from both ends), so a frame costs O(M * band *
     // window) instead of O(M * n * window). A band that admits no solution (a detail
     // closing far from every prediction) falls back to the whole grid.
     const int band = std::max(16, 2 * window);
-    std::vector<int> centre_front(m), centre_back(m), lo(m), hi(m);
+    centre_front_.resize(m);
+    centre_back_.resize(m);
+    lo_.resize(m);
+    hi_.resize(m);
     for (int r = 0; r < m; ++r) {
-      int jj = ((nearest[avAt(r)] - anchor_key) % n + n) % n;
+      int jj = ((nearest_[avAt(r)] - anchor_key) % n + n) % n;
       if (jj + n / 2 < static_cast<int>(static_cast<long long>(r) * n / m)) jj += n;
-      centre_front[r] = centre_back[r] = std::min(jj, n);
+      centre_front_[r] = centre_back_[r] = std::min(jj, n);
     }
-    for (int r = 1; r < m; ++r) centre_front[r] = std::max(centre_front[r], centre_front[r - 1]);
-    for (int r = m - 2; r >= 0; --r) centre_back[r] = std::min(centre_back[r], centre_back[r + 1]);
+    for (int r = 1; r < m; ++r) centre_front_[r] = std::max(centre_front_[r], centre_front_[r - 1]);
+    for (int r = m - 2; r >= 0; --r) centre_back_[r] = std::min(centre_back_[r], centre_back_[r + 1]);
     for (int r = 0; r < m; ++r) {
-      lo[r] = std::max(0, std::min(centre_front[r], centre_back[r]) - band);
-      hi[r] = std::min(n, std::max(centre_front[r], centre_back[r]) + band);
+      lo_[r] = std::max(0, std::min(centre_front_[r], centre_back_[r]) - band);
+      hi_[r] = std::min(n, std::max(centre_front_[r], centre_back_[r]) + band);
     }
-    lo[0] = 0;
+    lo_[0] = 0;
 
-    // cost[r * (n + 1) + jj]: animated vertex r's last child sits on key jj.
+    // cost[r * (n + 1) + jj]: animated vertex r's last child sits on key jj. Only the
+    // cells inside each row's band are written and read, so nothing is cleared.
     const std::size_t width = static_cast<std::size_t>(n) + 1;
-    std::vector<double> cost(static_cast<std::size_t>(m) * width);
-    std::vector<int> back(cost.size(), -1);       // predecessor key position
-    std::vector<char> by_split(cost.size(), 0);   // predecessor in the same row (a split)
+    if (cost_.size() < static_cast<std::size_t>(m) * width) {
+      cost_.resize(static_cast<std::size_t>(m) * width);
+      back_.resize(cost_.size());
+      by_split_.resize(cost_.size());
+    }
     const double merge_penalty = 1.0;
-    auto solve = [&](const std::vector<int>& row_lo, const std::vector<int>& row_hi) {
-      std::fill(cost.begin(), cost.end(), kInfinity);
+    const double split_penalty = params_.split_penalty;
+    // Candidates are tried in increasing predecessor position and replace the best only
+    // when strictly cheaper (merges before splits): the tie-breaking of the plain
+    // O(window) scan, which this reproduces while visiting only the allowed jumps.
+    auto solve = [&]() {
       for (int r = 0; r < m; ++r) {
-        const int i = avAt(r);
-        double* row = cost.data() + r * width;
-        const double* previous = r > 0 ? cost.data() + (r - 1) * width : nullptr;
-        for (int jj = row_lo[r]; jj <= row_hi[r]; ++jj) {
-          const std::size_t at = r * width + jj;
-          const double here = place(i, keyAt(jj));
+        double* row = cost_.data() + r * width;
+        const double* previous = r > 0 ? cost_.data() + (r - 1) * width : nullptr;
+        const int prev_lo = r > 0 ? lo_[r - 1] : 0, prev_hi = r > 0 ? hi_[r - 1] : -1;
+        for (int jj = lo_[r]; jj <= hi_[r]; ++jj) {
+          double cell = kInfinity;
+          int from_jj = -1;
+          char split = 0;
+          const int* jumps_begin = jump_from_.data() + jump_begin_[jj];
+          const int* jumps_end = jump_from_.data() + jump_begin_[jj + 1];
           if (r == 0) {
-            if (jj == 0) row[0] = here;
+            if (jj == 0) cell = placeAt(0, 0);
           } else {
-            for (int jp = std::max(row_lo[r - 1], jj - window); jp <= std::min(jj, row_hi[r - 1]); ++jp) {
-              if (previous[jp] == kInfinity || !canJump(jp, jj)) continue;
-              const double c = previous[jp] + here + (jp == jj ? merge_penalty : 0.0);
-              if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 0; }
-            }
+            double here = kInfinity;
+            bool have_here = false;
+            auto merge = [&](int jp, double extra) {
+              if (previous[jp] == kInfinity) return;
+              if (!have_here) { here = placeAt(r, jj); have_here = true; }
+              const double c = previous[jp] + here + extra;
+              if (c < cell) { cell = c; from_jj = jp; }
+            };
+            for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_hi; ++jp)
+              if (*jp >= prev_lo) merge(*jp, 0.0);
+            if (jj >= prev_lo && jj <= prev_hi) merge(jj, merge_penalty);
           }
           // A split: a further child of the same animated vertex.
-          for (int jp = std::max(row_lo[r], jj - window); jp < jj; ++jp) {
-            if (row[jp] == kInfinity || !canJump(jp, jj)) continue;
-            const double c = row[jp] + params_.split_penalty;
-            if (c < cost[at]) { cost[at] = c; back[at] = jp; by_split[at] = 1; }
+          for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {
+            if (*jp < lo_[r] || row[*jp] == kInfinity) continue;
+            const double c = row[*jp] + split_penalty;
+            if (c < cell) { cell = c; from_jj = *jp; split = 1; }
           }
+          const std::size_t at = r * width + jj;
+          row[jj] = cell;
+          back_[at] = from_jj;
+          by_split_[at] = split;
         }
       }
       // Close the cycle: from the last animated vertex's key back round to the anchor's.
       int end = -1;
       double end_cost = kInfinity;
-      for (int jj = std::max(0, n - window); jj <= n; ++jj) {
-        const double c = cost[(m - 1) * width + jj];
-        if (c == kInfinity || !canJump(jj, n)) continue;
-        const double total = c + (jj == n ? merge_penalty : 0.0);
+      const double* last = cost_.data() + (m - 1) * width;
+      auto close = [&](int jj, double extra) {
+        if (jj < lo_[m - 1] || jj > hi_[m - 1] || last[jj] == kInfinity) return;
+        const double total = last[jj] + extra;
         if (total < end_cost) { end_cost = total; end = jj; }
-      }
+      };
+      for (int k = jump_begin_[n]; k < jump_begin_[n + 1]; ++k) close(jump_from_[k], 0.0);
+      close(n, merge_penalty);
       return end;
     };
-    int end = solve(lo, hi);
+    int end = solve();
     if (end < 0) {
-      std::fill(lo.begin(), lo.end(), 0);
-      std::fill(hi.begin(), hi.end(), n);
-      end = solve(lo, hi);
+      std::fill(lo_.begin(), lo_.end(), 0);
+      std::fill(hi_.begin(), hi_.end(), n);
+      end = solve();
     }
     if (end < 0) throw Error(ErrorKind::BadInput, "untangling: no order-preserving correspondence between frames " +
                                                       std::to_string(f) + " and " + std::to_string(f + 1));
-    // Walk back to the fixed start (anchor, key 0), collecting each animated vertex's children.
-    std::vector<std::vector<int>> children(m);
+    // Walk back to the fixed start (anchor, key 0). The walk meets every row, from the
+    // last, and each row's children in decreasing key position: reversed, it lists
+    // them in cycle order.
+    path_.clear();
     for (int r = m - 1, jj = end;;) {
-      children[r].push_back(jj);
+      path_.push_back({r, jj});
       if (r == 0 && jj == 0) break;
       const std::size_t at = r * width + jj;
-      if (!by_split[at]) --r;
-      jj = back[at];
+      if (!by_split_[at]) --r;
+      jj = back_[at];
     }
     FrameNodes next;
-    for (int r = 0; r < m; ++r) {
-      std::sort(children[r].begin(), children[r].end());
-      for (int jj : children[r]) {
-        next.key.push_back(keyAt(jj));
-        next.parent.push_back(avAt(r));
-      }
-      *r_splits += static_cast<int>(children[r].size()) - 1;
+    next.key.reserve(path_.size());
+    next.parent.reserve(path_.size());
+    for (auto it = path_.rbegin(); it != path_.rend(); ++it) {
+      next.key.push_back(key_at_[it->jj]);
+      next.parent.push_back(avAt(it->r));
     }
+    *r_splits += static_cast<int>(path_.size()) - m;
     return next;
   }
 
  private:
+  struct Cell {
+    int r, jj;
+  };
+
+  // nearest_[i], nearest_cost_[i]: the key vertex of `to` where animated vertex i is
+  // cheapest to place (the lowest index among equals), as a scan of every key vertex
+  // finds it. A placement costs at least weight * min(1, tangential_weight) * dx^2
+  // (dx: horizontal offset, the normal penalty being >= 0), so key vertices are
+  // visited outwards in x order from the prediction and the scan stops on each side
+  // once that bound exceeds the best cost found: a few key vertices instead of all.
+  template <class Place>
+  void findNearest(const Polygon& to, const Place& place) {
+    const int m = static_cast<int>(predicted_.size());
+    const int n = static_cast<int>(to.size());
+    nearest_cost_.assign(m, kInfinity);
+    const double tangential = params_.tangential_weight;
+    // The bound's factor, a little below the exact one to absorb rounding; no pruning
+    // for parameters where the bound does not hold (or is too weak to be useful).
+    const double factor = std::min(1.0, tangential) - 1e-9;
+    const bool prune = factor > 0.0 && tangential <= 1e3 && params_.normal_penalty >= 0.0 && params_.spare_weight >= 0.0;
+    if (!prune) {
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < n; ++j)
+          if (const double c = place(i, j); c < nearest_cost_[i]) { nearest_cost_[i] = c; nearest_[i] = j; }
+      return;
+    }
+    by_x_.resize(n);
+    for (int j = 0; j < n; ++j) by_x_[j] = j;
+    std::sort(by_x_.begin(), by_x_.end(), [&](int a, int b) { return to[a].x < to[b].x || (to[a].x == to[b].x && a < b); });
+    xs_.resize(n);
+    for (int k = 0; k < n; ++k) xs_[k] = to[by_x_[k]].x;
+    for (int i = 0; i < m; ++i) {
+      const double px = predicted_[i].x;
+      const double slope = weight_[i] * factor;  // bound = slope * dx^2
+      double best = kInfinity;
+      int best_j = 0;
+      auto consider = [&](int j) {
+        const double c = place(i, j);
+        if (c < best || (c == best && j < best_j)) { best = c; best_j = j; }
+      };
+      int right = static_cast<int>(std::lower_bound(xs_.begin(), xs_.end(), px) - xs_.begin());
+      int left = right - 1;
+      while (left >= 0 || right < n) {
+        const double dl = left >= 0 ? px - xs_[left] : kInfinity;
+        const double dr = right < n ? xs_[right] - px : kInfinity;
+        const bool go_left = dl <= dr;
+        const double dx = go_left ? dl : dr;
+        if (slope * dx * dx > best) break;  // the nearer side is past the bound, so both are
+        consider(by_x_[go_left ? left-- : right++]);
+      }
+      nearest_[i] = best_j;
+      nearest_cost_[i] = best;
+    }
+  }
+
+  // The jumps allowed into each unwrapped key position t = 0..n: predecessor positions
+  // s in [t - window, t), increasing, in jump_from_[jump_begin_[t] .. jump_begin_[t + 1]).
+  // A jump of one key edge is always allowed; a longer one only when the key vertices
+  // strictly between lie within skip_tolerance of the chord s-t.
+  void buildJumps(int n, int window) {
+    jump_begin_.assign(n + 2, 0);
+    jump_from_.clear();
+    for (int t = 0; t <= n; ++t) {
+      jump_begin_[t] = static_cast<int>(jump_from_.size());
+      for (int s = std::max(0, t - window); s < t; ++s) {
+        bool ok = true;
+        for (int k = s + 1; k < t && ok; ++k)
+          ok = pointSegmentDistance(key_pos_[k], key_pos_[s], key_pos_[t]) <= params_.skip_tolerance;
+        if (ok) jump_from_.push_back(s);
+      }
+    }
+    jump_begin_[n + 1] = static_cast<int>(jump_from_.size());
+  }
+
   const TutraceComplex& complex_;
   const UntangleParams& params_;
+  std::vector<std::vector<Vec2>> normals_;  // [F] vertexNormals of each key cycle
+  // Work buffers of step(), reused from frame to frame.
+  std::vector<Vec2> predicted_, predicted_normal_;
+  std::vector<double> weight_;
+  std::vector<int> nearest_;
+  std::vector<double> nearest_cost_;
+  std::vector<int> by_x_;
+  std::vector<double> xs_;
+  std::vector<int> key_at_;
+  std::vector<Vec2> key_pos_, key_normal_;
+  std::vector<Vec2> row_pos_, row_normal_;
+  std::vector<double> row_weight_;
+  std::vector<int> jump_begin_, jump_from_;
+  std::vector<int> centre_front_, centre_back_, lo_, hi_;
+  std::vector<double> cost_;
+  std::vector<int> back_;
+  std::vector<char> by_split_;
+  std::vector<Cell> path_;
 };
 
 // Retires animated vertices that stay on their neighbours' chord on every frame.
@@ -255,7 +387,7 @@ UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleP
   std::vector<FrameNodes> nodes(frames);
   const int n0 = complex.cycleSize(0);
   for (int i = 0; i < n0; ++i) { nodes[0].key.push_back(i); nodes[0].parent.push_back(-1); }
-  const Carrier carrier(complex, params);
+  Carrier carrier(complex, params);
   for (int f = 0; f + 1 < frames; ++f) {
     if (progress.cancelled()) throw Cancelled{};
     nodes[f + 1] = carrier.step(f, nodes[f], &result.splits);

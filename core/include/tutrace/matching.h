@@ -4,6 +4,7 @@
 // vertex, the matched vertex of the other frame (or -1), which become temporal edges.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "tutrace/geometry.h"
@@ -30,6 +31,17 @@ struct RigidTransform {
   Vec2 apply(Vec2 p) const;
   Vec2 rotate(Vec2 v) const;  // rotation only (for normals)
   RigidTransform inverse() const;
+};
+
+// A RigidTransform with its sin/cos computed once, for per-vertex loops (apply() and
+// rotate() above recompute them on every call). Same arithmetic, so same results.
+struct PreparedTransform {
+  double c, s, scale;
+  Vec2 translation;
+  explicit PreparedTransform(const RigidTransform& r)
+      : c(std::cos(r.angle)), s(std::sin(r.angle)), scale(r.scale), translation(r.translation) {}
+  Vec2 rotate(Vec2 v) const { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
+  Vec2 apply(Vec2 p) const { return scale * rotate(p) + translation; }
 };
 
 // Best transform of `source` onto `target`: point-to-point ICP initialised from the
