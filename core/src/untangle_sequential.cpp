@@ -141,8 +141,8 @@ class Carrier {
     }
     lo_[0] = 0;
 
-    // cost[r * (n + 1) + jj]: animated vertex r's last child sits on key jj. Only the
-    // cells inside each row's band are written and read, so nothing is cleared.
+    // cost[r * (n + 1) + jj]: animated vertex r's last child sits on key jj. Each row
+    // reads only cells written by the current search, so nothing is cleared.
     const std::size_t width = static_cast<std::size_t>(n) + 1;
     if (cost_.size() < static_cast<std::size_t>(m) * width) {
       cost_.resize(static_cast<std::size_t>(m) * width);
@@ -154,62 +154,107 @@ class Carrier {
     // Candidates are tried in increasing predecessor position and replace the best only
     // when strictly cheaper (merges before splits): the tie-breaking of the plain
     // O(window) scan, which this reproduces while visiting only the allowed jumps.
-    auto solve = [&]() {
+    //
+    // solve(bound) also drops every cell that cannot lie on a path no dearer than
+    // `bound`: its cost plus the cheapest placements of the rows after it (suffix_)
+    // exceeds the bound. Placements and penalties are >= 0, so the full search's path,
+    // when no dearer than the bound, loses none of its cells; every other cell only
+    // loses candidates, so its cost can only grow and never undercuts (nor ties
+    // ahead of) the full search's choice. Hence an end no dearer than the bound is
+    // exactly the full search's end, with the same cells and predecessors. A row is
+    // computed from the previous row's first kept cell to as far as a kept cell can
+    // jump. Returns the end, or -1 when there is none within the bound.
+    auto solve = [&](double bound) {
+      // Relative slack absorbing the rounding of the sums compared (far below any cost gap).
+      const double limit = bound + 1e-9 * bound;
+      int prev_first = 0, prev_last = -1;  // kept cells of the previous row lie in [prev_first, prev_last]
+      int prev_reach = 0;                  // farthest key position they can jump to
       for (int r = 0; r < m; ++r) {
         double* row = cost_.data() + r * width;
         const double* previous = r > 0 ? cost_.data() + (r - 1) * width : nullptr;
-        const int prev_lo = r > 0 ? lo_[r - 1] : 0, prev_hi = r > 0 ? hi_[r - 1] : -1;
-        for (int jj = lo_[r]; jj <= hi_[r]; ++jj) {
+        const int start = r > 0 ? std::max(lo_[r], prev_first) : 0;
+        int first = -1, last = -1;
+        int reach = prev_reach, next_reach = 0;
+        for (int jj = start; jj <= std::min(hi_[r], reach); ++jj) {
           double cell = kInfinity;
           int from_jj = -1;
           char split = 0;
           const int* jumps_begin = jump_from_.data() + jump_begin_[jj];
           const int* jumps_end = jump_from_.data() + jump_begin_[jj + 1];
+          // An unreachable predecessor costs infinity, and infinity is never strictly
+          // cheaper: no need to test for it.
           if (r == 0) {
             if (jj == 0) cell = placeAt(0, 0);
-          } else {
-            double here = kInfinity;
-            bool have_here = false;
-            auto merge = [&](int jp, double extra) {
-              if (previous[jp] == kInfinity) return;
-              if (!have_here) { here = placeAt(r, jj); have_here = true; }
-              const double c = previous[jp] + here + extra;
-              if (c < cell) { cell = c; from_jj = jp; }
-            };
-            for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_hi; ++jp)
-              if (*jp >= prev_lo) merge(*jp, 0.0);
-            if (jj >= prev_lo && jj <= prev_hi) merge(jj, merge_penalty);
+          } else if (jj >= prev_first) {
+            const double here = placeAt(r, jj);
+            for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_last; ++jp) {
+              if (*jp < prev_first) continue;
+              const double c = previous[*jp] + here + 0.0;
+              if (c < cell) { cell = c; from_jj = *jp; }
+            }
+            if (jj <= prev_last) {
+              const double c = previous[jj] + here + merge_penalty;
+              if (c < cell) { cell = c; from_jj = jj; }
+            }
           }
           // A split: a further child of the same animated vertex.
           for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {
-            if (*jp < lo_[r] || row[*jp] == kInfinity) continue;
+            if (*jp < start) continue;
             const double c = row[*jp] + split_penalty;
             if (c < cell) { cell = c; from_jj = *jp; split = 1; }
+          }
+          if (cell + suffix_[r] > limit) { cell = kInfinity; from_jj = -1; }
+          if (cell != kInfinity) {
+            if (first < 0) first = jj;
+            last = jj;
+            reach = std::max(reach, jump_reach_[jj]);  // a split
+            next_reach = std::max({next_reach, jj, jump_reach_[jj]});
           }
           const std::size_t at = r * width + jj;
           row[jj] = cell;
           back_[at] = from_jj;
           by_split_[at] = split;
         }
+        if (first < 0) return -1;
+        prev_first = first;
+        prev_last = last;
+        prev_reach = next_reach;
       }
       // Close the cycle: from the last animated vertex's key back round to the anchor's.
       int end = -1;
       double end_cost = kInfinity;
-      const double* last = cost_.data() + (m - 1) * width;
+      const double* last_row = cost_.data() + (m - 1) * width;
       auto close = [&](int jj, double extra) {
-        if (jj < lo_[m - 1] || jj > hi_[m - 1] || last[jj] == kInfinity) return;
-        const double total = last[jj] + extra;
+        if (jj < prev_first || jj > prev_last || last_row[jj] == kInfinity) return;
+        const double total = last_row[jj] + extra;
         if (total < end_cost) { end_cost = total; end = jj; }
       };
       for (int k = jump_begin_[n]; k < jump_begin_[n + 1]; ++k) close(jump_from_[k], 0.0);
       close(n, merge_penalty);
-      return end;
+      return end_cost <= bound ? end : -1;
     };
-    int end = solve();
+    // Bounds tried in turn before the unbounded search: multiples of a lower bound of
+    // the optimum (each row placed on its cheapest key vertex), plus one merge per row
+    // as a floor. Most frames end within the first two. Only sound when every
+    // placement and penalty is >= 0 (see placementCost).
+    const bool bounded = params_.spare_weight >= 0.0 && tangential >= 0.0 && tangential <= 1.0 &&
+                         normal_penalty >= 0.0 && split_penalty >= 0.0 && m > 0 && m < 100000;
+    auto search = [&]() {
+      if (bounded) {
+        suffix_.assign(m, 0.0);
+        for (int r = m - 2; r >= 0; --r) suffix_[r] = suffix_[r + 1] + nearest_cost_[avAt(r + 1)];
+        const double lower = suffix_[0] + nearest_cost_[anchor];
+        for (const double factor : {1.5, 3.0, 6.0, 12.0, 48.0})
+          if (const int end = solve(factor * lower + m); end >= 0) return end;
+      }
+      suffix_.assign(m, 0.0);
+      return solve(kInfinity);
+    };
+    int end = search();
     if (end < 0) {
       std::fill(lo_.begin(), lo_.end(), 0);
       std::fill(hi_.begin(), hi_.end(), n);
-      end = solve();
+      end = search();
     }
     if (end < 0) throw Error(ErrorKind::BadInput, "untangling: no order-preserving correspondence between frames " +
                                                       std::to_string(f) + " and " + std::to_string(f + 1));
@@ -292,19 +337,25 @@ class Carrier {
   }
 
   // The jumps allowed into each unwrapped key position t = 0..n: predecessor positions
-  // s in [t - window, t), increasing, in jump_from_[jump_begin_[t] .. jump_begin_[t + 1]).
+  // s in [t - window, t), increasing, in jump_from_[jump_begin_[t] .. jump_begin_[t + 1]);
+  // jump_reach_[s]: the farthest position s may jump to.
   // A jump of one key edge is always allowed; a longer one only when the key vertices
   // strictly between lie within skip_tolerance of the chord s-t.
   void buildJumps(int n, int window) {
     jump_begin_.assign(n + 2, 0);
     jump_from_.clear();
+    jump_reach_.resize(n + 1);
+    for (int t = 0; t <= n; ++t) jump_reach_[t] = t;
     for (int t = 0; t <= n; ++t) {
       jump_begin_[t] = static_cast<int>(jump_from_.size());
       for (int s = std::max(0, t - window); s < t; ++s) {
         bool ok = true;
         for (int k = s + 1; k < t && ok; ++k)
           ok = pointSegmentDistance(key_pos_[k], key_pos_[s], key_pos_[t]) <= params_.skip_tolerance;
-        if (ok) jump_from_.push_back(s);
+        if (ok) {
+          jump_from_.push_back(s);
+          jump_reach_[s] = t;
+        }
       }
     }
     jump_begin_[n + 1] = static_cast<int>(jump_from_.size());
@@ -324,7 +375,8 @@ class Carrier {
   std::vector<Vec2> key_pos_, key_normal_;
   std::vector<Vec2> row_pos_, row_normal_;
   std::vector<double> row_weight_;
-  std::vector<int> jump_begin_, jump_from_;
+  std::vector<int> jump_begin_, jump_from_, jump_reach_;
+  std::vector<double> suffix_;  // [m] cheapest placements of the rows after r
   std::vector<int> centre_front_, centre_back_, lo_, hi_;
   std::vector<double> cost_;
   std::vector<int> back_;
