@@ -1,122 +1,171 @@
-// KdTree2: nanoflann kd-tree with an exact, index-tie-broken k-nearest result set.
+// KnnIndex2: uniform-grid buckets with an exact, index-tie-broken k-nearest search.
 #include "knn.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-
-#include <nanoflann.hpp>
 
 namespace tutrace {
 
 namespace {
 
-struct PointCloud {
-  std::vector<Vec2> points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return dim == 0 ? points[i].x : points[i].y; }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const { return false; }
-};
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
-                                                 PointCloud, 2, std::uint32_t>;
-
-bool closer(double d_a, std::uint32_t i_a, double d_b, std::uint32_t i_b) {
-  return d_a < d_b || (d_a == d_b && i_a < i_b);
+bool closer(const Neighbor& a, const Neighbor& b) {
+  return a.squared_distance < b.squared_distance ||
+         (a.squared_distance == b.squared_distance && a.index < b.index);
 }
 
-// Keeps the k smallest (distance, index) pairs, sorted. nanoflann only offers a leaf
-// point when its distance is strictly below worstDist(), and prunes subtrees farther
-// than worstDist(); reporting the next double above the current worst lets points at
-// exactly the worst distance through, so the tie can be broken here by index.
-class TieBreakingKnnSet {
- public:
-  using DistanceType = double;
-  using IndexType = std::uint32_t;
-
-  TieBreakingKnnSet(std::size_t capacity, Neighbor* out) : capacity_(capacity), out_(out) {}
-  // Capacity 1, already holding `seed`: only points at least as close are visited.
-  TieBreakingKnnSet(Neighbor* out, Neighbor seed) : capacity_(1), count_(1), out_(out) {
-    out_[0] = seed;
-    updateBound();
+// The `capacity` smallest neighbours offered, sorted (an insertion into a short array).
+struct NearestSet {
+  Neighbor* out;
+  int capacity;
+  int count;
+  double bound() const { return count < capacity ? kInfinity : out[count - 1].squared_distance; }
+  void offer(Neighbor candidate) {
+    if (count == capacity && !closer(candidate, out[count - 1])) return;
+    int i = count < capacity ? count++ : count - 1;
+    for (; i > 0 && closer(candidate, out[i - 1]); --i) out[i] = out[i - 1];
+    out[i] = candidate;
   }
-
-  std::size_t size() const { return count_; }
-  bool full() const { return count_ == capacity_; }
-
-  bool addPoint(double dist, std::uint32_t index) {
-    if (full() && !closer(dist, index, out_[count_ - 1].squared_distance,
-                          static_cast<std::uint32_t>(out_[count_ - 1].index)))
-      return true;  // nanoflann caches worstDist per leaf, so re-check here
-    std::size_t i = full() ? count_ - 1 : count_++;
-    while (i > 0 && closer(dist, index, out_[i - 1].squared_distance,
-                           static_cast<std::uint32_t>(out_[i - 1].index))) {
-      out_[i] = out_[i - 1];
-      --i;
-    }
-    out_[i] = {static_cast<int>(index), dist};
-    updateBound();
-    return true;
-  }
-
-  // Called at every tree node: cached, not recomputed.
-  double worstDist() const { return bound_; }
-
- private:
-  void updateBound() {
-    if (full())
-      bound_ = std::nextafter(out_[count_ - 1].squared_distance, std::numeric_limits<double>::infinity());
-  }
-
-  std::size_t capacity_;
-  std::size_t count_ = 0;
-  Neighbor* out_;
-  double bound_ = std::numeric_limits<double>::max();
 };
 
 }  // namespace
 
-struct KdTree2::Impl {
-  PointCloud cloud;
-  Tree tree;
-  explicit Impl(const std::vector<Vec2>& points)
-      : cloud{points}, tree(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
-};
+KnnIndex2::KnnIndex2(const std::vector<Vec2>& points) : points_(points) {
+  const int n = size();
+  if (n == 0) return;
+  double x1 = points_[0].x, y1 = points_[0].y;
+  x0_ = x1;
+  y0_ = y1;
+  for (const Vec2 p : points_) {
+    x0_ = std::min(x0_, p.x);
+    y0_ = std::min(y0_, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  const double w = x1 - x0_, h = y1 - y0_;
+  // Cells about as wide as the spacing of consecutive points (a contour's sampling
+  // step), or of one point per cell over the bounding box if that is finer.
+  double spacing = 0.0;
+  for (int i = 0; i < n; ++i) spacing += distance(points_[i], points_[(i + 1) % n]);
+  spacing /= n;
+  if (w > 0.0 && h > 0.0) cell_ = std::sqrt(w * h / n);
+  else if (w > 0.0 || h > 0.0) cell_ = std::max(w, h) / n;
+  if (spacing > 0.0) cell_ = std::min(cell_, 2.0 * spacing);
+  if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
+  auto cells = [&](double extent) { return static_cast<long long>(std::floor(extent / cell_)) + 1; };
+  while (cells(w) * cells(h) > 16LL * n + 64) cell_ *= 1.5;  // bounded memory
+  nx_ = static_cast<int>(cells(w));
+  ny_ = static_cast<int>(cells(h));
+  // Far more than the rounding of any coordinate or cell boundary, far below any gap that matters.
+  slack_ = 1e-9 * (cell_ + std::abs(x0_) + std::abs(y0_) + w + h);
 
-KdTree2::KdTree2(const std::vector<Vec2>& points) : impl_(std::make_unique<Impl>(points)) {}
-KdTree2::~KdTree2() = default;
-KdTree2::KdTree2(KdTree2&&) noexcept = default;
-KdTree2& KdTree2::operator=(KdTree2&&) noexcept = default;
-
-int KdTree2::size() const { return static_cast<int>(impl_->cloud.points.size()); }
-
-void KdTree2::kNearest(Vec2 query, int k, std::vector<Neighbor>& out) const {
-  out.clear();
-  const std::size_t capacity = static_cast<std::size_t>(std::clamp(k, 0, size()));
-  if (capacity == 0) return;
-  out.resize(capacity);
-  TieBreakingKnnSet result(capacity, out.data());
-  const double q[2] = {query.x, query.y};
-  impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
-  out.resize(result.size());
+  // Counting sort by cell; within a cell, by index.
+  std::vector<int> cell_of(n);
+  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const int cx = std::min(nx_ - 1, static_cast<int>((points_[i].x - x0_) / cell_));
+    const int cy = std::min(ny_ - 1, static_cast<int>((points_[i].y - y0_) / cell_));
+    cell_of[i] = cy * nx_ + cx;
+    ++cell_start_[cell_of[i] + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  order_.resize(n);
+  sorted_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int at = fill[cell_of[i]]++;
+    order_[at] = i;
+    sorted_[at] = points_[i];
+  }
 }
 
-Neighbor KdTree2::nearest(Vec2 query) const {
-  if (size() == 0) return {};
+void KnnIndex2::search(Vec2 query, double radius2, Neighbor* out, int capacity, int* count) const {
+  NearestSet set{out, capacity, *count};
+  if (!(radius2 <= kInfinity)) radius2 = kInfinity;  // NaN (a NaN query): no bound
+  // Points farther than radius2 cannot be answers: skipped before the sorted insertion.
+  auto visit = [&](int cx, int cy) {
+    const int cell = cy * nx_ + cx;
+    for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
+      if (const double d2 = squaredNorm(sorted_[k] - query); d2 <= radius2) set.offer({order_[k], d2});
+  };
+  // Given a radius that holds all the answers (from a hint), read just the cells the
+  // disk touches.
+  if (radius2 < kInfinity) {
+    const double r = std::sqrt(radius2) + slack_;
+    auto firstCell = [&](double offset, int cells) {
+      const double t = offset / cell_;
+      return t <= 0.0 ? 0 : t >= cells - 1 ? cells - 1 : static_cast<int>(t);
+    };
+    const int xa = firstCell(query.x - r - x0_, nx_), xb = firstCell(query.x + r - x0_, nx_);
+    const int ya = firstCell(query.y - r - y0_, ny_), yb = firstCell(query.y + r - y0_, ny_);
+    if (std::isfinite(r) && std::isfinite(query.x) && std::isfinite(query.y)) {
+      for (int cy = ya; cy <= yb; ++cy)
+        for (int cx = xa; cx <= xb; ++cx) visit(cx, cy);
+      *count = set.count;
+      return;
+    }
+  }
+  // The query's cell, clamped to one ring outside the grid: farther queries still get
+  // the exact answer (the ring bound below just never stops them early).
+  double fx = std::floor((query.x - x0_) / cell_), fy = std::floor((query.y - y0_) / cell_);
+  if (!(std::isfinite(fx) && std::isfinite(fy))) fx = fy = -1.0;  // NaN query: visit everything
+  const int qx = static_cast<int>(std::clamp(fx, -1.0, static_cast<double>(nx_)));
+  const int qy = static_cast<int>(std::clamp(fy, -1.0, static_cast<double>(ny_)));
+  for (int ring = 0;; ++ring) {
+    const int xa = qx - ring, xb = qx + ring, ya = qy - ring, yb = qy + ring;
+    if (ring > 0) {
+      // Cells of this ring and beyond lie outside the block of cells [xa+1, xb-1] x
+      // [ya+1, yb-1], whose border is at least `gap` away from the query.
+      const double gap = std::min({query.x - (x0_ + (xa + 1) * cell_), x0_ + xb * cell_ - query.x,
+                                   query.y - (y0_ + (ya + 1) * cell_), y0_ + yb * cell_ - query.y}) -
+                         slack_;
+      if (gap > 0.0 && gap * gap > set.bound()) break;
+    }
+    for (int cy = std::max(ya, 0); cy <= std::min(yb, ny_ - 1); ++cy) {
+      if (cy == ya || cy == yb) {
+        for (int cx = std::max(xa, 0); cx <= std::min(xb, nx_ - 1); ++cx) visit(cx, cy);
+      } else {
+        if (xa >= 0) visit(xa, cy);
+        if (xb < nx_) visit(xb, cy);
+      }
+    }
+    if (xa <= 0 && ya <= 0 && xb >= nx_ - 1 && yb >= ny_ - 1) break;  // every cell visited
+  }
+  *count = set.count;
+}
+
+void KnnIndex2::kNearest(Vec2 query, int k, std::vector<Neighbor>& out, int hint) const {
+  out.clear();
+  const int capacity = std::clamp(k, 0, size());
+  if (capacity == 0) return;
+  // The `capacity` points around the hint in index order (neighbours along a contour)
+  // are as many candidates: the farthest of them bounds the answers' distance.
+  double radius2 = kInfinity;
+  if (hint >= 0) {
+    radius2 = 0.0;
+    for (int d = 0, i = (hint - capacity / 2 + size()) % size(); d < capacity; ++d, i = (i + 1) % size())
+      radius2 = std::max(radius2, squaredNorm(points_[i] - query));
+  }
+  out.resize(capacity);
+  int count = 0;
+  search(query, radius2, out.data(), capacity, &count);
+  out.resize(count);
+}
+
+Neighbor KnnIndex2::nearest(Vec2 query) const {
   Neighbor best;
-  TieBreakingKnnSet result(1, &best);
-  const double q[2] = {query.x, query.y};
-  impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
+  if (size() == 0) return best;
+  int count = 0;
+  search(query, kInfinity, &best, 1, &count);
   return best;
 }
 
-Neighbor KdTree2::nearest(Vec2 query, int hint) const {
-  Neighbor best;
-  TieBreakingKnnSet result(&best, {hint, squaredNorm(impl_->cloud.points[hint] - query)});
-  const double q[2] = {query.x, query.y};
-  impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
+Neighbor KnnIndex2::nearest(Vec2 query, int hint) const {
+  Neighbor best{hint, squaredNorm(points_[hint] - query)};
+  int count = 1;
+  search(query, best.squared_distance, &best, 1, &count);
   return best;
 }
 

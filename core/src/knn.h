@@ -1,8 +1,7 @@
-// Private k-nearest-neighbour index over 2-D points (a thin wrapper around nanoflann).
-// Lives in core/src so nanoflann never reaches a public header.
+// Private k-nearest-neighbour index over 2-D points (a uniform grid of buckets).
+// Lives in core/src: only the matching stage uses it.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include "tutrace/geometry.h"
@@ -14,32 +13,50 @@ struct Neighbor {
   double squared_distance = 0.0;
 };
 
-// Static kd-tree over a copy of the points. Queries are exact and deterministic:
+// Static index over a copy of the points. Queries are exact and deterministic:
 // neighbours come sorted by (squared distance, index), so equal distances are
-// resolved towards the lower index whatever the tree layout.
-class KdTree2 {
+// resolved towards the lower index whatever the layout. Squared distances are
+// squaredNorm(point - query), bit for bit.
+//
+// The points are bucketed in a grid of about one cell per point over their bounding
+// box; a query visits rings of cells around its own, nearest first, and stops once
+// the next ring lies farther than the k-th neighbour found. On contours (points
+// along a curve) a query reads a handful of cells, several times cheaper than a
+// kd-tree descent at the few hundred points a contour has.
+class KnnIndex2 {
  public:
-  explicit KdTree2(const std::vector<Vec2>& points);
-  ~KdTree2();
-  KdTree2(const KdTree2&) = delete;
-  KdTree2& operator=(const KdTree2&) = delete;
-  KdTree2(KdTree2&&) noexcept;
-  KdTree2& operator=(KdTree2&&) noexcept;
+  explicit KnnIndex2(const std::vector<Vec2>& points);
 
-  int size() const;
+  int size() const { return static_cast<int>(points_.size()); }
 
   // The min(k, size()) nearest points to `query`, written to `out` (cleared first).
-  void kNearest(Vec2 query, int k, std::vector<Neighbor>& out) const;
+  // Same result with a `hint` (a valid index, or -1 for none), faster when the
+  // points around it in index order are near the query (the previous answer on a
+  // contour): their distances bound the search from the start.
+  void kNearest(Vec2 query, int k, std::vector<Neighbor>& out, int hint = -1) const;
 
-  // The nearest point; index -1 when the tree is empty.
+  // The nearest point; index -1 when the index is empty.
   Neighbor nearest(Vec2 query) const;
   // Same result, faster when `hint` (a valid index) is already close to the answer:
   // its distance bounds the search from the start (e.g. the previous ICP match).
   Neighbor nearest(Vec2 query, int hint) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  // Offers to out[0 .. *count) (sorted, at most `capacity`) the points of the cells
+  // that may hold an answer: those the disk of squared radius `radius2` touches when
+  // it is finite (it must hold every answer), otherwise rings of cells around
+  // `query`, nearest ring first, until the next ring lies farther than the
+  // capacity-th neighbour held.
+  void search(Vec2 query, double radius2, Neighbor* out, int capacity, int* count) const;
+
+  std::vector<Vec2> points_;     // as given
+  double x0_ = 0.0, y0_ = 0.0;   // grid origin (bounding box corner)
+  double cell_ = 1.0;            // cell side
+  double slack_ = 0.0;           // rounding allowance on ring distances
+  int nx_ = 0, ny_ = 0;          // grid size in cells
+  std::vector<int> cell_start_;  // [nx * ny + 1] CSR into order_ / sorted_
+  std::vector<int> order_;       // point indices, by cell then index
+  std::vector<Vec2> sorted_;     // points_[order_[k]]
 };
 
 }  // namespace tutrace

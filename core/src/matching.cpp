@@ -143,7 +143,7 @@ double stepNorm(const Coordinates& a, const Coordinates& b) {
   return std::sqrt(sum);
 }
 
-RigidTransform registerWithTree(const Polygon& source, const Polygon& target, const KdTree2& target_tree,
+RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, const KnnIndex2& target_index,
                                 const MatchParams& params) {
   RigidTransform transform;
   if (source.empty() || target.empty()) return transform;
@@ -165,7 +165,7 @@ RigidTransform registerWithTree(const Polygon& source, const Polygon& target, co
     for (int i = 0; i < n; ++i) {
       const Vec2 p = fast.apply(source[i]);
       const int hint = nearest_vertex[i];
-      const Neighbor nb = hint < 0 ? target_tree.nearest(p) : target_tree.nearest(p, hint);
+      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint);
       nearest_vertex[i] = nb.index;
       const Vec2 q = closestOnAdjacentEdges(target, nb.index, p);
       pairs[i] = {i, q, squaredNorm(q - p)};
@@ -244,15 +244,28 @@ RigidTransform registerWithTree(const Polygon& source, const Polygon& target, co
 // nearest candidates whose normal agrees, or -1. Accumulates squared residuals.
 std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& from_normals,
                                 const Polygon& to, const std::vector<Vec2>& to_normals,
-                                const KdTree2& to_tree, const RigidTransform& transform,
+                                const KnnIndex2& to_index, const RigidTransform& transform,
                                 const MatchParams& params, double* sum_sq, int* accepted) {
   std::vector<int> match(from.size(), -1);
   if (to.empty()) return match;
   const PreparedTransform fast(transform);
   std::vector<Neighbor> candidates;
+  int hint = -1;  // the previous vertex's nearest neighbour: a neighbour of this one's along the contour
   for (std::size_t i = 0; i < from.size(); ++i) {
     const Vec2 normal = fast.rotate(from_normals[i]);
-    to_tree.kNearest(fast.apply(from[i]), params.candidates, candidates);
+    const Vec2 p = fast.apply(from[i]);
+    if (params.candidates < 1) continue;
+    // The nearest candidate usually agrees, and a nearest-point query is much cheaper
+    // than the k nearest: those are gathered only when it does not.
+    const Neighbor nearest = hint < 0 ? to_index.nearest(p) : to_index.nearest(p, hint);
+    hint = nearest.index;
+    if (dot(normal, to_normals[nearest.index]) >= params.min_normal_dot) {
+      match[i] = nearest.index;
+      *sum_sq += nearest.squared_distance;
+      ++*accepted;
+      continue;
+    }
+    to_index.kNearest(p, params.candidates, candidates, hint);
     // Candidates come sorted by (distance, index): the first agreeing one wins.
     for (const Neighbor& c : candidates) {
       if (dot(normal, to_normals[c.index]) >= params.min_normal_dot) {
@@ -306,8 +319,8 @@ std::vector<Vec2> vertexNormals(const Polygon& polygon) {
 
 RigidTransform registerContours(const Polygon& source, const Polygon& target, const MatchParams& params) {
   if (source.empty() || target.empty()) return {};
-  const KdTree2 tree(target);
-  return registerWithTree(source, target, tree, params);
+  const KnnIndex2 index(target);
+  return registerWithIndex(source, target, index, params);
 }
 
 FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchParams& params) {
@@ -316,9 +329,9 @@ FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchPara
   result.backward.assign(to.size(), -1);
   if (from.empty() || to.empty()) return result;
 
-  const KdTree2 to_tree(to);
-  const KdTree2 from_tree(from);
-  result.transform = registerWithTree(from, to, to_tree, params);
+  const KnnIndex2 to_index(to);
+  const KnnIndex2 from_index(from);
+  result.transform = registerWithIndex(from, to, to_index, params);
   const std::vector<Vec2> from_normals = vertexNormals(from);
   const std::vector<Vec2> to_normals = vertexNormals(to);
 
@@ -328,11 +341,11 @@ FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchPara
   // make the animated vertex jump walls, so only candidates whose normal agrees count.
   double sum_sq = 0.0;
   int accepted = 0;
-  result.forward = matchDirection(from, from_normals, to, to_normals, to_tree, result.transform, params,
+  result.forward = matchDirection(from, from_normals, to, to_normals, to_index, result.transform, params,
                                   &sum_sq, &accepted);
   double unused_sum = 0.0;
   int unused_count = 0;
-  result.backward = matchDirection(to, to_normals, from, from_normals, from_tree,
+  result.backward = matchDirection(to, to_normals, from, from_normals, from_index,
                                    result.transform.inverse(), params, &unused_sum, &unused_count);
   // Length guard: the median aligned match length of the pair, both directions.
   const PreparedTransform forward_motion(result.transform);

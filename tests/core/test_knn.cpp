@@ -1,4 +1,4 @@
-// KdTree2 (private nanoflann wrapper): exact k nearest, ties broken by index.
+// KnnIndex2 (private grid index): exact k nearest, ties broken by index.
 #include "knn.h"
 
 #include <gtest/gtest.h>
@@ -20,12 +20,12 @@ std::vector<Neighbor> bruteForce(const std::vector<Vec2>& points, Vec2 q, int k)
   return all;
 }
 
-TEST(KdTree2, MatchesBruteForceOnRandomPoints) {
+TEST(KnnIndex2, MatchesBruteForceOnRandomPoints) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 100.0);
   std::vector<Vec2> points(500);
   for (Vec2& p : points) p = {u(rng), u(rng)};
-  const KdTree2 tree(points);
+  const KnnIndex2 tree(points);
   std::vector<Neighbor> got;
   for (int q = 0; q < 200; ++q) {
     const Vec2 query{u(rng), u(rng)};
@@ -42,13 +42,13 @@ TEST(KdTree2, MatchesBruteForceOnRandomPoints) {
   }
 }
 
-TEST(KdTree2, TiesGoToTheLowerIndex) {
+TEST(KnnIndex2, TiesGoToTheLowerIndex) {
   // An integer grid with duplicates: many exactly equal distances.
   std::vector<Vec2> points;
   for (int rep = 0; rep < 3; ++rep)
     for (int y = 0; y < 20; ++y)
       for (int x = 0; x < 20; ++x) points.push_back({double(x), double(y)});
-  const KdTree2 tree(points);
+  const KnnIndex2 tree(points);
   std::vector<Neighbor> got;
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 20; ++x) {
@@ -62,13 +62,13 @@ TEST(KdTree2, TiesGoToTheLowerIndex) {
     }
 }
 
-TEST(KdTree2, SmallAndEmpty) {
-  const KdTree2 empty(std::vector<Vec2>{});
+TEST(KnnIndex2, SmallAndEmpty) {
+  const KnnIndex2 empty(std::vector<Vec2>{});
   std::vector<Neighbor> got{{3, 1.0}};
   empty.kNearest({0, 0}, 4, got);
   EXPECT_TRUE(got.empty());
   EXPECT_EQ(empty.nearest({0, 0}).index, -1);
-  const KdTree2 two(std::vector<Vec2>{{0, 0}, {3, 4}});
+  const KnnIndex2 two(std::vector<Vec2>{{0, 0}, {3, 4}});
   two.kNearest({0, 0}, 8, got);
   ASSERT_EQ(got.size(), 2u);
   EXPECT_EQ(got[1].index, 1);
