@@ -79,6 +79,19 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points) : points_(points) {
     order_[at] = i;
     sorted_[at] = points_[i];
   }
+
+  // A query closer to point i than half the distance c_i from i to any other point is
+  // nearer to i than to any other (triangle inequality). Kept a little inside that
+  // radius, the margin dwarfs any rounding of the distances compared.
+  solo_.assign(n, 0.0);
+  Neighbor two[2];
+  for (int i = 0; i < n && n > 1; ++i) {
+    int count = 0;
+    const int before = (i + n - 1) % n;  // a neighbour along a contour bounds the search
+    search(points_[i], squaredNorm(points_[before] - points_[i]), two, 2, &count);
+    const double c2 = two[0].index != i ? two[0].squared_distance : two[1].squared_distance;
+    solo_[i] = 0.25 * c2 * (1.0 - 1e-6);
+  }
 }
 
 void KnnIndex2::search(Vec2 query, double radius2, Neighbor* out, int capacity, int* count) const {
@@ -164,6 +177,7 @@ Neighbor KnnIndex2::nearest(Vec2 query) const {
 
 Neighbor KnnIndex2::nearest(Vec2 query, int hint) const {
   Neighbor best{hint, squaredNorm(points_[hint] - query)};
+  if (best.squared_distance < solo_[hint]) return best;  // no other point can be as near
   int count = 1;
   search(query, best.squared_distance, &best, 1, &count);
   return best;

@@ -57,6 +57,7 @@ class KnnIndex2 {
   std::vector<int> cell_start_;  // [nx * ny + 1] CSR into order_ / sorted_
   std::vector<int> order_;       // point indices, by cell then index
   std::vector<Vec2> sorted_;     // points_[order_[k]]
+  std::vector<double> solo_;     // [n] squared radius around point i where i is surely the nearest
 };
 
 }  // namespace tutrace

@@ -164,7 +164,8 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
     const PreparedTransform fast(t);
     for (int i = 0; i < n; ++i) {
       const Vec2 p = fast.apply(source[i]);
-      const int hint = nearest_vertex[i];
+      // The last match, or on the first pass the previous vertex's (a neighbour along the contour).
+      const int hint = nearest_vertex[i] >= 0 ? nearest_vertex[i] : i > 0 ? nearest_vertex[i - 1] : -1;
       const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint);
       nearest_vertex[i] = nb.index;
       const Vec2 q = closestOnAdjacentEdges(target, nb.index, p);

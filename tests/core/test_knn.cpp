@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace tutrace {
@@ -60,6 +61,41 @@ TEST(KnnIndex2, TiesGoToTheLowerIndex) {
       EXPECT_EQ(tree.nearest({double(x), double(y)}).index, y * 20 + x);
       EXPECT_EQ(tree.nearest({double(x), double(y)}, 800 + y * 20 + x).index, y * 20 + x);  // tied hint loses
     }
+}
+
+TEST(KnnIndex2, HintsAndFarQueriesGiveTheExactAnswer) {
+  // A sampled contour (the index's use), queries on and far off it, every kind of hint.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 300; ++i) {
+    const double t = 2.0 * M_PI * i / 300;
+    const double r = 80.0 + 20.0 * std::sin(5 * t) + 0.3 * u(rng);
+    points.push_back({400 + r * std::cos(t), 240 + r * std::sin(t)});
+  }
+  points[17] = points[16];  // a duplicate: ties and a zero clearance
+  const KnnIndex2 index(points);
+  std::vector<Neighbor> got;
+  for (int q = 0; q < 400; ++q) {
+    const double spread = q % 4 == 0 ? 2000.0 : q % 4 == 1 ? 100.0 : 3.0;
+    const Vec2 base = points[q % 300];
+    const Vec2 query{base.x + spread * u(rng), base.y + spread * u(rng)};
+    const auto want = bruteForce(points, query, 8);
+    for (int hint : {-1, want[0].index, (want[0].index + 1) % 300, q % 300}) {
+      index.kNearest(query, 8, got, hint);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].index, want[i].index);
+        EXPECT_EQ(got[i].squared_distance, want[i].squared_distance);
+      }
+      if (hint < 0) continue;
+      const Neighbor nearest = index.nearest(query, hint);
+      EXPECT_EQ(nearest.index, want[0].index);
+      EXPECT_EQ(nearest.squared_distance, want[0].squared_distance);
+    }
+  }
+  // A query exactly on the duplicate goes to the lower index, even hinted at the higher.
+  EXPECT_EQ(index.nearest(points[17], 17).index, 16);
 }
 
 TEST(KnnIndex2, SmallAndEmpty) {
