@@ -32,7 +32,7 @@ struct NearestSet {
 
 }  // namespace
 
-KnnIndex2::KnnIndex2(const std::vector<Vec2>& points) : points_(points) {
+KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) : points_(points) {
   const int n = size();
   if (n == 0) return;
   double x1 = points_[0].x, y1 = points_[0].y;
@@ -81,11 +81,12 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points) : points_(points) {
   }
 
   // A query closer to point i than half the distance c_i from i to any other point is
-  // nearer to i than to any other (triangle inequality). Kept a little inside that
+  // nearer to i than to any other (triangle inequality): a hinted query that close to
+  // its hint is answered at once. Finding c_i costs about one query per point. Kept a little inside that
   // radius, the margin dwarfs any rounding of the distances compared.
   solo_.assign(n, 0.0);
   Neighbor two[2];
-  for (int i = 0; i < n && n > 1; ++i) {
+  for (int i = 0; i < n && n > 1 && many_hinted_queries; ++i) {
     int count = 0;
     const int before = (i + n - 1) % n;  // a neighbour along a contour bounds the search
     search(points_[i], squaredNorm(points_[before] - points_[i]), two, 2, &count);

@@ -25,7 +25,9 @@ struct Neighbor {
 // kd-tree descent at the few hundred points a contour has.
 class KnnIndex2 {
  public:
-  explicit KnnIndex2(const std::vector<Vec2>& points);
+  // many_hinted_queries: also find each point's clearance (about one query per point),
+  // which answers hinted nearest() queries close to their hint at once (ICP).
+  explicit KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries = false);
 
   int size() const { return static_cast<int>(points_.size()); }
 
@@ -57,7 +59,7 @@ class KnnIndex2 {
   std::vector<int> cell_start_;  // [nx * ny + 1] CSR into order_ / sorted_
   std::vector<int> order_;       // point indices, by cell then index
   std::vector<Vec2> sorted_;     // points_[order_[k]]
-  std::vector<double> solo_;     // [n] squared radius around point i where i is surely the nearest
+  std::vector<double> solo_;     // [n] squared radius around point i where i is surely the nearest (or 0)
 };
 
 }  // namespace tutrace

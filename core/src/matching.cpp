@@ -320,7 +320,7 @@ std::vector<Vec2> vertexNormals(const Polygon& polygon) {
 
 RigidTransform registerContours(const Polygon& source, const Polygon& target, const MatchParams& params) {
   if (source.empty() || target.empty()) return {};
-  const KnnIndex2 index(target);
+  const KnnIndex2 index(target, /*many_hinted_queries=*/true);
   return registerWithIndex(source, target, index, params);
 }
 
@@ -330,7 +330,7 @@ FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchPara
   result.backward.assign(to.size(), -1);
   if (from.empty() || to.empty()) return result;
 
-  const KnnIndex2 to_index(to);
+  const KnnIndex2 to_index(to, /*many_hinted_queries=*/true);  // ICP queries it n_iter times per vertex
   const KnnIndex2 from_index(from);
   result.transform = registerWithIndex(from, to, to_index, params);
   const std::vector<Vec2> from_normals = vertexNormals(from);
