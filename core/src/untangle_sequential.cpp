@@ -113,10 +113,6 @@ class Carrier {
       row_normal_[r] = predicted_normal_[avAt(r)];
       row_weight_[r] = weight_[avAt(r)];
     }
-    auto placeAt = [&](int r, int jj) {
-      return placementCost(row_pos_[r], row_normal_[r], row_weight_[r], key_pos_[jj], key_normal_[jj], tangential,
-                           normal_penalty);
-    };
     buildJumps(n, window);
 
     // Band: row r searches key positions around its best key vertex (unwrapped relative
@@ -147,7 +143,6 @@ class Carrier {
     if (cost_.size() < static_cast<std::size_t>(m) * width) {
       cost_.resize(static_cast<std::size_t>(m) * width);
       back_.resize(cost_.size());
-      by_split_.resize(cost_.size());
     }
     const double merge_penalty = 1.0;
     const double split_penalty = params_.split_penalty;
@@ -167,53 +162,67 @@ class Carrier {
     auto solve = [&](double bound) {
       // Relative slack absorbing the rounding of the sums compared (far below any cost gap).
       const double limit = bound + 1e-9 * bound;
+      // Plain local copies: the stores below cannot alias them, so they stay in registers.
+      const int rows = m;
+      const double merge = merge_penalty, split_cost = split_penalty, tangent = tangential, penalty = normal_penalty;
+      const int* const jump_begin = jump_begin_.data();
+      const int* const jump_from = jump_from_.data();
+      const int* const jump_reach = jump_reach_.data();
+      const int* const row_lo = lo_.data();
+      const int* const row_hi = hi_.data();
+      const double* const suffix = suffix_.data();
+      const Vec2* const key_pos = key_pos_.data();
+      const Vec2* const key_normal = key_normal_.data();
+      double* const cost = cost_.data();
+      int* const back = back_.data();
       int prev_first = 0, prev_last = -1;  // kept cells of the previous row lie in [prev_first, prev_last]
       int prev_reach = 0;                  // farthest key position they can jump to
-      for (int r = 0; r < m; ++r) {
-        double* row = cost_.data() + r * width;
-        const double* previous = r > 0 ? cost_.data() + (r - 1) * width : nullptr;
-        const int start = r > 0 ? std::max(lo_[r], prev_first) : 0;
+      for (int r = 0; r < rows; ++r) {
+        double* const row = cost + r * width;
+        const double* const previous = r > 0 ? cost + (r - 1) * width : nullptr;
+        int* const row_back = back + r * width;
+        const Vec2 pos = row_pos_[r], normal = row_normal_[r];
+        const double weight = row_weight_[r], row_suffix = suffix[r];
+        const int start = r > 0 ? std::max(row_lo[r], prev_first) : 0;
+        const int stop = row_hi[r];
         int first = -1, last = -1;
         int reach = prev_reach, next_reach = 0;
-        for (int jj = start; jj <= std::min(hi_[r], reach); ++jj) {
+        for (int jj = start; jj <= std::min(stop, reach); ++jj) {
           double cell = kInfinity;
-          int from_jj = -1;
-          char split = 0;
-          const int* jumps_begin = jump_from_.data() + jump_begin_[jj];
-          const int* jumps_end = jump_from_.data() + jump_begin_[jj + 1];
+          int from = -1;  // predecessor key position * 2, + 1 for a split
+          const int* const jumps_begin = jump_from + jump_begin[jj];
+          const int* const jumps_end = jump_from + jump_begin[jj + 1];
           // An unreachable predecessor costs infinity, and infinity is never strictly
           // cheaper: no need to test for it.
           if (r == 0) {
-            if (jj == 0) cell = placeAt(0, 0);
-          } else if (jj >= prev_first) {
-            const double here = placeAt(r, jj);
+            if (jj == 0) cell = placementCost(pos, normal, weight, key_pos[0], key_normal[0], tangent, penalty);
+          } else {
+            const double here = placementCost(pos, normal, weight, key_pos[jj], key_normal[jj], tangent, penalty);
             for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_last; ++jp) {
               if (*jp < prev_first) continue;
               const double c = previous[*jp] + here + 0.0;
-              if (c < cell) { cell = c; from_jj = *jp; }
+              if (c < cell) { cell = c; from = 2 * *jp; }
             }
             if (jj <= prev_last) {
-              const double c = previous[jj] + here + merge_penalty;
-              if (c < cell) { cell = c; from_jj = jj; }
+              const double c = previous[jj] + here + merge;
+              if (c < cell) { cell = c; from = 2 * jj; }
             }
           }
           // A split: a further child of the same animated vertex.
           for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {
             if (*jp < start) continue;
-            const double c = row[*jp] + split_penalty;
-            if (c < cell) { cell = c; from_jj = *jp; split = 1; }
+            const double c = row[*jp] + split_cost;
+            if (c < cell) { cell = c; from = 2 * *jp + 1; }
           }
-          if (cell + suffix_[r] > limit) { cell = kInfinity; from_jj = -1; }
+          if (cell + row_suffix > limit) { cell = kInfinity; from = -1; }
           if (cell != kInfinity) {
             if (first < 0) first = jj;
             last = jj;
-            reach = std::max(reach, jump_reach_[jj]);  // a split
-            next_reach = std::max({next_reach, jj, jump_reach_[jj]});
+            reach = std::max(reach, jump_reach[jj]);  // a split
+            next_reach = std::max({next_reach, jj, jump_reach[jj]});
           }
-          const std::size_t at = r * width + jj;
           row[jj] = cell;
-          back_[at] = from_jj;
-          by_split_[at] = split;
+          row_back[jj] = from;
         }
         if (first < 0) return -1;
         prev_first = first;
@@ -265,9 +274,9 @@ class Carrier {
     for (int r = m - 1, jj = end;;) {
       path_.push_back({r, jj});
       if (r == 0 && jj == 0) break;
-      const std::size_t at = r * width + jj;
-      if (!by_split_[at]) --r;
-      jj = back_[at];
+      const int from = back_[r * width + jj];
+      if (from % 2 == 0) --r;  // not a split: the previous animated vertex
+      jj = from / 2;
     }
     FrameNodes next;
     next.key.reserve(path_.size());
@@ -379,8 +388,7 @@ class Carrier {
   std::vector<double> suffix_;  // [m] cheapest placements of the rows after r
   std::vector<int> centre_front_, centre_back_, lo_, hi_;
   std::vector<double> cost_;
-  std::vector<int> back_;
-  std::vector<char> by_split_;
+  std::vector<int> back_;  // predecessor key position * 2, + 1 when in the same row (a split)
   std::vector<Cell> path_;
 };
 
