@@ -1,9 +1,10 @@
-// KdTree2 (private nanoflann wrapper): exact k nearest, ties broken by index.
+// KnnIndex2 (private grid index): exact k nearest, ties broken by index.
 #include "knn.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace tutrace {
@@ -20,12 +21,12 @@ std::vector<Neighbor> bruteForce(const std::vector<Vec2>& points, Vec2 q, int k)
   return all;
 }
 
-TEST(KdTree2, MatchesBruteForceOnRandomPoints) {
+TEST(KnnIndex2, MatchesBruteForceOnRandomPoints) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 100.0);
   std::vector<Vec2> points(500);
   for (Vec2& p : points) p = {u(rng), u(rng)};
-  const KdTree2 tree(points);
+  const KnnIndex2 tree(points);
   std::vector<Neighbor> got;
   for (int q = 0; q < 200; ++q) {
     const Vec2 query{u(rng), u(rng)};
@@ -42,13 +43,13 @@ TEST(KdTree2, MatchesBruteForceOnRandomPoints) {
   }
 }
 
-TEST(KdTree2, TiesGoToTheLowerIndex) {
+TEST(KnnIndex2, TiesGoToTheLowerIndex) {
   // An integer grid with duplicates: many exactly equal distances.
   std::vector<Vec2> points;
   for (int rep = 0; rep < 3; ++rep)
     for (int y = 0; y < 20; ++y)
       for (int x = 0; x < 20; ++x) points.push_back({double(x), double(y)});
-  const KdTree2 tree(points);
+  const KnnIndex2 tree(points);
   std::vector<Neighbor> got;
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 20; ++x) {
@@ -62,13 +63,48 @@ TEST(KdTree2, TiesGoToTheLowerIndex) {
     }
 }
 
-TEST(KdTree2, SmallAndEmpty) {
-  const KdTree2 empty(std::vector<Vec2>{});
+TEST(KnnIndex2, HintsAndFarQueriesGiveTheExactAnswer) {
+  // A sampled contour (the index's use), queries on and far off it, every kind of hint.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 300; ++i) {
+    const double t = 2.0 * M_PI * i / 300;
+    const double r = 80.0 + 20.0 * std::sin(5 * t) + 0.3 * u(rng);
+    points.push_back({400 + r * std::cos(t), 240 + r * std::sin(t)});
+  }
+  points[17] = points[16];  // a duplicate: ties and a zero clearance
+  const KnnIndex2 index(points);
+  std::vector<Neighbor> got;
+  for (int q = 0; q < 400; ++q) {
+    const double spread = q % 4 == 0 ? 2000.0 : q % 4 == 1 ? 100.0 : 3.0;
+    const Vec2 base = points[q % 300];
+    const Vec2 query{base.x + spread * u(rng), base.y + spread * u(rng)};
+    const auto want = bruteForce(points, query, 8);
+    for (int hint : {-1, want[0].index, (want[0].index + 1) % 300, q % 300}) {
+      index.kNearest(query, 8, got, hint);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].index, want[i].index);
+        EXPECT_EQ(got[i].squared_distance, want[i].squared_distance);
+      }
+      if (hint < 0) continue;
+      const Neighbor nearest = index.nearest(query, hint);
+      EXPECT_EQ(nearest.index, want[0].index);
+      EXPECT_EQ(nearest.squared_distance, want[0].squared_distance);
+    }
+  }
+  // A query exactly on the duplicate goes to the lower index, even hinted at the higher.
+  EXPECT_EQ(index.nearest(points[17], 17).index, 16);
+}
+
+TEST(KnnIndex2, SmallAndEmpty) {
+  const KnnIndex2 empty(std::vector<Vec2>{});
   std::vector<Neighbor> got{{3, 1.0}};
   empty.kNearest({0, 0}, 4, got);
   EXPECT_TRUE(got.empty());
   EXPECT_EQ(empty.nearest({0, 0}).index, -1);
-  const KdTree2 two(std::vector<Vec2>{{0, 0}, {3, 4}});
+  const KnnIndex2 two(std::vector<Vec2>{{0, 0}, {3, 4}});
   two.kNearest({0, 0}, 8, got);
   ASSERT_EQ(got.size(), 2u);
   EXPECT_EQ(got[1].index, 1);
