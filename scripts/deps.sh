@@ -4,7 +4,7 @@
 set -euo pipefail
 
 TUTRACE_PACKAGES=(build-essential cmake pkg-config zlib1g-dev libstb-dev libgtest-dev
-  nlohmann-json3-dev libeigen3-dev libnanoflann-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core)
 # Real readers for the export round trips (tests fail without them): librlottie-dev
 # (Lottie), blender (Mask editor, about 170 packages), chromium (SVG), python3 (Nuke stand-in).
