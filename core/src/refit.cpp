@@ -15,19 +15,19 @@ namespace {
 // vertices may sit anywhere along the boundary, so use the grid's nearest edge).
 int nearestBoundaryIndex(const detail::SegmentGrid& grid, const Polygon& boundary, Vec2 p) {
   // SegmentGrid answers distances; find the index by scanning the candidates of a
-  // small box that surely holds the nearest edge.
+  // small box that surely holds the nearest edge. Ties go to the lower index, so the
+  // order of the candidates does not matter.
   const double d = grid.distanceTo(p);
-  std::vector<int> edges;
-  grid.candidates(p - Vec2{d + 1e-9, d + 1e-9}, p + Vec2{d + 1e-9, d + 1e-9}, edges);
   int best = 0;
   double best_d = 1e300;
   const int n = static_cast<int>(boundary.size());
-  for (int e : edges) {
-    for (int k : {e, (e + 1) % n}) {
+  grid.forEachCandidate(p - Vec2{d + 1e-9, d + 1e-9}, p + Vec2{d + 1e-9, d + 1e-9}, [&](int e) {
+    for (int k : {e, e + 1 < n ? e + 1 : 0}) {
       const double dk = squaredNorm(boundary[k] - p);
       if (dk < best_d || (dk == best_d && k < best)) { best_d = dk; best = k; }
     }
-  }
+    return false;
+  });
   return best;
 }
 

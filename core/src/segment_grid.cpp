@@ -8,7 +8,6 @@ namespace tutrace::detail {
 
 SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygon) {
   const int n = static_cast<int>(polygon.size());
-  stamp_.assign(n, 0);
   if (n == 0) return;
   double max_x = polygon[0].x, max_y = polygon[0].y;
   min_x_ = max_x;
@@ -23,76 +22,138 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   // Not cellX/cellY: they clamp to the grid, whose size is what is computed here.
   columns_ = static_cast<std::int64_t>(std::floor((max_x - min_x_) / cell_)) + 1;
   rows_ = static_cast<std::int64_t>(std::floor((max_y - min_y_) / cell_)) + 1;
-  std::vector<int> count(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
+  // Each vertex's cell once; an edge's cells span its two ends' (cellX is monotone, so
+  // this is the cell range of the edge's bounding box).
+  std::vector<std::int32_t> vertex_cell(2 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    vertex_cell[2 * i] = static_cast<std::int32_t>(cellX(polygon[i].x));
+    vertex_cell[2 * i + 1] = static_cast<std::int32_t>(cellY(polygon[i].y));
+  }
+  segments_.resize(n);
+  first_cell_.resize(2 * static_cast<std::size_t>(n));
+  std::vector<std::int32_t> last_cell(2 * static_cast<std::size_t>(n));
+  double reach_x = 0.0, reach_y = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int j = i + 1 < n ? i + 1 : 0;
+    const Vec2 a = polygon[i], ab = polygon[j] - a;
+    segments_[i] = {a, ab, squaredNorm(ab)};
+    reach_x = std::max(reach_x, std::abs(ab.x));
+    reach_y = std::max(reach_y, std::abs(ab.y));
+    for (int axis = 0; axis < 2; ++axis) {
+      first_cell_[2 * i + axis] = std::min(vertex_cell[2 * i + axis], vertex_cell[2 * j + axis]);
+      last_cell[2 * i + axis] = std::max(vertex_cell[2 * i + axis], vertex_cell[2 * j + axis]);
+    }
+  }
+  // The margin dwarfs any rounding in cell assignment or in the bound itself.
+  reach_ = {reach_x + 1e-6 * (1.0 + cell_), reach_y + 1e-6 * (1.0 + cell_)};
   auto forCells = [&](int i, auto&& fn) {
-    Vec2 a = polygon[i], b = polygon[(i + 1) % n];
-    for (std::int64_t cy = cellY(std::min(a.y, b.y)); cy <= cellY(std::max(a.y, b.y)); ++cy)
-      for (std::int64_t cx = cellX(std::min(a.x, b.x)); cx <= cellX(std::max(a.x, b.x)); ++cx) fn(cy * columns_ + cx);
+    for (std::int64_t cy = first_cell_[2 * i + 1]; cy <= last_cell[2 * i + 1]; ++cy)
+      for (std::int64_t cx = first_cell_[2 * i]; cx <= last_cell[2 * i]; ++cx) fn(cy * columns_ + cx);
   };
-  for (int i = 0; i < n; ++i) forCells(i, [&](std::int64_t c) { ++count[c + 1]; });
-  for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-  cell_start_ = count;
-  cell_edges_.resize(count.back());
-  for (int i = 0; i < n; ++i) forCells(i, [&](std::int64_t c) { cell_edges_[count[c]++] = i; });
+  // Counting sort into CSR. Counts go to each cell's end; filling backwards then moves
+  // every end to its cell's start and keeps each cell's edges ascending.
+  cell_start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
+  for (int i = 0; i < n; ++i) forCells(i, [&](std::int64_t c) { ++cell_start_[c]; });
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_edges_.resize(cell_start_.back());
+  for (int i = n - 1; i >= 0; --i) forCells(i, [&](std::int64_t c) { cell_edges_[--cell_start_[c]] = i; });
 }
 
+// floor((x - min) / cell) clamped to the grid. Above zero floor is truncation, and at
+// or below zero the clamp gives 0 either way, so no floor() call is needed.
 std::int64_t SegmentGrid::cellX(double x) const {
-  return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x - min_x_) / cell_)), 0,
-                                  std::max<std::int64_t>(columns_ - 1, 0));
+  const double q = (x - min_x_) / cell_;
+  if (!(q > 0.0)) return 0;
+  return q < static_cast<double>(columns_) ? static_cast<std::int64_t>(q) : std::max<std::int64_t>(columns_ - 1, 0);
 }
 std::int64_t SegmentGrid::cellY(double y) const {
-  return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((y - min_y_) / cell_)), 0,
-                                  std::max<std::int64_t>(rows_ - 1, 0));
+  const double q = (y - min_y_) / cell_;
+  if (!(q > 0.0)) return 0;
+  return q < static_cast<double>(rows_) ? static_cast<std::int64_t>(q) : std::max<std::int64_t>(rows_ - 1, 0);
+}
+
+double SegmentGrid::squaredDistance(Vec2 p, const Segment& s) {
+  if (s.len2 <= 0.0) return squaredNorm(p - s.a);
+  const double t = std::clamp(dot(p - s.a, s.ab) / s.len2, 0.0, 1.0);
+  return squaredNorm(p - (s.a + t * s.ab));
 }
 
 void SegmentGrid::candidates(Vec2 a, Vec2 b, std::vector<int>& r_edges) const {
   r_edges.clear();
-  if (!polygon_ || polygon_->empty()) return;
-  if (++current_stamp_ == 0) { std::fill(stamp_.begin(), stamp_.end(), 0); current_stamp_ = 1; }
-  for (std::int64_t cy = cellY(std::min(a.y, b.y)); cy <= cellY(std::max(a.y, b.y)); ++cy)
-    for (std::int64_t cx = cellX(std::min(a.x, b.x)); cx <= cellX(std::max(a.x, b.x)); ++cx) {
-      const std::int64_t c = cy * columns_ + cx;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int e = cell_edges_[k];
-        if (stamp_[e] != current_stamp_) { stamp_[e] = current_stamp_; r_edges.push_back(e); }
-      }
-    }
+  forEachCandidate(a, b, [&](int e) {
+    r_edges.push_back(e);
+    return false;
+  });
 }
 
 bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const {
-  thread_local std::vector<int> edges;
-  candidates(a, b, edges);
-  const int n = static_cast<int>(polygon_->size());
-  for (int e : edges) {
-    if (((e - skip_first) % n + n) % n < skip_count) continue;
-    if (segmentsCrossProperly(a, b, (*polygon_)[e], (*polygon_)[(e + 1) % n])) return true;
-  }
-  return false;
+  const Polygon& polygon = *polygon_;
+  const int n = static_cast<int>(polygon.size());
+  if (n == 0) return false;
+  skip_first = (skip_first % n + n) % n;
+  bool crosses = false;
+  forEachCandidate(a, b, [&](int e) {
+    int offset = e - skip_first;  // both in [0, n): one wrap at most
+    if (offset < 0) offset += n;
+    if (offset < skip_count) return false;
+    crosses = segmentsCrossProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0]);
+    return crosses;
+  });
+  return crosses;
 }
 
 double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   double best = std::numeric_limits<double>::infinity();  // squared until the end
-  if (!polygon_ || polygon_->empty()) return best;
+  if (segments_.empty()) return best;
   const double floor2 = floor < 0.0 ? -1.0 : floor * floor;
-  const int n = static_cast<int>(polygon_->size());
   const std::int64_t px = cellX(p.x), py = cellY(p.y);
+  // Cells are visited ring by ring in a fixed order, and the search returns at the
+  // first edge within the floor, so the answer depends on that order. A cell is skipped
+  // only when none of its edges could lower `best` (nor, best being above the floor,
+  // end the search): its edges meet it, so they lie within it grown by reach_, and the
+  // squared distance from p to that box bounds theirs from below.
+  auto gap = [](double lo, double hi, double v) {
+    const double d = std::max({0.0, lo - v, v - hi});
+    return d * d;
+  };
+  auto rowGap = [&](std::int64_t cy) {
+    const double lo = min_y_ + static_cast<double>(cy) * cell_;
+    return gap(lo - reach_.y, lo + cell_ + reach_.y, p.y);
+  };
+  auto columnGap = [&](std::int64_t cx) {
+    const double lo = min_x_ + static_cast<double>(cx) * cell_;
+    return gap(lo - reach_.x, lo + cell_ + reach_.x, p.x);
+  };
+  // Scans cell (cx, cy) whose row gap is dy2; true when the floor ends the search.
+  auto visit = [&](std::int64_t cx, std::int64_t cy, double dy2) {
+    const std::int64_t c = cy * columns_ + cx;
+    const int end = cell_start_[c + 1];
+    int k = cell_start_[c];
+    if (k == end || columnGap(cx) + dy2 > best) return false;
+    for (; k < end; ++k) {
+      best = std::min(best, squaredDistance(p, segments_[cell_edges_[k]]));
+      if (best <= floor2) return true;
+    }
+    return false;
+  };
   // Outside the grid, p's cell is clamped into it; clamping only moves p's cell towards
   // every grid cell, so the ring bound below stays a lower bound on the distance.
-  for (std::int64_t r = 0; r <= std::max(columns_, rows_); ++r) {
+  const std::int64_t rings = std::max(columns_, rows_);
+  for (std::int64_t r = 0; r <= rings; ++r) {
     // Cells at Chebyshev ring r hold points at least (r - 1) * cell_ away.
     const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
     if (best <= ring * ring) break;
-    for (std::int64_t cy = py - r; cy <= py + r; ++cy) {
-      if (cy < 0 || cy >= rows_) continue;
-      const bool edge_row = (cy == py - r || cy == py + r);
-      for (std::int64_t cx = px - r; cx <= px + r; cx += (edge_row ? 1 : std::max<std::int64_t>(2 * r, 1))) {
-        if (cx < 0 || cx >= columns_) continue;
-        const std::int64_t c = cy * columns_ + cx;
-        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const int e = cell_edges_[k];
-          best = std::min(best, pointSegmentDistanceSquared(p, (*polygon_)[e], (*polygon_)[(e + 1) % n]));
-          if (best <= floor2) return std::sqrt(best);
-        }
+    const std::int64_t y0 = std::max<std::int64_t>(py - r, 0), y1 = std::min(py + r, rows_ - 1);
+    const std::int64_t x0 = std::max<std::int64_t>(px - r, 0), x1 = std::min(px + r, columns_ - 1);
+    for (std::int64_t cy = y0; cy <= y1; ++cy) {
+      const double dy2 = rowGap(cy);
+      if (dy2 > best) continue;  // the whole row is too far
+      if (cy == py - r || cy == py + r) {
+        for (std::int64_t cx = x0; cx <= x1; ++cx)
+          if (visit(cx, cy, dy2)) return std::sqrt(best);
+      } else {  // only the ring's two side cells on this row
+        if (px - r >= 0 && visit(px - r, cy, dy2)) return std::sqrt(best);
+        if (px + r < columns_ && visit(px + r, cy, dy2)) return std::sqrt(best);
       }
     }
   }

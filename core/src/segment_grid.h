@@ -2,6 +2,7 @@
 // crossing queries and point-to-polygon distances in O(1) typical time.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -9,13 +10,21 @@
 
 namespace tutrace::detail {
 
+// Queries are const and keep no state, so one grid may serve any number of threads
+// (the pipeline caches one per frame and shares it between stages).
 class SegmentGrid {
  public:
   SegmentGrid() = default;
-  // `cell` <= 0 picks twice the mean edge length.
+  // `cell` <= 0 picks twice the mean edge length. The polygon must outlive the grid.
   explicit SegmentGrid(const Polygon& polygon, double cell = 0.0);
 
-  // Edge indices i (joining vertex i to i+1) whose cells meet the box of [a, b]; each once.
+  // Calls fn(e) once for each edge index e (joining vertex e to e+1) whose cells meet
+  // the box of [a, b], in the order of the first such cell (row-major), until fn
+  // returns true. An edge is reported from the top-left cell it shares with the box,
+  // which de-duplicates it without per-query state.
+  template <typename Fn>
+  void forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const;
+  // The same edges, collected.
   void candidates(Vec2 a, Vec2 b, std::vector<int>& r_edges) const;
   // True when [a, b] properly crosses an edge outside the circular edge range
   // [skip_first, skip_first + skip_count).
@@ -27,19 +36,46 @@ class SegmentGrid {
   // the first cell).
   double distanceTo(Vec2 p, double floor = -1.0) const;
 
+  const Polygon& polygon() const { return *polygon_; }
+
  private:
+  // Edge e as pointSegmentDistanceSquared sees it, precomputed once (same operations,
+  // so the same bits): start, direction and squared length.
+  struct Segment {
+    Vec2 a, ab;
+    double len2;
+  };
   std::int64_t cellX(double x) const;
   std::int64_t cellY(double y) const;
+  // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
+  static double squaredDistance(Vec2 p, const Segment& s);
+
   const Polygon* polygon_ = nullptr;
   double cell_ = 1.0;
   double min_x_ = 0.0, min_y_ = 0.0;
   std::int64_t columns_ = 0, rows_ = 0;
-  std::vector<int> cell_start_;  // CSR over cells
-  std::vector<int> cell_edges_;
-  // Per-edge visit stamps for de-duplication: one grid must not be queried by two
-  // threads at once (callers split work by frame, one grid per frame).
-  mutable std::vector<std::uint32_t> stamp_;
-  mutable std::uint32_t current_stamp_ = 0;
+  Vec2 reach_{0.0, 0.0};             // longest edge extent in x and in y, plus a rounding margin
+  std::vector<int> cell_start_;      // CSR over cells: cell c holds cell_edges_[cell_start_[c], cell_start_[c + 1])
+  std::vector<int> cell_edges_;      // ascending edge indices within each cell
+  std::vector<Segment> segments_;    // [n]
+  std::vector<std::int32_t> first_cell_;  // [2n]: lowest cell column and row each edge touches
 };
+
+template <typename Fn>
+void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
+  if (segments_.empty()) return;
+  const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
+  const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
+  for (std::int64_t cy = y0; cy <= y1; ++cy)
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      const std::int64_t c = cy * columns_ + cx;
+      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const int e = cell_edges_[k];
+        // The top-left cell shared by the edge's cells and the box's.
+        if (std::max<std::int64_t>(first_cell_[2 * e], x0) == cx && std::max<std::int64_t>(first_cell_[2 * e + 1], y0) == cy)
+          if (fn(e)) return;
+      }
+    }
+}
 
 }  // namespace tutrace::detail
