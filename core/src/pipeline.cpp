@@ -43,12 +43,16 @@ bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
   return a.theta_kf == b.theta_kf && a.error == b.error && a.forced_keyframes == b.forced_keyframes;
 }
 
-// The traced boundary of every frame, which re-placement and temporal pruning measure against.
-std::vector<Polygon> frameBoundaries(const std::vector<DenseContour>& contours) {
-  std::vector<Polygon> boundaries;
-  boundaries.reserve(contours.size());
-  for (const DenseContour& c : contours) boundaries.push_back(c.boundary);
-  return boundaries;
+// The traced boundary of every frame, which re-placement and temporal pruning measure
+// against, indexed once (see FrameBoundaries) and kept with the contours in the cache.
+const FrameBoundaries& frameBoundaries(PipelineResult& out) {
+  if (!out.boundaries) {
+    std::vector<Polygon> boundaries;
+    boundaries.reserve(out.contours->size());
+    for (const DenseContour& c : *out.contours) boundaries.push_back(c.boundary);
+    out.boundaries = std::make_shared<const FrameBoundaries>(std::move(boundaries));
+  }
+  return *out.boundaries;
 }
 
 double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {
@@ -149,6 +153,7 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
           counted.itemDone();
         });
         out.contours = std::move(contours);
+        out.boundaries.reset();
         break;
       }
       case Stage::Match: {
@@ -175,12 +180,15 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub.sub(stageName(stage), 0.0, 0.8)));
         out.mean_slide_px = meanSlide(out.spatial->polygon, *out.matches);
         out.fitted = std::make_shared<RefitResult>(
-            refitToBoundary(out.spatial->polygon, frameBoundaries(*out.contours), params.refit, sub.sub(stageName(stage), 0.8, 1.0)));
+            params.refit.enabled ? refitToBoundary(out.spatial->polygon, frameBoundaries(out), params.refit,
+                                                   sub.sub(stageName(stage), 0.8, 1.0))
+                                 : RefitResult{out.spatial->polygon, 0});
         break;
       }
       case Stage::PruneTemporal: {
+        const bool boundary_error = params.temporal.error == TemporalError::Boundary;
         out.temporal = std::make_shared<TemporalPruneResult>(
-            pruneTemporal(out.fitted->polygon, frameBoundaries(*out.contours), params.temporal, sub));
+            pruneTemporal(out.fitted->polygon, boundary_error ? &frameBoundaries(out) : nullptr, params.temporal, sub));
         break;
       }
     }

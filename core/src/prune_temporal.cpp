@@ -14,19 +14,19 @@ namespace {
 
 class DeviationMeasure {
  public:
-  DeviationMeasure(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries, TemporalError mode)
+  DeviationMeasure(const AnimatedPolygon& polygon, const FrameBoundaries* boundaries, TemporalError mode)
       : polygon_(polygon), mode_(mode) {
     if (mode == TemporalError::Boundary) {
-      if (static_cast<int>(boundaries.size()) != polygon.frame_count)
+      if (!boundaries || boundaries->frameCount() != polygon.frame_count)
         throw std::logic_error("pruneTemporal: one boundary per frame is needed for the boundary error");
-      grids_.reserve(boundaries.size());
-      for (const Polygon& b : boundaries) grids_.emplace_back(b, 4.0);
+      grids_ = &boundaries->index().grids;
       // The samples' own distance to the boundary on their own frame: only what the
       // interpolation adds to it counts.
       const int n = polygon.vertex_count;
       own_.resize(static_cast<std::size_t>(polygon.frame_count) * 2 * n);
-      for (int f = 0; f < polygon.frame_count; ++f)
-        for (int k = 0; k < 2 * n; ++k) own_[static_cast<std::size_t>(f) * 2 * n + k] = grids_[f].distanceTo(sample(f, k));
+      detail::parallelFor(polygon.frame_count, [&](int f) {
+        for (int k = 0; k < 2 * n; ++k) own_[static_cast<std::size_t>(f) * 2 * n + k] = (*grids_)[f].distanceTo(sample(f, k));
+      });
     }
   }
 
@@ -53,12 +53,17 @@ class DeviationMeasure {
       return worst;
     }
     // Boundary: vertices and edge midpoints, so an edge that cuts across a concavity
-    // while its vertices slide along the walls is caught too.
+    // while its vertices slide along the walls is caught too. The running maximum is
+    // the floor of each query: most stop at the first edge they meet.
+    const detail::SegmentGrid& grid = (*grids_)[f];
     const double* own = own_.data() + static_cast<std::size_t>(f) * 2 * n;
-    for (int k = 0; k < 2 * n; ++k) {
-      const int v = k / 2, w = (v + 1) % n;
-      const Vec2 p = sampleOf(lerp(polygon_.at(v, a), polygon_.at(v, b), t), lerp(polygon_.at(w, a), polygon_.at(w, b), t), k);
-      worst = std::max(worst, grids_[f].distanceTo(p, worst + own[k]) - own[k]);
+    for (int v = 0; v < n; ++v) {
+      const int w = v + 1 < n ? v + 1 : 0;
+      const Vec2 p = lerp(polygon_.at(v, a), polygon_.at(v, b), t);
+      const Vec2 q = lerp(polygon_.at(w, a), polygon_.at(w, b), t);
+      worst = std::max(worst, grid.distanceTo(p, worst + own[2 * v]) - own[2 * v]);
+      const Vec2 mid = lerp(p, q, 0.5);
+      worst = std::max(worst, grid.distanceTo(mid, worst + own[2 * v + 1]) - own[2 * v + 1]);
     }
     return worst;
   }
@@ -66,7 +71,7 @@ class DeviationMeasure {
  private:
   const AnimatedPolygon& polygon_;
   TemporalError mode_;
-  std::vector<detail::SegmentGrid> grids_;
+  const std::vector<detail::SegmentGrid>* grids_ = nullptr;
   std::vector<double> own_;  // [F * 2N] boundary distance of each sample on its own frame
 };
 
@@ -77,9 +82,25 @@ Polygon interpolatedFrame(const AnimatedPolygon& polygon, int a, int b, int f) {
   return shape;
 }
 
+struct Span {
+  int a, b;  // consecutive keys
+};
+
+// Every in-between frame of the given spans, with its span, flattened so that one
+// parallelFor covers all of them (a thread start per span costs more than a short span's work).
+void spanFrames(const std::vector<Span>& spans, std::vector<Span>& r_span_of, std::vector<int>& r_frames) {
+  r_span_of.clear();
+  r_frames.clear();
+  for (const Span& s : spans)
+    for (int f = s.a + 1; f < s.b; ++f) {
+      r_span_of.push_back(s);
+      r_frames.push_back(f);
+    }
+}
+
 }  // namespace
 
-TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
+TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBoundaries* boundaries,
                                   const TemporalPruneParams& params, const Progress& progress) {
   const int frames = polygon.frame_count;
   TemporalPruneResult result;
@@ -92,41 +113,57 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
   is_key[0] = is_key[frames - 1] = 1;
   for (int f : params.forced_keyframes)
     if (f >= 0 && f < frames) is_key[f] = 1;
-  // RDP runs inside each span between consecutive forced keys.
-  std::vector<std::pair<int, int>> stack;
+  // RDP inside each span between consecutive forced keys, one level of the recursion
+  // at a time: the spans of a level are independent, so their frames are measured in
+  // one parallel pass, and the keys found do not depend on the order of the spans.
+  std::vector<Span> level, next;
   for (int a = 0, b = 1; b < frames; ++b)
-    if (is_key[b]) { stack.push_back({a, b}); a = b; }
+    if (is_key[b]) { level.push_back({a, b}); a = b; }
+  // Each frame's deviation under the span that accepted it, for max_deviation.
+  std::vector<double> deviation(frames, 0.0);
+  std::vector<Span> measured_in(frames, Span{0, 0});
+  std::vector<Span> span_of;
+  std::vector<int> todo;
   int visited = 0;
-  while (!stack.empty()) {
-    // Plain ints, not a structured binding: clang 14 (the sanitizer/fuzz compiler)
-    // cannot capture a binding in the lambda below.
-    const int a = stack.back().first, b = stack.back().second;
-    stack.pop_back();
-    if (b - a < 2) continue;
+  while (!level.empty()) {
     if (progress.cancelled()) throw Cancelled{};
-    std::vector<double> deviation(b - a - 1);
-    detail::parallelFor(b - a - 1, [&](int k) { deviation[k] = measure.at(a, b, a + 1 + k); });
-    const int worst_frame = a + 1 + static_cast<int>(std::max_element(deviation.begin(), deviation.end()) - deviation.begin());
-    const double worst = deviation[worst_frame - a - 1];
-    visited += b - a - 1;
-    progress.report(std::min(0.8, 0.8 * visited / (frames * 4.0)));
-    if (worst > params.theta_kf) {
-      is_key[worst_frame] = 1;
-      stack.push_back({worst_frame, b});
-      stack.push_back({a, worst_frame});
+    spanFrames(level, span_of, todo);
+    detail::parallelFor(static_cast<int>(todo.size()), [&](int i) {
+      deviation[todo[i]] = measure.at(span_of[i].a, span_of[i].b, todo[i]);
+    });
+    next.clear();
+    for (const Span& s : level) {
+      if (s.b - s.a < 2) continue;
+      // The first frame of largest deviation, as std::max_element.
+      int worst_frame = s.a + 1;
+      for (int f = s.a + 2; f < s.b; ++f)
+        if (deviation[worst_frame] < deviation[f]) worst_frame = f;
+      visited += s.b - s.a - 1;
+      if (deviation[worst_frame] > params.theta_kf) {
+        is_key[worst_frame] = 1;
+        next.push_back({s.a, worst_frame});
+        next.push_back({worst_frame, s.b});
+      } else {
+        for (int f = s.a + 1; f < s.b; ++f) measured_in[f] = s;
+      }
     }
+    progress.report(std::min(0.8, 0.8 * visited / (frames * 4.0)));
+    std::swap(level, next);
   }
   // Interpolation may cross on an in-between frame even when both keys are simple:
   // make the worst such frame a key until none crosses. Crossing counts are cached per
-  // frame; a new key only changes the frames of the segment it splits.
+  // frame; a new key only changes the frames of the span it splits.
   std::vector<std::size_t> crossings(frames, 0);
-  auto recount = [&](int a, int b) {
-    detail::parallelFor(b - a - 1, [&](int k) {
-      crossings[a + 1 + k] = findProperCrossings(interpolatedFrame(polygon, a, b, a + 1 + k)).size();
+  auto recount = [&](const std::vector<Span>& spans) {
+    spanFrames(spans, span_of, todo);
+    detail::parallelFor(static_cast<int>(todo.size()), [&](int i) {
+      crossings[todo[i]] = findProperCrossings(interpolatedFrame(polygon, span_of[i].a, span_of[i].b, todo[i])).size();
     });
   };
+  std::vector<Span> spans;
   for (int a = 0, b = 1; b < frames; ++b)
-    if (is_key[b]) { recount(a, b); a = b; }
+    if (is_key[b]) { spans.push_back({a, b}); a = b; }
+  recount(spans);
   for (;;) {
     if (progress.cancelled()) throw Cancelled{};
     const int worst_frame = static_cast<int>(std::max_element(crossings.begin(), crossings.end()) - crossings.begin());
@@ -137,16 +174,36 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
     is_key[worst_frame] = 1;
     crossings[worst_frame] = 0;
     result.added_for_crossing.push_back(worst_frame);
-    recount(a, worst_frame);
-    recount(worst_frame, b);
+    recount({{a, worst_frame}, {worst_frame, b}});
   }
   for (int f = 0; f < frames; ++f)
     if (is_key[f]) result.keyframes.push_back(f);
+  // The largest deviation left: RDP measured every in-between frame under its final
+  // span, except in the spans that crossing keys split since.
+  spans.clear();
+  for (std::size_t k = 0; k + 1 < result.keyframes.size(); ++k) {
+    const Span s{result.keyframes[k], result.keyframes[k + 1]};
+    if (s.b - s.a >= 2 && (measured_in[s.a + 1].a != s.a || measured_in[s.a + 1].b != s.b)) spans.push_back(s);
+  }
+  spanFrames(spans, span_of, todo);
+  detail::parallelFor(static_cast<int>(todo.size()), [&](int i) {
+    deviation[todo[i]] = measure.at(span_of[i].a, span_of[i].b, todo[i]);
+  });
   for (std::size_t k = 0; k + 1 < result.keyframes.size(); ++k)
     for (int f = result.keyframes[k] + 1; f < result.keyframes[k + 1]; ++f)
-      result.max_deviation = std::max(result.max_deviation, measure.at(result.keyframes[k], result.keyframes[k + 1], f));
+      result.max_deviation = std::max(result.max_deviation, deviation[f]);
   progress.report(1.0);
   return result;
+}
+
+TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
+                                  const TemporalPruneParams& params, const Progress& progress) {
+  if (params.error != TemporalError::Boundary || polygon.frame_count <= 2)
+    return pruneTemporal(polygon, nullptr, params, progress);
+  if (static_cast<int>(boundaries.size()) != polygon.frame_count)
+    throw std::logic_error("pruneTemporal: one boundary per frame is needed for the boundary error");
+  const FrameBoundaries indexed(boundaries);
+  return pruneTemporal(polygon, &indexed, params, progress);
 }
 
 }  // namespace tutrace

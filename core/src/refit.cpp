@@ -111,25 +111,32 @@ Polygon refitFrame(const Polygon& shape, const Polygon& boundary, const detail::
 
 }  // namespace
 
-RefitResult refitToBoundary(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
+RefitResult refitToBoundary(const AnimatedPolygon& polygon, const FrameBoundaries& boundaries,
                             const RefitParams& params, const Progress& progress) {
   RefitResult result;
   result.polygon = polygon;
   if (!params.enabled) return result;
-  if (static_cast<int>(boundaries.size()) != polygon.frame_count)
+  if (boundaries.frameCount() != polygon.frame_count)
     throw std::logic_error("refitToBoundary: one boundary per frame is needed");
   std::vector<char> reverted(polygon.frame_count, 0);
   detail::parallelFor(polygon.frame_count, [&](int f) {
     if (progress.cancelled()) throw Cancelled{};
-    const detail::SegmentGrid grid(boundaries[f], 4.0);
     const Polygon input = polygon.frame(f);
-    const Polygon fitted = refitFrame(input, boundaries[f], grid, params.max_shift);
+    const Polygon fitted = refitFrame(input, boundaries[f], boundaries.index().grids[f], params.max_shift);
     if (!isSimple(fitted)) { reverted[f] = 1; return; }
     for (int v = 0; v < polygon.vertex_count; ++v) result.polygon.at(v, f) = fitted[v];
   });
   result.frames_reverted = static_cast<int>(std::count(reverted.begin(), reverted.end(), 1));
   progress.report(1.0);
   return result;
+}
+
+RefitResult refitToBoundary(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
+                            const RefitParams& params, const Progress& progress) {
+  if (!params.enabled) return RefitResult{polygon, 0};
+  if (static_cast<int>(boundaries.size()) != polygon.frame_count)
+    throw std::logic_error("refitToBoundary: one boundary per frame is needed");
+  return refitToBoundary(polygon, FrameBoundaries(boundaries), params, progress);
 }
 
 }  // namespace tutrace

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tutrace/frame_boundaries.h"
 #include "tutrace/geometry.h"
 
 namespace tutrace::detail {
@@ -79,3 +80,15 @@ void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
 }
 
 }  // namespace tutrace::detail
+
+namespace tutrace {
+
+// One grid per frame, with the cell size both boundary stages were tuned with (the
+// floored distance queries return the first edge found, so the cell size is part of
+// their results).
+struct FrameBoundaries::Index {
+  static constexpr double kCell = 4.0;  // px
+  std::vector<detail::SegmentGrid> grids;
+};
+
+}  // namespace tutrace

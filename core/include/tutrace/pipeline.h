@@ -10,6 +10,7 @@
 
 #include "tutrace/animated_shape.h"
 #include "tutrace/contour.h"
+#include "tutrace/frame_boundaries.h"
 #include "tutrace/mask_sequence.h"
 #include "tutrace/matching.h"
 #include "tutrace/progress.h"
@@ -48,6 +49,9 @@ const char* stageName(Stage stage);
 
 struct PipelineResult {
   std::shared_ptr<const std::vector<DenseContour>> contours;  // [F]
+  // The contours' traced boundaries, indexed for the boundary stages; built on first
+  // use after the contours (null until then, and when no stage needed it).
+  std::shared_ptr<const FrameBoundaries> boundaries;
   std::shared_ptr<const std::vector<FrameMatch>> matches;     // [F-1]
   std::shared_ptr<const TutraceComplex> complex;
   std::shared_ptr<const UntangleResult> untangled;

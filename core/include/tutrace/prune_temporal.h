@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tutrace/complex.h"
+#include "tutrace/frame_boundaries.h"
 #include "tutrace/progress.h"
 
 namespace tutrace {
@@ -38,8 +39,12 @@ struct TemporalPruneResult {
 };
 
 // `boundaries` (one per frame, e.g. the crack-midpoint traces) are needed only for
-// TemporalError::Boundary. After RDP, every in-between frame is checked for proper
-// crossings and the frame with the most is made a key, until none is left.
+// TemporalError::Boundary (may be null otherwise). After RDP, every in-between frame
+// is checked for proper crossings and the frame with the most is made a key, until
+// none is left. Deviations and crossing counts are computed in parallel over frames.
+TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBoundaries* boundaries,
+                                  const TemporalPruneParams& params, const Progress& progress = {});
+// The same from bare boundaries, indexed first (for the boundary error).
 TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
                                   const TemporalPruneParams& params, const Progress& progress = {});
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tutrace/complex.h"
+#include "tutrace/frame_boundaries.h"
 #include "tutrace/progress.h"
 
 namespace tutrace {
@@ -25,6 +26,10 @@ struct RefitResult {
 
 // `boundaries`: the traced boundary (crack midpoints) of each frame. Coincident
 // vertices move together. A frame whose refit would cross itself keeps its input.
+// Frames are re-placed in parallel.
+RefitResult refitToBoundary(const AnimatedPolygon& polygon, const FrameBoundaries& boundaries,
+                            const RefitParams& params, const Progress& progress = {});
+// The same from bare boundaries, indexed first (when enabled).
 RefitResult refitToBoundary(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
                             const RefitParams& params, const Progress& progress = {});
 
