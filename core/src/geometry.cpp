@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
 
 namespace tutrace {
 
@@ -43,13 +42,18 @@ double perimeter(const Polygon& polygon) {
   return sum;
 }
 
-std::vector<Crossing> findProperCrossings(const Polygon& polygon) {
-  std::vector<Crossing> result;
+namespace {
+
+// Calls fn(i, j) for each pair of non-adjacent edges i < j that cross properly, in no
+// particular order, until fn returns true. Uniform grid over the bounding box; cell
+// size from the mean edge length so each edge touches few cells. Pairs are tested
+// once, from the cell holding the lower corner of their bounding-box overlap. The
+// occupied cells are found by sorting (cell, edge) entries rather than hashing: a
+// handful of edges per cell makes a hash map of vectors the dominant cost.
+template <typename Fn>
+void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   const int n = static_cast<int>(polygon.size());
-  if (n < 4) return result;
-  // Uniform grid over the bounding box; cell size from the mean edge length so each
-  // edge touches few cells. Pairs are tested once, from the cell holding the lower
-  // corner of their bounding-box overlap.
+  if (n < 4) return;
   double min_x = polygon[0].x, max_x = min_x, min_y = polygon[0].y, max_y = min_y;
   for (Vec2 p : polygon) {
     min_x = std::min(min_x, p.x); max_x = std::max(max_x, p.x);
@@ -60,32 +64,60 @@ std::vector<Crossing> findProperCrossings(const Polygon& polygon) {
   cell = std::max(cell, span / 1024.0);  // bounds the grid size
   auto cellOf = [&](double v, double lo) { return static_cast<std::int64_t>((v - lo) / cell); };
   const std::int64_t columns = cellOf(max_x, min_x) + 1;
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  struct Entry {
+    std::int64_t key;
+    int edge;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(2 * static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     Vec2 a = polygon[i], b = polygon[(i + 1) % n];
     for (std::int64_t cy = cellOf(std::min(a.y, b.y), min_y); cy <= cellOf(std::max(a.y, b.y), min_y); ++cy)
       for (std::int64_t cx = cellOf(std::min(a.x, b.x), min_x); cx <= cellOf(std::max(a.x, b.x), min_x); ++cx)
-        grid[cy * columns + cx].push_back(i);
+        entries.push_back({cy * columns + cx, i});
   }
-  for (auto& [key, edges] : grid) {
-    const std::int64_t cy = key / columns, cx = key % columns;
-    for (std::size_t u = 0; u < edges.size(); ++u) {
-      for (std::size_t v = u + 1; v < edges.size(); ++v) {
-        int i = std::min(edges[u], edges[v]), j = std::max(edges[u], edges[v]);
+  // Each cell's edges ascending, as they were listed.
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& l, const Entry& r) { return l.key != r.key ? l.key < r.key : l.edge < r.edge; });
+  for (std::size_t first = 0; first < entries.size();) {
+    std::size_t last = first + 1;
+    while (last < entries.size() && entries[last].key == entries[first].key) ++last;
+    const std::int64_t cy = entries[first].key / columns, cx = entries[first].key % columns;
+    for (std::size_t u = first; u < last; ++u) {
+      for (std::size_t v = u + 1; v < last; ++v) {
+        const int i = entries[u].edge, j = entries[v].edge;
         if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
         Vec2 a = polygon[i], b = polygon[(i + 1) % n], c = polygon[j], d = polygon[(j + 1) % n];
         double lo_x = std::max(std::min(a.x, b.x), std::min(c.x, d.x));
         double lo_y = std::max(std::min(a.y, b.y), std::min(c.y, d.y));
         if (cellOf(lo_x, min_x) != cx || cellOf(lo_y, min_y) != cy) continue;  // reported by another cell
-        if (segmentsCrossProperly(a, b, c, d)) result.push_back({i, j});
+        if (segmentsCrossProperly(a, b, c, d) && fn(i, j)) return;
       }
     }
+    first = last;
   }
+}
+
+}  // namespace
+
+std::vector<Crossing> findProperCrossings(const Polygon& polygon) {
+  std::vector<Crossing> result;
+  forEachProperCrossing(polygon, [&](int i, int j) {
+    result.push_back({i, j});
+    return false;
+  });
   std::sort(result.begin(), result.end(),
             [](Crossing l, Crossing r) { return l.edge_a != r.edge_a ? l.edge_a < r.edge_a : l.edge_b < r.edge_b; });
   return result;
 }
 
-bool isSimple(const Polygon& polygon) { return findProperCrossings(polygon).empty(); }
+bool isSimple(const Polygon& polygon) {
+  bool simple = true;
+  forEachProperCrossing(polygon, [&](int, int) {
+    simple = false;
+    return true;  // one is enough
+  });
+  return simple;
+}
 
 }  // namespace tutrace

@@ -1,6 +1,7 @@
 #include "tutrace/prune_spatial.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <utility>
@@ -12,12 +13,14 @@ namespace tutrace {
 
 double shortcutWeight(const AnimatedPolygon& polygon, int u, int steps, double w_base) {
   const int n = polygon.vertex_count;
-  double worst = 0.0;
+  // The largest squared distance, then one root: sqrt is monotone and correctly
+  // rounded, so this is exactly the largest distance.
+  double worst2 = 0.0;
   for (int f = 0; f < polygon.frame_count; ++f) {
     const Vec2 a = polygon.at(u, f), b = polygon.at((u + steps) % n, f);
-    for (int k = 1; k < steps; ++k) worst = std::max(worst, pointSegmentDistance(polygon.at((u + k) % n, f), a, b));
+    for (int k = 1; k < steps; ++k) worst2 = std::max(worst2, pointSegmentDistanceSquared(polygon.at((u + k) % n, f), a, b));
   }
-  return w_base + worst;
+  return w_base + std::sqrt(worst2);
 }
 
 namespace {
@@ -67,12 +70,6 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
     result.total_weight = params.w_base * n;
     return result;
   }
-  std::vector<Polygon> frame_polygons(frames);
-  std::vector<detail::SegmentGrid> grids(frames);
-  for (int f = 0; f < frames; ++f) {
-    frame_polygons[f] = polygon.frame(f);
-    grids[f] = detail::SegmentGrid(frame_polygons[f]);
-  }
   // A shortcut may not cross an edge of the input on any frame (it replaces edges
   // u..u+s-1 and may touch its neighbours' endpoints only). Frames are independent.
   const std::size_t slots = static_cast<std::size_t>(n) * max_step;
@@ -80,11 +77,12 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
   detail::CountedProgress counted(progress, frames, 0.8);
   detail::parallelFor(frames, [&](int f) {
     if (progress.cancelled()) throw Cancelled{};
+    const Polygon shape = polygon.frame(f);
+    const detail::SegmentGrid grid(shape);
     char* flags = crosses.data() + static_cast<std::size_t>(f) * slots;
     for (int u = 0; u < n; ++u)
       for (int s = 2; s <= max_step; ++s)
-        flags[static_cast<std::size_t>(u) * max_step + (s - 1)] =
-            grids[f].crossesOutside(polygon.at(u, f), polygon.at((u + s) % n, f), u, s);
+        flags[static_cast<std::size_t>(u) * max_step + (s - 1)] = grid.crossesOutside(shape[u], shape[(u + s) % n], u, s);
     counted.itemDone();
   });
   // A shortcut may not skip a forced vertex.
@@ -92,7 +90,7 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
   for (int v : params.forced)
     if (v >= 0 && v < n) is_forced[v] = 1;
   std::vector<double> weight(slots);
-  for (int u = 0; u < n; ++u) {
+  detail::parallelFor(n, [&](int u) {
     for (int s = 1; s <= max_step; ++s) {
       const std::size_t slot = static_cast<std::size_t>(u) * max_step + (s - 1);
       bool forbidden = false;
@@ -100,22 +98,25 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
       for (int f = 0; f < frames && !forbidden; ++f) forbidden = crosses[static_cast<std::size_t>(f) * slots + slot];
       weight[slot] = forbidden ? kForbidden : shortcutWeight(polygon, u, s, params.w_base);
     }
-  }
+  });
   // Two shortcuts may still cross each other: forbid the ones involved and re-solve.
   for (;;) {
     result.kept = optimalCircuit(weight, n, max_step, &result.total_weight);
     const int m = static_cast<int>(result.kept.size());
-    std::set<int> offenders;  // kept-list positions whose outgoing edge is a crossing shortcut
-    Polygon frame_shape(m);
-    for (int f = 0; f < frames; ++f) {
+    // Kept-list positions whose outgoing edge is a crossing shortcut, per frame, then merged.
+    std::vector<std::vector<int>> frame_offenders(frames);
+    detail::parallelFor(frames, [&](int f) {
+      Polygon frame_shape(m);
       for (int k = 0; k < m; ++k) frame_shape[k] = polygon.at(result.kept[k], f);
       for (const Crossing& c : findProperCrossings(frame_shape)) {
         for (int e : {c.edge_a, c.edge_b}) {
           const int steps = ((result.kept[(e + 1) % m] - result.kept[e]) % n + n) % n;
-          if (steps > 1) offenders.insert(e);
+          if (steps > 1) frame_offenders[f].push_back(e);
         }
       }
-    }
+    });
+    std::set<int> offenders;
+    for (const std::vector<int>& o : frame_offenders) offenders.insert(o.begin(), o.end());
     if (offenders.empty()) break;
     for (int e : offenders) {
       const int u = result.kept[e];

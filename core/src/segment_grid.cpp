@@ -6,6 +6,19 @@
 
 namespace tutrace::detail {
 
+namespace {
+
+// segmentsCrossProperly (the same orientation signs), inlined, and testing the second
+// pair only when c and d straddle [a, b], which most candidates do not.
+bool crossesProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double o1 = cross(b - a, c - a), o2 = cross(b - a, d - a);
+  if (!((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))) return false;
+  const double o3 = cross(d - c, a - c), o4 = cross(d - c, b - c);
+  return (o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0);
+}
+
+}  // namespace
+
 SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygon) {
   const int n = static_cast<int>(polygon.size());
   if (n == 0) return;
@@ -96,7 +109,7 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
     int offset = e - skip_first;  // both in [0, n): one wrap at most
     if (offset < 0) offset += n;
     if (offset < skip_count) return false;
-    crosses = segmentsCrossProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0]);
+    crosses = crossesProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0]);
     return crosses;
   });
   return crosses;
