@@ -43,8 +43,7 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
     vertex_cell[2 * i + 1] = static_cast<std::int32_t>(cellY(polygon[i].y));
   }
   segments_.resize(n);
-  first_cell_.resize(2 * static_cast<std::size_t>(n));
-  std::vector<std::int32_t> last_cell(2 * static_cast<std::size_t>(n));
+  edge_cells_.resize(n);
   double reach_x = 0.0, reach_y = 0.0;
   for (int i = 0; i < n; ++i) {
     const int j = i + 1 < n ? i + 1 : 0;
@@ -52,16 +51,15 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
     segments_[i] = {a, ab, squaredNorm(ab)};
     reach_x = std::max(reach_x, std::abs(ab.x));
     reach_y = std::max(reach_y, std::abs(ab.y));
-    for (int axis = 0; axis < 2; ++axis) {
-      first_cell_[2 * i + axis] = std::min(vertex_cell[2 * i + axis], vertex_cell[2 * j + axis]);
-      last_cell[2 * i + axis] = std::max(vertex_cell[2 * i + axis], vertex_cell[2 * j + axis]);
-    }
+    edge_cells_[i] = {std::min(vertex_cell[2 * i], vertex_cell[2 * j]), std::min(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1]),
+                      std::max(vertex_cell[2 * i], vertex_cell[2 * j]), std::max(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1])};
   }
   // The margin dwarfs any rounding in cell assignment or in the bound itself.
   reach_ = {reach_x + 1e-6 * (1.0 + cell_), reach_y + 1e-6 * (1.0 + cell_)};
   auto forCells = [&](int i, auto&& fn) {
-    for (std::int64_t cy = first_cell_[2 * i + 1]; cy <= last_cell[2 * i + 1]; ++cy)
-      for (std::int64_t cx = first_cell_[2 * i]; cx <= last_cell[2 * i]; ++cx) fn(cy * columns_ + cx);
+    const CellRange& r = edge_cells_[i];
+    for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
+      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) fn(cy * columns_ + cx);
   };
   // Counting sort into CSR. Counts go to each cell's end; filling backwards then moves
   // every end to its cell's start and keeps each cell's edges ascending.
@@ -113,6 +111,41 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
     return crosses;
   });
   return crosses;
+}
+
+void SegmentGrid::shortcutCrossings(int u, int max_step, char* r_crosses) const {
+  const Polygon& polygon = *polygon_;
+  const int n = static_cast<int>(polygon.size());
+  const Vec2 a = polygon[u];
+  constexpr int kChunk = 8;
+  for (int s0 = 2; s0 <= max_step; s0 += kChunk) {
+    const int count = std::min(kChunk, max_step - s0 + 1);
+    Vec2 end[kChunk];
+    CellRange box[kChunk];
+    CellRange all{std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::max(), 0, 0};
+    for (int k = 0; k < count; ++k) {
+      const Vec2 b = end[k] = polygon[(u + s0 + k) % n];
+      box[k] = {static_cast<std::int32_t>(cellX(std::min(a.x, b.x))), static_cast<std::int32_t>(cellY(std::min(a.y, b.y))),
+                static_cast<std::int32_t>(cellX(std::max(a.x, b.x))), static_cast<std::int32_t>(cellY(std::max(a.y, b.y)))};
+      all = {std::min(all.x0, box[k].x0), std::min(all.y0, box[k].y0), std::max(all.x1, box[k].x1), std::max(all.y1, box[k].y1)};
+      r_crosses[s0 - 2 + k] = 0;
+    }
+    int open = count;  // shortcuts not yet found crossing
+    forEachCandidateIn(all, [&](int e) {
+      int offset = e - u;  // both in [0, n): one wrap at most
+      if (offset < 0) offset += n;
+      const CellRange& cells = edge_cells_[e];
+      for (int k = 0; k < count; ++k) {
+        if (r_crosses[s0 - 2 + k] || offset < s0 + k) continue;
+        if (cells.x1 < box[k].x0 || cells.x0 > box[k].x1 || cells.y1 < box[k].y0 || cells.y0 > box[k].y1) continue;
+        if (crossesProperly(a, end[k], polygon[e], polygon[e + 1 < n ? e + 1 : 0])) {
+          r_crosses[s0 - 2 + k] = 1;
+          --open;
+        }
+      }
+      return open == 0;
+    });
+  }
 }
 
 double SegmentGrid::distanceTo(Vec2 p, double floor) const {

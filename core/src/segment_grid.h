@@ -30,6 +30,12 @@ class SegmentGrid {
   // True when [a, b] properly crosses an edge outside the circular edge range
   // [skip_first, skip_first + skip_count).
   bool crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const;
+  // The shortcuts of the grid's own polygon from vertex u: for s = 2..max_step,
+  // r_crosses[s - 2] = crossesOutside(polygon[u], polygon[u + s], u, s) (indices
+  // circular). One candidate scan serves up to eight shortcuts: each candidate is tested
+  // against the shortcuts whose boxes' cells it meets, which are exactly the shortcuts
+  // it is a candidate of.
+  void shortcutCrossings(int u, int max_step, char* r_crosses) const;
   // Distance from p to the polygon's boundary (infinity for an empty polygon). With
   // `floor`, stops at the first edge found within `floor` and returns that edge's
   // distance: the exact distance whenever it is above `floor`, at most `floor`
@@ -46,6 +52,11 @@ class SegmentGrid {
     Vec2 a, ab;
     double len2;
   };
+  struct CellRange {
+    std::int32_t x0, y0, x1, y1;  // inclusive
+  };
+  template <typename Fn>
+  void forEachCandidateIn(CellRange box, Fn&& fn) const;
   std::int64_t cellX(double x) const;
   std::int64_t cellY(double y) const;
   // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
@@ -59,21 +70,27 @@ class SegmentGrid {
   std::vector<int> cell_start_;      // CSR over cells: cell c holds cell_edges_[cell_start_[c], cell_start_[c + 1])
   std::vector<int> cell_edges_;      // ascending edge indices within each cell
   std::vector<Segment> segments_;    // [n]
-  std::vector<std::int32_t> first_cell_;  // [2n]: lowest cell column and row each edge touches
+  std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
 };
 
 template <typename Fn>
 void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
   if (segments_.empty()) return;
-  const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
-  const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
+  forEachCandidateIn({static_cast<std::int32_t>(cellX(std::min(a.x, b.x))), static_cast<std::int32_t>(cellY(std::min(a.y, b.y))),
+                      static_cast<std::int32_t>(cellX(std::max(a.x, b.x))), static_cast<std::int32_t>(cellY(std::max(a.y, b.y)))},
+                     fn);
+}
+
+template <typename Fn>
+void SegmentGrid::forEachCandidateIn(CellRange box, Fn&& fn) const {
+  const std::int64_t x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
   for (std::int64_t cy = y0; cy <= y1; ++cy)
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
       const std::int64_t c = cy * columns_ + cx;
       for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
         const int e = cell_edges_[k];
         // The top-left cell shared by the edge's cells and the box's.
-        if (std::max<std::int64_t>(first_cell_[2 * e], x0) == cx && std::max<std::int64_t>(first_cell_[2 * e + 1], y0) == cy)
+        if (std::max<std::int64_t>(edge_cells_[e].x0, x0) == cx && std::max<std::int64_t>(edge_cells_[e].y0, y0) == cy)
           if (fn(e)) return;
       }
     }
