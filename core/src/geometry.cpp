@@ -13,19 +13,11 @@ double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b) {
   return squaredNorm(p - (a + t * ab));
 }
 
-namespace {
-int orientationSign(Vec2 a, Vec2 b, Vec2 c) {
-  double v = cross(b - a, c - a);
-  return (v > 0.0) - (v < 0.0);
-}
-}  // namespace
-
 bool segmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  int o1 = orientationSign(a, b, c);
-  int o2 = orientationSign(a, b, d);
-  int o3 = orientationSign(c, d, a);
-  int o4 = orientationSign(c, d, b);
-  return o1 * o2 < 0 && o3 * o4 < 0;
+  // Opposite strict orientation signs on both sides; the second pair only when the
+  // first straddles (most pairs tested do not).
+  auto straddles = [](double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); };
+  return straddles(cross(b - a, c - a), cross(b - a, d - a)) && straddles(cross(d - c, a - c), cross(d - c, b - c));
 }
 
 double signedArea(const Polygon& polygon) {
@@ -47,9 +39,7 @@ namespace {
 // Calls fn(i, j) for each pair of non-adjacent edges i < j that cross properly, in no
 // particular order, until fn returns true. Uniform grid over the bounding box; cell
 // size from the mean edge length so each edge touches few cells. Pairs are tested
-// once, from the cell holding the lower corner of their bounding-box overlap. The
-// occupied cells are found by sorting (cell, edge) entries rather than hashing: a
-// handful of edges per cell makes a hash map of vectors the dominant cost.
+// once, from the cell holding the lower corner of their bounding-box overlap.
 template <typename Fn>
 void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   const int n = static_cast<int>(polygon.size());
@@ -64,36 +54,61 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   cell = std::max(cell, span / 1024.0);  // bounds the grid size
   auto cellOf = [&](double v, double lo) { return static_cast<std::int64_t>((v - lo) / cell); };
   const std::int64_t columns = cellOf(max_x, min_x) + 1;
+  const std::int64_t rows = cellOf(max_y, min_y) + 1;
+  // Each cell's edges ascending, as they are listed. Small grids (the usual case: a
+  // few hundred cells for a few hundred edges) by counting sort into dense cells,
+  // others by sorting (cell, edge) entries, never a hash map of vectors.
+  auto forEachCell = [&](auto&& add) {
+    for (int i = 0; i < n; ++i) {
+      const Vec2 a = polygon[i], b = polygon[(i + 1) % n];
+      for (std::int64_t cy = cellOf(std::min(a.y, b.y), min_y); cy <= cellOf(std::max(a.y, b.y), min_y); ++cy)
+        for (std::int64_t cx = cellOf(std::min(a.x, b.x), min_x); cx <= cellOf(std::max(a.x, b.x), min_x); ++cx)
+          add(cy * columns + cx, i);
+    }
+  };
+  // Tests the pairs of one cell's edges; true when fn asked to stop.
+  auto testCell = [&](std::int64_t key, const int* edges, std::size_t count) {
+    const std::int64_t cy = key / columns, cx = key % columns;
+    for (std::size_t u = 0; u < count; ++u) {
+      for (std::size_t v = u + 1; v < count; ++v) {
+        const int i = edges[u], j = edges[v];
+        if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
+        Vec2 a = polygon[i], b = polygon[(i + 1) % n], c = polygon[j], d = polygon[(j + 1) % n];
+        double lo_x = std::max(std::min(a.x, b.x), std::min(c.x, d.x));
+        double lo_y = std::max(std::min(a.y, b.y), std::min(c.y, d.y));
+        if (cellOf(lo_x, min_x) != cx || cellOf(lo_y, min_y) != cy) continue;  // reported by another cell
+        if (segmentsCrossProperly(a, b, c, d) && fn(i, j)) return true;
+      }
+    }
+    return false;
+  };
+  if (columns * rows <= 8 * static_cast<std::int64_t>(n) + 64) {
+    // CSR: cell c holds edges[start[c], start[c + 1]).
+    std::vector<int> start(static_cast<std::size_t>(columns * rows) + 1, 0);
+    forEachCell([&](std::int64_t key, int) { ++start[key + 1]; });
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    std::vector<int> edges(start.back()), cursor(start.begin(), start.end() - 1);
+    forEachCell([&](std::int64_t key, int i) { edges[cursor[key]++] = i; });
+    for (std::int64_t key = 0; key < columns * rows; ++key)
+      if (start[key + 1] - start[key] > 1 && testCell(key, edges.data() + start[key], start[key + 1] - start[key])) return;
+    return;
+  }
   struct Entry {
     std::int64_t key;
     int edge;
   };
   std::vector<Entry> entries;
   entries.reserve(2 * static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    Vec2 a = polygon[i], b = polygon[(i + 1) % n];
-    for (std::int64_t cy = cellOf(std::min(a.y, b.y), min_y); cy <= cellOf(std::max(a.y, b.y), min_y); ++cy)
-      for (std::int64_t cx = cellOf(std::min(a.x, b.x), min_x); cx <= cellOf(std::max(a.x, b.x), min_x); ++cx)
-        entries.push_back({cy * columns + cx, i});
-  }
-  // Each cell's edges ascending, as they were listed.
+  forEachCell([&](std::int64_t key, int i) { entries.push_back({key, i}); });
   std::sort(entries.begin(), entries.end(),
             [](const Entry& l, const Entry& r) { return l.key != r.key ? l.key < r.key : l.edge < r.edge; });
+  std::vector<int> edges;
   for (std::size_t first = 0; first < entries.size();) {
     std::size_t last = first + 1;
     while (last < entries.size() && entries[last].key == entries[first].key) ++last;
-    const std::int64_t cy = entries[first].key / columns, cx = entries[first].key % columns;
-    for (std::size_t u = first; u < last; ++u) {
-      for (std::size_t v = u + 1; v < last; ++v) {
-        const int i = entries[u].edge, j = entries[v].edge;
-        if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
-        Vec2 a = polygon[i], b = polygon[(i + 1) % n], c = polygon[j], d = polygon[(j + 1) % n];
-        double lo_x = std::max(std::min(a.x, b.x), std::min(c.x, d.x));
-        double lo_y = std::max(std::min(a.y, b.y), std::min(c.y, d.y));
-        if (cellOf(lo_x, min_x) != cx || cellOf(lo_y, min_y) != cy) continue;  // reported by another cell
-        if (segmentsCrossProperly(a, b, c, d) && fn(i, j)) return;
-      }
-    }
+    edges.clear();
+    for (std::size_t k = first; k < last; ++k) edges.push_back(entries[k].edge);
+    if (testCell(entries[first].key, edges.data(), edges.size())) return;
     first = last;
   }
 }
