@@ -191,15 +191,25 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
     if (best <= ring * ring) break;
     const std::int64_t y0 = std::max<std::int64_t>(py - r, 0), y1 = std::min(py + r, rows_ - 1);
     const std::int64_t x0 = std::max<std::int64_t>(px - r, 0), x1 = std::min(px + r, columns_ - 1);
+    // Emptiness first (the CSR starts are non-decreasing, so equal starts at both ends
+    // of a stretch of cells mean it is empty): far queries cross many empty rings.
     for (std::int64_t cy = y0; cy <= y1; ++cy) {
-      const double dy2 = rowGap(cy);
-      if (dy2 > best) continue;  // the whole row is too far
+      const std::int64_t base = cy * columns_;
       if (cy == py - r || cy == py + r) {
+        if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) continue;
+        const double dy2 = rowGap(cy);
+        if (dy2 > best) continue;  // the whole row is too far
         for (std::int64_t cx = x0; cx <= x1; ++cx)
           if (visit(cx, cy, dy2)) return std::sqrt(best);
       } else {  // only the ring's two side cells on this row
-        if (px - r >= 0 && visit(px - r, cy, dy2)) return std::sqrt(best);
-        if (px + r < columns_ && visit(px + r, cy, dy2)) return std::sqrt(best);
+        const std::int64_t left = px - r, right = px + r;
+        const bool has_left = left >= 0 && cell_start_[base + left] != cell_start_[base + left + 1];
+        const bool has_right = right < columns_ && cell_start_[base + right] != cell_start_[base + right + 1];
+        if (!has_left && !has_right) continue;
+        const double dy2 = rowGap(cy);
+        if (dy2 > best) continue;
+        if (has_left && visit(left, cy, dy2)) return std::sqrt(best);
+        if (has_right && visit(right, cy, dy2)) return std::sqrt(best);
       }
     }
   }
