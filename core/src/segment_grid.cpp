@@ -113,41 +113,6 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
   return crosses;
 }
 
-void SegmentGrid::shortcutCrossings(int u, int max_step, char* r_crosses) const {
-  const Polygon& polygon = *polygon_;
-  const int n = static_cast<int>(polygon.size());
-  const Vec2 a = polygon[u];
-  constexpr int kChunk = 8;
-  for (int s0 = 2; s0 <= max_step; s0 += kChunk) {
-    const int count = std::min(kChunk, max_step - s0 + 1);
-    Vec2 end[kChunk];
-    CellRange box[kChunk];
-    CellRange all{std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::max(), 0, 0};
-    for (int k = 0; k < count; ++k) {
-      const Vec2 b = end[k] = polygon[(u + s0 + k) % n];
-      box[k] = {static_cast<std::int32_t>(cellX(std::min(a.x, b.x))), static_cast<std::int32_t>(cellY(std::min(a.y, b.y))),
-                static_cast<std::int32_t>(cellX(std::max(a.x, b.x))), static_cast<std::int32_t>(cellY(std::max(a.y, b.y)))};
-      all = {std::min(all.x0, box[k].x0), std::min(all.y0, box[k].y0), std::max(all.x1, box[k].x1), std::max(all.y1, box[k].y1)};
-      r_crosses[s0 - 2 + k] = 0;
-    }
-    int open = count;  // shortcuts not yet found crossing
-    forEachCandidateIn(all, [&](int e) {
-      int offset = e - u;  // both in [0, n): one wrap at most
-      if (offset < 0) offset += n;
-      const CellRange& cells = edge_cells_[e];
-      for (int k = 0; k < count; ++k) {
-        if (r_crosses[s0 - 2 + k] || offset < s0 + k) continue;
-        if (cells.x1 < box[k].x0 || cells.x0 > box[k].x1 || cells.y1 < box[k].y0 || cells.y0 > box[k].y1) continue;
-        if (crossesProperly(a, end[k], polygon[e], polygon[e + 1 < n ? e + 1 : 0])) {
-          r_crosses[s0 - 2 + k] = 1;
-          --open;
-        }
-      }
-      return open == 0;
-    });
-  }
-}
-
 double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   double best = std::numeric_limits<double>::infinity();  // squared until the end
   if (segments_.empty()) return best;

@@ -30,12 +30,6 @@ class SegmentGrid {
   // True when [a, b] properly crosses an edge outside the circular edge range
   // [skip_first, skip_first + skip_count).
   bool crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const;
-  // The shortcuts of the grid's own polygon from vertex u: for s = 2..max_step,
-  // r_crosses[s - 2] = crossesOutside(polygon[u], polygon[u + s], u, s) (indices
-  // circular). One candidate scan serves up to eight shortcuts: each candidate is tested
-  // against the shortcuts whose boxes' cells it meets, which are exactly the shortcuts
-  // it is a candidate of.
-  void shortcutCrossings(int u, int max_step, char* r_crosses) const;
   // Distance from p to the polygon's boundary (infinity for an empty polygon). With
   // `floor`, stops at the first edge found within `floor` and returns that edge's
   // distance: the exact distance whenever it is above `floor`, at most `floor`
