@@ -22,13 +22,13 @@ bool crossesProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygon) {
   const int n = static_cast<int>(polygon.size());
   if (n == 0) return;
-  double max_x = polygon[0].x, max_y = polygon[0].y;
-  min_x_ = max_x;
-  min_y_ = max_y;
+  double min_x = polygon[0].x, max_x = min_x, min_y = polygon[0].y, max_y = min_y;  // locals: no stores per vertex
   for (Vec2 p : polygon) {
-    min_x_ = std::min(min_x_, p.x); max_x = std::max(max_x, p.x);
-    min_y_ = std::min(min_y_, p.y); max_y = std::max(max_y, p.y);
+    min_x = std::min(min_x, p.x); max_x = std::max(max_x, p.x);
+    min_y = std::min(min_y, p.y); max_y = std::max(max_y, p.y);
   }
+  min_x_ = min_x;
+  min_y_ = min_y;
   cell_ = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;
   // Keep the grid at most ~4096 cells a side whatever the spread.
   cell_ = std::max({cell_, (max_x - min_x_) / 4096.0, (max_y - min_y_) / 4096.0, 1e-6});
@@ -58,6 +58,7 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   reach_ = {reach_x + 1e-6 * (1.0 + cell_), reach_y + 1e-6 * (1.0 + cell_)};
   auto forCells = [&](int i, auto&& fn) {
     const CellRange& r = edge_cells_[i];
+    if (r.x0 == r.x1 && r.y0 == r.y1) return fn(r.y0 * columns_ + r.x0);  // most edges
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
       for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) fn(cy * columns_ + cx);
   };
@@ -102,15 +103,20 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
   const int n = static_cast<int>(polygon.size());
   if (n == 0) return false;
   skip_first = (skip_first % n + n) % n;
-  bool crosses = false;
-  forEachCandidate(a, b, [&](int e) {
-    int offset = e - skip_first;  // both in [0, n): one wrap at most
-    if (offset < 0) offset += n;
-    if (offset < skip_count) return false;
-    crosses = crossesProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0]);
-    return crosses;
-  });
-  return crosses;
+  // Straight over the box's cells, without de-duplication: an edge met twice gets the
+  // same answer twice, which is cheaper than finding out it was seen.
+  const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
+  const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
+  for (std::int64_t cy = y0; cy <= y1; ++cy)
+    for (std::int64_t c = cy * columns_ + x0, end = cy * columns_ + x1; c <= end; ++c)
+      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const int e = cell_edges_[k];
+        int offset = e - skip_first;  // both in [0, n): one wrap at most
+        if (offset < 0) offset += n;
+        if (offset < skip_count) continue;
+        if (crossesProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0])) return true;
+      }
+  return false;
 }
 
 double SegmentGrid::distanceTo(Vec2 p, double floor) const {

@@ -49,8 +49,6 @@ class SegmentGrid {
   struct CellRange {
     std::int32_t x0, y0, x1, y1;  // inclusive
   };
-  template <typename Fn>
-  void forEachCandidateIn(CellRange box, Fn&& fn) const;
   std::int64_t cellX(double x) const;
   std::int64_t cellY(double y) const;
   // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
@@ -70,14 +68,8 @@ class SegmentGrid {
 template <typename Fn>
 void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
   if (segments_.empty()) return;
-  forEachCandidateIn({static_cast<std::int32_t>(cellX(std::min(a.x, b.x))), static_cast<std::int32_t>(cellY(std::min(a.y, b.y))),
-                      static_cast<std::int32_t>(cellX(std::max(a.x, b.x))), static_cast<std::int32_t>(cellY(std::max(a.y, b.y)))},
-                     fn);
-}
-
-template <typename Fn>
-void SegmentGrid::forEachCandidateIn(CellRange box, Fn&& fn) const {
-  const std::int64_t x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
+  const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
+  const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
   for (std::int64_t cy = y0; cy <= y1; ++cy)
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
       const std::int64_t c = cy * columns_ + cx;
