@@ -155,8 +155,16 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   };
   // Outside the grid, p's cell is clamped into it; clamping only moves p's cell towards
   // every grid cell, so the ring bound below stays a lower bound on the distance.
+  // Ring 0, p's own cell, is always scanned, so no bound is worth computing for it.
+  {
+    const std::int64_t c = py * columns_ + px;
+    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      best = std::min(best, squaredDistance(p, segments_[cell_edges_[k]]));
+      if (best <= floor2) return std::sqrt(best);
+    }
+  }
   const std::int64_t rings = std::max(columns_, rows_);
-  for (std::int64_t r = 0; r <= rings; ++r) {
+  for (std::int64_t r = 1; r <= rings; ++r) {
     // Cells at Chebyshev ring r hold points at least (r - 1) * cell_ away.
     const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
     if (best <= ring * ring) break;
