@@ -99,6 +99,26 @@ TEST(Pipeline, AnEmptyFrameBuiltByHandIsBadInputNotACrash) {
   }
 }
 
+TEST(Pipeline, BoundaryIndexIsBuiltOncePerContoursAndOnlyWhenNeeded) {
+  Pipeline pipeline(sample());
+  PipelineParams params = productDefaults(64, 64);  // re-placement and the boundary error need it
+  const PipelineResult first = pipeline.run(params);
+  ASSERT_TRUE(first.boundaries);
+  EXPECT_EQ(first.boundaries->frameCount(), static_cast<int>(first.contours->size()));
+  params.temporal.theta_kf *= 2.0;  // pruning re-runs reuse it
+  EXPECT_EQ(pipeline.run(params).boundaries, first.boundaries);
+  params.spatial.l_max += 1;
+  EXPECT_EQ(pipeline.run(params).boundaries, first.boundaries);
+  params.contour.d_max += 1.0;  // new contours, new boundaries
+  const PipelineResult retraced = pipeline.run(params);
+  ASSERT_TRUE(retraced.boundaries);
+  EXPECT_NE(retraced.boundaries, first.boundaries);
+  // Without re-placement and with the position error no stage needs it.
+  PipelineParams plain;
+  plain.temporal.error = TemporalError::Position;
+  EXPECT_FALSE(Pipeline(sample()).run(plain).boundaries);
+}
+
 TEST(Pipeline, DeterministicAcrossRuns) {
   auto masks = sample();
   const AnimatedShape a = Pipeline(masks).run({}).shape;

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+
 #include "tutrace/prune_spatial.h"
 #include "tutrace/prune_temporal.h"
 
@@ -124,6 +127,32 @@ TEST(PruneTemporal, AnEdgeCuttingAcrossAConcavityIsCaught) {
   // Interpolating frames 0 and 2 puts the 12 px wide slot's bottom at y = 2 on frame 1:
   // vertices on the walls, the bottom edge's midpoint 6 px from the boundary.
   EXPECT_EQ(pruneTemporal(p, boundaries, {3.0, TemporalError::Boundary, {}}).keyframes, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(PruneTemporal, IndexedBoundariesGiveTheSameResult) {
+  // A square sliding and bulging: several keys under the boundary error.
+  AnimatedPolygon p;
+  p.vertex_count = 8;
+  p.frame_count = 25;
+  std::vector<Polygon> boundaries;
+  for (int f = 0; f < 25; ++f) {
+    const double b = 6.0 * std::sin(0.4 * f), x = 1.5 * f;
+    const Polygon shape{{x, 0}, {x + 10, -b}, {x + 20, 0}, {x + 20 + b, 10}, {x + 20, 20}, {x + 10, 20 + b}, {x, 20}, {x - b, 10}};
+    p.points.insert(p.points.end(), shape.begin(), shape.end());
+    Polygon dense;  // the same outline, densely sampled
+    for (int v = 0; v < 8; ++v)
+      for (int k = 0; k < 10; ++k) dense.push_back(lerp(shape[v], shape[(v + 1) % 8], k / 10.0));
+    boundaries.push_back(dense);
+  }
+  const TemporalPruneParams params{0.5, TemporalError::Boundary, {}};
+  const TemporalPruneResult bare = pruneTemporal(p, boundaries, params);
+  const FrameBoundaries indexed(boundaries);
+  const TemporalPruneResult shared = pruneTemporal(p, &indexed, params);
+  EXPECT_GT(bare.keyframes.size(), 3u);
+  EXPECT_EQ(shared.keyframes, bare.keyframes);
+  EXPECT_EQ(shared.max_deviation, bare.max_deviation);
+  EXPECT_LE(bare.max_deviation, 0.5);
+  EXPECT_THROW(pruneTemporal(p, nullptr, params), std::logic_error);
 }
 
 TEST(PruneTemporal, InBetweenCrossingForcesAKey) {

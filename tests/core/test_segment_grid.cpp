@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -39,6 +40,86 @@ TEST(SegmentGrid, DistancesMatchBruteForce) {
     if (exact > 25.0) EXPECT_NEAR(floored, exact, 1e-9);
     else EXPECT_LE(floored, 25.0 + 1e-9);
   }
+}
+
+// A closed random walk: crosses itself often, so every crossing query has answers.
+Polygon tangle(int n, double step, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-step, step);
+  Polygon p{{500, 500}};
+  for (int i = 1; i < n; ++i) p.push_back(p.back() + Vec2{d(rng), d(rng)});
+  return p;
+}
+
+TEST(SegmentGrid, CrossingQueriesMatchBruteForce) {
+  const Polygon shape = tangle(400, 20.0, 5);
+  const int n = static_cast<int>(shape.size());
+  const detail::SegmentGrid grid(shape);
+  int crossing = 0;
+  for (int u = 0; u < n; u += 3)
+    for (int s = 2; s <= 6; ++s) {
+      bool brute = false;
+      for (int e = 0; e < n; ++e)
+        if ((e - u + n) % n >= s && segmentsCrossProperly(shape[u], shape[(u + s) % n], shape[e], shape[(e + 1) % n])) brute = true;
+      EXPECT_EQ(grid.crossesOutside(shape[u], shape[(u + s) % n], u, s), brute) << u << " " << s;
+      crossing += brute;
+    }
+  EXPECT_GT(crossing, 10);  // the test means something
+}
+
+TEST(SegmentGrid, CandidatesAreDistinctAndCoverTheBox) {
+  const Polygon shape = tangle(300, 15.0, 9);
+  const detail::SegmentGrid grid(shape);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> x(300, 700);
+  std::vector<int> edges;
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 a{x(rng), x(rng)}, b{x(rng), x(rng)};
+    grid.candidates(a, b, edges);
+    std::vector<int> sorted = edges;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+    // Every edge whose bounding box meets the box is a candidate.
+    for (int e = 0; e < static_cast<int>(shape.size()); ++e) {
+      const Vec2 c = shape[e], d = shape[(e + 1) % shape.size()];
+      const bool meets = std::max(c.x, d.x) >= std::min(a.x, b.x) && std::min(c.x, d.x) <= std::max(a.x, b.x) &&
+                         std::max(c.y, d.y) >= std::min(a.y, b.y) && std::min(c.y, d.y) <= std::max(a.y, b.y);
+      if (meets) {
+        EXPECT_TRUE(std::binary_search(sorted.begin(), sorted.end(), e));
+      }
+    }
+  }
+}
+
+// A 1000 px square outline of 2 px edges with a few vertices swapped: sparse crossings
+// on a grid far larger than the edge count.
+Polygon twistedSquare() {
+  Polygon p;
+  for (int k = 0; k < 500; ++k) p.push_back({2.0 * k, 0});
+  for (int k = 0; k < 500; ++k) p.push_back({1000, 2.0 * k});
+  for (int k = 0; k < 500; ++k) p.push_back({1000 - 2.0 * k, 1000 + 0.3 * (k % 2)});
+  for (int k = 0; k < 500; ++k) p.push_back({0, 1000 - 2.0 * k});
+  for (int k : {100, 700, 1300, 1900}) std::swap(p[k], p[k + 2]);
+  return p;
+}
+
+// findProperCrossings against all pairs, on a small grid (dense cells) and on a
+// large one (sorted cell entries).
+TEST(ProperCrossings, MatchBruteForceOnSmallAndLargeGrids) {
+  for (const Polygon& shape : {tangle(150, 30.0, 1), tangle(3000, 2.0, 2), twistedSquare()}) {
+    const int n = static_cast<int>(shape.size());
+    std::vector<std::pair<int, int>> brute;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 2; j < n; ++j)
+        if (!(i == 0 && j == n - 1) && segmentsCrossProperly(shape[i], shape[(i + 1) % n], shape[j], shape[(j + 1) % n]))
+          brute.push_back({i, j});
+    std::vector<std::pair<int, int>> found;
+    for (const Crossing& c : findProperCrossings(shape)) found.push_back({c.edge_a, c.edge_b});
+    EXPECT_EQ(found, brute);
+    EXPECT_FALSE(brute.empty());
+    EXPECT_FALSE(isSimple(shape));
+  }
+  EXPECT_TRUE(isSimple(wobblyCircle(2000)));
 }
 
 TEST(SegmentGrid, CrossingQueriesSkipTheGivenEdges) {
