@@ -99,9 +99,9 @@ void SegmentGrid::candidates(Vec2 a, Vec2 b, std::vector<int>& r_edges) const {
 }
 
 bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const {
+  if (segments_.empty()) return false;
   const Polygon& polygon = *polygon_;
   const int n = static_cast<int>(polygon.size());
-  if (n == 0) return false;
   skip_first = (skip_first % n + n) % n;
   // Straight over the box's cells, without de-duplication: an edge met twice gets the
   // same answer twice, which is cheaper than finding out it was seen.
