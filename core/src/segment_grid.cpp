@@ -163,8 +163,20 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
       if (best <= floor2) return std::sqrt(best);
     }
   }
+  // Ring 1 (its bound is 0: no query ends before it unless p lies on an edge), its
+  // eight cells in the same order as the general loop below.
+  if (best <= 0.0) return std::sqrt(best);
+  for (std::int64_t cy = std::max<std::int64_t>(py - 1, 0); cy <= std::min(py + 1, rows_ - 1); ++cy) {
+    const std::int64_t base = cy * columns_;
+    const std::int64_t x0 = std::max<std::int64_t>(px - 1, 0), x1 = std::min(px + 1, columns_ - 1);
+    if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) continue;
+    const double dy2 = rowGap(cy);
+    if (dy2 > best) continue;
+    for (std::int64_t cx = x0; cx <= x1; ++cx)
+      if ((cx != px || cy != py) && visit(cx, cy, dy2)) return std::sqrt(best);
+  }
   const std::int64_t rings = std::max(columns_, rows_);
-  for (std::int64_t r = 1; r <= rings; ++r) {
+  for (std::int64_t r = 2; r <= rings; ++r) {
     // Cells at Chebyshev ring r hold points at least (r - 1) * cell_ away.
     const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
     if (best <= ring * ring) break;
