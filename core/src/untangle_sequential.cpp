@@ -244,8 +244,10 @@ class Carrier {
     };
     // Bounds tried in turn before the unbounded search: multiples of a lower bound of
     // the optimum (each row placed on its cheapest key vertex), plus one merge per row
-    // as a floor. Most frames end within the first two. Only sound when every
-    // placement and penalty is >= 0 (see placementCost).
+    // as a floor. On the real sequences the optimum is 1-50 times that lower bound
+    // (median about 3), so the factors grow fast: a failed search costs as much as
+    // the extra cells a looser bound keeps. Most frames end within the first two.
+    // Only sound when every placement and penalty is >= 0 (see placementCost).
     const bool bounded = params_.spare_weight >= 0.0 && tangential >= 0.0 && tangential <= 1.0 &&
                          normal_penalty >= 0.0 && split_penalty >= 0.0 && m > 0 && m < 100000;
     auto search = [&]() {
@@ -253,7 +255,7 @@ class Carrier {
         suffix_.assign(m, 0.0);
         for (int r = m - 2; r >= 0; --r) suffix_[r] = suffix_[r + 1] + nearest_cost_[avAt(r + 1)];
         const double lower = suffix_[0] + nearest_cost_[anchor];
-        for (const double factor : {1.5, 3.0, 6.0, 12.0, 48.0})
+        for (const double factor : {2.5, 6.0, 15.0, 48.0})
           if (const int end = solve(factor * lower + m); end >= 0) return end;
       }
       suffix_.assign(m, 0.0);
