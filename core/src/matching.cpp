@@ -66,7 +66,7 @@ Vec2 closestOnAdjacentEdges(const Polygon& target, int j, Vec2 p) {
   const Vec2 v = target[j];
   Vec2 best = v;
   double best_d2 = squaredNorm(p - v);
-  for (const Vec2 w : {target[(j + n - 1) % n], target[(j + 1) % n]}) {
+  for (const Vec2 w : {target[j > 0 ? j - 1 : n - 1], target[j + 1 < n ? j + 1 : 0]}) {
     const Vec2 e = w - v;
     const double len2 = squaredNorm(e);
     if (len2 <= 0.0) continue;
@@ -143,8 +143,10 @@ double stepNorm(const Coordinates& a, const Coordinates& b) {
   return std::sqrt(sum);
 }
 
+// `r_nearest` (optional) receives each source vertex's nearest target vertex at the
+// last pairing: a close hint for the matches under the final transform.
 RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, const KnnIndex2& target_index,
-                                const MatchParams& params) {
+                                const MatchParams& params, std::vector<int>* r_nearest = nullptr) {
   RigidTransform transform;
   if (source.empty() || target.empty()) return transform;
 
@@ -238,24 +240,30 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
     have_step = true;
   }
   // No jump is left unchecked: jumps happen only when another iteration follows.
+  if (r_nearest) r_nearest->swap(nearest_vertex);
   return transform;
 }
 
 // For each vertex of `from`: the nearest vertex of `to` (after `transform`) among its
 // nearest candidates whose normal agrees, or -1. Accumulates squared residuals.
+// hints[i] (-1 for none) is a vertex of `to` likely near vertex i's answer; without
+// one, the previous vertex's answer (a neighbour along the contour) serves. Hints
+// only speed up the queries, never change their answers.
 std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& from_normals,
                                 const Polygon& to, const std::vector<Vec2>& to_normals,
                                 const KnnIndex2& to_index, const RigidTransform& transform,
-                                const MatchParams& params, double* sum_sq, int* accepted) {
+                                const std::vector<int>& hints, const MatchParams& params, double* sum_sq,
+                                int* accepted) {
   std::vector<int> match(from.size(), -1);
   if (to.empty()) return match;
   const PreparedTransform fast(transform);
   std::vector<Neighbor> candidates;
-  int hint = -1;  // the previous vertex's nearest neighbour: a neighbour of this one's along the contour
+  int hint = -1;
   for (std::size_t i = 0; i < from.size(); ++i) {
     const Vec2 normal = fast.rotate(from_normals[i]);
     const Vec2 p = fast.apply(from[i]);
     if (params.candidates < 1) continue;
+    if (hints[i] >= 0) hint = hints[i];
     // The nearest candidate usually agrees, and a nearest-point query is much cheaper
     // than the k nearest: those are gathered only when it does not.
     const Neighbor nearest = hint < 0 ? to_index.nearest(p) : to_index.nearest(p, hint);
@@ -324,17 +332,35 @@ RigidTransform registerContours(const Polygon& source, const Polygon& target, co
   return registerWithIndex(source, target, index, params);
 }
 
+PreparedContour::PreparedContour(const Polygon& contour)
+    : vertices(&contour),
+      normals(vertexNormals(contour)),
+      // ICP queries it n_iter times per vertex, with hints.
+      index(contour.empty() ? nullptr : std::make_shared<const KnnIndex2>(contour, /*many_hinted_queries=*/true)) {}
+
 FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchParams& params) {
+  return matchContours(PreparedContour(from), PreparedContour(to), params);
+}
+
+FrameMatch matchContours(const PreparedContour& prepared_from, const PreparedContour& prepared_to,
+                         const MatchParams& params) {
+  const Polygon& from = *prepared_from.vertices;
+  const Polygon& to = *prepared_to.vertices;
   FrameMatch result;
   result.forward.assign(from.size(), -1);
   result.backward.assign(to.size(), -1);
   if (from.empty() || to.empty()) return result;
 
-  const KnnIndex2 to_index(to, /*many_hinted_queries=*/true);  // ICP queries it n_iter times per vertex
-  const KnnIndex2 from_index(from);
-  result.transform = registerWithIndex(from, to, to_index, params);
-  const std::vector<Vec2> from_normals = vertexNormals(from);
-  const std::vector<Vec2> to_normals = vertexNormals(to);
+  const KnnIndex2& to_index = *prepared_to.index;
+  const KnnIndex2& from_index = *prepared_from.index;
+  std::vector<int> forward_hints;
+  result.transform = registerWithIndex(from, to, to_index, params, &forward_hints);
+  const std::vector<Vec2>& from_normals = prepared_from.normals;
+  const std::vector<Vec2>& to_normals = prepared_to.normals;
+  // Backward hints: a vertex of `from` whose last ICP pairing was with this vertex of `to`.
+  std::vector<int> backward_hints(to.size(), -1);
+  for (std::size_t i = 0; i < from.size(); ++i)
+    if (forward_hints[i] >= 0) backward_hints[forward_hints[i]] = static_cast<int>(i);
 
   // Plain nearest neighbours are not enough: where a slot closes (two walls of the
   // shape come within a pixel or two), a vertex's nearest neighbour often sits on the
@@ -342,12 +368,12 @@ FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchPara
   // make the animated vertex jump walls, so only candidates whose normal agrees count.
   double sum_sq = 0.0;
   int accepted = 0;
-  result.forward = matchDirection(from, from_normals, to, to_normals, to_index, result.transform, params,
-                                  &sum_sq, &accepted);
+  result.forward = matchDirection(from, from_normals, to, to_normals, to_index, result.transform, forward_hints,
+                                  params, &sum_sq, &accepted);
   double unused_sum = 0.0;
   int unused_count = 0;
-  result.backward = matchDirection(to, to_normals, from, from_normals, from_index,
-                                   result.transform.inverse(), params, &unused_sum, &unused_count);
+  result.backward = matchDirection(to, to_normals, from, from_normals, from_index, result.transform.inverse(),
+                                   backward_hints, params, &unused_sum, &unused_count);
   // Length guard: the median aligned match length of the pair, both directions.
   const PreparedTransform forward_motion(result.transform);
   auto length = [&](int i, int j) { return distance(forward_motion.apply(from[i]), to[j]); };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <tuple>
 
 #include "parallel.h"
@@ -157,11 +158,14 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         break;
       }
       case Stage::Match: {
+        // Each contour is matched with both neighbours: its index and normals are built once.
+        std::vector<std::optional<PreparedContour>> prepared(frames);
+        detail::parallelFor(frames, [&](int f) { prepared[f].emplace((*out.contours)[f].vertices); });
         auto matches = std::make_shared<std::vector<FrameMatch>>(frames - 1);
         detail::CountedProgress counted(sub, frames - 1);
         detail::parallelFor(frames - 1, [&](int f) {
           if (sub.cancelled()) throw Cancelled{};
-          (*matches)[f] = matchContours((*out.contours)[f].vertices, (*out.contours)[f + 1].vertices, params.match);
+          (*matches)[f] = matchContours(*prepared[f], *prepared[f + 1], params.match);
           counted.itemDone();
         });
         out.matches = std::move(matches);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "tutrace/geometry.h"
@@ -66,9 +67,23 @@ struct FrameMatch {
 // Zero-length edges are skipped; a vertex with no usable edge gets (0, 0).
 std::vector<Vec2> vertexNormals(const Polygon& polygon);
 
+class KnnIndex2;  // private (core/src/knn.h)
+
+// What matching derives from one contour alone: its normals and nearest-neighbour
+// index. A frame is matched with both of its neighbours, so the pipeline prepares
+// each contour once. Refers to `contour`, which must outlive it.
+struct PreparedContour {
+  explicit PreparedContour(const Polygon& contour);
+  const Polygon* vertices;
+  std::vector<Vec2> normals;               // vertexNormals(contour)
+  std::shared_ptr<const KnnIndex2> index;  // null for an empty contour
+};
+
 // Matches frame f (`from`) to frame f+1 (`to`). Each vertex takes the nearest
 // vertex of the other contour after alignment whose normal agrees (dot >=
 // min_normal_dot); -1 when none of its nearest candidates agrees.
 FrameMatch matchContours(const Polygon& from, const Polygon& to, const MatchParams& params);
+// The same from contours prepared once (same result).
+FrameMatch matchContours(const PreparedContour& from, const PreparedContour& to, const MatchParams& params);
 
 }  // namespace tutrace
