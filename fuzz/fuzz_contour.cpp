@@ -19,9 +19,9 @@ namespace {
 using namespace tutrace;
 
 void checkContour(const DenseContour& c, const BitMask& mask, const ContourParams& params) {
-  FUZZ_CHECK(c.corners.empty() == (mask.countSet() == 0));
-  if (c.corners.empty()) return;
-  FUZZ_CHECK(c.boundary.size() == c.corners.size() && signedArea(c.boundary) > 0.0);
+  FUZZ_CHECK(c.boundary.empty() == (mask.countSet() == 0));
+  if (c.boundary.empty()) return;
+  FUZZ_CHECK(c.boundary == crackMidpoints(traceBoundaryCorners(mask)) && signedArea(c.boundary) > 0.0);
   FUZZ_CHECK(c.vertices.size() >= 3 && isSimple(c.vertices) && signedArea(c.vertices) > 0.0);
   // Inside the image grown by err_max: a collapse may place its vertex up to err_max
   // off the collapsed edge (towards a true corner), so a border corner can sit outside.
@@ -63,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const DenseContour cb = extractDenseContour(b.cleaned, params);
   checkContour(ca, a.cleaned, params);
   checkContour(cb, b.cleaned, params);
-  if (ca.corners.empty() || cb.corners.empty()) return 0;
+  if (ca.boundary.empty() || cb.boundary.empty()) return 0;
 
   const FrameMatch match = matchContours(ca.vertices, cb.vertices, MatchParams{});
   FUZZ_CHECK(match.forward.size() == ca.vertices.size() && match.backward.size() == cb.vertices.size());

@@ -31,7 +31,6 @@ double maxBoundaryDeviation(const DenseContour& c) {
 // The checks every dense contour must pass.
 void expectValidContour(const DenseContour& c, const ContourParams& params) {
   ASSERT_GE(c.vertices.size(), 3u);
-  EXPECT_GT(signedArea(c.corners), 0.0);
   EXPECT_GT(signedArea(c.boundary), 0.0);
   EXPECT_GT(signedArea(c.vertices), 0.0);
   EXPECT_TRUE(isSimple(c.vertices));
@@ -51,10 +50,10 @@ void expectUnitCracks(const Polygon& corners) {
 TEST(Contour, EmptyMaskGivesEmptyPolygons) {
   BitMask mask(10, 10);
   DenseContour c = extractDenseContour(mask, {});
-  EXPECT_TRUE(c.corners.empty());
   EXPECT_TRUE(c.boundary.empty());
   EXPECT_TRUE(c.vertices.empty());
   EXPECT_TRUE(traceBoundaryCorners(BitMask()).empty());
+  EXPECT_TRUE(traceBoundaryMidpoints(BitMask()).empty());
 }
 
 TEST(Contour, SinglePixel) {
@@ -196,6 +195,25 @@ TEST(Contour, ThinCombStaysSimple) {
     ContourParams params{d_max, 3.0};
     SCOPED_TRACE(testing::Message() << "d_max " << d_max);
     expectValidContour(extractDenseContour(mask, params), params);
+  }
+}
+
+// The one-walk midpoint trace equals the midpoints of the corner trace, also where the
+// foreground touches the image border or a row's last word (widths 64 and 65).
+TEST(Contour, MidpointTraceMatchesCornerTrace) {
+  for (int width : {63, 64, 65, 130}) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+      SCOPED_TRACE(testing::Message() << "width " << width << " seed " << seed);
+      BitMask blob = testutil::randomBlob(width, 50, 10.0 + 3.0 * seed, seed, 6, 0.35);
+      EXPECT_EQ(traceBoundaryMidpoints(blob), crackMidpoints(traceBoundaryCorners(blob)));
+    }
+    BitMask full = testutil::rectangleMask(width, 40, 0, 0, width, 40);
+    const Polygon corners = traceBoundaryCorners(full);
+    EXPECT_EQ(corners.size(), 2u * (static_cast<std::size_t>(width) + 40));
+    EXPECT_EQ(traceBoundaryMidpoints(full), crackMidpoints(corners));
+    // Foreground on both sides of the 64-pixel word boundary, in the first and last rows.
+    BitMask seam = testutil::maskFrom(width, 40, [&](int x, int y) { return (x >= 60 || x < 3) && (y < 2 || y >= 38); });
+    EXPECT_EQ(traceBoundaryMidpoints(seam), crackMidpoints(traceBoundaryCorners(seam)));
   }
 }
 

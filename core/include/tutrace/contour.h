@@ -18,8 +18,7 @@ struct ContourParams {
 };
 
 struct DenseContour {
-  Polygon corners;   // traced boundary on pixel corners (every crack endpoint, in order)
-  Polygon boundary;  // crack midpoints of that trace: the "traced boundary" the error is measured against
+  Polygon boundary;  // crack midpoints of the boundary trace: the "traced boundary" the error is measured against
   Polygon vertices;  // the decimated dense contour
 };
 
@@ -31,6 +30,9 @@ Polygon traceBoundaryCorners(const BitMask& mask);
 
 // Crack midpoints of a corner trace, in the same order (one per crack).
 Polygon crackMidpoints(const Polygon& corners);
+
+// crackMidpoints(traceBoundaryCorners(mask)) in one walk, without the corners.
+Polygon traceBoundaryMidpoints(const BitMask& mask);
 
 // Full stage 1 for one frame. Deterministic. Never returns a self-crossing polygon.
 DenseContour extractDenseContour(const BitMask& cleaned, const ContourParams& params);
