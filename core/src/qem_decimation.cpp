@@ -15,16 +15,17 @@
 //   (c) the new edges touch no other edge of the polygon (grid of the current edges);
 //   (d) at least 3 vertices, positive area, no zero-width spike.
 // A collapse sums the two quadrics; the point is the quadric's clamped optimum (closed
-// form 2x2 pseudo-inverse) or the 1-D optimum along the edge. Lazy priority queue: an
-// entry carries its vertex's version and is dropped when that version moved on. The
+// form 2x2 pseudo-inverse) or the 1-D optimum along the edge. Indexed priority queue,
+// one entry per vertex, moved whenever a collapse changes that vertex's window. The
 // constraints that depend only on the edge's window (density, folds) are checked when
-// an entry is queued, the others only for entries that reach the top still current.
+// an entry is queued, the others only for the entry on top.
 // Ties go to the lower vertex index, so the result is deterministic. Each fidelity check
 // scans the O(d_max) boundary points the two new edges replace: O(n log n) for a
 // perimeter of n cracks.
 #include "qem_decimation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -41,22 +42,65 @@ namespace {
 // can run down the middle of a 1 px wide part, 0.5 px from both its sides.
 constexpr double kStraightRunTolerance = 0.49;
 
+// The part of an edge's weighted line quadric that depends only on the edge vector d:
+// the unit normal n, the weight w = |d| (the edge length) and the products w n_i n_j.
+struct LineTerms {
+  bool empty = true;  // d = 0: no line
+  double nx = 0.0, ny = 0.0, w = 0.0, w_nx = 0.0, w_ny = 0.0, a11 = 0.0, a12 = 0.0, a22 = 0.0;
+
+  LineTerms() = default;
+  explicit LineTerms(Vec2 d) {
+    w = norm(d);
+    if (w <= 0.0) return;
+    empty = false;
+    nx = -d.y / w;
+    ny = d.x / w;
+    w_nx = w * nx;
+    w_ny = w * ny;
+    a11 = w_nx * nx;
+    a12 = w_nx * ny;
+    a22 = w_ny * ny;
+  }
+};
+
+// Edges between crack midpoints are one of 8 vectors with components in {0, +-0.5, +-1}:
+// their terms come from a table (no sqrt or division per boundary edge), built by the
+// same expressions, so the quadrics are the same to the bit. Other vectors: computed.
+class LineTable {
+ public:
+  LineTable() {
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) terms_[static_cast<std::size_t>(5 * i + j)] = LineTerms({0.5 * (i - 2), 0.5 * (j - 2)});
+  }
+  // The terms of d: from the table, or else computed into `other`.
+  const LineTerms& of(Vec2 d, LineTerms& other) const {
+    const double u = 2.0 * d.x + 2.0, v = 2.0 * d.y + 2.0;  // exact for half-integers
+    if (u >= 0.0 && u <= 4.0 && v >= 0.0 && v <= 4.0) {
+      const int i = static_cast<int>(u), j = static_cast<int>(v);
+      if (i == u && j == v) return terms_[static_cast<std::size_t>(5 * i + j)];
+    }
+    other = LineTerms(d);
+    return other;
+  }
+
+ private:
+  std::array<LineTerms, 25> terms_;
+};
+
 // Sum of squared distances to weighted lines: q(p) = p^T A p + 2 b^T p + c.
 struct Quadric {
   double a11 = 0.0, a12 = 0.0, a22 = 0.0, b1 = 0.0, b2 = 0.0, c = 0.0;
 
-  // The line through p and q, weighted by w (the edge length).
-  void addLine(Vec2 p, Vec2 q, double w) {
-    Vec2 d = q - p;
-    double len = norm(d);
-    if (len <= 0.0) return;
-    double nx = -d.y / len, ny = d.x / len, c0 = -(nx * p.x + ny * p.y);
-    a11 += w * nx * nx;
-    a12 += w * nx * ny;
-    a22 += w * ny * ny;
-    b1 += w * nx * c0;
-    b2 += w * ny * c0;
-    c += w * c0 * c0;
+  // The line through p along an edge with terms t, weighted by the edge length.
+  void addLine(Vec2 p, const LineTerms& t) {
+    if (t.empty) return;
+    const double c0 = -(t.nx * p.x + t.ny * p.y);
+    a11 += t.a11;
+    a12 += t.a12;
+    a22 += t.a22;
+    b1 += t.w_nx * c0;
+    b2 += t.w_ny * c0;
+    c += t.w * c0 * c0;
   }
   Quadric& operator+=(const Quadric& o) {
     a11 += o.a11; a12 += o.a12; a22 += o.a22; b1 += o.b1; b2 += o.b2; c += o.c;
@@ -127,23 +171,41 @@ bool foldsBack(Vec2 s, Vec2 u, Vec2 w) {
 
 // Uniform grid over the current edges (keyed by their first vertex), each edge listed in
 // every cell its bounding box overlaps. Edges never exceed d_max, so with cells of about
-// d_max an edge touches at most 2 x 2 cells and every lookup stays local.
+// d_max an edge touches at most 2 x 2 cells and every lookup stays local. A cell is a
+// singly linked list of nodes from one pool (no allocation per cell); the queries only
+// ask whether any listed edge passes a test, so the order within a cell is free.
 class EdgeGrid {
  public:
-  EdgeGrid(Vec2 lo, Vec2 hi, double cell) : lo_(lo), cell_(cell) {
+  EdgeGrid(Vec2 lo, Vec2 hi, double cell, std::size_t edges) : lo_(lo), cell_(cell) {
     columns_ = std::max(1, static_cast<int>((hi.x - lo.x) / cell) + 1);
     rows_ = std::max(1, static_cast<int>((hi.y - lo.y) / cell) + 1);
-    cells_.resize(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
+    head_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), kNone);
+    nodes_.reserve(2 * edges);
   }
   void insert(int key, Vec2 a, Vec2 b) {
-    forCells(a, b, [&](std::vector<int>& cell) { cell.push_back(key); return false; });
+    forCells(a, b, [&](int& head) {
+      int node = free_;
+      if (node != kNone) {
+        free_ = nodes_[static_cast<std::size_t>(node)].next;
+        nodes_[static_cast<std::size_t>(node)] = {key, head};
+      } else {
+        node = static_cast<int>(nodes_.size());
+        nodes_.push_back({key, head});
+      }
+      head = node;
+      return false;
+    });
   }
   void remove(int key, Vec2 a, Vec2 b) {
-    forCells(a, b, [&](std::vector<int>& cell) {
-      auto it = std::find(cell.begin(), cell.end(), key);
-      if (it != cell.end()) {
-        *it = cell.back();
-        cell.pop_back();
+    forCells(a, b, [&](int& head) {
+      for (int* link = &head; *link != kNone; link = &nodes_[static_cast<std::size_t>(*link)].next) {
+        Node& node = nodes_[static_cast<std::size_t>(*link)];
+        if (node.key != key) continue;
+        const int freed = *link;
+        *link = node.next;
+        node.next = free_;
+        free_ = freed;
+        break;
       }
       return false;
     });
@@ -152,14 +214,19 @@ class EdgeGrid {
   // seen more than once); stops and returns true as soon as f does.
   template <class F>
   bool any(Vec2 a, Vec2 b, F f) {
-    return forCells(a, b, [&](std::vector<int>& cell) {
-      for (int key : cell)
-        if (f(key)) return true;
+    return forCells(a, b, [&](int& head) {
+      for (int node = head; node != kNone; node = nodes_[static_cast<std::size_t>(node)].next)
+        if (f(nodes_[static_cast<std::size_t>(node)].key)) return true;
       return false;
     });
   }
 
  private:
+  static constexpr int kNone = -1;
+  struct Node {
+    int key;
+    int next;  // next node of the same cell (or of the free list)
+  };
   // Truncation instead of floor: they differ only below 0, which clamps to 0 either way.
   int column(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, columns_ - 1); }
   int row(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, rows_ - 1); }
@@ -169,22 +236,16 @@ class EdgeGrid {
     int r0 = row(std::min(a.y, b.y)), r1 = row(std::max(a.y, b.y));
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
-        if (f(cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)]))
+        if (f(head_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)]))
           return true;
     return false;
   }
   Vec2 lo_;
   double cell_;
   int columns_ = 1, rows_ = 1;
-  std::vector<std::vector<int>> cells_;
-};
-
-struct Candidate {
-  double cost = 0.0;
-  int v = 0;                // the edge (v, next[v]) collapses into v's slot
-  std::uint32_t version = 0;
-  Vec2 p;                   // new position
-  int option = 0;           // 0: the cheaper of the edge's two candidate points, 1: the other
+  std::vector<int> head_;  // per cell: its first node
+  std::vector<Node> nodes_;
+  int free_ = kNone;  // removed nodes, for reuse
 };
 
 struct CollapseOptions {  // the two candidate points of an edge collapse, cheaper first
@@ -192,10 +253,74 @@ struct CollapseOptions {  // the two candidate points of an edge collapse, cheap
   double cost[2] = {0.0, 0.0};
 };
 
-struct CandidateAfter {  // priority_queue is a max-heap: "after" puts the cheapest on top
-  bool operator()(const Candidate& l, const Candidate& r) const {
-    return l.cost != r.cost ? l.cost > r.cost : l.v > r.v;  // ties: lower vertex index first
+// Min-heap of at most one queued collapse per vertex, keyed by (cost, vertex): the
+// cheapest on top, ties to the lower vertex index, so the order is deterministic. An
+// entry moves in place when its vertex's window changes (no stale entries to skip).
+class CandidateHeap {
+ public:
+  explicit CandidateHeap(int vertices)
+      : slot_(static_cast<std::size_t>(vertices), kAbsent), cost_(static_cast<std::size_t>(vertices)) {
+    heap_.reserve(static_cast<std::size_t>(vertices));
   }
+  bool empty() const { return heap_.empty(); }
+  int top() const { return heap_.front(); }
+  // Queues v at `cost`, or moves it there if already queued.
+  void set(int v, double cost) {
+    cost_[static_cast<std::size_t>(v)] = cost;
+    int& slot = slot_[static_cast<std::size_t>(v)];
+    if (slot == kAbsent) {
+      slot = static_cast<int>(heap_.size());
+      heap_.push_back(v);
+    }
+    siftDown(siftUp(slot));
+  }
+  void erase(int v) {
+    const int slot = slot_[static_cast<std::size_t>(v)];
+    if (slot == kAbsent) return;
+    slot_[static_cast<std::size_t>(v)] = kAbsent;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (last == v) return;
+    place(last, slot);
+    siftDown(siftUp(slot));
+  }
+
+ private:
+  static constexpr int kAbsent = -1;
+  bool before(int a, int b) const {
+    const double ca = cost_[static_cast<std::size_t>(a)], cb = cost_[static_cast<std::size_t>(b)];
+    return ca != cb ? ca < cb : a < b;
+  }
+  void place(int v, int slot) {
+    heap_[static_cast<std::size_t>(slot)] = v;
+    slot_[static_cast<std::size_t>(v)] = slot;
+  }
+  int siftUp(int slot) {
+    const int v = heap_[static_cast<std::size_t>(slot)];
+    while (slot > 0) {
+      const int parent = (slot - 1) / 2;
+      if (!before(v, heap_[static_cast<std::size_t>(parent)])) break;
+      place(heap_[static_cast<std::size_t>(parent)], slot);
+      slot = parent;
+    }
+    place(v, slot);
+    return slot;
+  }
+  void siftDown(int slot) {
+    const int v = heap_[static_cast<std::size_t>(slot)], size = static_cast<int>(heap_.size());
+    for (;;) {
+      int child = 2 * slot + 1;
+      if (child >= size) break;
+      if (child + 1 < size && before(heap_[static_cast<std::size_t>(child) + 1], heap_[static_cast<std::size_t>(child)])) ++child;
+      if (!before(heap_[static_cast<std::size_t>(child)], v)) break;
+      place(heap_[static_cast<std::size_t>(child)], slot);
+      slot = child;
+    }
+    place(v, slot);
+  }
+  std::vector<int> heap_;   // vertices, heap-ordered by before()
+  std::vector<int> slot_;   // per vertex: its index in heap_, or kAbsent
+  std::vector<double> cost_;  // per vertex: the cost of its queued collapse
 };
 
 class Decimator {
@@ -206,8 +331,8 @@ class Decimator {
   Decimator(const Polygon& boundary, const std::vector<int>& kept, double d_max, double err_max)
       : orig_(boundary), n_(static_cast<int>(boundary.size())), vertices_(static_cast<int>(kept.size())),
         d_max_(d_max), err_max_(err_max), pos_(kept.size()), next_(kept.size()), prev_(kept.size()), key_(kept),
-        version_(kept.size(), 0), quadric_(kept.size()), alive_(kept.size(), 1), count_(vertices_),
-        grid_(makeGrid(boundary, d_max, err_max)) {
+        quadric_(kept.size()), options_(kept.size()), option_(kept.size(), 0), alive_(kept.size(), 1),
+        count_(vertices_), grid_(makeGrid(boundary, kept, d_max, err_max)), queue_(vertices_) {
     for (int i = 0; i < vertices_; ++i) {
       pos_[i] = orig_[static_cast<std::size_t>(key_[i])];
       next_[i] = (i + 1) % vertices_;
@@ -217,12 +342,14 @@ class Decimator {
     // Each vertex starts with the length-weighted lines of the boundary edges its two
     // adjacent edges stand for: the quadric the full run from the boundary polygon
     // would have summed after collapsing the skipped points into their neighbours.
+    static const LineTable table;
+    LineTerms other;
     for (int i = 0; i < vertices_; ++i) {
       const int end = i + 1 < vertices_ ? key_[i + 1] : n_;
       Quadric lines;
       for (int j = key_[i]; j < end; ++j) {
         const Vec2 o0 = at(j), o1 = at(j + 1);
-        lines.addLine(o0, o1, distance(o0, o1));
+        lines.addLine(o0, table.of(o1 - o0, other));
       }
       quadric_[i] += lines;
       quadric_[next_[i]] += lines;
@@ -248,24 +375,25 @@ class Decimator {
   }
 
   Polygon run() {
-    queue_.reserve(static_cast<std::size_t>(4 * vertices_));
-    for (int v = 0; v < vertices_; ++v) pushCandidate(v, 0);
+    for (int v = 0; v < vertices_; ++v) {
+      options_[v] = collapseOptions(v);
+      queue(v, 0);
+    }
     while (!queue_.empty() && count_ > 3) {
-      std::pop_heap(queue_.begin(), queue_.end(), CandidateAfter{});
-      const Candidate c = queue_.back();
-      queue_.pop_back();
-      if (!alive_[c.v] || version_[c.v] != c.version) continue;  // stale (lazy invalidation)
-      // The costly constraints are checked when a candidate comes out of the queue, not
-      // when it goes in: most entries go stale first (a neighbour collapses), and their
-      // checks would be wasted. Fidelity depends only on the window (prev, v, w, next)
-      // that the version pins; the area and crossing tests also depend on the rest of
+      const int v = queue_.top();
+      const int option = option_[v];
+      const Vec2 p = options_[v].p[option];
+      // The costly constraints are checked when a candidate reaches the top, not when
+      // it is queued: most entries move first (a neighbour collapses), and their checks
+      // would be wasted. Fidelity depends only on the window (prev, v, w, next) the
+      // entry was queued for; the area and crossing tests also depend on the rest of
       // the polygon, which is why they must wait until now anyway.
       int split = 0;
-      if (!eligible(c.v, c.p, split) || crossesOthers(c.v, c.p)) {
-        if (c.option == 0) pushCandidate(c.v, 1);  // the costlier point, in its turn
+      if (!eligible(v, p, split) || crossesOthers(v, p)) {
+        queue(v, option + 1);  // the costlier point, in its turn (or none after it)
         continue;
       }
-      collapse(c, split);
+      collapse(v, p, split);
     }
     // Output from the vertex with the lowest key, i.e. nearest the trace's start.
     int start = -1;
@@ -282,9 +410,13 @@ class Decimator {
   }
 
  private:
-  static EdgeGrid makeGrid(const Polygon& boundary, double d_max, double err_max) {
-    Vec2 lo = boundary.front(), hi = lo;
-    for (Vec2 p : boundary) {
+  static EdgeGrid makeGrid(const Polygon& boundary, const std::vector<int>& kept, double d_max, double err_max) {
+    // The box of the starting vertices: they span the boundary's box to within the
+    // pre-pass tolerance, at a tenth of the points. Any box would be correct (points
+    // outside clamp to the border cells).
+    Vec2 lo = boundary[static_cast<std::size_t>(kept.front())], hi = lo;
+    for (int k : kept) {
+      const Vec2 p = boundary[static_cast<std::size_t>(k)];
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
     }
@@ -296,22 +428,22 @@ class Decimator {
     // one cell (the few long edges then span several cells instead); the span / 4096
     // floor bounds the grid's size.
     double cell = std::max({std::min(d_max, 32.0), 1.0, span / 4096.0});
-    return EdgeGrid(lo - margin, hi + margin, cell);
+    return EdgeGrid(lo - margin, hi + margin, cell, kept.size());
   }
 
-  // Queues collapsing edge (v, next[v]) into its candidate point `option`, or into the
-  // other one when this one already breaks a constraint that depends only on the window
-  // the entry's version pins: that entry would only come out of the queue to be dropped.
-  void pushCandidate(int v, int option) {
-    if (count_ <= 3) return;  // (d) keep a polygon
-    const CollapseOptions o = collapseOptions(v);
-    for (; option < 2; ++option) {
-      if (option == 1 && o.p[1] == o.p[0]) return;  // nothing new to try
+  // Queues collapsing edge (v, next[v]) into its candidate point `option` (or takes v
+  // out of the queue), or into the other one when this one already breaks a constraint
+  // that depends only on the window: that entry would only reach the top to be dropped.
+  void queue(int v, int option) {
+    const CollapseOptions& o = options_[v];
+    for (; count_ > 3 && option < 2; ++option) {  // (d) keep a polygon
+      if (option == 1 && o.p[1] == o.p[0]) break;  // nothing new to try
       if (!withinWindow(v, o.p[option])) continue;
-      queue_.push_back({o.cost[option], v, version_[v], o.p[option], option});
-      std::push_heap(queue_.begin(), queue_.end(), CandidateAfter{});
+      option_[v] = option;
+      queue_.set(v, o.cost[option]);
       return;
     }
+    queue_.erase(v);
   }
 
   // The quadric's optimum on the collapsed edge and the 1-D optimum along it.
@@ -459,29 +591,31 @@ class Decimator {
     return false;
   }
 
-  void collapse(const Candidate& c, int split) {
-    const int v = c.v, w = next_[v], a = prev_[v], b = next_[w];
+  void collapse(int v, Vec2 p, int split) {
+    const int w = next_[v], a = prev_[v], b = next_[w];
     grid_.remove(a, pos_[a], pos_[v]);
     grid_.remove(v, pos_[v], pos_[w]);
     grid_.remove(w, pos_[w], pos_[b]);
-    area_ += 0.5 * (cross(pos_[a], c.p) + cross(c.p, pos_[b]) - cross(pos_[a], pos_[v]) - cross(pos_[v], pos_[w]) -
+    area_ += 0.5 * (cross(pos_[a], p) + cross(p, pos_[b]) - cross(pos_[a], pos_[v]) - cross(pos_[v], pos_[w]) -
                     cross(pos_[w], pos_[b]));
-    pos_[v] = c.p;
+    pos_[v] = p;
     key_[v] = split;
     quadric_[v] += quadric_[w];
     next_[v] = b;
     prev_[b] = v;
     alive_[w] = 0;
+    queue_.erase(w);
     --count_;
     grid_.insert(a, pos_[a], pos_[v]);
     grid_.insert(v, pos_[v], pos_[b]);
-    // Edges whose window (prev, v, w, next) changed: those keyed prev[a], a, v, b.
-    int touched[4] = {prev_[a], a, v, b};
-    for (int i = 0; i < 4; ++i) {
-      if (std::find(touched, touched + i, touched[i]) != touched + i) continue;  // tiny polygons
-      ++version_[touched[i]];
-      pushCandidate(touched[i], 0);
-    }
+    // The changed edges (a, v) and (v, b) get new candidate points; those of the other
+    // edges stay valid (same ends, same quadrics). The edges whose window (prev, v, w,
+    // next) changed, keyed prev[a], a, v, b, are queued again.
+    options_[a] = collapseOptions(a);
+    options_[v] = collapseOptions(v);
+    const int touched[4] = {prev_[a], a, v, b};
+    for (int i = 0; i < 4; ++i)
+      if (std::find(touched, touched + i, touched[i]) == touched + i) queue(touched[i], 0);  // once each (tiny polygons)
   }
 
   const Polygon& orig_;
@@ -493,13 +627,14 @@ class Decimator {
   // key_[v]: index into the boundary such that boundary points [key_[v], key_[next_[v]])
   // (cyclic) are assigned to edge (v, next_[v]); strictly increasing along the polygon.
   std::vector<int> key_;
-  std::vector<std::uint32_t> version_;
   std::vector<Quadric> quadric_;
+  std::vector<CollapseOptions> options_;  // per vertex: the candidate points of its edge
+  std::vector<int> option_;               // per queued vertex: which of them is queued
   std::vector<char> alive_;
   int count_;
-  double area_;
+  double area_ = 0.0;
   EdgeGrid grid_;
-  std::vector<Candidate> queue_;  // a heap (CandidateAfter), a vector to reserve it
+  CandidateHeap queue_;
   std::vector<double> prefix_, suffix_;  // eligible's distance maxima, kept to avoid allocations
 };
 
