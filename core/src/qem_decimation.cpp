@@ -347,9 +347,11 @@ class Decimator {
     for (int i = 0; i < vertices_; ++i) {
       const int end = i + 1 < vertices_ ? key_[i + 1] : n_;
       Quadric lines;
+      Vec2 o0 = at(key_[i]);
       for (int j = key_[i]; j < end; ++j) {
-        const Vec2 o0 = at(j), o1 = at(j + 1);
+        const Vec2 o1 = at(j + 1);
         lines.addLine(o0, table.of(o1 - o0, other));
+        o0 = o1;
       }
       quadric_[i] += lines;
       quadric_[next_[i]] += lines;
@@ -358,7 +360,8 @@ class Decimator {
   }
 
   // The starting polygon touches itself (only possible when the pre-pass cut across
-  // a thin part of the boundary): checks every pair of edges that share a grid cell.
+  // a thin part of the boundary): checks every pair of edges that share a grid cell,
+  // once (segmentsTouch is symmetric, and edges that touch share a cell).
   bool startTouchesItself() {
     for (int i = 0; i < vertices_; ++i) {
       const int i1 = next_[i];
@@ -366,7 +369,7 @@ class Decimator {
       if (foldsBack(s1, s0, pos_[next_[i1]])) return true;
       if (grid_.any(s0, s1, [&](int e) {
             const int e1 = next_[e];
-            if (e == i || e1 == i || e == i1) return false;  // itself and its neighbours
+            if (e <= i || e1 == i || e == i1) return false;  // seen from e already, itself, its neighbours
             return segmentsTouch(s0, s1, pos_[e], pos_[e1]);
           }))
         return true;
