@@ -57,13 +57,20 @@ class DeviationMeasure {
     // the floor of each query: most stop at the first edge they meet.
     const detail::SegmentGrid& grid = (*grids_)[f];
     const double* own = own_.data() + static_cast<std::size_t>(f) * 2 * n;
+    auto raise = [&](Vec2 s, double own_distance) {
+      const double floor = worst + own_distance;
+      // A query that stops within the floor returns at most the floor, and leaves the
+      // maximum as it is whenever floor - own rounds to at most worst (rounding is
+      // monotone, so every smaller distance does too): then the grid's bound suffices.
+      if (floor - own_distance <= worst && grid.distanceBound(s) <= floor) return;
+      worst = std::max(worst, grid.distanceTo(s, floor) - own_distance);
+    };
     for (int v = 0; v < n; ++v) {
       const int w = v + 1 < n ? v + 1 : 0;
       const Vec2 p = lerp(polygon_.at(v, a), polygon_.at(v, b), t);
       const Vec2 q = lerp(polygon_.at(w, a), polygon_.at(w, b), t);
-      worst = std::max(worst, grid.distanceTo(p, worst + own[2 * v]) - own[2 * v]);
-      const Vec2 mid = lerp(p, q, 0.5);
-      worst = std::max(worst, grid.distanceTo(mid, worst + own[2 * v + 1]) - own[2 * v + 1]);
+      raise(p, own[2 * v]);
+      raise(lerp(p, q, 0.5), own[2 * v + 1]);
     }
     return worst;
   }

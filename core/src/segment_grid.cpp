@@ -69,6 +69,53 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_edges_.resize(cell_start_.back());
   for (int i = n - 1; i >= 0; --i) forCells(i, [&](std::int64_t c) { cell_edges_[--cell_start_[c]] = i; });
+  computeDistanceBounds();
+}
+
+// A non-empty cell is within reach of one of its edges' start points (the farthest
+// cell corner from it bounds every point of the cell); an empty cell is within one step
+// of a neighbour's bound. Propagated as a chamfer: along each row, then down and up over
+// the rows from the three neighbours above (below). The steps are rounded up, so that
+// float sums never drop below the true bound.
+void SegmentGrid::computeDistanceBounds() {
+  const std::size_t w = static_cast<std::size_t>(columns_);
+  bound_.assign(w * static_cast<std::size_t>(rows_), std::numeric_limits<float>::infinity());
+  const float step = static_cast<float>(cell_ * 1.0001), diagonal = static_cast<float>(cell_ * 1.4143);
+  for (std::int64_t cy = 0; cy < rows_; ++cy) {
+    float* row = bound_.data() + static_cast<std::size_t>(cy) * w;
+    const int* start = cell_start_.data() + static_cast<std::size_t>(cy) * w;
+    const double y0 = min_y_ + static_cast<double>(cy) * cell_;
+    for (std::size_t cx = 0; cx < w; ++cx) {
+      if (start[cx] == start[cx + 1]) continue;
+      const Vec2 a = segments_[cell_edges_[(start[cx] + start[cx + 1]) / 2]].a;
+      const double x0 = min_x_ + static_cast<double>(cx) * cell_;
+      const double dx = std::max(std::abs(a.x - x0), std::abs(x0 + cell_ - a.x));
+      const double dy = std::max(std::abs(a.y - y0), std::abs(y0 + cell_ - a.y));
+      // The slack covers the float rounding and distanceTo's own (see distanceBound).
+      row[cx] = static_cast<float>(std::sqrt(dx * dx + dy * dy) * (1.0 + 1e-6) + 1e-6);
+    }
+    for (std::size_t cx = 1; cx < w; ++cx) row[cx] = std::min(row[cx], row[cx - 1] + step);
+    for (std::size_t cx = w - 1; cx-- > 0;) row[cx] = std::min(row[cx], row[cx + 1] + step);
+  }
+  auto pass = [&](const float* from, float* to) {
+    to[0] = std::min({to[0], from[0] + step, w > 1 ? from[1] + diagonal : to[0]});
+    for (std::size_t cx = 1; cx + 1 < w; ++cx)
+      to[cx] = std::min({to[cx], from[cx] + step, from[cx - 1] + diagonal, from[cx + 1] + diagonal});
+    if (w > 1) to[w - 1] = std::min({to[w - 1], from[w - 1] + step, from[w - 2] + diagonal});
+  };
+  float* map = bound_.data();
+  for (std::int64_t cy = 1; cy < rows_; ++cy) pass(map + (cy - 1) * w, map + cy * w);
+  for (std::int64_t cy = rows_ - 1; cy-- > 0;) pass(map + (cy + 1) * w, map + cy * w);
+}
+
+// Inside the grid the cell's bound holds for p up to rounding far below the slack;
+// outside it no cell's bound applies.
+double SegmentGrid::distanceBound(Vec2 p) const {
+  if (segments_.empty()) return std::numeric_limits<double>::infinity();
+  const double qx = (p.x - min_x_) / cell_, qy = (p.y - min_y_) / cell_;
+  if (!(qx >= 0.0 && qx < static_cast<double>(columns_) && qy >= 0.0 && qy < static_cast<double>(rows_)))
+    return std::numeric_limits<double>::infinity();
+  return bound_[static_cast<std::size_t>(qy) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(qx)];
 }
 
 // floor((x - min) / cell) clamped to the grid. Above zero floor is truncation, and at

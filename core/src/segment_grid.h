@@ -36,6 +36,10 @@ class SegmentGrid {
   // otherwise (a running maximum needs nothing more, and most queries then stop in
   // the first cell).
   double distanceTo(Vec2 p, double floor = -1.0) const;
+  // An upper bound on distanceTo(p), in O(1), with enough slack that distanceTo(p, d)
+  // surely stops within d for any d at or above it (infinity outside the grid or far
+  // from the boundary). Lets a caller that only needs "within d" skip the query.
+  double distanceBound(Vec2 p) const;
 
   const Polygon& polygon() const { return *polygon_; }
 
@@ -53,6 +57,7 @@ class SegmentGrid {
   std::int64_t cellY(double y) const;
   // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
   static double squaredDistance(Vec2 p, const Segment& s);
+  void computeDistanceBounds();
 
   const Polygon* polygon_ = nullptr;
   double cell_ = 1.0;
@@ -63,6 +68,8 @@ class SegmentGrid {
   std::vector<int> cell_edges_;      // ascending edge indices within each cell
   std::vector<Segment> segments_;    // [n]
   std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
+  // [cells]: an upper bound on the distance from any point of each cell to the boundary.
+  std::vector<float> bound_;
 };
 
 template <typename Fn>

@@ -42,6 +42,24 @@ TEST(SegmentGrid, DistancesMatchBruteForce) {
   }
 }
 
+TEST(SegmentGrid, DistanceBoundsHoldAndEndFlooredQueries) {
+  const Polygon shape = wobblyCircle(1500);
+  const detail::SegmentGrid grid(shape, 4.0);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> x(-300, 1100), y(-300, 900);
+  int bounded = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 q{x(rng), y(rng)};
+    const double bound = grid.distanceBound(q);
+    if (!std::isfinite(bound)) continue;
+    ++bounded;
+    EXPECT_GE(bound, bruteDistance(shape, q));
+    EXPECT_LE(grid.distanceTo(q, bound), bound);
+  }
+  EXPECT_GT(bounded, 150);  // the points inside the grid
+  EXPECT_TRUE(std::isinf(grid.distanceBound({-250, 300})));  // outside the grid
+}
+
 // A closed random walk: crosses itself often, so every crossing query has answers.
 Polygon tangle(int n, double step, unsigned seed) {
   std::mt19937 rng(seed);
