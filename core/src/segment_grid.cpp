@@ -69,6 +69,11 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_edges_.resize(cell_start_.back());
   for (int i = n - 1; i >= 0; --i) forCells(i, [&](std::int64_t c) { cell_edges_[--cell_start_[c]] = i; });
+  const std::size_t w = static_cast<std::size_t>(columns_);
+  column_start_.assign(w * static_cast<std::size_t>(rows_ + 1), 0);
+  for (std::size_t cy = 0, c = 0; cy < static_cast<std::size_t>(rows_); ++cy)
+    for (std::size_t cx = 0; cx < w; ++cx, ++c)
+      column_start_[c + w] = column_start_[c] + (cell_start_[c + 1] - cell_start_[c]);
   computeDistanceBounds();
 }
 
@@ -99,8 +104,8 @@ void SegmentGrid::computeDistanceBounds() {
   }
   auto pass = [&](const float* from, float* to) {
     to[0] = std::min({to[0], from[0] + step, w > 1 ? from[1] + diagonal : to[0]});
-    for (std::size_t cx = 1; cx + 1 < w; ++cx)
-      to[cx] = std::min({to[cx], from[cx] + step, from[cx - 1] + diagonal, from[cx + 1] + diagonal});
+    for (std::size_t cx = 1; cx + 1 < w; ++cx)  // two-argument minima: these vectorise
+      to[cx] = std::min(std::min(to[cx], from[cx] + step), std::min(from[cx - 1], from[cx + 1]) + diagonal);
     if (w > 1) to[w - 1] = std::min({to[w - 1], from[w - 1] + step, from[w - 2] + diagonal});
   };
   float* map = bound_.data();
@@ -200,8 +205,22 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
     }
     return false;
   };
-  // Outside the grid, p's cell is clamped into it; clamping only moves p's cell towards
-  // every grid cell, so the ring bound below stays a lower bound on the distance.
+  // Once the rings up to r are scanned, an edge not seen yet meets none of their cells,
+  // so it lies beyond the border of their block (within the grid: there are no cells
+  // past it) and is at least as far from p as that border; `best` is then final. For p
+  // outside the grid (its cell clamped) the ring bound of the loop below holds instead.
+  const bool inside = p.x >= min_x_ && p.x < min_x_ + static_cast<double>(columns_) * cell_ && p.y >= min_y_ &&
+                      p.y < min_y_ + static_cast<double>(rows_) * cell_;
+  auto cleared = [&](std::int64_t r) {  // squared, or -1 when p is outside
+    if (!inside) return -1.0;
+    double d = std::numeric_limits<double>::infinity();
+    if (px - r > 0) d = std::min(d, p.x - (min_x_ + static_cast<double>(px - r) * cell_));
+    if (px + r + 1 < columns_) d = std::min(d, min_x_ + static_cast<double>(px + r + 1) * cell_ - p.x);
+    if (py - r > 0) d = std::min(d, p.y - (min_y_ + static_cast<double>(py - r) * cell_));
+    if (py + r + 1 < rows_) d = std::min(d, min_y_ + static_cast<double>(py + r + 1) * cell_ - p.y);
+    d -= 1e-9 * (1.0 + cell_);  // far above any rounding of the cells or the distances
+    return d > 0.0 ? d * d : 0.0;
+  };
   // Ring 0, p's own cell, is always scanned, so no bound is worth computing for it.
   {
     const std::int64_t c = py * columns_ + px;
@@ -210,9 +229,8 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
       if (best <= floor2) return std::sqrt(best);
     }
   }
-  // Ring 1 (its bound is 0: no query ends before it unless p lies on an edge), its
-  // eight cells in the same order as the general loop below.
-  if (best <= 0.0) return std::sqrt(best);
+  // Ring 1, its eight cells in the same order as the general loop below.
+  if (best <= cleared(0)) return std::sqrt(best);
   for (std::int64_t cy = std::max<std::int64_t>(py - 1, 0); cy <= std::min(py + 1, rows_ - 1); ++cy) {
     const std::int64_t base = cy * columns_;
     const std::int64_t x0 = std::max<std::int64_t>(px - 1, 0), x1 = std::min(px + 1, columns_ - 1);
@@ -224,23 +242,32 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   }
   const std::int64_t rings = std::max(columns_, rows_);
   for (std::int64_t r = 2; r <= rings; ++r) {
-    // Cells at Chebyshev ring r hold points at least (r - 1) * cell_ away.
+    // Outside the grid: cells at Chebyshev ring r hold points at least (r - 1) * cell_
+    // away (clamping only moves p's cell towards every grid cell).
     const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
-    if (best <= ring * ring) break;
-    const std::int64_t y0 = std::max<std::int64_t>(py - r, 0), y1 = std::min(py + r, rows_ - 1);
+    if (best <= (inside ? cleared(r - 1) : ring * ring)) break;
     const std::int64_t x0 = std::max<std::int64_t>(px - r, 0), x1 = std::min(px + r, columns_ - 1);
-    // Emptiness first (the CSR starts are non-decreasing, so equal starts at both ends
-    // of a stretch of cells mean it is empty): far queries cross many empty rings.
-    for (std::int64_t cy = y0; cy <= y1; ++cy) {
+    // Emptiness first, in O(1) per stretch of cells (the CSR starts are non-decreasing,
+    // so equal starts at both ends of a stretch mean it is empty): far queries cross
+    // many empty rings. Rows in ascending order: the first, the two sides, the last.
+    auto scanRow = [&](std::int64_t cy) {
       const std::int64_t base = cy * columns_;
-      if (cy == py - r || cy == py + r) {
-        if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) continue;
-        const double dy2 = rowGap(cy);
-        if (dy2 > best) continue;  // the whole row is too far
-        for (std::int64_t cx = x0; cx <= x1; ++cx)
-          if (visit(cx, cy, dy2)) return std::sqrt(best);
-      } else {  // only the ring's two side cells on this row
-        const std::int64_t left = px - r, right = px + r;
+      if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) return false;
+      const double dy2 = rowGap(cy);
+      if (dy2 > best) return false;  // the whole row is too far
+      for (std::int64_t cx = x0; cx <= x1; ++cx)
+        if (visit(cx, cy, dy2)) return true;
+      return false;
+    };
+    const std::int64_t left = px - r, right = px + r;
+    const std::int64_t side0 = std::max<std::int64_t>(py - r + 1, 0), side1 = std::min(py + r - 1, rows_ - 1);
+    auto sideEmpty = [&](std::int64_t cx) {
+      return cx < 0 || cx >= columns_ || column_start_[side0 * columns_ + cx] == column_start_[(side1 + 1) * columns_ + cx];
+    };
+    if (py - r >= 0 && scanRow(py - r)) return std::sqrt(best);
+    if (!sideEmpty(left) || !sideEmpty(right))
+      for (std::int64_t cy = side0; cy <= side1; ++cy) {
+        const std::int64_t base = cy * columns_;
         const bool has_left = left >= 0 && cell_start_[base + left] != cell_start_[base + left + 1];
         const bool has_right = right < columns_ && cell_start_[base + right] != cell_start_[base + right + 1];
         if (!has_left && !has_right) continue;
@@ -249,7 +276,7 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
         if (has_left && visit(left, cy, dy2)) return std::sqrt(best);
         if (has_right && visit(right, cy, dy2)) return std::sqrt(best);
       }
-    }
+    if (py + r < rows_ && scanRow(py + r)) return std::sqrt(best);
   }
   return std::sqrt(best);
 }
