@@ -74,53 +74,60 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   for (std::size_t cy = 0, c = 0; cy < static_cast<std::size_t>(rows_); ++cy)
     for (std::size_t cx = 0; cx < w; ++cx, ++c)
       column_start_[c + w] = column_start_[c] + (cell_start_[c + 1] - cell_start_[c]);
-  computeDistanceBounds();
+  computeDistanceBounds(vertex_cell);
 }
 
-// A non-empty cell is within reach of one of its edges' start points (the farthest
-// cell corner from it bounds every point of the cell); an empty cell is within one step
-// of a neighbour's bound. Propagated as a chamfer: along each row, then down and up over
-// the rows from the three neighbours above (below). The steps are rounded up, so that
-// float sums never drop below the true bound.
-void SegmentGrid::computeDistanceBounds() {
-  const std::size_t w = static_cast<std::size_t>(columns_);
-  bound_.assign(w * static_cast<std::size_t>(rows_), std::numeric_limits<float>::infinity());
-  const float step = static_cast<float>(cell_ * 1.0001), diagonal = static_cast<float>(cell_ * 1.4143);
-  for (std::int64_t cy = 0; cy < rows_; ++cy) {
-    float* row = bound_.data() + static_cast<std::size_t>(cy) * w;
-    const int* start = cell_start_.data() + static_cast<std::size_t>(cy) * w;
-    const double y0 = min_y_ + static_cast<double>(cy) * cell_;
-    for (std::size_t cx = 0; cx < w; ++cx) {
-      if (start[cx] == start[cx + 1]) continue;
-      const Vec2 a = segments_[cell_edges_[(start[cx] + start[cx + 1]) / 2]].a;
-      const double x0 = min_x_ + static_cast<double>(cx) * cell_;
-      const double dx = std::max(std::abs(a.x - x0), std::abs(x0 + cell_ - a.x));
-      const double dy = std::max(std::abs(a.y - y0), std::abs(y0 + cell_ - a.y));
-      // The slack covers the float rounding and distanceTo's own (see distanceBound).
-      row[cx] = static_cast<float>(std::sqrt(dx * dx + dy * dy) * (1.0 + 1e-6) + 1e-6);
-    }
-    for (std::size_t cx = 1; cx < w; ++cx) row[cx] = std::min(row[cx], row[cx - 1] + step);
-    for (std::size_t cx = w - 1; cx-- > 0;) row[cx] = std::min(row[cx], row[cx + 1] + step);
+// Blocks of kBoundBlock x kBoundBlock cells: a quarter of the cells to fill, for bounds
+// only a few px looser (the floors they are checked against are mostly far larger).
+// A block holding a boundary vertex is bounded by the vertex's farthest block corner
+// (every point of the block is at most that far from it); an empty block by one step
+// more than a neighbour. Propagated as a chamfer: along each row, then down and up over
+// the rows from the three neighbours above (below), with steps rounded up so that float
+// sums never drop below the true bound.
+void SegmentGrid::computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell) {
+  const std::size_t w = static_cast<std::size_t>((columns_ + kBoundBlock - 1) / kBoundBlock);
+  const std::size_t h = static_cast<std::size_t>((rows_ + kBoundBlock - 1) / kBoundBlock);
+  const double size = kBoundBlock * cell_;
+  bound_.assign(w * h, std::numeric_limits<float>::infinity());
+  const Polygon& polygon = *polygon_;
+  // Every fourth vertex: they are under a pixel apart, so hardly a block the boundary
+  // crosses is missed (and one that were would only get a neighbour's looser bound).
+  for (std::size_t i = 0; i < polygon.size(); i += 4) {
+    const std::size_t bx = static_cast<std::size_t>(vertex_cell[2 * i] / kBoundBlock);
+    const std::size_t by = static_cast<std::size_t>(vertex_cell[2 * i + 1] / kBoundBlock);
+    const double x0 = min_x_ + static_cast<double>(bx) * size, y0 = min_y_ + static_cast<double>(by) * size;
+    const double dx = std::max(std::abs(polygon[i].x - x0), std::abs(x0 + size - polygon[i].x));
+    const double dy = std::max(std::abs(polygon[i].y - y0), std::abs(y0 + size - polygon[i].y));
+    float& slot = bound_[by * w + bx];
+    // The slack covers the float rounding and distanceTo's own (see distanceBound).
+    slot = std::min(slot, static_cast<float>(std::sqrt(dx * dx + dy * dy) * (1.0 + 1e-6) + 1e-6));
+  }
+  const float step = static_cast<float>(size * 1.0001), diagonal = static_cast<float>(size * 1.4143);
+  for (std::size_t by = 0; by < h; ++by) {
+    float* row = bound_.data() + by * w;
+    for (std::size_t bx = 1; bx < w; ++bx) row[bx] = std::min(row[bx], row[bx - 1] + step);
+    for (std::size_t bx = w - 1; bx-- > 0;) row[bx] = std::min(row[bx], row[bx + 1] + step);
   }
   auto pass = [&](const float* from, float* to) {
     to[0] = std::min({to[0], from[0] + step, w > 1 ? from[1] + diagonal : to[0]});
-    for (std::size_t cx = 1; cx + 1 < w; ++cx)  // two-argument minima: these vectorise
-      to[cx] = std::min(std::min(to[cx], from[cx] + step), std::min(from[cx - 1], from[cx + 1]) + diagonal);
+    for (std::size_t bx = 1; bx + 1 < w; ++bx)
+      to[bx] = std::min(std::min(to[bx], from[bx] + step), std::min(from[bx - 1], from[bx + 1]) + diagonal);
     if (w > 1) to[w - 1] = std::min({to[w - 1], from[w - 1] + step, from[w - 2] + diagonal});
   };
   float* map = bound_.data();
-  for (std::int64_t cy = 1; cy < rows_; ++cy) pass(map + (cy - 1) * w, map + cy * w);
-  for (std::int64_t cy = rows_ - 1; cy-- > 0;) pass(map + (cy + 1) * w, map + cy * w);
+  for (std::size_t by = 1; by < h; ++by) pass(map + (by - 1) * w, map + by * w);
+  for (std::size_t by = h - 1; by-- > 0;) pass(map + (by + 1) * w, map + by * w);
 }
 
-// Inside the grid the cell's bound holds for p up to rounding far below the slack;
-// outside it no cell's bound applies.
+// Inside the grid the block's bound holds for p up to rounding far below the slack;
+// outside it no block's bound applies.
 double SegmentGrid::distanceBound(Vec2 p) const {
   if (segments_.empty()) return std::numeric_limits<double>::infinity();
   const double qx = (p.x - min_x_) / cell_, qy = (p.y - min_y_) / cell_;
   if (!(qx >= 0.0 && qx < static_cast<double>(columns_) && qy >= 0.0 && qy < static_cast<double>(rows_)))
     return std::numeric_limits<double>::infinity();
-  return bound_[static_cast<std::size_t>(qy) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(qx)];
+  const std::size_t w = static_cast<std::size_t>((columns_ + kBoundBlock - 1) / kBoundBlock);
+  return bound_[static_cast<std::size_t>(qy) / kBoundBlock * w + static_cast<std::size_t>(qx) / kBoundBlock];
 }
 
 // floor((x - min) / cell) clamped to the grid. Above zero floor is truncation, and at

@@ -57,7 +57,7 @@ class SegmentGrid {
   std::int64_t cellY(double y) const;
   // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
   static double squaredDistance(Vec2 p, const Segment& s);
-  void computeDistanceBounds();
+  void computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell);
 
   const Polygon* polygon_ = nullptr;
   double cell_ = 1.0;
@@ -72,7 +72,9 @@ class SegmentGrid {
   std::vector<int> column_start_;
   std::vector<Segment> segments_;    // [n]
   std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
-  // [cells]: an upper bound on the distance from any point of each cell to the boundary.
+  // Row-major over blocks of kBoundBlock x kBoundBlock cells: an upper bound on the
+  // distance from any point of each block to the boundary.
+  static constexpr int kBoundBlock = 2;
   std::vector<float> bound_;
 };
 
