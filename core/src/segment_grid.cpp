@@ -85,7 +85,7 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
 // the rows from the three neighbours above (below), with steps rounded up so that float
 // sums never drop below the true bound.
 void SegmentGrid::computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell) {
-  const std::size_t w = static_cast<std::size_t>((columns_ + kBoundBlock - 1) / kBoundBlock);
+  const std::size_t w = bound_columns_ = static_cast<std::size_t>((columns_ + kBoundBlock - 1) / kBoundBlock);
   const std::size_t h = static_cast<std::size_t>((rows_ + kBoundBlock - 1) / kBoundBlock);
   const double size = kBoundBlock * cell_;
   bound_.assign(w * h, std::numeric_limits<float>::infinity());
@@ -117,17 +117,6 @@ void SegmentGrid::computeDistanceBounds(const std::vector<std::int32_t>& vertex_
   float* map = bound_.data();
   for (std::size_t by = 1; by < h; ++by) pass(map + (by - 1) * w, map + by * w);
   for (std::size_t by = h - 1; by-- > 0;) pass(map + (by + 1) * w, map + by * w);
-}
-
-// Inside the grid the block's bound holds for p up to rounding far below the slack;
-// outside it no block's bound applies.
-double SegmentGrid::distanceBound(Vec2 p) const {
-  if (segments_.empty()) return std::numeric_limits<double>::infinity();
-  const double qx = (p.x - min_x_) / cell_, qy = (p.y - min_y_) / cell_;
-  if (!(qx >= 0.0 && qx < static_cast<double>(columns_) && qy >= 0.0 && qy < static_cast<double>(rows_)))
-    return std::numeric_limits<double>::infinity();
-  const std::size_t w = static_cast<std::size_t>((columns_ + kBoundBlock - 1) / kBoundBlock);
-  return bound_[static_cast<std::size_t>(qy) / kBoundBlock * w + static_cast<std::size_t>(qx) / kBoundBlock];
 }
 
 // floor((x - min) / cell) clamped to the grid. Above zero floor is truncation, and at

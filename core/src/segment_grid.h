@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "tutrace/frame_boundaries.h"
@@ -75,8 +76,18 @@ class SegmentGrid {
   // Row-major over blocks of kBoundBlock x kBoundBlock cells: an upper bound on the
   // distance from any point of each block to the boundary.
   static constexpr int kBoundBlock = 2;
+  std::size_t bound_columns_ = 0;
   std::vector<float> bound_;
 };
+
+// Inline: called once per sample in temporal pruning. Inside the grid the block's bound
+// holds for p up to rounding far below its slack; outside it no block's bound applies.
+inline double SegmentGrid::distanceBound(Vec2 p) const {
+  const double qx = (p.x - min_x_) / cell_, qy = (p.y - min_y_) / cell_;
+  if (!(qx >= 0.0 && qx < static_cast<double>(columns_) && qy >= 0.0 && qy < static_cast<double>(rows_)))
+    return std::numeric_limits<double>::infinity();  // also for an empty polygon (no cells)
+  return bound_[static_cast<std::size_t>(qy) / kBoundBlock * bound_columns_ + static_cast<std::size_t>(qx) / kBoundBlock];
+}
 
 template <typename Fn>
 void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
