@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "tutrace/frame_boundaries.h"
@@ -36,6 +37,10 @@ class SegmentGrid {
   // otherwise (a running maximum needs nothing more, and most queries then stop in
   // the first cell).
   double distanceTo(Vec2 p, double floor = -1.0) const;
+  // An upper bound on distanceTo(p), in O(1), with enough slack that distanceTo(p, d)
+  // surely stops within d for any d at or above it (infinity outside the grid or far
+  // from the boundary). Lets a caller that only needs "within d" skip the query.
+  double distanceBound(Vec2 p) const;
 
   const Polygon& polygon() const { return *polygon_; }
 
@@ -53,6 +58,7 @@ class SegmentGrid {
   std::int64_t cellY(double y) const;
   // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
   static double squaredDistance(Vec2 p, const Segment& s);
+  void computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell);
 
   const Polygon* polygon_ = nullptr;
   double cell_ = 1.0;
@@ -61,9 +67,27 @@ class SegmentGrid {
   Vec2 reach_{0.0, 0.0};             // longest edge extent in x and in y, plus a rounding margin
   std::vector<int> cell_start_;      // CSR over cells: cell c holds cell_edges_[cell_start_[c], cell_start_[c + 1])
   std::vector<int> cell_edges_;      // ascending edge indices within each cell
+  // [(rows + 1) * columns]: entries of column cx in the rows above cy at cy * columns + cx,
+  // so that a stretch of a column is known empty in O(1), as a stretch of a row is
+  // from cell_start_.
+  std::vector<int> column_start_;
   std::vector<Segment> segments_;    // [n]
   std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
+  // Row-major over blocks of kBoundBlock x kBoundBlock cells: an upper bound on the
+  // distance from any point of each block to the boundary.
+  static constexpr int kBoundBlock = 2;
+  std::size_t bound_columns_ = 0;
+  std::vector<float> bound_;
 };
+
+// Inline: called once per sample in temporal pruning. Inside the grid the block's bound
+// holds for p up to rounding far below its slack; outside it no block's bound applies.
+inline double SegmentGrid::distanceBound(Vec2 p) const {
+  const double qx = (p.x - min_x_) / cell_, qy = (p.y - min_y_) / cell_;
+  if (!(qx >= 0.0 && qx < static_cast<double>(columns_) && qy >= 0.0 && qy < static_cast<double>(rows_)))
+    return std::numeric_limits<double>::infinity();  // also for an empty polygon (no cells)
+  return bound_[static_cast<std::size_t>(qy) / kBoundBlock * bound_columns_ + static_cast<std::size_t>(qx) / kBoundBlock];
+}
 
 template <typename Fn>
 void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
