@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--out", out_file, "Also write the whole report (markdown) to this file");
   app.add_option("--plots", plots, "Folder for the per-sequence SVG plots")->capture_default_str();
   app.add_option("--vtracer-cache", cache, "Where the npm package is installed on demand")->capture_default_str();
-  app.add_option("--repeats", repeats, "Wall-time rows: min of this many runs")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--repeats", repeats, "Timing rows (a) and (b): min of this many runs")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_flag("--no-vtracer", no_vtracer, "Skip VTracer");
   app.add_flag("--no-sweep", no_sweep, "Skip the fidelity-vs-simplicity sweep and plots");
   app.add_flag("--no-timing", no_timing, "Skip the wall-time and pruning re-run rows");
@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
 
   bench::CompareOptions options;
   options.run_vtracer = !no_vtracer;
+  options.timing_repeats = std::max(1, repeats);
   const fs::path tmp = fs::temp_directory_path() / ("tutrace_compare_" + std::to_string(::getpid()));
   options.vtracer = {(fs::path(TUTRACE_SOURCE_DIR) / "bench" / "vtracer" / "trace_polygons.mjs").string(), cache,
                      (tmp / "vtracer").string()};
@@ -282,7 +283,8 @@ int main(int argc, char** argv) {
 
   report << "### Timing\n\nLoad average before the run " << load_before << ", after the quality and sweep runs "
          << loadAverage() << " (" << std::thread::hardware_concurrency() << " cores).\n\n"
-         << "(a) Algorithm time from decoded masks in memory:\n\n"
+         << "(a) Algorithm time from decoded masks in memory, min of " << std::max(1, repeats)
+         << " alternating runs of each:\n\n"
          << "| sequence | frames | Tutrace stages (s) | Tutrace CPU (s) | libpotrace (s) | Tutrace / Potrace |\n|---|---|---|---|---|---|\n";
   double sum_t = 0.0, sum_p = 0.0, sum_c = 0.0;
   for (const auto& r : results) {

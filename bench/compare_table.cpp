@@ -113,11 +113,28 @@ Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const
   Pipeline paper_pipeline(masks);
   r.paper = runTutrace("Tutrace (paper defaults)", paper_pipeline, paperDefaults(), *masks);
 
+  const auto tracePotraceFrames = [&](std::vector<baselines::PathSet>& frames) {
+    frames.clear();
+    frames.reserve(masks->cleaned.size());
+    const auto start = Clock::now();
+    for (const BitMask& m : masks->cleaned) frames.push_back(baselines::tracePotrace(m, options.potrace));
+    return secondsSince(start);
+  };
   std::vector<baselines::PathSet> potrace_frames;
-  potrace_frames.reserve(masks->cleaned.size());
-  const auto potrace_start = Clock::now();
-  for (const BitMask& m : masks->cleaned) potrace_frames.push_back(baselines::tracePotrace(m, options.potrace));
-  r.potrace = frameByFrameRow("Potrace (polygon)", potrace_frames, *masks, secondsSince(potrace_start));
+  r.potrace = frameByFrameRow("Potrace (polygon)", potrace_frames, *masks, tracePotraceFrames(potrace_frames));
+  // Timing repeats, alternating the two methods so both see the same load: fresh
+  // pipelines (nothing cached), minimum wall and CPU time of each.
+  for (int repeat = 1; repeat < options.timing_repeats; ++repeat) {
+    Pipeline fresh(masks);
+    const double cpu_start = cpuSeconds();
+    const PipelineResult again = fresh.run(product);
+    r.product.cpu_seconds = std::min(r.product.cpu_seconds, cpuSeconds() - cpu_start);
+    double seconds = 0.0;
+    for (double s : again.stage_seconds) seconds += s;
+    r.product.seconds = std::min(r.product.seconds, seconds);
+    std::vector<baselines::PathSet> frames;
+    r.potrace.seconds = std::min(r.potrace.seconds, tracePotraceFrames(frames));
+  }
 
   r.vtracer.method = "VTracer (polygon)";
   if (options.run_vtracer) {

@@ -63,6 +63,9 @@ struct CompareOptions {
   // Fidelity-vs-simplicity grid around the product defaults (empty: no sweep).
   std::vector<double> sweep_theta_kf;
   std::vector<int> sweep_l_max;
+  // Timing row (a): the product run and the libpotrace pass are each repeated this many
+  // times, alternating, and the minimum kept (the machine is shared and noisy).
+  int timing_repeats = 3;
 };
 
 struct Evaluation {
