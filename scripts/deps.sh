@@ -3,7 +3,7 @@
 # Sourced by run.sh and test.sh; nothing is downloaded from anywhere else.
 set -euo pipefail
 
-TUTRACE_PACKAGES=(build-essential cmake pkg-config zlib1g-dev libstb-dev libgtest-dev
+TUTRACE_PACKAGES=(build-essential cmake pkg-config zlib1g-dev libstb-dev libjpeg62-turbo-dev libgtest-dev
   nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core)
 # Real readers for the export round trips (tests fail without them): librlottie-dev

@@ -3,6 +3,7 @@
 // CRC check and the decode all look at the same bytes.
 #include "mask_decode.h"
 
+#include <jpeglib.h>
 #include <stb_image.h>
 
 #if defined(__SSE2__)
@@ -14,6 +15,8 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <csetjmp>
+#include <cstdio>
 #include <climits>
 #include <cstring>
 #include <fstream>
@@ -149,6 +152,74 @@ void binarize(const T* pixels, DecodedFrame& out, ChannelMode mode, double thres
   }
 }
 
+// JPEG goes through libjpeg-turbo, not stb_image: stb's JPEG decoder asserts (aborts the
+// process) on some corrupt Huffman data (found by fuzz_mask_decode), and libjpeg-turbo
+// is hardened against hostile files. Corrupt-data warnings are errors here: a mask
+// with a patched-over gap would be traced as if it were right.
+// What stb_image would take for a JPEG (it is tried first): 0xff, any 0xff fill bytes,
+// then the SOI code 0xd8. All of it goes to libjpeg, so stb never parses JPEG data.
+bool isJpeg(const std::vector<unsigned char>& data) {
+  if (data.empty() || data[0] != 0xff) return false;
+  std::size_t i = 1;
+  while (i < data.size() && data[i] == 0xff) ++i;
+  return i < data.size() && data[i] == 0xd8;
+}
+
+struct JpegErrorManager {
+  jpeg_error_mgr base;  // first member: libjpeg hands back a pointer to it
+  std::jmp_buf escape;
+  char message[JMSG_LENGTH_MAX];
+};
+
+[[noreturn]] void jpegErrorExit(j_common_ptr info) {
+  auto* manager = reinterpret_cast<JpegErrorManager*>(info->err);
+  (*info->err->format_message)(info, manager->message);
+  std::longjmp(manager->escape, 1);
+}
+
+void jpegEmitMessage(j_common_ptr info, int level) {
+  if (level < 0) jpegErrorExit(info);  // a warning: corrupt or truncated data
+}
+
+// Decodes to 8-bit gray (1 channel) or RGB (3). Only trivially destructible locals live
+// between setjmp and longjmp; `pixels` is the caller's, constructed before.
+bool decodeJpeg(const std::vector<unsigned char>& data, std::int64_t max_pixels, std::vector<unsigned char>& pixels,
+                int& width, int& height, int& channels, std::string& error) {
+  jpeg_decompress_struct info;
+  JpegErrorManager manager;
+  info.err = jpeg_std_error(&manager.base);
+  manager.base.error_exit = jpegErrorExit;
+  manager.base.emit_message = jpegEmitMessage;
+  manager.message[0] = '\0';
+  if (setjmp(manager.escape)) {
+    jpeg_destroy_decompress(&info);
+    error = manager.message;
+    return false;
+  }
+  jpeg_create_decompress(&info);
+  jpeg_mem_src(&info, data.data(), static_cast<unsigned long>(data.size()));
+  jpeg_read_header(&info, TRUE);
+  width = static_cast<int>(info.image_width);
+  height = static_cast<int>(info.image_height);
+  if (std::int64_t{width} * height > max_pixels || width <= 0 || height <= 0) {
+    jpeg_destroy_decompress(&info);
+    channels = 0;  // the caller reports the size
+    return true;
+  }
+  info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
+  jpeg_start_decompress(&info);
+  channels = static_cast<int>(info.output_components);
+  pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels));
+  while (info.output_scanline < info.output_height) {
+    JSAMPROW row = pixels.data() + static_cast<std::size_t>(info.output_scanline) * static_cast<std::size_t>(width) *
+                                       static_cast<std::size_t>(channels);
+    jpeg_read_scanlines(&info, &row, 1);
+  }
+  jpeg_finish_decompress(&info);
+  jpeg_destroy_decompress(&info);
+  return true;
+}
+
 }  // namespace
 
 std::uint32_t crc32(const unsigned char* data, std::size_t size) {
@@ -176,6 +247,22 @@ DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::s
   if (data.empty()) fail(path, frame, "empty file (0 bytes)");
   if (data.size() > INT_MAX) fail(path, frame, "file too large to decode (" + std::to_string(data.size()) + " bytes)");
   checkPngChunks(data, path, frame);
+  if (isJpeg(data)) {
+    DecodedFrame out;
+    std::vector<unsigned char> pixels;
+    std::string error;
+    if (!decodeJpeg(data, max_pixels, pixels, out.width, out.height, out.channels, error))
+      fail(path, frame, "corrupt or truncated JPEG (libjpeg: " + error + ")");
+    const std::int64_t count = std::int64_t{out.width} * out.height;
+    if (out.width <= 0 || out.height <= 0) fail(path, frame, "image has no pixels");
+    if (count > max_pixels)
+      fail(path, frame, "frame too large: " + std::to_string(out.width) + "x" + std::to_string(out.height) + " = " +
+                            std::to_string(count) + " pixels, the limit is " + std::to_string(max_pixels) + " pixels");
+    out.bits = 8;
+    out.has_alpha = false;
+    binarize(pixels.data(), out, mode, threshold, 255);
+    return out;
+  }
   const int len = static_cast<int>(data.size());
   // Masks are never flipped, whatever another part of the program set globally.
   stbi_set_flip_vertically_on_load_thread(0);

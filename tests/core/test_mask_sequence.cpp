@@ -219,6 +219,43 @@ TEST(MaskSequence, TruncatedPng) {
   expectBadInput([&] { loadMaskSequence(dir.str(), {}); }, {"shot.0001.png", "frame 0", "truncated"});
 }
 
+// JPEG masks decode through libjpeg-turbo: a clean JPEG of a rectangle loads as that
+// rectangle, up to compression ringing at its edges.
+TEST(MaskSequence, JpegMaskLoads) {
+  TempDir dir;
+  Image img(40, 30, 1, 0);
+  img.fillRect(8, 6, 28, 22, {255});
+  ASSERT_TRUE(stbi_write_jpg(dir.file("m.0001.jpg").c_str(), img.width, img.height, 1, img.data.data(), 95) != 0);
+  const MaskSequence seq = loadMaskSequence(dir.str(), {});
+  ASSERT_EQ(seq.frameCount(), 1);
+  EXPECT_EQ(seq.width, 40);
+  EXPECT_EQ(seq.height, 30);
+  EXPECT_NEAR(static_cast<double>(seq.raw[0].countSet()), 20.0 * 16.0, 4.0);
+  EXPECT_TRUE(seq.raw[0].get(18, 14));
+  EXPECT_FALSE(seq.raw[0].get(2, 2));
+}
+
+// Truncated JPEG data is an error naming the file, not a frame with a patched-over gap.
+TEST(MaskSequence, TruncatedJpeg) {
+  TempDir dir;
+  Image img(64, 48, 3, 0);
+  img.fillRect(8, 6, 40, 30, {255, 255, 255});
+  ASSERT_TRUE(stbi_write_jpg(dir.file("m.0001.jpg").c_str(), img.width, img.height, 3, img.data.data(), 90) != 0);
+  const std::string jpg = testing::readFile(dir.file("m.0001.jpg"));
+  testing::writeFile(dir.file("m.0001.jpg"), jpg.substr(0, jpg.size() / 2));
+  expectBadInput([&] { loadMaskSequence(dir.str(), {}); }, {"m.0001.jpg", "frame 0", "truncated JPEG"});
+}
+
+// fuzz_mask_decode: corrupt Huffman data made stb_image's JPEG decoder fail an assert
+// (abort). JPEG now goes to libjpeg-turbo, which reports it as an error.
+TEST(MaskSequence, CorruptJpegHuffmanDataIsAnErrorNotAnAbort) {
+  TempDir dir;
+  const std::string bytes = testing::readFile(std::string(TUTRACE_SOURCE_DIR) + "/tests/data/fuzz_jpeg_huffman_assert.jpg");
+  ASSERT_FALSE(bytes.empty());
+  testing::writeFile(dir.file("m.0001.jpg"), bytes);
+  expectBadInput([&] { loadMaskSequence(dir.str(), {}); }, {"m.0001.jpg", "frame 0", "corrupt"});
+}
+
 TEST(MaskSequence, PngWithWrongCrc) {
   TempDir dir;
   writeSquares(dir, "shot.", {1, 2});
