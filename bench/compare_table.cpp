@@ -37,15 +37,22 @@ const BitMask& rawMask(const MaskSequence& masks, std::size_t i) {
   return i < masks.raw.size() ? masks.raw[i] : masks.cleaned[i];
 }
 
+// One pipeline run with its stage time (sum of stage_seconds) and process CPU time.
+PipelineResult timedRun(Pipeline& pipeline, const PipelineParams& params, double& r_seconds, double& r_cpu_seconds) {
+  const double cpu_start = cpuSeconds();
+  PipelineResult result = pipeline.run(params);
+  r_cpu_seconds = cpuSeconds() - cpu_start;
+  r_seconds = 0.0;
+  for (double s : result.stage_seconds) r_seconds += s;
+  return result;
+}
+
 MethodResult runTutrace(const std::string& label, Pipeline& pipeline, const PipelineParams& params,
                         const MaskSequence& masks) {
   MethodResult row;
   row.method = label;
   row.is_tutrace = true;
-  const double cpu_start = cpuSeconds();
-  const PipelineResult result = pipeline.run(params);
-  row.cpu_seconds = cpuSeconds() - cpu_start;
-  for (double s : result.stage_seconds) row.seconds += s;
+  const PipelineResult result = timedRun(pipeline, params, row.seconds, row.cpu_seconds);
   const ShapeMetrics metrics = measureShape(result.shape, masks);
   row.error_cleaned_e4 = metrics.error_cleaned_e4;
   row.error_raw_e4 = metrics.error_raw_e4;
@@ -126,12 +133,10 @@ Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const
   // pipelines (nothing cached), minimum wall and CPU time of each.
   for (int repeat = 1; repeat < options.timing_repeats; ++repeat) {
     Pipeline fresh(masks);
-    const double cpu_start = cpuSeconds();
-    const PipelineResult again = fresh.run(product);
-    r.product.cpu_seconds = std::min(r.product.cpu_seconds, cpuSeconds() - cpu_start);
-    double seconds = 0.0;
-    for (double s : again.stage_seconds) seconds += s;
+    double seconds = 0.0, cpu_seconds = 0.0;
+    timedRun(fresh, product, seconds, cpu_seconds);
     r.product.seconds = std::min(r.product.seconds, seconds);
+    r.product.cpu_seconds = std::min(r.product.cpu_seconds, cpu_seconds);
     std::vector<baselines::PathSet> frames;
     r.potrace.seconds = std::min(r.potrace.seconds, tracePotraceFrames(frames));
   }

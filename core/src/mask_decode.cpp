@@ -73,6 +73,15 @@ void checkPngChunks(const std::vector<unsigned char>& data, const std::string& p
   fail(path, frame, "truncated PNG (no IEND chunk; " + std::to_string(data.size()) + " bytes in file)");
 }
 
+// The header's size against the pixel limit, before anything is decoded.
+void checkFrameSize(int width, int height, std::int64_t max_pixels, const std::string& path, int frame) {
+  const std::int64_t pixels = std::int64_t{width} * height;
+  if (pixels > max_pixels)
+    fail(path, frame, "frame too large: " + std::to_string(width) + "x" + std::to_string(height) + " = " +
+                          std::to_string(pixels) + " pixels, the limit is " + std::to_string(max_pixels) + " pixels");
+  if (width <= 0 || height <= 0) fail(path, frame, "image has no pixels");
+}
+
 // Smallest integer value that passes `value >= threshold * scale`.
 std::int64_t cutoff(double threshold, double scale) {
   return static_cast<std::int64_t>(std::ceil(threshold * scale - 1e-9));
@@ -156,6 +165,7 @@ void binarize(const T* pixels, DecodedFrame& out, ChannelMode mode, double thres
 // process) on some corrupt Huffman data (found by fuzz_mask_decode), and libjpeg-turbo
 // is hardened against hostile files. Corrupt-data warnings are errors here: a mask
 // with a patched-over gap would be traced as if it were right.
+//
 // What stb_image would take for a JPEG (it is tried first): 0xff, any 0xff fill bytes,
 // then the SOI code 0xd8. All of it goes to libjpeg, so stb never parses JPEG data.
 bool isJpeg(const std::vector<unsigned char>& data) {
@@ -203,7 +213,7 @@ bool decodeJpeg(const std::vector<unsigned char>& data, std::int64_t max_pixels,
   height = static_cast<int>(info.image_height);
   if (std::int64_t{width} * height > max_pixels || width <= 0 || height <= 0) {
     jpeg_destroy_decompress(&info);
-    channels = 0;  // the caller reports the size
+    channels = 0;  // the caller's checkFrameSize reports it
     return true;
   }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
@@ -253,11 +263,9 @@ DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::s
     std::string error;
     if (!decodeJpeg(data, max_pixels, pixels, out.width, out.height, out.channels, error))
       fail(path, frame, "corrupt or truncated JPEG (libjpeg: " + error + ")");
-    const std::int64_t count = std::int64_t{out.width} * out.height;
-    if (out.width <= 0 || out.height <= 0) fail(path, frame, "image has no pixels");
-    if (count > max_pixels)
-      fail(path, frame, "frame too large: " + std::to_string(out.width) + "x" + std::to_string(out.height) + " = " +
-                            std::to_string(count) + " pixels, the limit is " + std::to_string(max_pixels) + " pixels");
+    checkFrameSize(out.width, out.height, max_pixels, path, frame);
+    data.clear();
+    data.shrink_to_fit();
     out.bits = 8;
     out.has_alpha = false;
     binarize(pixels.data(), out, mode, threshold, 255);
@@ -270,11 +278,7 @@ DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::s
   int comp = 0;
   if (!stbi_info_from_memory(data.data(), len, &out.width, &out.height, &comp))
     fail(path, frame, std::string("not a readable image (") + stbi_failure_reason() + ")");
-  const std::int64_t pixels = std::int64_t{out.width} * out.height;
-  if (pixels > max_pixels)
-    fail(path, frame, "frame too large: " + std::to_string(out.width) + "x" + std::to_string(out.height) + " = " +
-                          std::to_string(pixels) + " pixels, the limit is " + std::to_string(max_pixels) + " pixels");
-  if (out.width <= 0 || out.height <= 0) fail(path, frame, "image has no pixels");
+  checkFrameSize(out.width, out.height, max_pixels, path, frame);
   const bool is16 = stbi_is_16_bit_from_memory(data.data(), len) != 0;
   int w = 0, h = 0, n = 0;
   struct Free { void operator()(void* p) const { stbi_image_free(p); } };
