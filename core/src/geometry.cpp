@@ -5,21 +5,6 @@
 
 namespace tutrace {
 
-double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = squaredNorm(ab);
-  if (len2 <= 0.0) return squaredNorm(p - a);
-  const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
-  return squaredNorm(p - (a + t * ab));
-}
-
-bool segmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  // Opposite strict orientation signs on both sides; the second pair only when the
-  // first straddles (most pairs tested do not).
-  auto straddles = [](double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); };
-  return straddles(cross(b - a, c - a), cross(b - a, d - a)) && straddles(cross(d - c, a - c), cross(d - c, b - c));
-}
-
 double signedArea(const Polygon& polygon) {
   double sum = 0.0;
   const std::size_t n = polygon.size();

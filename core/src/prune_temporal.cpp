@@ -207,9 +207,7 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vec
                                   const TemporalPruneParams& params, const Progress& progress) {
   if (params.error != TemporalError::Boundary || polygon.frame_count <= 2)
     return pruneTemporal(polygon, nullptr, params, progress);
-  if (static_cast<int>(boundaries.size()) != polygon.frame_count)
-    throw std::logic_error("pruneTemporal: one boundary per frame is needed for the boundary error");
-  const FrameBoundaries indexed(boundaries);
+  const FrameBoundaries indexed(boundaries);  // DeviationMeasure checks one boundary per frame
   return pruneTemporal(polygon, &indexed, params, progress);
 }
 

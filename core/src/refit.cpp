@@ -131,12 +131,5 @@ RefitResult refitToBoundary(const AnimatedPolygon& polygon, const FrameBoundarie
   return result;
 }
 
-RefitResult refitToBoundary(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
-                            const RefitParams& params, const Progress& progress) {
-  if (!params.enabled) return RefitResult{polygon, 0};
-  if (static_cast<int>(boundaries.size()) != polygon.frame_count)
-    throw std::logic_error("refitToBoundary: one boundary per frame is needed");
-  return refitToBoundary(polygon, FrameBoundaries(boundaries), params, progress);
-}
 
 }  // namespace tutrace

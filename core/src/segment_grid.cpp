@@ -8,15 +8,6 @@ namespace tutrace::detail {
 
 namespace {
 
-// segmentsCrossProperly (the same orientation signs), inlined, and testing the second
-// pair only when c and d straddle [a, b], which most candidates do not.
-bool crossesProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double o1 = cross(b - a, c - a), o2 = cross(b - a, d - a);
-  if (!((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))) return false;
-  const double o3 = cross(d - c, a - c), o4 = cross(d - c, b - c);
-  return (o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0);
-}
-
 }  // namespace
 
 SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygon) {
@@ -132,11 +123,7 @@ std::int64_t SegmentGrid::cellY(double y) const {
   return q < static_cast<double>(rows_) ? static_cast<std::int64_t>(q) : std::max<std::int64_t>(rows_ - 1, 0);
 }
 
-double SegmentGrid::squaredDistance(Vec2 p, const Segment& s) {
-  if (s.len2 <= 0.0) return squaredNorm(p - s.a);
-  const double t = std::clamp(dot(p - s.a, s.ab) / s.len2, 0.0, 1.0);
-  return squaredNorm(p - (s.a + t * s.ab));
-}
+double SegmentGrid::squaredDistance(Vec2 p, const Segment& s) { return segmentDistanceSquared(p, s.a, s.ab, s.len2); }
 
 void SegmentGrid::candidates(Vec2 a, Vec2 b, std::vector<int>& r_edges) const {
   r_edges.clear();
@@ -162,7 +149,7 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
         int offset = e - skip_first;  // both in [0, n): one wrap at most
         if (offset < 0) offset += n;
         if (offset < skip_count) continue;
-        if (crossesProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0])) return true;
+        if (segmentsCrossProperly(a, b, polygon[e], polygon[e + 1 < n ? e + 1 : 0])) return true;
       }
   return false;
 }

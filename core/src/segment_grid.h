@@ -42,7 +42,6 @@ class SegmentGrid {
   // from the boundary). Lets a caller that only needs "within d" skip the query.
   double distanceBound(Vec2 p) const;
 
-  const Polygon& polygon() const { return *polygon_; }
 
  private:
   // Edge e as pointSegmentDistanceSquared sees it, precomputed once (same operations,

@@ -4,6 +4,7 @@
 // Exporters are the only place that convert to other conventions.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -31,14 +32,29 @@ inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y 
 // A closed polygon: vertex i is joined to vertex (i + 1) % size().
 using Polygon = std::vector<Vec2>;
 
+// Squared distance from p to the segment from a along ab (len2 = |ab|^2, 0 for a point).
+// Inline: spatial indexes store segments in this form and must get the same bits.
+inline double segmentDistanceSquared(Vec2 p, Vec2 a, Vec2 ab, double len2) {
+  if (len2 <= 0.0) return squaredNorm(p - a);
+  const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
+  return squaredNorm(p - (a + t * ab));
+}
+
 // Distance from p to the segment [a, b] (a == b is a point), and its square.
-double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b);
+inline double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b) {
+  return segmentDistanceSquared(p, a, b - a, squaredNorm(b - a));
+}
 inline double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) { return std::sqrt(pointSegmentDistanceSquared(p, a, b)); }
 
 // True when segments [a, b] and [c, d] cross at a single interior point of both
 // ("proper" crossing). Touching at an endpoint, collinear overlap and zero-length
 // segments are not proper crossings; they are counted separately by the simplicity check.
-bool segmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
+// Inline: hot in the crossing queries. Opposite strict orientation signs on both sides;
+// the second pair only when the first straddles (most pairs tested do not).
+inline bool segmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  auto straddles = [](double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); };
+  return straddles(cross(b - a, c - a), cross(b - a, d - a)) && straddles(cross(d - c, a - c), cross(d - c, b - c));
+}
 
 // Shoelace signed area in image coordinates (y down). Tutrace orients every
 // contour so that this is positive (clockwise as seen on screen).

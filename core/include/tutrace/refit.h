@@ -29,8 +29,5 @@ struct RefitResult {
 // Frames are re-placed in parallel.
 RefitResult refitToBoundary(const AnimatedPolygon& polygon, const FrameBoundaries& boundaries,
                             const RefitParams& params, const Progress& progress = {});
-// The same from bare boundaries, indexed first (when enabled).
-RefitResult refitToBoundary(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
-                            const RefitParams& params, const Progress& progress = {});
 
 }  // namespace tutrace
