@@ -97,15 +97,15 @@ std::vector<int> connectRuns(const std::vector<Run>& runs, const std::vector<int
 // a per-pixel label image.
 struct RunComponents {
   std::vector<Run> runs;
-  std::vector<int> row_start;
   std::vector<int> id;          // [run]
   std::vector<long long> area;  // [component]
 };
 
 RunComponents componentsOfRuns(const BitMask& mask) {
   RunComponents c;
-  extractRuns(mask, true, c.runs, c.row_start);
-  std::vector<int> parent = connectRuns(c.runs, c.row_start, 1);
+  std::vector<int> row_start;
+  extractRuns(mask, true, c.runs, row_start);
+  std::vector<int> parent = connectRuns(c.runs, row_start, 1);
   // The first run of a component is its root, and roots are met in raster order.
   c.id.assign(c.runs.size(), -1);
   std::vector<int> id_of_root(c.runs.size(), -1);

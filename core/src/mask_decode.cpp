@@ -105,6 +105,11 @@ void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresho
   out.color = BitMask(w, h);
   if (want_alpha_mask && mode == ChannelMode::Auto) out.alpha = BitMask(w, h);
   BitMask& alpha_target = mode == ChannelMode::Auto ? out.alpha : out.color;
+  // Alpha mode on a file without alpha: the whole image is opaque, so all foreground.
+  if (mode == ChannelMode::Alpha && !kAlpha) {
+    for (int y = 0; y < h; ++y) out.color.setSpan(y, 0, w);
+    return;
+  }
   int min_alpha = full;
   for (int y = 0; y < h; ++y) {
     const T* p = pixels + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * N;
@@ -134,6 +139,7 @@ void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresho
           min_alpha = std::min(min_alpha, a);
           alpha_bits |= std::uint64_t{a >= t.cut} << i;
         }
+        if (!want_color_mask) continue;  // alpha mode: only the alpha test counts
         const bool fg = luma ? 2126 * r + 7152 * g + 722 * b >= t.luma_cut : std::max({r, g, b}) >= t.cut;
         color_bits |= std::uint64_t{fg} << i;
       }
@@ -141,9 +147,6 @@ void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresho
       if (want_alpha_mask) alpha_row[x0 >> 6] = alpha_bits;
     }
   }
-  // Alpha mode on a file without alpha: the whole image is opaque, so all foreground.
-  if (mode == ChannelMode::Alpha && !kAlpha)
-    for (int y = 0; y < h; ++y) out.color.setSpan(y, 0, w);
   out.alpha_non_opaque = kAlpha && min_alpha < full;
 }
 

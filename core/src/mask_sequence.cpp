@@ -461,8 +461,7 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
         masks[k] = std::move(d.alpha);
       } else {
         masks[k] = BitMask(d.width, d.height);  // no alpha channel: fully opaque
-        for (int y = 0; y < d.height; ++y)
-          for (int x = 0; x < d.width; ++x) masks[k].set(x, y);
+        for (int y = 0; y < d.height; ++y) masks[k].setSpan(y, 0, d.width);
       }
     } else {
       masks[k] = std::move(d.color);

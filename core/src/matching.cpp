@@ -255,35 +255,30 @@ std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& fr
                                 const std::vector<int>& hints, const MatchParams& params, double* sum_sq,
                                 int* accepted) {
   std::vector<int> match(from.size(), -1);
-  if (to.empty()) return match;
+  if (to.empty() || params.candidates < 1) return match;
   const PreparedTransform fast(transform);
   std::vector<Neighbor> candidates;
   int hint = -1;
   for (std::size_t i = 0; i < from.size(); ++i) {
     const Vec2 normal = fast.rotate(from_normals[i]);
     const Vec2 p = fast.apply(from[i]);
-    if (params.candidates < 1) continue;
     if (hints[i] >= 0) hint = hints[i];
     // The nearest candidate usually agrees, and a nearest-point query is much cheaper
     // than the k nearest: those are gathered only when it does not.
     const Neighbor nearest = hint < 0 ? to_index.nearest(p) : to_index.nearest(p, hint);
     hint = nearest.index;
-    if (dot(normal, to_normals[nearest.index]) >= params.min_normal_dot) {
-      match[i] = nearest.index;
-      *sum_sq += nearest.squared_distance;
+    const auto acceptIfAgreeing = [&](const Neighbor& c) {
+      if (dot(normal, to_normals[c.index]) < params.min_normal_dot) return false;
+      match[i] = c.index;
+      *sum_sq += c.squared_distance;
       ++*accepted;
-      continue;
-    }
+      return true;
+    };
+    if (acceptIfAgreeing(nearest)) continue;
     to_index.kNearest(p, params.candidates, candidates, hint);
     // Candidates come sorted by (distance, index): the first agreeing one wins.
-    for (const Neighbor& c : candidates) {
-      if (dot(normal, to_normals[c.index]) >= params.min_normal_dot) {
-        match[i] = c.index;
-        *sum_sq += c.squared_distance;
-        ++*accepted;
-        break;
-      }
-    }
+    for (const Neighbor& c : candidates)
+      if (acceptIfAgreeing(c)) break;
   }
   return match;
 }

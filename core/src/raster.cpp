@@ -44,7 +44,7 @@ BitMask rasterizePolygon(const Polygon& polygon, int width, int height) {
     const double x0 = crossings[k].second, x1 = crossings[k + 1].second;
     const double lo = std::max(std::ceil(x0 - 0.5), 0.0);
     const double hi = std::min(std::ceil(x1 - 0.5) - 1.0, static_cast<double>(width - 1));
-    for (double i = lo; i <= hi; i += 1.0) mask.set(static_cast<int>(i), row);
+    if (lo <= hi) mask.setSpan(row, static_cast<int>(lo), static_cast<int>(hi) + 1);  // both within [0, width)
     k += 2;
   }
   return mask;
