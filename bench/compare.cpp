@@ -297,6 +297,14 @@ int main(int argc, char** argv) {
   }
   report << "| **all** | | " << fmt("%.3f", sum_t) << " | " << fmt("%.3f", sum_c) << " | " << fmt("%.3f", sum_p) << " | "
          << fmt("%.2f", sum_t / sum_p) << "x |\n\n";
+  // Where Tutrace's time goes: each stage's minimum over the repeats, summed over the sequences.
+  report << "Tutrace stages, all sequences (s, each stage's min over the repeats):";
+  for (int s = 0; s < kStageCount; ++s) {
+    double stage_sum = 0.0;
+    for (const auto& r : results) stage_sum += r.product.stage_seconds[s];
+    report << (s ? ", " : " ") << stageName(static_cast<Stage>(s)) << " " << fmt("%.3f", stage_sum);
+  }
+  report << ".\n\n";
 
   if (!no_timing) {
     const bool have_potrace = baselines::programAvailable("potrace");

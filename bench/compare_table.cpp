@@ -38,12 +38,15 @@ const BitMask& rawMask(const MaskSequence& masks, std::size_t i) {
 }
 
 // One pipeline run with its stage time (sum of stage_seconds) and process CPU time.
-PipelineResult timedRun(Pipeline& pipeline, const PipelineParams& params, double& r_seconds, double& r_cpu_seconds) {
+PipelineResult timedRun(Pipeline& pipeline, const PipelineParams& params, MethodResult& row) {
   const double cpu_start = cpuSeconds();
   PipelineResult result = pipeline.run(params);
-  r_cpu_seconds = cpuSeconds() - cpu_start;
-  r_seconds = 0.0;
-  for (double s : result.stage_seconds) r_seconds += s;
+  row.cpu_seconds = cpuSeconds() - cpu_start;
+  row.seconds = 0.0;
+  for (int s = 0; s < kStageCount; ++s) {
+    row.seconds += result.stage_seconds[s];
+    row.stage_seconds[s] = result.stage_seconds[s];
+  }
   return result;
 }
 
@@ -52,7 +55,7 @@ MethodResult runTutrace(const std::string& label, Pipeline& pipeline, const Pipe
   MethodResult row;
   row.method = label;
   row.is_tutrace = true;
-  const PipelineResult result = timedRun(pipeline, params, row.seconds, row.cpu_seconds);
+  const PipelineResult result = timedRun(pipeline, params, row);
   const ShapeMetrics metrics = measureShape(result.shape, masks);
   row.error_cleaned_e4 = metrics.error_cleaned_e4;
   row.error_raw_e4 = metrics.error_raw_e4;
@@ -133,10 +136,11 @@ Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const
   // pipelines (nothing cached), minimum wall and CPU time of each.
   for (int repeat = 1; repeat < options.timing_repeats; ++repeat) {
     Pipeline fresh(masks);
-    double seconds = 0.0, cpu_seconds = 0.0;
-    timedRun(fresh, product, seconds, cpu_seconds);
-    r.product.seconds = std::min(r.product.seconds, seconds);
-    r.product.cpu_seconds = std::min(r.product.cpu_seconds, cpu_seconds);
+    MethodResult timed;
+    timedRun(fresh, product, timed);
+    r.product.seconds = std::min(r.product.seconds, timed.seconds);
+    r.product.cpu_seconds = std::min(r.product.cpu_seconds, timed.cpu_seconds);
+    for (int s = 0; s < kStageCount; ++s) r.product.stage_seconds[s] = std::min(r.product.stage_seconds[s], timed.stage_seconds[s]);
     std::vector<baselines::PathSet> frames;
     r.potrace.seconds = std::min(r.potrace.seconds, tracePotraceFrames(frames));
   }

@@ -32,6 +32,7 @@ struct MethodResult {
   double slide_px = 0.0;          // PipelineResult::mean_slide_px
   double dense_e4 = 0.0;          // dense contours vs cleaned, at the same d_max / err_max
   double cpu_seconds = 0.0;       // process CPU time of the run (its per-frame stages use 2 threads)
+  double stage_seconds[kStageCount] = {};  // per stage, min over the timing repeats
 };
 
 struct SequenceResult {
