@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <future>
 #include <optional>
+#include <thread>
 #include <tuple>
 
 #include "parallel.h"
@@ -46,14 +49,20 @@ bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
 
 // The traced boundary of every frame, which re-placement and temporal pruning measure
 // against, indexed once (see FrameBoundaries) and kept with the contours in the cache.
+std::shared_ptr<const FrameBoundaries> indexBoundaries(const std::vector<DenseContour>& contours, bool parallel) {
+  std::vector<Polygon> boundaries;
+  boundaries.reserve(contours.size());
+  for (const DenseContour& c : contours) boundaries.push_back(c.boundary);
+  return std::make_shared<const FrameBoundaries>(std::move(boundaries), parallel);
+}
+
 const FrameBoundaries& frameBoundaries(PipelineResult& out) {
-  if (!out.boundaries) {
-    std::vector<Polygon> boundaries;
-    boundaries.reserve(out.contours->size());
-    for (const DenseContour& c : *out.contours) boundaries.push_back(c.boundary);
-    out.boundaries = std::make_shared<const FrameBoundaries>(std::move(boundaries));
-  }
+  if (!out.boundaries) out.boundaries = indexBoundaries(*out.contours, true);
   return *out.boundaries;
+}
+
+bool needsBoundaries(const PipelineParams& params) {
+  return params.refit.enabled || params.temporal.error == TemporalError::Boundary;
 }
 
 double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {
@@ -172,11 +181,18 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         break;
       }
       case Stage::Untangle: {
+        // Untangling carries the cycle frame by frame on one thread: the boundary index
+        // the later stages need is built meanwhile on another core (it depends only on
+        // the contours). The future's destructor waits for it should untangling throw.
+        std::future<std::shared_ptr<const FrameBoundaries>> indexing;
+        if (!out.boundaries && needsBoundaries(params) && std::thread::hardware_concurrency() > 1)
+          indexing = std::async(std::launch::async, indexBoundaries, std::cref(*out.contours), false);
         std::vector<Polygon> cycles(frames);
         for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
         auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
         out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
         out.complex = std::move(complex);
+        if (indexing.valid()) out.boundaries = indexing.get();
         break;
       }
       case Stage::PruneSpatial: {

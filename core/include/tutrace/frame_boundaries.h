@@ -15,7 +15,9 @@ namespace tutrace {
 
 class FrameBoundaries {
  public:
-  explicit FrameBoundaries(std::vector<Polygon> boundaries);
+  // `parallel`: index the frames on every core, or on the calling thread only (when
+  // another stage runs on the other cores meanwhile).
+  explicit FrameBoundaries(std::vector<Polygon> boundaries, bool parallel = true);
   ~FrameBoundaries();
   // The indexes point into the polygons: neither copied nor moved.
   FrameBoundaries(const FrameBoundaries&) = delete;
