@@ -5,14 +5,15 @@
 
 namespace tutrace {
 
-FrameBoundaries::FrameBoundaries(std::vector<Polygon> boundaries, bool parallel) : polygons_(std::move(boundaries)) {
+FrameBoundaries::FrameBoundaries(std::vector<Polygon> boundaries, const ForEachFrame& for_each)
+    : polygons_(std::move(boundaries)) {
   auto index = std::make_unique<Index>();
   index->grids.resize(polygons_.size());
-  auto build = [&](int f) { index->grids[f] = detail::SegmentGrid(polygons_[f], Index::kCell); };
-  if (parallel) {
-    detail::parallelFor(frameCount(), build);
+  const std::function<void(int)> build = [&](int f) { index->grids[f] = detail::SegmentGrid(polygons_[f], Index::kCell); };
+  if (for_each) {
+    for_each(frameCount(), build);
   } else {
-    for (int f = 0; f < frameCount(); ++f) build(f);
+    detail::parallelFor(frameCount(), build);
   }
   index_ = std::move(index);
 }

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -36,6 +38,63 @@ void parallelFor(int count, Body&& body) {
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
 }
+
+// A loop over [0, count) run by one thread (run) that other threads may join while it
+// lasts (help): for work started in the background that the caller, once free, helps
+// finish instead of waiting for it. Each item runs once, on whichever thread takes it.
+class SharedLoop {
+ public:
+  explicit SharedLoop(int count) : count_(count) {}
+
+  // Runs items until none is left, waits for those that helpers took, and rethrows the
+  // first exception any item threw.
+  void run(const std::function<void(int)>& body) {
+    {
+      std::lock_guard lock(mutex_);
+      body_ = &body;
+    }
+    work(body);
+    std::unique_lock lock(mutex_);
+    helpers_done_.wait(lock, [&] { return helpers_ == 0; });
+    body_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
+  }
+
+  // Runs items until none is left; returns at once when run() has not started or is over.
+  void help() {
+    const std::function<void(int)>* body = nullptr;
+    {
+      std::lock_guard lock(mutex_);
+      body = body_;
+      if (body) ++helpers_;
+    }
+    if (!body) return;
+    work(*body);
+    std::lock_guard lock(mutex_);
+    if (--helpers_ == 0) helpers_done_.notify_all();
+  }
+
+ private:
+  void work(const std::function<void(int)>& body) {
+    for (int i = next_++; i < count_; i = next_++) {
+      try {
+        body(i);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+        next_ = count_;  // stop handing out work
+      }
+    }
+  }
+
+  const int count_;
+  std::atomic<int> next_{0};
+  std::mutex mutex_;
+  std::condition_variable helpers_done_;
+  const std::function<void(int)>* body_ = nullptr;
+  int helpers_ = 0;
+  std::exception_ptr error_;
+};
 
 // Progress from parallelFor bodies, one call per finished item. The callback need not
 // be thread-safe (the CLI's progress bar is not; the race was found by scripts/tsan.sh),

@@ -49,15 +49,15 @@ bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
 
 // The traced boundary of every frame, which re-placement and temporal pruning measure
 // against, indexed once (see FrameBoundaries) and kept with the contours in the cache.
-std::shared_ptr<const FrameBoundaries> indexBoundaries(const std::vector<DenseContour>& contours, bool parallel) {
+std::vector<Polygon> tracedBoundaries(const std::vector<DenseContour>& contours) {
   std::vector<Polygon> boundaries;
   boundaries.reserve(contours.size());
   for (const DenseContour& c : contours) boundaries.push_back(c.boundary);
-  return std::make_shared<const FrameBoundaries>(std::move(boundaries), parallel);
+  return boundaries;
 }
 
 const FrameBoundaries& frameBoundaries(PipelineResult& out) {
-  if (!out.boundaries) out.boundaries = indexBoundaries(*out.contours, true);
+  if (!out.boundaries) out.boundaries = std::make_shared<const FrameBoundaries>(tracedBoundaries(*out.contours));
   return *out.boundaries;
 }
 
@@ -182,17 +182,25 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       }
       case Stage::Untangle: {
         // Untangling carries the cycle frame by frame on one thread: the boundary index
-        // the later stages need is built meanwhile on another core (it depends only on
-        // the contours). The future's destructor waits for it should untangling throw.
+        // the later stages need (it depends only on the contours) is built meanwhile on
+        // another core, and this thread helps finish it once untangling is done. The
+        // future's destructor waits for it should untangling throw.
+        detail::SharedLoop index_frames(frames);
         std::future<std::shared_ptr<const FrameBoundaries>> indexing;
         if (!out.boundaries && needsBoundaries(params) && std::thread::hardware_concurrency() > 1)
-          indexing = std::async(std::launch::async, indexBoundaries, std::cref(*out.contours), false);
+          indexing = std::async(std::launch::async, [&index_frames, contours = out.contours] {
+            return std::make_shared<const FrameBoundaries>(
+                tracedBoundaries(*contours), [&](int, const std::function<void(int)>& index) { index_frames.run(index); });
+          });
         std::vector<Polygon> cycles(frames);
         for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
         auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
         out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
         out.complex = std::move(complex);
-        if (indexing.valid()) out.boundaries = indexing.get();
+        if (indexing.valid()) {
+          index_frames.help();
+          out.boundaries = indexing.get();
+        }
         break;
       }
       case Stage::PruneSpatial: {

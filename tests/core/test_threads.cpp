@@ -4,6 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <future>
+#include <stdexcept>
+#include <vector>
+
+#include "parallel.h"
 
 #include "tutrace/pipeline.h"
 
@@ -28,6 +33,32 @@ TEST(Threads, ProgressCallbackIsNeverConcurrentAndMonotone) {
   EXPECT_FALSE(overlapped.load());
   EXPECT_TRUE(monotone);
   EXPECT_DOUBLE_EQ(last, 1.0);
+}
+
+// The pipeline builds the boundary index in the background while untangling runs and
+// then helps finish it: every item runs exactly once whoever takes it, a helper that
+// comes after the end does nothing, and an item's exception reaches run()'s caller.
+TEST(Threads, SharedLoopRunsEveryItemOnceWithHelpers) {
+  constexpr int kItems = 2000;
+  std::vector<std::atomic<int>> runs(kItems);
+  detail::SharedLoop loop(kItems);
+  const std::function<void(int)> body = [&](int i) { ++runs[i]; };
+  auto owner = std::async(std::launch::async, [&] { loop.run(body); });
+  loop.help();
+  loop.help();
+  owner.get();
+  loop.help();  // after the end: nothing left, returns at once
+  for (int i = 0; i < kItems; ++i) EXPECT_EQ(runs[i].load(), 1) << "item " << i;
+}
+
+TEST(Threads, SharedLoopRethrowsAnItemsException) {
+  detail::SharedLoop loop(100);
+  const std::function<void(int)> body = [&](int i) {
+    if (i == 37) throw std::runtime_error("item 37 failed");
+  };
+  auto owner = std::async(std::launch::async, [&] { loop.run(body); });
+  loop.help();
+  EXPECT_THROW(owner.get(), std::runtime_error);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // pruning stages (the editor's sliders) reuses it. The index type is private to core.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -15,9 +16,12 @@ namespace tutrace {
 
 class FrameBoundaries {
  public:
-  // `parallel`: index the frames on every core, or on the calling thread only (when
-  // another stage runs on the other cores meanwhile).
-  explicit FrameBoundaries(std::vector<Polygon> boundaries, bool parallel = true);
+  // How the frames get indexed: for_each(count, index) must call index(f) once for
+  // every f in [0, count), on any threads, and return once all have returned. The
+  // default runs them in parallel on every core; the pipeline starts them in the
+  // background while untangling (one thread) runs and helps finish them after.
+  using ForEachFrame = std::function<void(int count, const std::function<void(int)>& index)>;
+  explicit FrameBoundaries(std::vector<Polygon> boundaries, const ForEachFrame& for_each = {});
   ~FrameBoundaries();
   // The indexes point into the polygons: neither copied nor moved.
   FrameBoundaries(const FrameBoundaries&) = delete;
