@@ -33,17 +33,17 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
     vertex_cell[2 * i] = static_cast<std::int32_t>(cellX(polygon[i].x));
     vertex_cell[2 * i + 1] = static_cast<std::int32_t>(cellY(polygon[i].y));
   }
-  segments_.resize(n);
   edge_cells_.resize(n);
   double reach_x = 0.0, reach_y = 0.0;
   for (int i = 0; i < n; ++i) {
     const int j = i + 1 < n ? i + 1 : 0;
-    const Vec2 a = polygon[i], ab = polygon[j] - a;
-    segments_[i] = {a, ab, squaredNorm(ab)};
+    const Vec2 ab = polygon[j] - polygon[i];
     reach_x = std::max(reach_x, std::abs(ab.x));
     reach_y = std::max(reach_y, std::abs(ab.y));
-    edge_cells_[i] = {std::min(vertex_cell[2 * i], vertex_cell[2 * j]), std::min(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1]),
-                      std::max(vertex_cell[2 * i], vertex_cell[2 * j]), std::max(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1])};
+    edge_cells_[i] = {static_cast<std::int16_t>(std::min(vertex_cell[2 * i], vertex_cell[2 * j])),
+                      static_cast<std::int16_t>(std::min(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1])),
+                      static_cast<std::int16_t>(std::max(vertex_cell[2 * i], vertex_cell[2 * j])),
+                      static_cast<std::int16_t>(std::max(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1]))};
   }
   // The margin dwarfs any rounding in cell assignment or in the bound itself.
   reach_ = {reach_x + 1e-6 * (1.0 + cell_), reach_y + 1e-6 * (1.0 + cell_)};
@@ -123,7 +123,12 @@ std::int64_t SegmentGrid::cellY(double y) const {
   return q < static_cast<double>(rows_) ? static_cast<std::int64_t>(q) : std::max<std::int64_t>(rows_ - 1, 0);
 }
 
-double SegmentGrid::squaredDistance(Vec2 p, const Segment& s) { return segmentDistanceSquared(p, s.a, s.ab, s.len2); }
+double SegmentGrid::squaredDistance(Vec2 p, int e) const {
+  const Polygon& polygon = *polygon_;
+  const Vec2 a = polygon[static_cast<std::size_t>(e)];
+  const Vec2 ab = polygon[static_cast<std::size_t>(e) + 1 < polygon.size() ? static_cast<std::size_t>(e) + 1 : 0] - a;
+  return segmentDistanceSquared(p, a, ab, squaredNorm(ab));
+}
 
 void SegmentGrid::candidates(Vec2 a, Vec2 b, std::vector<int>& r_edges) const {
   r_edges.clear();
@@ -134,7 +139,7 @@ void SegmentGrid::candidates(Vec2 a, Vec2 b, std::vector<int>& r_edges) const {
 }
 
 bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const {
-  if (segments_.empty()) return false;
+  if (edge_cells_.empty()) return false;
   const Polygon& polygon = *polygon_;
   const int n = static_cast<int>(polygon.size());
   skip_first = (skip_first % n + n) % n;
@@ -156,7 +161,7 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
 
 double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   double best = std::numeric_limits<double>::infinity();  // squared until the end
-  if (segments_.empty()) return best;
+  if (edge_cells_.empty()) return best;
   const double floor2 = floor < 0.0 ? -1.0 : floor * floor;
   const std::int64_t px = cellX(p.x), py = cellY(p.y);
   // Cells are visited ring by ring in a fixed order, and the search returns at the
@@ -183,7 +188,7 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
     int k = cell_start_[c];
     if (k == end || columnGap(cx) + dy2 > best) return false;
     for (; k < end; ++k) {
-      best = std::min(best, squaredDistance(p, segments_[cell_edges_[k]]));
+      best = std::min(best, squaredDistance(p, cell_edges_[k]));
       if (best <= floor2) return true;
     }
     return false;
@@ -208,7 +213,7 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   {
     const std::int64_t c = py * columns_ + px;
     for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-      best = std::min(best, squaredDistance(p, segments_[cell_edges_[k]]));
+      best = std::min(best, squaredDistance(p, cell_edges_[k]));
       if (best <= floor2) return std::sqrt(best);
     }
   }

@@ -44,19 +44,15 @@ class SegmentGrid {
 
 
  private:
-  // Edge e as pointSegmentDistanceSquared sees it, precomputed once (same operations,
-  // so the same bits): start, direction and squared length.
-  struct Segment {
-    Vec2 a, ab;
-    double len2;
-  };
   struct CellRange {
-    std::int32_t x0, y0, x1, y1;  // inclusive
+    std::int16_t x0, y0, x1, y1;  // inclusive; a grid is at most 4097 cells a side
   };
   std::int64_t cellX(double x) const;
   std::int64_t cellY(double y) const;
-  // Squared distance from p to the segment, exactly as pointSegmentDistanceSquared.
-  static double squaredDistance(Vec2 p, const Segment& s);
+  // Squared distance from p to edge e, exactly as pointSegmentDistanceSquared. Computed
+  // from the polygon at each query rather than stored: a stored copy would double the
+  // memory the pipeline's per-frame boundary indexes take (and page in).
+  double squaredDistance(Vec2 p, int e) const;
   void computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell);
 
   const Polygon* polygon_ = nullptr;
@@ -70,7 +66,6 @@ class SegmentGrid {
   // so that a stretch of a column is known empty in O(1), as a stretch of a row is
   // from cell_start_.
   std::vector<int> column_start_;
-  std::vector<Segment> segments_;    // [n]
   std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
   // Row-major over blocks of kBoundBlock x kBoundBlock cells: an upper bound on the
   // distance from any point of each block to the boundary.
@@ -90,7 +85,7 @@ inline double SegmentGrid::distanceBound(Vec2 p) const {
 
 template <typename Fn>
 void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
-  if (segments_.empty()) return;
+  if (edge_cells_.empty()) return;
   const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
   const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
   for (std::int64_t cy = y0; cy <= y1; ++cy)
