@@ -80,9 +80,7 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
     const Polygon shape = polygon.frame(f);
     const detail::SegmentGrid grid(shape);
     char* flags = crosses.data() + static_cast<std::size_t>(f) * slots;
-    for (int u = 0; u < n; ++u)
-      for (int s = 2; s <= max_step; ++s)
-        flags[static_cast<std::size_t>(u) * max_step + (s - 1)] = grid.crossesOutside(shape[u], shape[(u + s) % n], u, s);
+    for (int u = 0; u < n; ++u) grid.fanCrossesOutside(u, max_step, flags + static_cast<std::size_t>(u) * max_step + 1);
     counted.itemDone();
   });
   // A shortcut may not skip a forced vertex.

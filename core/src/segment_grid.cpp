@@ -159,6 +159,68 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
   return false;
 }
 
+void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const {
+  const int chords = max_step - 1;
+  std::fill(r_crosses, r_crosses + std::max(chords, 0), 0);
+  if (edge_cells_.empty() || chords <= 0) return;
+  const Polygon& polygon = *polygon_;
+  const int n = static_cast<int>(polygon.size());
+  u = (u % n + n) % n;
+  constexpr int kMaxChords = 64;
+  if (chords > kMaxChords) {
+    for (int s = 2; s <= max_step; ++s) r_crosses[s - 2] = crossesOutside(polygon[u], polygon[(u + s) % n], u, s);
+    return;
+  }
+  // crossesOutside(a, b_s) tests the edges registered in a cell of b_s's box, i.e.
+  // those whose cell range meets the box's. Here each edge of the joint box is met
+  // once (from the top-left cell it shares with it) and tested against the chords
+  // whose cell boxes its cells meet. A proper crossing lies in both bounding boxes,
+  // so a chord whose box the edge's misses is skipped too (before the cross products).
+  struct Chord {
+    Vec2 b;
+    double min_x, min_y, max_x, max_y;
+    CellRange cells;
+  };
+  Chord chord[kMaxChords];
+  const Vec2 a = polygon[u];
+  const std::int64_t ax = cellX(a.x), ay = cellY(a.y);
+  std::int64_t x0 = ax, x1 = ax, y0 = ay, y1 = ay;
+  for (int s = 2; s <= max_step; ++s) {
+    const Vec2 b = polygon[(u + s) % n];
+    const std::int64_t bx = cellX(b.x), by = cellY(b.y);
+    chord[s - 2] = {b, std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y),
+                    {static_cast<std::int16_t>(std::min(ax, bx)), static_cast<std::int16_t>(std::min(ay, by)),
+                     static_cast<std::int16_t>(std::max(ax, bx)), static_cast<std::int16_t>(std::max(ay, by))}};
+    x0 = std::min(x0, bx); x1 = std::max(x1, bx);
+    y0 = std::min(y0, by); y1 = std::max(y1, by);
+  }
+  int open = chords;  // chords not yet known to cross
+  for (std::int64_t cy = y0; cy <= y1; ++cy)
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      const std::int64_t c = cy * columns_ + cx;
+      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const int e = cell_edges_[k];
+        const CellRange& r = edge_cells_[e];
+        if (std::max<std::int64_t>(r.x0, x0) != cx || std::max<std::int64_t>(r.y0, y0) != cy) continue;  // met before
+        int offset = e - u;  // both in [0, n): one wrap at most
+        if (offset < 0) offset += n;
+        if (offset < 2) continue;  // replaced by every chord
+        const Vec2 p = polygon[e], q = polygon[e + 1 < n ? e + 1 : 0];
+        const double min_x = std::min(p.x, q.x), max_x = std::max(p.x, q.x);
+        const double min_y = std::min(p.y, q.y), max_y = std::max(p.y, q.y);
+        for (int i = 0, last = std::min(chords, offset - 1); i < last; ++i) {
+          const Chord& h = chord[i];
+          if (r_crosses[i] || r.x1 < h.cells.x0 || r.x0 > h.cells.x1 || r.y1 < h.cells.y0 || r.y0 > h.cells.y1) continue;
+          if (max_x < h.min_x || min_x > h.max_x || max_y < h.min_y || min_y > h.max_y) continue;
+          if (segmentsCrossProperly(a, h.b, p, q)) {
+            r_crosses[i] = 1;
+            if (--open == 0) return;
+          }
+        }
+      }
+    }
+}
+
 double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   double best = std::numeric_limits<double>::infinity();  // squared until the end
   if (edge_cells_.empty()) return best;

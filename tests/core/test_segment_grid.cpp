@@ -85,6 +85,27 @@ TEST(SegmentGrid, CrossingQueriesMatchBruteForce) {
   EXPECT_GT(crossing, 10);  // the test means something
 }
 
+// Spatial pruning asks for whole fans of chords at once: the same answers as one query each.
+TEST(SegmentGrid, FanCrossingQueriesMatchSingleQueries) {
+  for (const double step : {4.0, 20.0}) {
+    const Polygon shape = tangle(500, step, 11);
+    const int n = static_cast<int>(shape.size());
+    const detail::SegmentGrid grid(shape);
+    int crossing = 0;
+    for (const int max_step : {2, 5, 9})
+      for (int u = 0; u < n; ++u) {
+        char fan[16];
+        grid.fanCrossesOutside(u, max_step, fan);
+        for (int s = 2; s <= max_step; ++s) {
+          const bool single = grid.crossesOutside(shape[u], shape[(u + s) % n], u, s);
+          EXPECT_EQ(fan[s - 2] != 0, single) << "u " << u << " s " << s << " max_step " << max_step;
+          crossing += single;
+        }
+      }
+    EXPECT_GT(crossing, 50);  // the test means something
+  }
+}
+
 TEST(SegmentGrid, CandidatesAreDistinctAndCoverTheBox) {
   const Polygon shape = tangle(300, 15.0, 9);
   const detail::SegmentGrid grid(shape);
