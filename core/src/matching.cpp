@@ -10,12 +10,10 @@
 
 namespace tutrace {
 
-Vec2 RigidTransform::rotate(Vec2 v) const {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
+// One arithmetic for both (PreparedTransform's), so per-vertex loops may use either.
+Vec2 RigidTransform::rotate(Vec2 v) const { return PreparedTransform(*this).rotate(v); }
 
-Vec2 RigidTransform::apply(Vec2 p) const { return scale * rotate(p) + translation; }
+Vec2 RigidTransform::apply(Vec2 p) const { return PreparedTransform(*this).apply(p); }
 
 RigidTransform RigidTransform::inverse() const {
   // x = R(-angle) (x' - t) / scale

@@ -70,8 +70,9 @@ double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& 
   double sum = 0.0;
   long long samples = 0;
   for (int f = 0; f + 1 < polygon.frame_count; ++f) {
+    const PreparedTransform motion(matches[f].transform);  // sin and cos once per frame
     for (int v = 0; v < n; ++v) {
-      const Vec2 moved = polygon.at(v, f + 1) - matches[f].transform.apply(polygon.at(v, f));
+      const Vec2 moved = polygon.at(v, f + 1) - motion.apply(polygon.at(v, f));
       const Vec2 tangent = polygon.at((v + 1) % n, f + 1) - polygon.at((v + n - 1) % n, f + 1);
       const double length = norm(tangent);
       if (length <= 0.0) continue;

@@ -35,7 +35,7 @@ struct RigidTransform {
 };
 
 // A RigidTransform with its sin/cos computed once, for per-vertex loops (apply() and
-// rotate() above recompute them on every call). Same arithmetic, so same results.
+// rotate() above recompute them on every call, through this type: same results).
 struct PreparedTransform {
   double c, s, scale;
   Vec2 translation;
