@@ -202,29 +202,24 @@ void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const 
     for (int s = 2; s <= max_step; ++s) r_crosses[s - 2] = crossesOutside(polygon[u], polygon[(u + s) % n], u, s);
     return;
   }
-  // crossesOutside(a, b_s) tests the edges registered in a cell of b_s's box, i.e.
-  // those whose cell range meets the box's. Here each edge of the joint box is met
-  // once (from the top-left cell it shares with it) and tested against the chords
-  // whose cell boxes its cells meet. A proper crossing lies in both bounding boxes,
-  // so a chord whose box the edge's misses is skipped too (before the cross products).
+  // Each edge registered in a cell of the chords' joint box is met once (from the
+  // top-left cell it shares with it) and tested against each chord whose bounding box
+  // its own meets: a proper crossing lies in both boxes, and an edge crossesOutside()
+  // would find crossing a chord lies in a cell of that chord's box, so in the joint one.
   struct Chord {
     Vec2 b;
     double min_x, min_y, max_x, max_y;
-    CellRange cells;
   };
   Chord chord[kMaxChords];
   const Vec2 a = polygon[u];
-  const std::int64_t ax = cellX(a.x), ay = cellY(a.y);
-  std::int64_t x0 = ax, x1 = ax, y0 = ay, y1 = ay;
+  double all_min_x = a.x, all_min_y = a.y, all_max_x = a.x, all_max_y = a.y;
   for (int s = 2; s <= max_step; ++s) {
     const Vec2 b = polygon[(u + s) % n];
-    const std::int64_t bx = cellX(b.x), by = cellY(b.y);
-    chord[s - 2] = {b, std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y),
-                    {static_cast<std::int16_t>(std::min(ax, bx)), static_cast<std::int16_t>(std::min(ay, by)),
-                     static_cast<std::int16_t>(std::max(ax, bx)), static_cast<std::int16_t>(std::max(ay, by))}};
-    x0 = std::min(x0, bx); x1 = std::max(x1, bx);
-    y0 = std::min(y0, by); y1 = std::max(y1, by);
+    chord[s - 2] = {b, std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+    all_min_x = std::min(all_min_x, b.x); all_max_x = std::max(all_max_x, b.x);
+    all_min_y = std::min(all_min_y, b.y); all_max_y = std::max(all_max_y, b.y);
   }
+  const std::int64_t x0 = cellX(all_min_x), x1 = cellX(all_max_x), y0 = cellY(all_min_y), y1 = cellY(all_max_y);
   int open = chords;  // chords not yet known to cross
   for (std::int64_t cy = y0; cy <= y1; ++cy)
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
@@ -239,10 +234,10 @@ void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const 
         const Vec2 p = polygon[e], q = polygon[e + 1 < n ? e + 1 : 0];
         const double min_x = std::min(p.x, q.x), max_x = std::max(p.x, q.x);
         const double min_y = std::min(p.y, q.y), max_y = std::max(p.y, q.y);
+        if (max_x < all_min_x || min_x > all_max_x || max_y < all_min_y || min_y > all_max_y) continue;
         for (int i = 0, last = std::min(chords, offset - 1); i < last; ++i) {
           const Chord& h = chord[i];
-          if (r_crosses[i] || r.x1 < h.cells.x0 || r.x0 > h.cells.x1 || r.y1 < h.cells.y0 || r.y0 > h.cells.y1) continue;
-          if (max_x < h.min_x || min_x > h.max_x || max_y < h.min_y || min_y > h.max_y) continue;
+          if (r_crosses[i] || max_x < h.min_x || min_x > h.max_x || max_y < h.min_y || min_y > h.max_y) continue;
           if (segmentsCrossProperly(a, h.b, p, q)) {
             r_crosses[i] = 1;
             if (--open == 0) return;
