@@ -14,6 +14,14 @@ namespace tutrace {
 
 namespace {
 
+// A sample that bounds did not settle: where it is, the grid's bound on its distance,
+// and the most it may add beyond its own distance.
+struct OpenSample {
+  Vec2 s;
+  double bound, most;
+  int k;
+};
+
 class DeviationMeasure {
  public:
   DeviationMeasure(const AnimatedPolygon& polygon, const FrameBoundaries* boundaries, TemporalError mode)
@@ -27,15 +35,17 @@ class DeviationMeasure {
       // settle most samples without it.
       own_.assign(static_cast<std::size_t>(polygon.frame_count) * 2 * polygon.vertex_count,
                   std::numeric_limits<double>::quiet_NaN());
-      // Bounds every coordinate and own distance (a sample is no farther from the
-      // boundary than from its first vertex), which scales the rounding margin of below().
-      for (int f = 0; f < polygon.frame_count; ++f) {
-        double extent = 0.0;
-        for (int v = 0; v < polygon.vertex_count; ++v)
-          extent = std::max({extent, std::abs(polygon.at(v, f).x), std::abs(polygon.at(v, f).y)});
-        if (!(*boundaries)[f].empty()) extent += std::abs((*boundaries)[f][0].x) + std::abs((*boundaries)[f][0].y);
-        scale_ = std::max(scale_, extent);
-      }
+      // The largest coordinate magnitude of the vertices plus the largest of each
+      // boundary's first vertex: no sample is farther than 1.5 scale from any boundary
+      // (nor from its first vertex), which sets the rounding margins.
+      double vertex_extent = 0.0, boundary_extent = 0.0;
+      for (Vec2 p : polygon.points) vertex_extent = std::max({vertex_extent, std::abs(p.x), std::abs(p.y)});
+      for (int f = 0; f < polygon.frame_count; ++f)
+        if (!(*boundaries)[f].empty())
+          boundary_extent = std::max(boundary_extent, std::abs((*boundaries)[f][0].x) + std::abs((*boundaries)[f][0].y));
+      const double scale = vertex_extent + boundary_extent;
+      slack_ = 1e-13 * (2.0 * polygon.vertex_count + 1.0) * (1.0 + scale);
+      triangle_margin_ = 1e-9 * (1.0 + scale);
     }
   }
 
@@ -85,38 +95,63 @@ class DeviationMeasure {
     return worst;
   }
 
-  // True when at(a, b, f) is surely below `limit`, usually far cheaper than at(): each
-  // sample is settled by the first of these that shows its distance beyond its own one
-  // stays under the limit (less a margin): the triangle inequality from its own
-  // position, the grid's O(1) bound, a query with that floor. Only for the boundary
-  // error (the others cost little); same calling rule as at().
-  bool below(int a, int b, int f, double limit) {
-    if (mode_ != TemporalError::Boundary) return false;
-    // at() is not the exact maximum: its running maximum can creep up by an ulp of
-    // (worst + own) per sample, and every distance carries a few ulps of the
-    // coordinates. The margin is about 10^4 times both.
-    const int n = polygon_.vertex_count;
-    const double margin = 1e-12 * (2.0 * n + 64.0) * (1.0 + std::abs(limit) + scale_);
-    const double c = limit - margin;
-    if (!(c > 0.0)) return false;  // at() is never negative
+  // Bounds on at(a, b, f), far cheaper to get. at() is within `slack()` above the ideal
+  // maximum I = max(0, max over samples of (distance - own distance)), whatever the
+  // order of the samples: its running maximum only ever takes such a value, or creeps
+  // up by an ulp of (worst + own) when a query stops within its floor. I itself is
+  // computed exactly here above a given floor, at no risk of creep: a sample counts
+  // only with an exact distance, the others are shown not to raise the maximum.
+  // Returns max(floor, I). For the boundary error only; same calling rule as at().
+  double ideal(int a, int b, int f, double floor) {
     const double t = static_cast<double>(f - a) / (b - a);
+    const int n = polygon_.vertex_count;
     const detail::SegmentGrid& grid = (*grids_)[f];
-    auto within = [&](Vec2 s, Vec2 own_position, int k) {
-      if (squaredNorm(s - own_position) <= c * c) return true;
+    double worst = std::max(0.0, floor);
+    // A sample adds nothing beyond worst when its distance is at most its own one plus
+    // the way from its own position (the rounding of both distances is far below the
+    // margin), or at most the grid's bound. First pass: the samples these do not settle
+    // at the starting floor, with the larger of the two as what each may add at most.
+    thread_local std::vector<OpenSample> open;
+    open.clear();
+    const double reach = worst - triangle_margin_, reach2 = reach > 0.0 ? reach * reach : -1.0;
+    auto consider = [&](Vec2 s, Vec2 own_position, int k) {
+      const double away2 = squaredNorm(s - own_position);
+      if (away2 <= reach2) return;
       const double bound = grid.distanceBound(s);
-      if (bound <= c) return true;
-      const double floor = own(f, k) + c;
-      return bound <= floor || grid.distanceTo(s, floor) <= floor;
+      if (bound <= worst) return;
+      open.push_back({s, bound, std::min(bound, std::sqrt(away2) + triangle_margin_), k});
     };
+    const Vec2* at_a = &polygon_.points[static_cast<std::size_t>(a) * n];
+    const Vec2* at_b = &polygon_.points[static_cast<std::size_t>(b) * n];
+    const Vec2* at_f = &polygon_.points[static_cast<std::size_t>(f) * n];
+    Vec2 p = lerp(at_a[0], at_b[0], t);
     for (int v = 0; v < n; ++v) {
       const int w = v + 1 < n ? v + 1 : 0;
-      const Vec2 p = lerp(polygon_.at(v, a), polygon_.at(v, b), t);
-      const Vec2 q = lerp(polygon_.at(w, a), polygon_.at(w, b), t);
-      const Vec2 p_own = polygon_.at(v, f);
-      if (!within(p, p_own, 2 * v) || !within(lerp(p, q, 0.5), lerp(p_own, polygon_.at(w, f), 0.5), 2 * v + 1)) return false;
+      const Vec2 q = lerp(at_a[w], at_b[w], t);
+      consider(p, at_f[v], 2 * v);
+      consider(lerp(p, q, 0.5), lerp(at_f[v], at_f[w], 0.5), 2 * v + 1);
+      p = q;
     }
-    return true;
+    // Second pass, largest possible addition first: the first exact distances raise
+    // worst enough that most of the rest need neither an own distance nor a query.
+    std::sort(open.begin(), open.end(), [](const OpenSample& x, const OpenSample& y) { return x.most > y.most; });
+    for (const OpenSample& o : open) {
+      if (o.most <= worst) break;  // and so for the rest
+      const double own_distance = own(f, o.k);
+      if (!(own_distance <= std::numeric_limits<double>::max())) continue;  // no boundary: std::max ignores the NaN
+      // The largest floor for which every distance up to it gives at most worst.
+      double query_floor = worst + own_distance;
+      while (query_floor - own_distance > worst) query_floor = std::nextafter(query_floor, 0.0);
+      if (o.bound <= query_floor) continue;
+      const double d = grid.distanceTo(o.s, query_floor);
+      if (d > query_floor) worst = std::max(worst, d - own_distance);  // d is the exact distance
+    }
+    return worst;
   }
+  bool hasIdeal() const { return mode_ == TemporalError::Boundary; }
+  // An upper bound on at() - I, about 200 times the creep of 2N samples (each at most
+  // an ulp of worst + own, both below 1.5 scale_).
+  double slack() const { return slack_; }
 
  private:
   double own(int f, int k) {
@@ -129,7 +164,7 @@ class DeviationMeasure {
   TemporalError mode_;
   const std::vector<detail::SegmentGrid>* grids_ = nullptr;
   std::vector<double> own_;  // [F * 2N] boundary distance of each sample on its own frame, NaN until needed
-  double scale_ = 0.0;
+  double slack_ = 0.0, triangle_margin_ = 0.0;
 };
 
 Polygon interpolatedFrame(const AnimatedPolygon& polygon, int a, int b, int f) {
@@ -144,24 +179,34 @@ struct Span {
 };
 
 // Every in-between frame of the given spans, with its span's index, flattened so that one
-// parallelFor covers all of them (a thread start per span costs more than a short span's work).
+// parallelFor covers all of them (a thread start per span costs more than a short span's
+// work). The spans' middle frames come first: deviations tend to peak there, and the
+// first ones measured set the floors for the rest.
 void spanFrames(const std::vector<Span>& spans, std::vector<int>& r_span_of, std::vector<int>& r_frames) {
   r_span_of.clear();
   r_frames.clear();
-  for (int i = 0; i < static_cast<int>(spans.size()); ++i)
-    for (int f = spans[i].a + 1; f < spans[i].b; ++f) {
-      r_span_of.push_back(i);
-      r_frames.push_back(f);
-    }
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < static_cast<int>(spans.size()); ++i)
+      for (int f = spans[i].a + 1, middle = (spans[i].a + spans[i].b) / 2; f < spans[i].b; ++f)
+        if ((f == middle) == (pass == 0)) {
+          r_span_of.push_back(i);
+          r_frames.push_back(f);
+        }
 }
 
-// m = max(m, v) for any number of threads (relaxed: m is only ever a floor for
-// below(), which any value m took is valid as).
+// m = max(m, v) for any number of threads (relaxed: m only sets the floors of bounds,
+// which hold whatever floor they were given).
 void raiseTo(std::atomic<double>& m, double v) {
   double current = m.load(std::memory_order_relaxed);
   while (v > current && !m.compare_exchange_weak(current, v, std::memory_order_relaxed)) {
   }
 }
+
+// What is known of a frame's deviation (at()) under its latest span: lo <= at() <= hi.
+struct Bounds {
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+  bool exact = false;  // lo == hi == at()
+};
 
 }  // namespace
 
@@ -174,6 +219,61 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBou
     return result;
   }
   DeviationMeasure measure(polygon, boundaries, params.error);
+  const double theta = params.theta_kf, slack = measure.slack();
+  // The results are those of at() on every frame, but at() is called only where bounds
+  // leave a choice open (near ties, deviations within slack of theta_kf). Bounds above
+  // a floor: a frame whose ideal maximum is at most the floor is then only known to be
+  // below floor + slack, which is all a floor 2 slack below a reached value needs.
+  std::vector<Bounds> known(frames);
+  auto bound = [&](const Span& s, int f, double floor) {
+    if (!measure.hasIdeal()) {
+      const double v = measure.at(s.a, s.b, f);
+      known[f] = {v, v, true};
+      return;
+    }
+    const double ideal = measure.ideal(s.a, s.b, f, floor);
+    known[f] = ideal > floor ? Bounds{ideal, ideal + slack, false} : Bounds{0.0, floor + slack, false};
+  };
+  auto measureExactly = [&](const Span& s, int f) {
+    const double v = measure.at(s.a, s.b, f);
+    known[f] = {v, v, true};
+  };
+  std::vector<int> candidates;
+  // The first frame of largest deviation in s, as std::max_element, if that deviation
+  // is above theta_kf; -1 otherwise. Sequential: its exact measures are rare.
+  auto splitFrame = [&](const Span& s) {
+    if (!measure.hasIdeal()) {  // every frame exact
+      int worst_frame = s.a + 1;
+      for (int f = s.a + 2; f < s.b; ++f)
+        if (known[worst_frame].lo < known[f].lo) worst_frame = f;
+      return known[worst_frame].lo > theta ? worst_frame : -1;
+    }
+    for (;;) {
+      double best = 0.0;
+      bool below = true;
+      for (int f = s.a + 1; f < s.b; ++f) {
+        best = std::max(best, known[f].lo);
+        below = below && known[f].hi <= theta;
+      }
+      if (below) return -1;
+      // The frames that may reach the largest deviation (the others are surely below
+      // `best`); if several, each is measured exactly.
+      candidates.clear();
+      bool refined = false;
+      for (int f = s.a + 1; f < s.b; ++f)
+        if (!(known[f].hi < best)) candidates.push_back(f);
+      if (candidates.size() > 1)
+        for (int f : candidates)
+          if (!known[f].exact) measureExactly(s, f), refined = true;
+      if (refined) continue;
+      int worst_frame = candidates[0];
+      for (int f : candidates)
+        if (known[worst_frame].lo < known[f].lo) worst_frame = f;
+      if (known[worst_frame].lo > theta) return worst_frame;
+      if (known[worst_frame].hi <= theta || known[worst_frame].exact) return -1;
+      measureExactly(s, worst_frame);
+    }
+  };
   std::vector<char> is_key(frames, 0);
   is_key[0] = is_key[frames - 1] = 1;
   for (int f : params.forced_keyframes)
@@ -184,41 +284,29 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBou
   std::vector<Span> level, next;
   for (int a = 0, b = 1; b < frames; ++b)
     if (is_key[b]) { level.push_back({a, b}); a = b; }
-  // Each frame's deviation under its latest span: exact, or (exact[f] == 0) a bound it
-  // is surely below. measured_in: the span that accepted the frame, for max_deviation.
-  std::vector<double> deviation(frames, 0.0);
-  std::vector<char> exact(frames, 0);
-  std::vector<Span> measured_in(frames, Span{0, 0});
+  std::vector<Span> measured_in(frames, Span{0, 0});  // the span that accepted each frame
   std::vector<int> span_of, todo;
   int visited = 0;
   while (!level.empty()) {
     if (progress.cancelled()) throw Cancelled{};
     spanFrames(level, span_of, todo);
-    // RDP needs a span's largest deviation exactly only when it is above theta_kf, and
-    // then only from its first frame reaching it: a frame surely below theta_kf or below
-    // a value another frame of its span reached is neither. Each span's floor is the
-    // larger of theta_kf and its running maximum; which frames are measured exactly
-    // depends on the threads' timing, the keys do not.
+    // Each span's floor: 2 slack below theta_kf, raised to 2 slack below each ideal
+    // maximum reached. Which frames get exact bounds depends on the threads' timing;
+    // what the bounds decide does not.
     std::vector<std::atomic<double>> floors(level.size());
-    for (std::atomic<double>& floor : floors) floor.store(params.theta_kf, std::memory_order_relaxed);
+    for (std::atomic<double>& floor : floors) floor.store(theta - 2.0 * slack, std::memory_order_relaxed);
     detail::parallelFor(static_cast<int>(todo.size()), [&](int i) {
-      const Span s = level[span_of[i]];
-      const int f = todo[i];
-      const double limit = floors[span_of[i]].load(std::memory_order_relaxed);
-      exact[f] = !measure.below(s.a, s.b, f, limit);
-      deviation[f] = exact[f] ? measure.at(s.a, s.b, f) : limit;
-      if (exact[f]) raiseTo(floors[span_of[i]], deviation[f]);
+      std::atomic<double>& floor = floors[span_of[i]];
+      const double limit = floor.load(std::memory_order_relaxed);
+      bound(level[span_of[i]], todo[i], limit);
+      if (known[todo[i]].lo > limit) raiseTo(floor, known[todo[i]].lo - 2.0 * slack);
     });
     next.clear();
     for (const Span& s : level) {
       if (s.b - s.a < 2) continue;
-      // The first frame of largest deviation, as std::max_element, among those measured
-      // exactly (if it is above theta_kf, every other frame is surely below it).
-      int worst_frame = -1;
-      for (int f = s.a + 1; f < s.b; ++f)
-        if (exact[f] && (worst_frame < 0 || deviation[worst_frame] < deviation[f])) worst_frame = f;
+      const int worst_frame = splitFrame(s);
       visited += s.b - s.a - 1;
-      if (worst_frame >= 0 && deviation[worst_frame] > params.theta_kf) {
+      if (worst_frame >= 0) {
         is_key[worst_frame] = 1;
         next.push_back({s.a, worst_frame});
         next.push_back({worst_frame, s.b});
@@ -258,33 +346,41 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBou
   }
   for (int f = 0; f < frames; ++f)
     if (is_key[f]) result.keyframes.push_back(f);
-  // The largest deviation left over every in-between frame under its final span. RDP
-  // measured each under its final span unless a crossing key split that span since;
-  // only a frame not surely below the largest exact value so far is measured (again).
-  double largest = 0.0;
+  // The largest deviation left, over every in-between frame under its final span. RDP
+  // bounded each under its final span unless a crossing key split that span since.
+  // Frames known only to be below a floor are bounded (again) above the largest ideal
+  // maximum reached, then every frame that may reach the largest is measured exactly.
+  std::vector<Span> final_span_of(frames, Span{0, 0});
+  std::vector<int> in_between;
   spans.clear();
   todo.clear();
+  std::atomic<double> reached(0.0);
   for (std::size_t k = 0; k + 1 < result.keyframes.size(); ++k) {
     const Span s{result.keyframes[k], result.keyframes[k + 1]};
     const bool measured = s.b - s.a >= 2 && measured_in[s.a + 1].a == s.a && measured_in[s.a + 1].b == s.b;
     for (int f = s.a + 1; f < s.b; ++f) {
-      if (!measured) exact[f] = 0, deviation[f] = std::numeric_limits<double>::infinity();
-      if (exact[f]) {
-        largest = std::max(largest, deviation[f]);
-      } else {
-        todo.push_back(f);
-        spans.push_back(s);
-      }
+      if (!measured) known[f] = Bounds{};
+      final_span_of[f] = s;
+      in_between.push_back(f);
+      raiseTo(reached, known[f].lo);
+      if (known[f].lo == 0.0 && !known[f].exact) todo.push_back(f);
     }
   }
-  std::atomic<double> running(largest);
   detail::parallelFor(static_cast<int>(todo.size()), [&](int i) {
     const int f = todo[i];
-    const double limit = running.load(std::memory_order_relaxed);
-    if (deviation[f] <= limit || measure.below(spans[i].a, spans[i].b, f, limit)) return;
-    raiseTo(running, measure.at(spans[i].a, spans[i].b, f));
+    const double limit = reached.load(std::memory_order_relaxed);
+    if (known[f].hi < limit) return;  // surely below a deviation reached
+    bound(final_span_of[f], f, limit - 2.0 * slack);
+    raiseTo(reached, known[f].lo);
   });
-  result.max_deviation = running.load();
+  for (bool refined = true; refined;) {
+    double best = 0.0;
+    for (int f : in_between) best = std::max(best, known[f].lo);
+    refined = false;
+    for (int f : in_between)
+      if (!(known[f].hi < best) && !known[f].exact) measureExactly(final_span_of[f], f), refined = true;
+    result.max_deviation = best;
+  }
   progress.report(1.0);
   return result;
 }
