@@ -114,9 +114,8 @@ class DeviationMeasure {
     thread_local std::vector<OpenSample> open;
     open.clear();
     const double reach = worst - triangle_margin_, reach2 = reach > 0.0 ? reach * reach : -1.0;
-    auto consider = [&](Vec2 s, Vec2 own_position, int k) {
-      const double away2 = squaredNorm(s - own_position);
-      if (away2 <= reach2) return;
+    // A sample the triangle inequality does not settle (away2: its squared way from its own position).
+    auto consider = [&](Vec2 s, double away2, int k) {
       const double bound = grid.distanceBound(s);
       if (bound <= worst) return;
       open.push_back({s, bound, std::min(bound, std::sqrt(away2) + triangle_margin_), k});
@@ -125,26 +124,29 @@ class DeviationMeasure {
     const Vec2* at_b = &polygon_.points[static_cast<std::size_t>(b) * n];
     const Vec2* at_f = &polygon_.points[static_cast<std::size_t>(f) * n];
     Vec2 p = lerp(at_a[0], at_b[0], t);
+    double p_away2 = squaredNorm(p - at_f[0]);
     for (int v = 0; v < n; ++v) {
       const int w = v + 1 < n ? v + 1 : 0;
       const Vec2 q = lerp(at_a[w], at_b[w], t);
-      consider(p, at_f[v], 2 * v);
-      consider(lerp(p, q, 0.5), lerp(at_f[v], at_f[w], 0.5), 2 * v + 1);
-      p = q;
+      const double q_away2 = squaredNorm(q - at_f[w]);
+      if (p_away2 > reach2) consider(p, p_away2, 2 * v);
+      // A midpoint is no farther from its own position than the farther of its ends.
+      if (std::max(p_away2, q_away2) > reach2) {
+        const Vec2 middle = lerp(p, q, 0.5);
+        const double away2 = squaredNorm(middle - lerp(at_f[v], at_f[w], 0.5));
+        if (away2 > reach2) consider(middle, away2, 2 * v + 1);
+      }
+      p = q, p_away2 = q_away2;
     }
     // Second pass, largest possible addition first: the first exact distances raise
     // worst enough that most of the rest need neither an own distance nor a query.
     std::sort(open.begin(), open.end(), [](const OpenSample& x, const OpenSample& y) { return x.most > y.most; });
     for (const OpenSample& o : open) {
       if (o.most <= worst) break;  // and so for the rest
-      const double own_distance = own(f, o.k);
-      if (!(own_distance <= std::numeric_limits<double>::max())) continue;  // no boundary: std::max ignores the NaN
-      // The largest floor for which every distance up to it gives at most worst.
-      double query_floor = worst + own_distance;
-      while (query_floor - own_distance > worst) query_floor = std::nextafter(query_floor, 0.0);
-      if (o.bound <= query_floor) continue;
-      const double d = grid.distanceTo(o.s, query_floor);
-      if (d > query_floor) worst = std::max(worst, d - own_distance);  // d is the exact distance
+      // A query with worst as its floor, before the own distance (at least 0) is known:
+      // a distance within worst adds nothing, a larger one is exact.
+      const double d = grid.distanceTo(o.s, worst);
+      if (d > worst) worst = std::max(worst, d - own(f, o.k));
     }
     return worst;
   }
