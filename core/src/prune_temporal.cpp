@@ -14,11 +14,11 @@ namespace tutrace {
 
 namespace {
 
-// A sample that bounds did not settle: where it is, the grid's bound on its distance,
-// and the most it may add beyond its own distance.
+// A sample that bounds did not settle: where it is, and the most it may add beyond
+// its own distance.
 struct OpenSample {
   Vec2 s;
-  double bound, most;
+  double most;
   int k;
 };
 
@@ -110,15 +110,15 @@ class DeviationMeasure {
     // A sample adds nothing beyond worst when its distance is at most its own one plus
     // the way from its own position (the rounding of both distances is far below the
     // margin), or at most the grid's bound. First pass: the samples these do not settle
-    // at the starting floor, with the larger of the two as what each may add at most.
+    // at the starting floor, with the smaller of the two as what each may add at most.
     thread_local std::vector<OpenSample> open;
     open.clear();
     const double reach = worst - triangle_margin_, reach2 = reach > 0.0 ? reach * reach : -1.0;
-    // A sample the triangle inequality does not settle (away2: its squared way from its own position).
+    // A sample the triangle inequality did not settle (away2: its squared way from its own position).
     auto consider = [&](Vec2 s, double away2, int k) {
       const double bound = grid.distanceBound(s);
       if (bound <= worst) return;
-      open.push_back({s, bound, std::min(bound, std::sqrt(away2) + triangle_margin_), k});
+      open.push_back({s, std::min(bound, std::sqrt(away2) + triangle_margin_), k});
     };
     const Vec2* at_a = &polygon_.points[static_cast<std::size_t>(a) * n];
     const Vec2* at_b = &polygon_.points[static_cast<std::size_t>(b) * n];
@@ -130,7 +130,7 @@ class DeviationMeasure {
       const Vec2 q = lerp(at_a[w], at_b[w], t);
       const double q_away2 = squaredNorm(q - at_f[w]);
       if (p_away2 > reach2) consider(p, p_away2, 2 * v);
-      // A midpoint is no farther from its own position than the farther of its ends.
+      // A midpoint is no farther from its own position than the farther of its ends is.
       if (std::max(p_away2, q_away2) > reach2) {
         const Vec2 middle = lerp(p, q, 0.5);
         const double away2 = squaredNorm(middle - lerp(at_f[v], at_f[w], 0.5));
@@ -138,21 +138,24 @@ class DeviationMeasure {
       }
       p = q, p_away2 = q_away2;
     }
-    // Second pass, largest possible addition first: the first exact distances raise
-    // worst enough that most of the rest need neither an own distance nor a query.
-    std::sort(open.begin(), open.end(), [](const OpenSample& x, const OpenSample& y) { return x.most > y.most; });
-    for (const OpenSample& o : open) {
-      if (o.most <= worst) break;  // and so for the rest
-      // A query with worst as its floor, before the own distance (at least 0) is known:
-      // a distance within worst adds nothing, a larger one is exact.
+    // Second pass. A query has worst as its floor, before the own distance (at least 0)
+    // is known: a distance within worst adds nothing, a larger one is exact. The sample
+    // that may add the most goes first: its exact distance often settles the rest.
+    auto settle = [&](const OpenSample& o) {
+      if (o.most <= worst) return;
       const double d = grid.distanceTo(o.s, worst);
       if (d > worst) worst = std::max(worst, d - own(f, o.k));
-    }
+    };
+    if (open.empty()) return worst;
+    std::iter_swap(open.begin(), std::max_element(open.begin(), open.end(), [](const OpenSample& x, const OpenSample& y) {
+      return x.most < y.most;
+    }));
+    for (const OpenSample& o : open) settle(o);
     return worst;
   }
   bool hasIdeal() const { return mode_ == TemporalError::Boundary; }
   // An upper bound on at() - I, about 200 times the creep of 2N samples (each at most
-  // an ulp of worst + own, both below 1.5 scale_).
+  // an ulp of worst + own, both below 1.5 scale).
   double slack() const { return slack_; }
 
  private:
