@@ -45,14 +45,19 @@ Line fitSpan(const Polygon& boundary, int first, int last) {
   // An edge stands for a short stretch of boundary; a span over half the boundary means
   // the anchors came out of order (a vertex nearer another part of a thin feature).
   if (count < 2 || count > n / 2) return line;
+  // The span in at most two straight pieces (no modulo per point), summed in the same order.
+  const int head = std::min(count, n - first);
   Vec2 mean{0, 0};
-  for (int k = 0; k < count; ++k) mean = mean + boundary[(first + k) % n];
+  for (int k = first; k < first + head; ++k) mean = mean + boundary[k];
+  for (int k = 0; k < count - head; ++k) mean = mean + boundary[k];
   mean = (1.0 / count) * mean;
   double sxx = 0, sxy = 0, syy = 0;
-  for (int k = 0; k < count; ++k) {
-    const Vec2 d = boundary[(first + k) % n] - mean;
+  auto scatter = [&](Vec2 p) {
+    const Vec2 d = p - mean;
     sxx += d.x * d.x; sxy += d.x * d.y; syy += d.y * d.y;
-  }
+  };
+  for (int k = first; k < first + head; ++k) scatter(boundary[k]);
+  for (int k = 0; k < count - head; ++k) scatter(boundary[k]);
   // Principal direction of the 2x2 scatter matrix.
   const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
   line.point = mean;
