@@ -3,20 +3,61 @@
 #include <algorithm>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace tutrace {
 
+// The closing edge outside the loops: no modulo per vertex, same terms in the same order.
 double signedArea(const Polygon& polygon) {
-  double sum = 0.0;
   const std::size_t n = polygon.size();
-  for (std::size_t i = 0; i < n; ++i) sum += cross(polygon[i], polygon[(i + 1) % n]);
+  if (n == 0) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) sum += cross(polygon[i], polygon[i + 1]);
+  sum += cross(polygon[n - 1], polygon[0]);
   return 0.5 * sum;
 }
 
 double perimeter(const Polygon& polygon) {
-  double sum = 0.0;
   const std::size_t n = polygon.size();
-  for (std::size_t i = 0; i < n; ++i) sum += distance(polygon[i], polygon[(i + 1) % n]);
+  if (n == 0) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) sum += distance(polygon[i], polygon[i + 1]);
+  sum += distance(polygon[n - 1], polygon[0]);
   return sum;
+}
+
+// Min and max are exact, so any order gives the same box: two accumulators and, with
+// SSE2, x and y in one register, instead of four chains of dependent scalar min/max.
+Box boundingBox(const Polygon& polygon) {
+  const std::size_t n = polygon.size();
+  Box box;
+  if (n == 0) return box;
+#if defined(__SSE2__)
+  __m128d lo0 = _mm_loadu_pd(&polygon[0].x), hi0 = lo0, lo1 = lo0, hi1 = lo0;
+  std::size_t i = 1;
+  for (; i + 1 < n; i += 2) {
+    const __m128d a = _mm_loadu_pd(&polygon[i].x), b = _mm_loadu_pd(&polygon[i + 1].x);
+    lo0 = _mm_min_pd(lo0, a); hi0 = _mm_max_pd(hi0, a);
+    lo1 = _mm_min_pd(lo1, b); hi1 = _mm_max_pd(hi1, b);
+  }
+  if (i < n) {
+    const __m128d a = _mm_loadu_pd(&polygon[i].x);
+    lo0 = _mm_min_pd(lo0, a); hi0 = _mm_max_pd(hi0, a);
+  }
+  alignas(16) double lo[2], hi[2];
+  _mm_store_pd(lo, _mm_min_pd(lo0, lo1));
+  _mm_store_pd(hi, _mm_max_pd(hi0, hi1));
+  box = {lo[0], lo[1], hi[0], hi[1]};
+#else
+  box = {polygon[0].x, polygon[0].y, polygon[0].x, polygon[0].y};
+  for (std::size_t i = 1; i < n; ++i) {
+    box.min_x = std::min(box.min_x, polygon[i].x); box.max_x = std::max(box.max_x, polygon[i].x);
+    box.min_y = std::min(box.min_y, polygon[i].y); box.max_y = std::max(box.max_y, polygon[i].y);
+  }
+#endif
+  return box;
 }
 
 namespace {
@@ -29,15 +70,14 @@ template <typename Fn>
 void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   const int n = static_cast<int>(polygon.size());
   if (n < 4) return;
-  double min_x = polygon[0].x, max_x = min_x, min_y = polygon[0].y, max_y = min_y;
-  for (Vec2 p : polygon) {
-    min_x = std::min(min_x, p.x); max_x = std::max(max_x, p.x);
-    min_y = std::min(min_y, p.y); max_y = std::max(max_y, p.y);
-  }
+  const auto [min_x, min_y, max_x, max_y] = boundingBox(polygon);
   double cell = std::max(perimeter(polygon) / n * 2.0, 1e-9);
   const double span = std::max(max_x - min_x, max_y - min_y);
   cell = std::max(cell, span / 1024.0);  // bounds the grid size
-  auto cellOf = [&](double v, double lo) { return static_cast<std::int64_t>((v - lo) / cell); };
+  // One function places edges in cells and picks the cell that reports a pair, so any
+  // monotone one keeps every pair reported exactly once: a product, not a division.
+  const double per_cell = 1.0 / cell;
+  auto cellOf = [&](double v, double lo) { return static_cast<std::int64_t>((v - lo) * per_cell); };
   const std::int64_t columns = cellOf(max_x, min_x) + 1;
   const std::int64_t rows = cellOf(max_y, min_y) + 1;
   // Each cell's edges ascending, as they are listed. Small grids (the usual case: a
@@ -45,7 +85,7 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   // others by sorting (cell, edge) entries, never a hash map of vectors.
   auto forEachCell = [&](auto&& add) {
     for (int i = 0; i < n; ++i) {
-      const Vec2 a = polygon[i], b = polygon[(i + 1) % n];
+      const Vec2 a = polygon[i], b = polygon[i + 1 < n ? i + 1 : 0];
       for (std::int64_t cy = cellOf(std::min(a.y, b.y), min_y); cy <= cellOf(std::max(a.y, b.y), min_y); ++cy)
         for (std::int64_t cx = cellOf(std::min(a.x, b.x), min_x); cx <= cellOf(std::max(a.x, b.x), min_x); ++cx)
           add(cy * columns + cx, i);
@@ -58,9 +98,9 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
       for (std::size_t v = u + 1; v < count; ++v) {
         const int i = edges[u], j = edges[v];
         if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
-        Vec2 a = polygon[i], b = polygon[(i + 1) % n], c = polygon[j], d = polygon[(j + 1) % n];
-        double lo_x = std::max(std::min(a.x, b.x), std::min(c.x, d.x));
-        double lo_y = std::max(std::min(a.y, b.y), std::min(c.y, d.y));
+        const Vec2 a = polygon[i], b = polygon[i + 1 < n ? i + 1 : 0], c = polygon[j], d = polygon[j + 1 < n ? j + 1 : 0];
+        const double lo_x = std::max(std::min(a.x, b.x), std::min(c.x, d.x));
+        const double lo_y = std::max(std::min(a.y, b.y), std::min(c.y, d.y));
         if (cellOf(lo_x, min_x) != cx || cellOf(lo_y, min_y) != cy) continue;  // reported by another cell
         if (segmentsCrossProperly(a, b, c, d) && fn(i, j)) return true;
       }

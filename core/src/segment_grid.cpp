@@ -4,51 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace tutrace::detail {
-
-namespace {
-
-// Min and max of every coordinate (exact, so in any order: two accumulators, and with
-// SSE2 x and y in one register, instead of four chains of dependent min/max).
-void boundingBox(const Polygon& polygon, double& r_min_x, double& r_min_y, double& r_max_x, double& r_max_y) {
-  const std::size_t n = polygon.size();
-#if defined(__SSE2__)
-  __m128d lo0 = _mm_loadu_pd(&polygon[0].x), hi0 = lo0, lo1 = lo0, hi1 = lo0;
-  std::size_t i = 0;
-  for (; i + 1 < n; i += 2) {
-    const __m128d a = _mm_loadu_pd(&polygon[i].x), b = _mm_loadu_pd(&polygon[i + 1].x);
-    lo0 = _mm_min_pd(lo0, a); hi0 = _mm_max_pd(hi0, a);
-    lo1 = _mm_min_pd(lo1, b); hi1 = _mm_max_pd(hi1, b);
-  }
-  if (i < n) {
-    const __m128d a = _mm_loadu_pd(&polygon[i].x);
-    lo0 = _mm_min_pd(lo0, a); hi0 = _mm_max_pd(hi0, a);
-  }
-  alignas(16) double lo[2], hi[2];
-  _mm_store_pd(lo, _mm_min_pd(lo0, lo1));
-  _mm_store_pd(hi, _mm_max_pd(hi0, hi1));
-  r_min_x = lo[0]; r_min_y = lo[1]; r_max_x = hi[0]; r_max_y = hi[1];
-#else
-  double min_x = polygon[0].x, max_x = min_x, min_y = polygon[0].y, max_y = min_y;  // locals: no stores per vertex
-  for (std::size_t i = 1; i < n; ++i) {
-    min_x = std::min(min_x, polygon[i].x); max_x = std::max(max_x, polygon[i].x);
-    min_y = std::min(min_y, polygon[i].y); max_y = std::max(max_y, polygon[i].y);
-  }
-  r_min_x = min_x; r_min_y = min_y; r_max_x = max_x; r_max_y = max_y;
-#endif
-}
-
-}  // namespace
 
 SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygon) {
   const int n = static_cast<int>(polygon.size());
   if (n == 0) return;
-  double min_x, max_x, min_y, max_y;
-  boundingBox(polygon, min_x, min_y, max_x, max_y);
+  const auto [min_x, min_y, max_x, max_y] = boundingBox(polygon);
   min_x_ = min_x;
   min_y_ = min_y;
   cell_ = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;

@@ -62,6 +62,12 @@ double signedArea(const Polygon& polygon);
 
 double perimeter(const Polygon& polygon);
 
+// Axis-aligned bounding box of the vertices (all zero for an empty polygon).
+struct Box {
+  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+};
+Box boundingBox(const Polygon& polygon);
+
 // Pairs of non-adjacent edges (i, j), i < j, that cross properly. Edge i joins
 // vertex i to i+1. O(n log n + k) typical via a uniform grid; exact predicates.
 struct Crossing {
