@@ -147,11 +147,16 @@ bool onSegment(Vec2 p, Vec2 a, Vec2 b) {  // p collinear with [a, b]: inside its
 // Closed segment intersection: any contact counts (stricter than a proper crossing, so
 // the decimated polygon never even touches itself).
 bool segmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  // The contact tests are those of the symmetric form (o1 * o2 < 0 && o3 * o4 < 0, or
+  // an endpoint with orientation 0 inside the other segment's box), evaluated lazily:
+  // most pairs from a grid cell fail on o1, o2 and a box test.
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  if (o1 * o2 < 0) {  // c, d strictly on both sides of ab; o1, o2 nonzero
+    const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+    return o3 * o4 < 0 || (o3 == 0 && onSegment(a, c, d)) || (o4 == 0 && onSegment(b, c, d));
+  }
   return (o1 == 0 && onSegment(c, a, b)) || (o2 == 0 && onSegment(d, a, b)) ||
-         (o3 == 0 && onSegment(a, c, d)) || (o4 == 0 && onSegment(b, c, d));
+         (onSegment(a, c, d) && orientation(c, d, a) == 0) || (onSegment(b, c, d) && orientation(c, d, b) == 0);
 }
 
 // Squared distance from p to [a, b]; squared so the hot loop avoids hypot.
@@ -266,8 +271,11 @@ class CandidateHeap {
   int top() const { return heap_.front(); }
   // Queues v at `cost`, or moves it there if already queued.
   void set(int v, double cost) {
-    cost_[static_cast<std::size_t>(v)] = cost;
     int& slot = slot_[static_cast<std::size_t>(v)];
+    // Same key (a neighbour's collapse changed only the window): the sifts would not
+    // move it, since the costs are finite (finite points, finite quadrics).
+    if (slot != kAbsent && cost_[static_cast<std::size_t>(v)] == cost) return;
+    cost_[static_cast<std::size_t>(v)] = cost;
     if (slot == kAbsent) {
       slot = static_cast<int>(heap_.size());
       heap_.push_back(v);
