@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 
 #include "qem_decimation.h"
@@ -17,8 +18,7 @@ namespace {
 
 // Directions in y-down image coordinates: 0 = +x, 1 = +y, 2 = -x, 3 = -y. Turning
 // right (clockwise on screen) is +1, turning left is +3.
-constexpr std::array<int, 4> kDx{1, 0, -1, 0};
-constexpr std::array<int, 4> kDy{0, 1, 0, -1};
+constexpr Vec2 kStep[4] = {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}};
 
 // The 2x2 pixels around corner (x, y) as a 4-bit code: bit 0 = (x-1, y-1), bit 1 =
 // (x, y-1), bit 2 = (x-1, y), bit 3 = (x, y).
@@ -62,27 +62,37 @@ class PaddedBits {
     }
     std::fill_n(words_.get() + (height + 1) * stride_, stride_, 0);
   }
-  // The 2x2 code of corner (x, y).
-  int code(int x, int y) const {
-    const std::uint64_t* above = words_.get() + static_cast<std::size_t>(y) * stride_;
-    return pair(above, x) | pair(above + stride_, x) << 2;
+  // A corner as one number: the bit index, in the padded words read as one bit stream,
+  // of its top-left pixel (x - 1, y - 1). A step moves it by +-1 or +-rowBits().
+  std::size_t cornerBit(int x, int y) const {
+    return static_cast<std::size_t>(y) * rowBits() + static_cast<std::size_t>(x) + 63;
   }
+  std::size_t rowBits() const { return 64 * stride_; }
+  // The 2x2 code of the corner at `bit`.
+  int code(std::size_t bit) const { return pair(bit) | pair(bit + rowBits()) << 2; }
 
  private:
-  // Pixels x - 1 and x of a padded row as bits 0 and 1.
-  static int pair(const std::uint64_t* row, int x) {
-    const unsigned bit = static_cast<unsigned>(x) + 63;  // position of pixel x - 1
-    const std::uint64_t* word = row + (bit >> 6);
-    const unsigned shift = bit & 63;
-    if (shift < 63) return static_cast<int>((*word >> shift) & 3);
-    return static_cast<int>((*word >> 63) | (word[1] & 1) << 1);  // the pair straddles two words
+  // Bits `bit` and `bit + 1` of the stream (pixels x - 1 and x of a padded row) as bits
+  // 0 and 1. Little-endian: the 8 bytes from byte bit / 8 hold both, whatever the word
+  // boundaries (the right padding word keeps the read inside the array).
+  int pair(std::size_t bit) const {
+    if constexpr (std::endian::native == std::endian::little) {
+      std::uint64_t bytes;
+      std::memcpy(&bytes, reinterpret_cast<const unsigned char*>(words_.get()) + (bit >> 3), sizeof bytes);
+      return static_cast<int>((bytes >> (bit & 7)) & 3);
+    } else {
+      const std::uint64_t* word = words_.get() + (bit >> 6);
+      const unsigned shift = bit & 63;
+      if (shift < 63) return static_cast<int>((*word >> shift) & 3);
+      return static_cast<int>((*word >> 63) | (word[1] & 1) << 1);  // the pair straddles two words
+    }
   }
   std::size_t stride_;
   std::unique_ptr<std::uint64_t[]> words_;
 };
 
 // Walks the outer boundary of the mask's foreground on pixel corners, calling
-// emit(x, y, dir) for every crack (from corner (x, y), going dir) in order.
+// emit(corner, dir) for every crack (from corner (x, y), going dir) in order.
 template <class Emit>
 void walkBoundary(const BitMask& mask, Emit emit) {
   // First foreground pixel in raster order: top-most row, then left-most. Its top-left
@@ -101,16 +111,22 @@ void walkBoundary(const BitMask& mask, Emit emit) {
   if (start_y < 0 || !mask.get(start_x, start_y)) return;
 
   const PaddedBits bits(mask);
-  int x = start_x, y = start_y, dir = 0;
+  // The corner twice: as exact doubles for emit, and as its bit in `bits`.
+  const std::size_t row_bits = bits.rowBits();
+  const std::size_t step_bits[4] = {1, row_bits, ~std::size_t{0}, ~row_bits + 1};  // +-1, +-row (mod 2^64)
+  Vec2 corner{static_cast<double>(start_x), static_cast<double>(start_y)};
+  const std::size_t start = bits.cornerBit(start_x, start_y);
+  std::size_t at = start;
+  int dir = 0;
   const long long max_steps = 4LL * (mask.width() + 1LL) * (mask.height() + 1LL) + 4;
   for (long long step = 0; step < max_steps; ++step) {
-    emit(x, y, dir);
-    x += kDx[dir];
-    y += kDy[dir];
-    dir = kTurn[dir][bits.code(x, y)];
+    emit(corner, dir);
+    corner = corner + kStep[dir];
+    at += step_bits[dir];
+    dir = kTurn[dir][bits.code(at)];
     // A saddle corner is visited twice with different directions, so the stop test is
     // on the (corner, direction) pair, not on the point alone.
-    if (x == start_x && y == start_y && dir == 0) break;
+    if (at == start && dir == 0) break;
   }
 }
 
@@ -118,7 +134,7 @@ void walkBoundary(const BitMask& mask, Emit emit) {
 
 Polygon traceBoundaryCorners(const BitMask& mask) {
   Polygon corners;
-  walkBoundary(mask, [&](int x, int y, int) { corners.push_back({static_cast<double>(x), static_cast<double>(y)}); });
+  walkBoundary(mask, [&](Vec2 corner, int) { corners.push_back(corner); });
   return corners;
 }
 
@@ -134,11 +150,22 @@ Polygon traceBoundaryMidpoints(const BitMask& mask) {
   // Half a crack per direction: x + 0.5 dx is exact, the same value crackMidpoints
   // computes from the two corners.
   static constexpr Vec2 kHalfStep[4] = {{0.5, 0.0}, {0.0, 0.5}, {-0.5, 0.0}, {0.0, -0.5}};
-  Polygon midpoints;
-  walkBoundary(mask, [&](int x, int y, int dir) {
-    midpoints.push_back(Vec2{static_cast<double>(x), static_cast<double>(y)} + kHalfStep[dir]);
+  // The length is unknown until the walk ends: collect into a per-thread buffer that
+  // keeps its size from frame to frame (written through a pointer, grown by doubling),
+  // then copy once at the exact size.
+  thread_local Polygon buffer(1024);
+  Vec2* out = buffer.data();
+  Vec2* end = out + buffer.size();
+  walkBoundary(mask, [&](Vec2 corner, int dir) {
+    if (out == end) {
+      const std::size_t count = buffer.size();
+      buffer.resize(2 * count);
+      out = buffer.data() + count;
+      end = buffer.data() + buffer.size();
+    }
+    *out++ = corner + kHalfStep[dir];
   });
-  return midpoints;
+  return Polygon(buffer.data(), out);
 }
 
 DenseContour extractDenseContour(const BitMask& cleaned, const ContourParams& params) {
