@@ -69,26 +69,48 @@ struct LineTerms {
 
 // Edges between crack midpoints are one of 8 vectors with components in {0, +-0.5, +-1}:
 // their terms come from a table (no sqrt or division per boundary edge), built by the
-// same expressions, so the quadrics are the same to the bit. Other vectors: computed.
+// same expressions, so the quadrics are the same to the bit. Other vectors: computed
+// (see LineLookup).
 class LineTable {
  public:
   LineTable() {
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j) terms_[static_cast<std::size_t>(5 * i + j)] = LineTerms({0.5 * (i - 2), 0.5 * (j - 2)});
   }
-  // The terms of d: from the table, or else computed into `other`.
-  const LineTerms& of(Vec2 d, LineTerms& other) const {
+  // The table's entry for d, or nullptr.
+  const LineTerms* find(Vec2 d) const {
     const double u = 2.0 * d.x + 2.0, v = 2.0 * d.y + 2.0;  // exact for half-integers
     if (u >= 0.0 && u <= 4.0 && v >= 0.0 && v <= 4.0) {
       const int i = static_cast<int>(u), j = static_cast<int>(v);
-      if (i == u && j == v) return terms_[static_cast<std::size_t>(5 * i + j)];
+      if (i == u && j == v) return &terms_[static_cast<std::size_t>(5 * i + j)];
     }
-    other = LineTerms(d);
-    return other;
+    return nullptr;
   }
 
  private:
   std::array<LineTerms, 25> terms_;
+};
+
+// The terms of the edges along a polygon: consecutive edges mostly repeat their vector (straight
+// runs), so the last table entry is tried first. Equal vectors (== also equates -0 and
+// +0, as the table's index does) have the same entry; computed terms are not reused.
+class LineLookup {
+ public:
+  explicit LineLookup(const LineTable& table) : table_(table) {}
+  const LineTerms& of(Vec2 d) {
+    if (last_ != nullptr && d.x == last_d_.x && d.y == last_d_.y) return *last_;
+    last_ = table_.find(d);
+    last_d_ = d;
+    if (last_ != nullptr) return *last_;
+    other_ = LineTerms(d);
+    return other_;
+  }
+
+ private:
+  const LineTable& table_;
+  const LineTerms* last_ = nullptr;
+  Vec2 last_d_;
+  LineTerms other_;
 };
 
 // Sum of squared distances to weighted lines: q(p) = p^T A p + 2 b^T p + c.
@@ -464,14 +486,14 @@ class Decimator {
     // adjacent edges stand for: the quadric the full run from the boundary polygon
     // would have summed after collapsing the skipped points into their neighbours.
     static const LineTable table;
-    LineTerms other;
+    LineLookup lookup(table);
     for (int i = 0; i < vertices_; ++i) {
       const int end = i + 1 < vertices_ ? key_[i + 1] : n_;
       Quadric lines;
       Vec2 o0 = at(key_[i]);
       for (int j = key_[i]; j < end; ++j) {
         const Vec2 o1 = at(j + 1);
-        lines.addLine(o0, table.of(o1 - o0, other));
+        lines.addLine(o0, lookup.of(o1 - o0));
         o0 = o1;
       }
       quadric_[i] += lines;
