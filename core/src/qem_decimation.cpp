@@ -827,8 +827,7 @@ std::vector<int> straightRunVertices(const Polygon& boundary, double tolerance, 
         // An end must be the farthest point so far: then every skipped point projects
         // inside the chord (the cone is narrower than 90 degrees each side) and its
         // distance to the chord's line is its distance to the chord.
-        const bool inside = !bounded || (cross(cw_bound, d) >= 0.0 && cross(d, ccw_bound) >= 0.0);
-        if (inside && r2 >= reach2) end = j;
+        if (r2 >= reach2 && (!bounded || (cross(cw_bound, d) >= 0.0 && cross(d, ccw_bound) >= 0.0))) end = j;
       }
       reach2 = std::max(reach2, r2);
       if (j == n) break;
@@ -836,9 +835,17 @@ std::vector<int> straightRunVertices(const Polygon& boundary, double tolerance, 
         const double sin_a = tolerance / std::sqrt(r2), cos_a = std::sqrt(1.0 - sin_a * sin_a);
         const Vec2 cw{d.x * cos_a + d.y * sin_a, d.y * cos_a - d.x * sin_a};
         const Vec2 ccw{d.x * cos_a - d.y * sin_a, d.y * cos_a + d.x * sin_a};
-        if (!bounded || cross(cw_bound, cw) > 0.0) cw_bound = cw;
-        if (!bounded || cross(ccw, ccw_bound) > 0.0) ccw_bound = ccw;
-        bounded = true;
+        if (!bounded) {
+          cw_bound = cw;
+          ccw_bound = ccw;
+          bounded = true;
+        } else {
+          // An unchanged cone was not empty before either (the test below passed).
+          const bool narrower_cw = cross(cw_bound, cw) > 0.0, narrower_ccw = cross(ccw, ccw_bound) > 0.0;
+          if (!narrower_cw && !narrower_ccw) continue;
+          if (narrower_cw) cw_bound = cw;
+          if (narrower_ccw) ccw_bound = ccw;
+        }
         if (cross(cw_bound, ccw_bound) < 0.0) break;  // empty cone: no chord gets past j
       }
     }
