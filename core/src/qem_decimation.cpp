@@ -350,6 +350,16 @@ class EdgeGrid {
       return false;
     });
   }
+  // Calls f(key, other key) for every pair of edges listed in the same cell (a pair may
+  // be seen more than once); stops and returns true as soon as f does.
+  template <class F>
+  bool anyPair(F f) const {
+    for (int head : head_)
+      for (int x = head; x != kNone; x = nodes_[static_cast<std::size_t>(x)].next)
+        for (int y = nodes_[static_cast<std::size_t>(x)].next; y != kNone; y = nodes_[static_cast<std::size_t>(y)].next)
+          if (f(nodes_[static_cast<std::size_t>(x)].key, nodes_[static_cast<std::size_t>(y)].key)) return true;
+    return false;
+  }
   // Calls f(key) for every edge in the cells under the box of [a, b] (an edge may be
   // seen more than once); stops and returns true as soon as f does.
   template <class F>
@@ -506,18 +516,26 @@ class Decimator {
   // a thin part of the boundary): checks every pair of edges that share a grid cell,
   // once (segmentsTouch is symmetric, and edges that touch share a cell).
   bool startTouchesItself() {
-    for (int i = 0; i < vertices_; ++i) {
-      const int i1 = next_[i];
-      const Vec2 s0 = pos_[i], s1 = pos_[i1];
-      if (foldsBack(s1, s0, pos_[next_[i1]])) return true;
-      if (grid_.any(s0, s1, [&](int e) {
-            const int e1 = next_[e];
-            if (e <= i || e1 == i || e == i1) return false;  // seen from e already, itself, its neighbours
-            return segmentsTouch(s0, s1, pos_[e], pos_[e1]);
-          }))
-        return true;
-    }
-    return false;
+    for (int i = 0; i < vertices_; ++i)
+      if (foldsBack(pos_[next_[i]], pos_[i], pos_[next_[next_[i]]])) return true;
+    // Crack midpoints are multiples of 0.5: below 2^24 every orientation of them is
+    // exact, and so is segmentsTouch, which then never reports edges with disjoint
+    // boxes (the test skipped for them).
+    bool exact = true;
+    for (int i = 0; i < vertices_ && exact; ++i)
+      for (double c : {pos_[i].x, pos_[i].y}) exact = exact && std::abs(c) <= 0x1p24 && 2.0 * c == std::trunc(2.0 * c);
+    // Pairs of edges that share a cell, each cell once (half the list walks of a query
+    // per edge), as segmentsTouch(lower edge, higher edge).
+    return grid_.anyPair([&](int i, int e) {
+      if (e < i) std::swap(i, e);
+      const int i1 = next_[i], e1 = next_[e];
+      if (e1 == i || e == i1) return false;  // neighbours
+      const Vec2 a = pos_[i], b = pos_[i1], c = pos_[e], d = pos_[e1];
+      if (exact && (std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
+                    std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y)))
+        return false;
+      return segmentsTouch(a, b, c, d);
+    });
   }
 
   Polygon run() {
