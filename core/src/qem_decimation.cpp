@@ -408,22 +408,22 @@ struct CollapseOptions {  // the two candidate points of an edge collapse, cheap
 // entry moves in place when its vertex's window changes (no stale entries to skip).
 class CandidateHeap {
  public:
-  explicit CandidateHeap(int vertices)
-      : slot_(static_cast<std::size_t>(vertices), kAbsent), cost_(static_cast<std::size_t>(vertices)) {
+  explicit CandidateHeap(int vertices) : slot_(static_cast<std::size_t>(vertices), kAbsent) {
     heap_.reserve(static_cast<std::size_t>(vertices));
   }
   bool empty() const { return heap_.empty(); }
-  int top() const { return heap_.front(); }
+  int top() const { return heap_.front().v; }
   // Queues v at `cost`, or moves it there if already queued.
   void set(int v, double cost) {
     int& slot = slot_[static_cast<std::size_t>(v)];
-    // Same key (a neighbour's collapse changed only the window): the sifts would not
-    // move it, since the costs are finite (finite points, finite quadrics).
-    if (slot != kAbsent && cost_[static_cast<std::size_t>(v)] == cost) return;
-    cost_[static_cast<std::size_t>(v)] = cost;
     if (slot == kAbsent) {
       slot = static_cast<int>(heap_.size());
-      heap_.push_back(v);
+      heap_.push_back({cost, v});
+    } else {
+      // Same key (a neighbour's collapse changed only the window): the sifts would not
+      // move it, since the costs are finite (finite points, finite quadrics).
+      if (heap_[static_cast<std::size_t>(slot)].cost == cost) return;
+      heap_[static_cast<std::size_t>(slot)].cost = cost;
     }
     siftDown(siftUp(slot));
   }
@@ -431,49 +431,50 @@ class CandidateHeap {
     const int slot = slot_[static_cast<std::size_t>(v)];
     if (slot == kAbsent) return;
     slot_[static_cast<std::size_t>(v)] = kAbsent;
-    const int last = heap_.back();
+    const Entry last = heap_.back();
     heap_.pop_back();
-    if (last == v) return;
+    if (last.v == v) return;
     place(last, slot);
     siftDown(siftUp(slot));
   }
 
  private:
   static constexpr int kAbsent = -1;
-  bool before(int a, int b) const {
-    const double ca = cost_[static_cast<std::size_t>(a)], cb = cost_[static_cast<std::size_t>(b)];
-    return ca != cb ? ca < cb : a < b;
-  }
-  void place(int v, int slot) {
-    heap_[static_cast<std::size_t>(slot)] = v;
-    slot_[static_cast<std::size_t>(v)] = slot;
+  struct Entry {  // the key inline, so comparisons need no lookup
+    double cost;
+    int v;
+  };
+  static bool before(const Entry& a, const Entry& b) { return a.cost != b.cost ? a.cost < b.cost : a.v < b.v; }
+  void place(const Entry& e, int slot) {
+    heap_[static_cast<std::size_t>(slot)] = e;
+    slot_[static_cast<std::size_t>(e.v)] = slot;
   }
   int siftUp(int slot) {
-    const int v = heap_[static_cast<std::size_t>(slot)];
+    const Entry e = heap_[static_cast<std::size_t>(slot)];
     while (slot > 0) {
       const int parent = (slot - 1) / 2;
-      if (!before(v, heap_[static_cast<std::size_t>(parent)])) break;
+      if (!before(e, heap_[static_cast<std::size_t>(parent)])) break;
       place(heap_[static_cast<std::size_t>(parent)], slot);
       slot = parent;
     }
-    place(v, slot);
+    place(e, slot);
     return slot;
   }
   void siftDown(int slot) {
-    const int v = heap_[static_cast<std::size_t>(slot)], size = static_cast<int>(heap_.size());
+    const Entry e = heap_[static_cast<std::size_t>(slot)];
+    const int size = static_cast<int>(heap_.size());
     for (;;) {
       int child = 2 * slot + 1;
       if (child >= size) break;
       if (child + 1 < size && before(heap_[static_cast<std::size_t>(child) + 1], heap_[static_cast<std::size_t>(child)])) ++child;
-      if (!before(heap_[static_cast<std::size_t>(child)], v)) break;
+      if (!before(heap_[static_cast<std::size_t>(child)], e)) break;
       place(heap_[static_cast<std::size_t>(child)], slot);
       slot = child;
     }
-    place(v, slot);
+    place(e, slot);
   }
-  std::vector<int> heap_;   // vertices, heap-ordered by before()
-  std::vector<int> slot_;   // per vertex: its index in heap_, or kAbsent
-  std::vector<double> cost_;  // per vertex: the cost of its queued collapse
+  std::vector<Entry> heap_;  // heap-ordered by before()
+  std::vector<int> slot_;    // per vertex: its index in heap_, or kAbsent
 };
 
 class Decimator {
