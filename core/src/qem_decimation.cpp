@@ -39,6 +39,18 @@ namespace tutrace {
 
 namespace {
 
+// std::sqrt without the errno branch GCC adds to each call unless -fno-math-errno (a
+// compare and a jump in the hot loops): sqrtsd itself, the same correctly rounded
+// result. Only a negative argument differs, in the sign of its NaN, which is never read.
+inline double sqrtNoErrno(double x) {
+#if defined(__SSE2__)
+  const __m128d v = _mm_set_sd(x);
+  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+#else
+  return std::sqrt(x);
+#endif
+}
+
 // Pre-pass tolerance (px), capped at err_max / 4 so the decimator's choices stay its
 // own. Crack midpoints of a digital line sit up to about 0.5 px off it, so the
 // tolerance has to come close: on the real masks 0.4 px doubles the decimation's cost
@@ -143,13 +155,13 @@ struct Quadric {
   // has a closed form in 2-D).
   Vec2 pseudoInverseTimes(Vec2 r) const {
     const double mean = 0.5 * (a11 + a22), half_diff = 0.5 * (a11 - a22);
-    const double radius = std::sqrt(half_diff * half_diff + a12 * a12);
+    const double radius = sqrtNoErrno(half_diff * half_diff + a12 * a12);
     const double l1 = mean + radius, l2 = mean - radius;  // l1 >= l2
     const double largest = std::max(std::abs(l1), std::abs(l2));
     if (!(largest > 0.0)) return {0.0, 0.0};
     // Unit eigenvector of l1, from whichever of two parallel forms is better conditioned.
     Vec2 u = half_diff >= 0.0 ? Vec2{half_diff + radius, a12} : Vec2{a12, radius - half_diff};
-    const double u_len = norm(u);
+    const double u_len = sqrtNoErrno(u.x * u.x + u.y * u.y);  // norm(u)
     u = u_len > 0.0 ? (1.0 / u_len) * u : Vec2{1.0, 0.0};  // radius 0: A = l1 I
     const Vec2 u2{-u.y, u.x};
     const double threshold = 1e-6 * largest;
@@ -632,7 +644,7 @@ class Decimator {
       Vec2 p2 = mid + q.pseudoInverseTimes({-g.x, -g.y});
       // Clamp to the collapsed edge: the projection onto [v, w], and at most err_max off
       // it (the optimum may sit off the line, e.g. at the true corner of a rectangle).
-      const double len = std::sqrt(len2);
+      const double len = sqrtNoErrno(len2);
       const Vec2 normal{-e.y / len, e.x / len};
       double t = std::clamp(dot(p2 - pv, e) / len2, 0.0, 1.0);
       double off = std::isfinite(p2.x) && std::isfinite(p2.y) ? dot(p2 - pv, normal) : 0.0;
@@ -851,7 +863,7 @@ std::vector<int> straightRunVertices(const Polygon& boundary, double tolerance, 
       reach2 = std::max(reach2, r2);
       if (j == n) break;
       if (r2 > tolerance2) {  // nearer points allow every direction
-        const double sin_a = tolerance / std::sqrt(r2), cos_a = std::sqrt(1.0 - sin_a * sin_a);
+        const double sin_a = tolerance / sqrtNoErrno(r2), cos_a = sqrtNoErrno(1.0 - sin_a * sin_a);
         const Vec2 cw{d.x * cos_a + d.y * sin_a, d.y * cos_a - d.x * sin_a};
         const Vec2 ccw{d.x * cos_a - d.y * sin_a, d.y * cos_a + d.x * sin_a};
         if (!bounded) {
