@@ -741,16 +741,25 @@ class Decimator {
     }
     const int first = std::max(lo, ka + 1), last = std::min(hi, kb - 1);
     if (first > last) return false;  // no split keeps both edges within err_max
-    double best_err = std::numeric_limits<double>::infinity(), best_gap = 0.0;
-    int best = -1;
-    for (int s = first; s <= last; ++s) {  // edge (a, p) takes [ka, s), edge (p, b) takes [s, kb)
-      const double err = std::max(prefix_[static_cast<std::size_t>(s - 1 - ka)], suffix_[static_cast<std::size_t>(s - ka)]);
+    // Edge (a, p) takes [ka, s), edge (p, b) takes [s, kb): the split s with the least
+    // error, ties (within 1e-12, common on straight runs) to the one nearest the new
+    // vertex. The first candidate is taken as is; a gap is computed only for a tie.
+    const auto error = [&](int s) {
+      return std::max(prefix_[static_cast<std::size_t>(s - 1 - ka)], suffix_[static_cast<std::size_t>(s - ka)]);
+    };
+    int best = first;
+    double best_err = error(first), best_gap = squaredNorm(at(first) - p);
+    double below = best_err - 1e-12, tie = best_err + 1e-12;  // the thresholds of best_err
+    for (int s = first + 1; s <= last; ++s) {
+      const double err = error(s);
+      if (!(err < below) && !(err <= tie)) continue;
       const double gap = squaredNorm(at(s) - p);
-      // Ties (common on straight runs): the split nearest the new vertex.
-      if (best < 0 || err < best_err - 1e-12 || (err <= best_err + 1e-12 && gap < best_gap)) {
+      if (err < below || gap < best_gap) {
         best_err = err;
         best_gap = gap;
         best = s;
+        below = best_err - 1e-12;
+        tie = best_err + 1e-12;
       }
     }
     // The new vertex near the traced boundary: usually next to the split point, so
