@@ -324,43 +324,49 @@ bool foldsBack(Vec2 s, Vec2 u, Vec2 w) {
 // Uniform grid over the current edges (keyed by their first vertex), each edge listed in
 // every cell its bounding box overlaps. Edges never exceed d_max, so with cells of about
 // d_max an edge touches at most 2 x 2 cells and every lookup stays local. A cell is a
-// singly linked list of nodes from one pool (no allocation per cell); the queries only
-// ask whether any listed edge passes a test, so the order within a cell is free.
+// doubly linked list of nodes from one pool (no allocation per cell), and the nodes of
+// one edge are chained too, so removing an edge unlinks them without finding its cells
+// or searching them. The queries only ask whether any listed edge passes a test, so the
+// order within a cell is free.
 class EdgeGrid {
  public:
-  EdgeGrid(Vec2 lo, Vec2 hi, double cell, std::size_t edges) : lo_(lo), cell_(cell) {
+  EdgeGrid(Vec2 lo, Vec2 hi, double cell, std::size_t keys)
+      : lo_(lo), cell_(cell), first_(keys, kNone) {
     columns_ = std::max(1, static_cast<int>((hi.x - lo.x) / cell) + 1);
     rows_ = std::max(1, static_cast<int>((hi.y - lo.y) / cell) + 1);
     head_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), kNone);
-    nodes_.reserve(2 * edges);
+    nodes_.reserve(2 * keys);
   }
   void insert(int key, Vec2 a, Vec2 b) {
-    forCells(a, b, [&](int& head) {
+    int& first = first_[static_cast<std::size_t>(key)];
+    forCells(a, b, [&](int cell) {
+      int& head = head_[static_cast<std::size_t>(cell)];
       int node = free_;
       if (node != kNone) {
         free_ = nodes_[static_cast<std::size_t>(node)].next;
-        nodes_[static_cast<std::size_t>(node)] = {key, head};
+        nodes_[static_cast<std::size_t>(node)] = {key, head, -1 - cell, first};
       } else {
         node = static_cast<int>(nodes_.size());
-        nodes_.push_back({key, head});
+        nodes_.push_back({key, head, -1 - cell, first});
       }
+      if (head != kNone) nodes_[static_cast<std::size_t>(head)].prev = node;
       head = node;
+      first = node;
       return false;
     });
   }
-  void remove(int key, Vec2 a, Vec2 b) {
-    forCells(a, b, [&](int& head) {
-      for (int* link = &head; *link != kNone; link = &nodes_[static_cast<std::size_t>(*link)].next) {
-        Node& node = nodes_[static_cast<std::size_t>(*link)];
-        if (node.key != key) continue;
-        const int freed = *link;
-        *link = node.next;
-        node.next = free_;
-        free_ = freed;
-        break;
-      }
-      return false;
-    });
+  void remove(int key) {
+    int& first = first_[static_cast<std::size_t>(key)];
+    for (int node = first; node != kNone;) {
+      Node& n = nodes_[static_cast<std::size_t>(node)];
+      (n.prev < 0 ? head_[static_cast<std::size_t>(-1 - n.prev)] : nodes_[static_cast<std::size_t>(n.prev)].next) = n.next;
+      if (n.next != kNone) nodes_[static_cast<std::size_t>(n.next)].prev = n.prev;
+      const int next_of_key = n.same_key;
+      n.next = free_;
+      free_ = node;
+      node = next_of_key;
+    }
+    first = kNone;
   }
   // Calls f(key, other key) for every pair of edges listed in the same cell (a pair may
   // be seen more than once); stops and returns true as soon as f does.
@@ -376,8 +382,8 @@ class EdgeGrid {
   // seen more than once); stops and returns true as soon as f does.
   template <class F>
   bool any(Vec2 a, Vec2 b, F f) {
-    return forCells(a, b, [&](int& head) {
-      for (int node = head; node != kNone; node = nodes_[static_cast<std::size_t>(node)].next)
+    return forCells(a, b, [&](int cell) {
+      for (int node = head_[static_cast<std::size_t>(cell)]; node != kNone; node = nodes_[static_cast<std::size_t>(node)].next)
         if (f(nodes_[static_cast<std::size_t>(node)].key)) return true;
       return false;
     });
@@ -387,7 +393,9 @@ class EdgeGrid {
   static constexpr int kNone = -1;
   struct Node {
     int key;
-    int next;  // next node of the same cell (or of the free list)
+    int next;      // next node of the same cell (or of the free list)
+    int prev;      // previous node of the same cell, or -1 - cell for the first
+    int same_key;  // next node of the same edge
   };
   // Truncation instead of floor: they differ only below 0, which clamps to 0 either way.
   int column(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, columns_ - 1); }
@@ -398,16 +406,16 @@ class EdgeGrid {
     int r0 = row(std::min(a.y, b.y)), r1 = row(std::max(a.y, b.y));
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
-        if (f(head_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)]))
-          return true;
+        if (f(r * columns_ + c)) return true;
     return false;
   }
   Vec2 lo_;
   double cell_;
   int columns_ = 1, rows_ = 1;
-  std::vector<int> head_;  // per cell: its first node
+  std::vector<int> head_;   // per cell: its first node
   std::vector<Node> nodes_;
-  int free_ = kNone;  // removed nodes, for reuse
+  int free_ = kNone;        // removed nodes, for reuse
+  std::vector<int> first_;  // per key: the first of its nodes
 };
 
 struct CollapseOptions {  // the two candidate points of an edge collapse, cheaper first
@@ -794,9 +802,9 @@ class Decimator {
 
   void collapse(int v, Vec2 p, int split) {
     const int w = next_[v], a = prev_[v], b = next_[w];
-    grid_.remove(a, pos_[a], pos_[v]);
-    grid_.remove(v, pos_[v], pos_[w]);
-    grid_.remove(w, pos_[w], pos_[b]);
+    grid_.remove(a);
+    grid_.remove(v);
+    grid_.remove(w);
     area_ += 0.5 * (cross(pos_[a], p) + cross(p, pos_[b]) - cross(pos_[a], pos_[v]) - cross(pos_[v], pos_[w]) -
                     cross(pos_[w], pos_[b]));
     pos_[v] = p;
