@@ -714,8 +714,12 @@ class Decimator {
     // Both scans stop at the first point too far from their edge: that point bounds the
     // split, and most candidates that fail, fail within a few points.
     // prefix_[j - ka]: max distance to (a, p) over [ka, j], for j in [ka, hi).
-    prefix_.resize(static_cast<std::size_t>(kb - ka) + 1);
-    suffix_.resize(static_cast<std::size_t>(kb - ka) + 1);
+    // suffix_[j - ka]: max distance to (p, b) over [j, kb), for j in [lo, kb). Only
+    // entries written by this call are read, so the buffers only grow (no refill).
+    if (prefix_.size() <= static_cast<std::size_t>(kb - ka)) {
+      prefix_.resize(static_cast<std::size_t>(kb - ka) + 1);
+      suffix_.resize(static_cast<std::size_t>(kb - ka) + 1);
+    }
     int hi = ka;  // [ka, hi) within err_max of (a, p); point kb - 1 always goes to (p, b)
     int lo = kb;  // [lo, kb) within err_max of (p, b); point ka always goes to (a, p)
     const SegmentScan to_a{pa, p - pa, squaredNorm(p - pa), err2}, to_b{p, pb - p, squaredNorm(pb - p), err2};
