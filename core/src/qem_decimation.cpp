@@ -110,18 +110,22 @@ class LineLookup {
  public:
   explicit LineLookup(const LineTable& table) : table_(table) {}
   const LineTerms& of(Vec2 d) {
-    if (last_ != nullptr && d.x == last_d_.x && d.y == last_d_.y) return *last_;
+    if (d.x == last_d_.x && d.y == last_d_.y) return *last_;
     last_ = table_.find(d);
-    last_d_ = d;
-    if (last_ != nullptr) return *last_;
+    if (last_ != nullptr) {
+      last_d_ = d;
+      return *last_;
+    }
+    last_d_ = kNoEntry;
     other_ = LineTerms(d);
     return other_;
   }
 
  private:
+  static constexpr Vec2 kNoEntry{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   const LineTable& table_;
   const LineTerms* last_ = nullptr;
-  Vec2 last_d_;
+  Vec2 last_d_ = kNoEntry;  // the vector of last_ (NaN: equal to none)
   LineTerms other_;
 };
 
@@ -518,15 +522,15 @@ class Decimator {
     // would have summed after collapsing the skipped points into their neighbours.
     static const LineTable table;
     LineLookup lookup(table);
+    const Vec2* o = orig_.data();
     for (int i = 0; i < vertices_; ++i) {
       const int end = i + 1 < vertices_ ? key_[i + 1] : n_;
       Quadric lines;
-      Vec2 o0 = at(key_[i]);
-      for (int j = key_[i]; j < end; ++j) {
-        const Vec2 o1 = at(j + 1);
-        lines.addLine(o0, lookup.of(o1 - o0));
-        o0 = o1;
-      }
+      // Boundary edges j -> j + 1 for j in [key_[i], end); only the last vertex's last
+      // edge wraps (n - 1 -> 0).
+      const int unwrapped = std::min(end, n_ - 1);
+      for (int j = key_[i]; j < unwrapped; ++j) lines.addLine(o[j], lookup.of(o[j + 1] - o[j]));
+      if (end == n_) lines.addLine(o[n_ - 1], lookup.of(o[0] - o[n_ - 1]));
       quadric_[i] += lines;
       quadric_[next_[i]] += lines;
       grid_.insert(i, pos_[i], pos_[next_[i]]);
