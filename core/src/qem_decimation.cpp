@@ -321,8 +321,11 @@ struct SegmentScan {
 // Edges (s, u) and (s, w) sharing s fold onto each other (a zero-width spike).
 bool foldsBack(Vec2 s, Vec2 u, Vec2 w) {
   Vec2 du = u - s, dw = w - s;
-  const double scale2 = squaredNorm(du) * squaredNorm(dw), c = cross(du, dw);
-  return scale2 <= 0.0 || (c * c <= 1e-24 * scale2 && dot(du, dw) > 0.0);  // angle below ~1e-12 rad
+  const double scale2 = squaredNorm(du) * squaredNorm(dw);
+  if (scale2 <= 0.0) return true;
+  if (!(dot(du, dw) > 0.0)) return false;  // tested first: the cheaper, usually failing half
+  const double c = cross(du, dw);
+  return c * c <= 1e-24 * scale2;  // angle below ~1e-12 rad
 }
 
 // Uniform grid over the current edges (keyed by their first vertex), each edge listed in
@@ -736,6 +739,9 @@ class Decimator {
       hi += to_a.leading(points + ka, wrap_a - ka, run, prefix_.data());
       if (hi == wrap_a && kb - 1 > wrap_a) hi += to_a.leading(points, kb - 1 - n_, run, prefix_.data() + (n_ - ka));
       if (hi == ka) return false;  // point ka always goes to (a, p)
+      // Splits end at min(hi, kb - 1): if that point is already too far from (p, b),
+      // the scan below would stop above it and no split would remain.
+      if (to_b.distance2(at(std::min(hi, kb - 1))) > err2) return false;
       run = 0.0;
       const int wrap_b = std::min(kb, n_);
       if (kb > wrap_b) lo -= to_b.trailing(points, kb - n_, run, suffix_.data() + (n_ - ka));
