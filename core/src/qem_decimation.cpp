@@ -103,9 +103,10 @@ class LineTable {
   std::array<LineTerms, 25> terms_;
 };
 
-// The terms of the edges along a polygon: consecutive edges mostly repeat their vector (straight
-// runs), so the last table entry is tried first. Equal vectors (== also equates -0 and
-// +0, as the table's index does) have the same entry; computed terms are not reused.
+// The terms of the edges along a polygon: consecutive edges mostly repeat their vector
+// (straight runs), so the last table entry is tried first. Equal vectors (== also
+// equates -0 and +0, as the table's index does) have the same entry; computed terms
+// are not reused.
 class LineLookup {
  public:
   explicit LineLookup(const LineTable& table) : table_(table) {}
@@ -214,7 +215,8 @@ double squaredSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
 // running maximum written out. Two points at a time with SSE2: the same operations per
 // lane as squaredSegmentDistance (max/min clamp t like std::clamp, except t = -0 becomes
 // +0, which squares to the same distance), so the same bits. The maxima are of
-// non-negative numbers and so do not depend on the order.
+// non-negative numbers and so do not depend on the order; maxpd(d, run) keeps run for
+// a NaN d, as std::max(run, d) does.
 struct SegmentScan {
   Vec2 a, ab;
   double len2, err2;
@@ -236,8 +238,8 @@ struct SegmentScan {
       const __m128d d2 = s.distance2(pts + i);  // lanes: points i, i + 1
       const int over = _mm_movemask_pd(_mm_cmpgt_pd(d2, s.err2));
       // lanes max(run, d_i), max(run, d_i, d_i+1)
-      const __m128d first = _mm_max_pd(m, _mm_unpacklo_pd(d2, d2));
-      const __m128d maxima = _mm_max_pd(first, _mm_unpackhi_pd(_mm_setzero_pd(), d2));
+      const __m128d first = _mm_max_pd(_mm_unpacklo_pd(d2, d2), m);
+      const __m128d maxima = _mm_max_pd(_mm_unpackhi_pd(_mm_setzero_pd(), d2), first);
       if (over != 0) {
         if ((over & 1) == 0) {  // point i within, point i + 1 not
           _mm_store_sd(out + i, maxima);
@@ -272,8 +274,8 @@ struct SegmentScan {
       const __m128d d2 = s.distance2(pts + i - 2);  // lanes: points i - 2, i - 1
       const int over = _mm_movemask_pd(_mm_cmpgt_pd(d2, s.err2));
       // lanes max(run, d_i-1, d_i-2), max(run, d_i-1)
-      const __m128d last = _mm_max_pd(m, _mm_unpackhi_pd(d2, d2));
-      const __m128d maxima = _mm_max_pd(last, _mm_unpacklo_pd(d2, _mm_setzero_pd()));
+      const __m128d last = _mm_max_pd(_mm_unpackhi_pd(d2, d2), m);
+      const __m128d maxima = _mm_max_pd(_mm_unpacklo_pd(d2, _mm_setzero_pd()), last);
       if (over != 0) {
         if ((over & 2) == 0) {  // point i - 1 within, point i - 2 not
           _mm_storeh_pd(out + i - 1, maxima);
@@ -542,7 +544,7 @@ class Decimator {
 
   // The starting polygon touches itself (only possible when the pre-pass cut across
   // a thin part of the boundary): checks every pair of edges that share a grid cell,
-  // once (segmentsTouch is symmetric, and edges that touch share a cell).
+  // in one order only (segmentsTouch is symmetric, and edges that touch share a cell).
   bool startTouchesItself() {
     for (int i = 0; i < vertices_; ++i)
       if (foldsBack(pos_[next_[i]], pos_[i], pos_[next_[next_[i]]])) return true;
