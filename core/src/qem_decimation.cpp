@@ -966,28 +966,36 @@ std::vector<int> straightRunVertices(const Polygon& boundary, double tolerance, 
     bool bounded = false;
     double reach2 = 0.0;  // squared distance of the farthest point so far
     int end = s + 1;      // the next point is always reachable
-    for (int j = s + 1; j <= n; ++j) {
-      const Cone::Direction d(boundary[static_cast<std::size_t>(j == n ? 0 : j)], ps);
+    // Point j in (s, n): moves the end and narrows the cone; false when no chord gets
+    // past j. The first point only starts the cone.
+    const auto visit = [&](int j, bool first) {
+      const Cone::Direction d(boundary[static_cast<std::size_t>(j)], ps);
       const double r2 = d.r2;
-      if (j > s + 1) {
-        if (r2 > max_length2) break;
+      if (!first) {
+        if (r2 > max_length2) return false;
         // An end must be the farthest point so far: then every skipped point projects
         // inside the chord (the cone is narrower than 90 degrees each side) and its
         // distance to the chord's line is its distance to the chord.
         if (r2 >= reach2 && (!bounded || cone.contains(d))) end = j;
       }
       reach2 = std::max(reach2, r2);
-      if (j == n) break;
       if (r2 > tolerance2) {  // nearer points allow every direction
         const double sin_a = tolerance / sqrtNoErrno(r2), cos_a = sqrtNoErrno(1.0 - sin_a * sin_a);
         if (!bounded) {
           cone.start(d, cos_a, sin_a);
           bounded = true;
         } else if (!cone.narrow(d, cos_a, sin_a)) {
-          continue;  // an unchanged cone was not empty before either (the test below passed)
+          return true;  // an unchanged cone was not empty before either (the test below passed)
         }
-        if (cone.empty()) break;  // no chord gets past j
+        if (cone.empty()) return false;
       }
+      return true;
+    };
+    bool open = s + 1 >= n || visit(s + 1, true);
+    for (int j = s + 2; open && j < n; ++j) open = visit(j, false);
+    if (open) {  // point n, the start again: a possible end, nothing beyond it
+      const Cone::Direction d(boundary[0], ps);
+      if (d.r2 <= max_length2 && d.r2 >= reach2 && (!bounded || cone.contains(d))) end = n;
     }
     if (end >= n) break;
     kept.push_back(end);
