@@ -187,20 +187,32 @@ bool onSegment(Vec2 p, Vec2 a, Vec2 b) {  // p collinear with [a, b]: inside its
          p.y <= std::max(a.y, b.y);
 }
 
-// Closed segment intersection: any contact counts (stricter than a proper crossing, so
-// the decimated polygon never even touches itself).
-bool segmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+// Closed segment intersection with [a, b]: any contact counts (stricter than a proper
+// crossing, so the decimated polygon never even touches itself). b - a is computed once
+// for the many segments tested against one new edge.
+class TouchTest {
+ public:
+  TouchTest(Vec2 a, Vec2 b) : a_(a), b_(b), ab_(b - a) {}
   // The contact tests are those of the symmetric form (o1 * o2 < 0 && o3 * o4 < 0, or
   // an endpoint with orientation 0 inside the other segment's box), evaluated lazily:
   // most pairs from a grid cell fail on o1, o2 and a box test.
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  if (o1 * o2 < 0) {  // c, d strictly on both sides of ab; o1, o2 nonzero
-    const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-    return o3 * o4 < 0 || (o3 == 0 && onSegment(a, c, d)) || (o4 == 0 && onSegment(b, c, d));
+  bool touches(Vec2 c, Vec2 d) const {
+    const int o1 = side(c), o2 = side(d);  // orientation(a, b, c), orientation(a, b, d)
+    if (o1 * o2 < 0) {  // c, d strictly on both sides of ab; o1, o2 nonzero
+      const int o3 = orientation(c, d, a_), o4 = orientation(c, d, b_);
+      return o3 * o4 < 0 || (o3 == 0 && onSegment(a_, c, d)) || (o4 == 0 && onSegment(b_, c, d));
+    }
+    return (o1 == 0 && onSegment(c, a_, b_)) || (o2 == 0 && onSegment(d, a_, b_)) ||
+           (onSegment(a_, c, d) && orientation(c, d, a_) == 0) || (onSegment(b_, c, d) && orientation(c, d, b_) == 0);
   }
-  return (o1 == 0 && onSegment(c, a, b)) || (o2 == 0 && onSegment(d, a, b)) ||
-         (onSegment(a, c, d) && orientation(c, d, a) == 0) || (onSegment(b, c, d) && orientation(c, d, b) == 0);
-}
+
+ private:
+  int side(Vec2 c) const {
+    const double v = cross(ab_, c - a_);
+    return (v > 0.0) - (v < 0.0);
+  }
+  Vec2 a_, b_, ab_;
+};
 
 // Squared distance from p to [a, b]; squared so the hot loop avoids hypot.
 double squaredSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
@@ -544,18 +556,18 @@ class Decimator {
 
   // The starting polygon touches itself (only possible when the pre-pass cut across
   // a thin part of the boundary): checks every pair of edges that share a grid cell,
-  // in one order only (segmentsTouch is symmetric, and edges that touch share a cell).
+  // in one order only (the contact test is symmetric, and edges that touch share a cell).
   bool startTouchesItself() {
     for (int i = 0; i < vertices_; ++i)
       if (foldsBack(pos_[next_[i]], pos_[i], pos_[next_[next_[i]]])) return true;
     // Crack midpoints are multiples of 0.5: below 2^24 every orientation of them is
-    // exact, and so is segmentsTouch, which then never reports edges with disjoint
+    // exact, and so is TouchTest, which then never reports edges with disjoint
     // boxes (the test skipped for them).
     bool exact = true;
     for (int i = 0; i < vertices_ && exact; ++i)
       for (double c : {pos_[i].x, pos_[i].y}) exact = exact && std::abs(c) <= 0x1p24 && 2.0 * c == std::trunc(2.0 * c);
     // Pairs of edges that share a cell, each cell once (half the list walks of a query
-    // per edge), as segmentsTouch(lower edge, higher edge).
+    // per edge), lower edge first.
     return grid_.anyPair([&](int i, int e) {
       if (e < i) std::swap(i, e);
       const int i1 = next_[i], e1 = next_[e];
@@ -564,7 +576,7 @@ class Decimator {
       if (exact && (std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
                     std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y)))
         return false;
-      return segmentsTouch(a, b, c, d);
+      return TouchTest(a, b).touches(c, d);
     });
   }
 
@@ -804,12 +816,13 @@ class Decimator {
     const int shared[2] = {a, b};
     for (int k = 0; k < 2; ++k) {
       const Vec2 s0 = ends[k][0], s1 = ends[k][1];
+      const TouchTest touch(s0, s1);
       const int keep = shared[k];
       if (grid_.any(s0, s1, [&](int e) {
             if (e == a || e == v || e == w) return false;  // replaced by the new edges
             const int e1 = next_[e];
             if (e == keep || e1 == keep) return false;  // adjacent: shares a vertex, see foldsBack
-            return segmentsTouch(s0, s1, pos_[e], pos_[e1]);
+            return touch.touches(pos_[e], pos_[e1]);
           }))
         return true;
     }
