@@ -566,17 +566,26 @@ class Decimator {
     bool exact = true;
     for (int i = 0; i < vertices_ && exact; ++i)
       for (double c : {pos_[i].x, pos_[i].y}) exact = exact && std::abs(c) <= 0x1p24 && 2.0 * c == std::trunc(2.0 * c);
+    struct Box {
+      Vec2 lo, hi;
+    };
+    std::vector<Box> boxes(exact ? static_cast<std::size_t>(vertices_) : 0);  // per edge
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const Vec2 a = pos_[i], b = pos_[static_cast<std::size_t>(next_[i])];
+      boxes[i] = {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+    }
     // Pairs of edges that share a cell, each cell once (half the list walks of a query
     // per edge), lower edge first.
     return grid_.anyPair([&](int i, int e) {
       if (e < i) std::swap(i, e);
       const int i1 = next_[i], e1 = next_[e];
       if (e1 == i || e == i1) return false;  // neighbours
-      const Vec2 a = pos_[i], b = pos_[i1], c = pos_[e], d = pos_[e1];
-      if (exact && (std::max(a.x, b.x) < std::min(c.x, d.x) || std::max(c.x, d.x) < std::min(a.x, b.x) ||
-                    std::max(a.y, b.y) < std::min(c.y, d.y) || std::max(c.y, d.y) < std::min(a.y, b.y)))
-        return false;
-      return TouchTest(a, b).touches(c, d);
+      if (exact) {
+        const Box& p = boxes[static_cast<std::size_t>(i)];
+        const Box& q = boxes[static_cast<std::size_t>(e)];
+        if (p.hi.x < q.lo.x || q.hi.x < p.lo.x || p.hi.y < q.lo.y || q.hi.y < p.lo.y) return false;
+      }
+      return TouchTest(pos_[i], pos_[i1]).touches(pos_[e], pos_[e1]);
     });
   }
 
