@@ -52,11 +52,6 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_edges_.resize(cell_start_.back());
   for (int i = n - 1; i >= 0; --i) forCells(i, [&](std::int64_t c) { cell_edges_[--cell_start_[c]] = i; });
-  const std::size_t w = static_cast<std::size_t>(columns_);
-  column_start_.assign(w * static_cast<std::size_t>(rows_ + 1), 0);
-  for (std::size_t cy = 0, c = 0; cy < static_cast<std::size_t>(rows_); ++cy)
-    for (std::size_t cx = 0; cx < w; ++cx, ++c)
-      column_start_[c + w] = column_start_[c] + (cell_start_[c + 1] - cell_start_[c]);
   computeDistanceBounds(vertex_cell);
 }
 
@@ -298,15 +293,14 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
     };
     const std::int64_t left = px - r, right = px + r;
     const std::int64_t side0 = std::max<std::int64_t>(py - r + 1, 0), side1 = std::min(py + r - 1, rows_ - 1);
-    auto sideEmpty = [&](std::int64_t cx) {
-      return cx < 0 || cx >= columns_ || column_start_[side0 * columns_ + cx] == column_start_[(side1 + 1) * columns_ + cx];
-    };
     if (py - r >= 0 && scanRow(py - r)) return std::sqrt(best);
-    if (!sideEmpty(left) || !sideEmpty(right))
+    // The sides: a column as far as `best` or beyond holds nothing nearer.
+    const bool left_open = left >= 0 && columnGap(left) <= best, right_open = right < columns_ && columnGap(right) <= best;
+    if (left_open || right_open)
       for (std::int64_t cy = side0; cy <= side1; ++cy) {
         const std::int64_t base = cy * columns_;
-        const bool has_left = left >= 0 && cell_start_[base + left] != cell_start_[base + left + 1];
-        const bool has_right = right < columns_ && cell_start_[base + right] != cell_start_[base + right + 1];
+        const bool has_left = left_open && cell_start_[base + left] != cell_start_[base + left + 1];
+        const bool has_right = right_open && cell_start_[base + right] != cell_start_[base + right + 1];
         if (!has_left && !has_right) continue;
         const double dy2 = rowGap(cy);
         if (dy2 > best) continue;

@@ -66,10 +66,6 @@ class SegmentGrid {
   Vec2 reach_{0.0, 0.0};             // longest edge extent in x and in y, plus a rounding margin
   std::vector<int> cell_start_;      // CSR over cells: cell c holds cell_edges_[cell_start_[c], cell_start_[c + 1])
   std::vector<int> cell_edges_;      // ascending edge indices within each cell
-  // [(rows + 1) * columns]: entries of column cx in the rows above cy at cy * columns + cx,
-  // so that a stretch of a column is known empty in O(1), as a stretch of a row is
-  // from cell_start_.
-  std::vector<int> column_start_;
   std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
   // Row-major over blocks of kBoundBlock x kBoundBlock cells: an upper bound on the
   // distance from any point of each block to the boundary.
