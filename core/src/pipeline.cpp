@@ -49,15 +49,17 @@ bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
 
 // The traced boundary of every frame, which re-placement and temporal pruning measure
 // against, indexed once (see FrameBoundaries) and kept with the contours in the cache.
-std::vector<Polygon> tracedBoundaries(const std::vector<DenseContour>& contours) {
-  std::vector<Polygon> boundaries;
-  boundaries.reserve(contours.size());
-  for (const DenseContour& c : contours) boundaries.push_back(c.boundary);
-  return boundaries;
+// The contours' traced boundaries, indexed in place (the index keeps the contours alive).
+std::shared_ptr<const FrameBoundaries> indexBoundaries(const std::shared_ptr<const std::vector<DenseContour>>& contours,
+                                                       const FrameBoundaries::ForEachFrame& for_each = {}) {
+  std::vector<const Polygon*> boundaries;
+  boundaries.reserve(contours->size());
+  for (const DenseContour& c : *contours) boundaries.push_back(&c.boundary);
+  return std::make_shared<const FrameBoundaries>(contours, std::move(boundaries), for_each);
 }
 
 const FrameBoundaries& frameBoundaries(PipelineResult& out) {
-  if (!out.boundaries) out.boundaries = std::make_shared<const FrameBoundaries>(tracedBoundaries(*out.contours));
+  if (!out.boundaries) out.boundaries = indexBoundaries(out.contours);
   return *out.boundaries;
 }
 
@@ -190,8 +192,7 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         std::future<std::shared_ptr<const FrameBoundaries>> indexing;
         if (!out.boundaries && needsBoundaries(params) && std::thread::hardware_concurrency() > 1)
           indexing = std::async(std::launch::async, [&index_frames, contours = out.contours] {
-            return std::make_shared<const FrameBoundaries>(
-                tracedBoundaries(*contours), [&](int, const std::function<void(int)>& index) { index_frames.run(index); });
+            return indexBoundaries(contours, [&](int, const std::function<void(int)>& index) { index_frames.run(index); });
           });
         std::vector<Polygon> cycles(frames);
         for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;

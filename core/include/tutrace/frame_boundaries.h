@@ -22,19 +22,27 @@ class FrameBoundaries {
   // background while untangling (one thread) runs and helps finish them after.
   using ForEachFrame = std::function<void(int count, const std::function<void(int)>& index)>;
   explicit FrameBoundaries(std::vector<Polygon> boundaries, const ForEachFrame& for_each = {});
+  // Polygons owned elsewhere, kept alive by `owner` (the pipeline's cached contours,
+  // which hold the traced boundaries already: no copy of them).
+  FrameBoundaries(std::shared_ptr<const void> owner, std::vector<const Polygon*> boundaries,
+                  const ForEachFrame& for_each = {});
   ~FrameBoundaries();
   // The indexes point into the polygons: neither copied nor moved.
   FrameBoundaries(const FrameBoundaries&) = delete;
   FrameBoundaries& operator=(const FrameBoundaries&) = delete;
 
   int frameCount() const { return static_cast<int>(polygons_.size()); }
-  const Polygon& operator[](int f) const { return polygons_[static_cast<std::size_t>(f)]; }
+  const Polygon& operator[](int f) const { return *polygons_[static_cast<std::size_t>(f)]; }
 
   struct Index;  // defined in core/src/segment_grid.h
   const Index& index() const { return *index_; }
 
  private:
-  std::vector<Polygon> polygons_;
+  void buildIndex(const ForEachFrame& for_each);
+
+  std::vector<Polygon> owned_;          // the first constructor's copies
+  std::shared_ptr<const void> owner_;   // or whatever holds them
+  std::vector<const Polygon*> polygons_;
   std::unique_ptr<const Index> index_;
 };
 
