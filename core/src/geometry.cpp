@@ -70,7 +70,8 @@ template <typename Fn>
 void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   const int n = static_cast<int>(polygon.size());
   if (n < 4) return;
-  const auto [min_x, min_y, max_x, max_y] = boundingBox(polygon);
+  const Box box = boundingBox(polygon);
+  const double min_x = box.min_x, min_y = box.min_y, max_x = box.max_x, max_y = box.max_y;
   double cell = std::max(perimeter(polygon) / n * 2.0, 1e-9);
   const double span = std::max(max_x - min_x, max_y - min_y);
   cell = std::max(cell, span / 1024.0);  // bounds the grid size

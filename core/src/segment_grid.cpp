@@ -9,7 +9,8 @@ namespace tutrace::detail {
 SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygon) {
   const int n = static_cast<int>(polygon.size());
   if (n == 0) return;
-  const auto [min_x, min_y, max_x, max_y] = boundingBox(polygon);
+  const Box box = boundingBox(polygon);
+  const double min_x = box.min_x, min_y = box.min_y, max_x = box.max_x, max_y = box.max_y;
   min_x_ = min_x;
   min_y_ = min_y;
   cell_ = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;
