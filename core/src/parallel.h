@@ -15,23 +15,28 @@
 
 namespace tutrace::detail {
 
+// Items handed out one at a time from `next` until `count`; the first exception is
+// kept in r_error (under `mutex`) and stops the handing out. One thread's share of a loop.
+template <typename Body>
+void runItems(std::atomic<int>& next, int count, Body& body, std::mutex& mutex, std::exception_ptr& r_error) {
+  for (int i = next++; i < count; i = next++) {
+    try {
+      body(i);
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!r_error) r_error = std::current_exception();
+      next = count;
+    }
+  }
+}
+
 template <typename Body>
 void parallelFor(int count, Body&& body) {
   const int threads = std::max(1, std::min<int>(count, static_cast<int>(std::thread::hardware_concurrency())));
   std::atomic<int> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
-  auto worker = [&] {
-    for (int i = next++; i < count; i = next++) {
-      try {
-        body(i);
-      } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = count;  // stop handing out work
-      }
-    }
-  };
+  auto worker = [&] { runItems(next, count, body, error_mutex, error); };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
@@ -75,17 +80,7 @@ class SharedLoop {
   }
 
  private:
-  void work(const std::function<void(int)>& body) {
-    for (int i = next_++; i < count_; i = next_++) {
-      try {
-        body(i);
-      } catch (...) {
-        std::lock_guard lock(mutex_);
-        if (!error_) error_ = std::current_exception();
-        next_ = count_;  // stop handing out work
-      }
-    }
-  }
+  void work(const std::function<void(int)>& body) { runItems(next_, count_, body, mutex_, error_); }
 
   const int count_;
   std::atomic<int> next_{0};
