@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
 namespace tutrace {
@@ -170,4 +171,25 @@ TEST(SegmentGrid, CrossingQueriesSkipTheGivenEdges) {
 }
 
 }  // namespace
+// The pipeline indexes the contours' boundaries in place: the same index as from a
+// copy, on the very polygons the owner holds.
+TEST(FrameBoundaries, IndexingInPlaceMatchesIndexingACopy) {
+  auto owned = std::make_shared<std::vector<Polygon>>();
+  for (unsigned seed = 1; seed <= 5; ++seed) owned->push_back(tangle(300, 6.0, seed));
+  std::vector<const Polygon*> views;
+  for (const Polygon& p : *owned) views.push_back(&p);
+  const FrameBoundaries copied(*owned);
+  const FrameBoundaries in_place(owned, views);
+  ASSERT_EQ(in_place.frameCount(), 5);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(380, 620);
+  for (int f = 0; f < 5; ++f) {
+    EXPECT_EQ(&in_place[f], &(*owned)[f]);  // not copied
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 p{x(rng), x(rng)};
+      EXPECT_EQ(in_place.index().grids[f].distanceTo(p), copied.index().grids[f].distanceTo(p));
+    }
+  }
+}
+
 }  // namespace tutrace
