@@ -176,12 +176,26 @@ Neighbor KnnIndex2::nearest(Vec2 query) const {
   return best;
 }
 
-Neighbor KnnIndex2::nearest(Vec2 query, int hint) const {
-  Neighbor best{hint, squaredNorm(points_[hint] - query)};
-  if (best.squared_distance < solo_[hint]) return best;  // no other point can be as near
+Neighbor KnnIndex2::nearestBeyond(Vec2 query, Neighbor hint) const {
   int count = 1;
-  search(query, best.squared_distance, &best, 1, &count);
-  return best;
+  search(query, hint.squared_distance, &hint, 1, &count);
+  return hint;
+}
+
+Neighbor KnnIndex2::nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const {
+  // The hint and the nearer of its contour neighbours are two points, so the disk
+  // through the farther of them holds the two nearest.
+  const int n = size();
+  const double before = squaredNorm(points_[hint.index > 0 ? hint.index - 1 : n - 1] - query);
+  const double after = squaredNorm(points_[hint.index + 1 < n ? hint.index + 1 : 0] - query);
+  Neighbor two[2];
+  int count = 0;
+  search(query, std::max(hint.squared_distance, std::min(before, after)), two, 2, &count);
+  memo.query = query;
+  memo.answer = two[0].index;
+  // No second point: nothing else to be near (n == 1), or a NaN query (bound nothing).
+  memo.others = count == 2 ? std::sqrt(two[1].squared_distance) * (1.0 - 1e-9) : n == 1 ? kInfinity : 0.0;
+  return two[0];
 }
 
 }  // namespace tutrace

@@ -2,6 +2,7 @@
 // Lives in core/src: only the matching stage uses it.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "tutrace/geometry.h"
@@ -11,6 +12,15 @@ namespace tutrace {
 struct Neighbor {
   int index = -1;
   double squared_distance = 0.0;
+};
+
+// What a hinted nearest() query learnt beyond its answer, kept for the next query of
+// the same moving point (an ICP source vertex): every point but `answer` lies at
+// least `others` (a distance, not squared) from `query`.
+struct NearestMemo {
+  Vec2 query;
+  int answer = -1;      // -1: nothing known yet
+  double others = 0.0;
 };
 
 // Static index over a copy of the points. Queries are exact and deterministic:
@@ -41,7 +51,25 @@ class KnnIndex2 {
   Neighbor nearest(Vec2 query) const;
   // Same result, faster when `hint` (a valid index) is already close to the answer:
   // its distance bounds the search from the start (e.g. the previous ICP match).
-  Neighbor nearest(Vec2 query, int hint) const;
+  // The common early answer is inline: a call would cost about as much as its test.
+  Neighbor nearest(Vec2 query, int hint) const {
+    const double d2 = squaredNorm(points_[hint] - query);
+    if (d2 < solo_[hint]) return {hint, d2};  // no other point can be as near
+    return nearestBeyond(query, {hint, d2});
+  }
+  // Same result again, for a point that moves a little between queries: `memo` holds
+  // what this point's previous query learnt (default-constructed at first) and is
+  // updated. Pass the previous answer as `hint`: if it is still nearer than `memo`'s
+  // bound on the other points, minus the distance moved (triangle inequality), it is
+  // answered at once. The bound is kept a little inside the true one, so the rounding
+  // of the distances compared cannot make another point tie or win.
+  Neighbor nearest(Vec2 query, int hint, NearestMemo& memo) const {
+    const double d2 = squaredNorm(points_[hint] - query);
+    if (d2 < solo_[hint] ||
+        (memo.answer == hint && std::sqrt(d2) + norm(query - memo.query) < memo.others))
+      return {hint, d2};
+    return nearestTwo(query, {hint, d2}, memo);
+  }
 
  private:
   // Offers to out[0 .. *count) (sorted, at most `capacity`) the points of the cells
@@ -50,6 +78,10 @@ class KnnIndex2 {
   // `query`, nearest ring first, until the next ring lies farther than the
   // capacity-th neighbour held.
   void search(Vec2 query, double radius2, Neighbor* out, int capacity, int* count) const;
+  // The nearest point, searched within the distance of `hint` (a point and its distance).
+  Neighbor nearestBeyond(Vec2 query, Neighbor hint) const;
+  // The nearest point, searched with the second nearest, which fills `memo`.
+  Neighbor nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const;
 
   std::vector<Vec2> points_;     // as given
   double x0_ = 0.0, y0_ = 0.0;   // grid origin (bounding box corner)

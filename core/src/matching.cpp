@@ -160,13 +160,14 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   const int keep = std::max(1, n - static_cast<int>(std::floor(trim * n)));
   std::vector<Pair> pairs(n);
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
+  std::vector<NearestMemo> memos(n);       // per source vertex, what its last search learnt
   auto pairUp = [&](const RigidTransform& t) {
     const PreparedTransform fast(t);
     for (int i = 0; i < n; ++i) {
       const Vec2 p = fast.apply(source[i]);
       // The last match, or on the first pass the previous vertex's (a neighbour along the contour).
       const int hint = nearest_vertex[i] >= 0 ? nearest_vertex[i] : i > 0 ? nearest_vertex[i - 1] : -1;
-      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint);
+      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memos[i]);
       nearest_vertex[i] = nb.index;
       const Vec2 q = closestOnAdjacentEdges(target, nb.index, p);
       pairs[i] = {i, q, squaredNorm(q - p)};

@@ -98,6 +98,38 @@ TEST(KnnIndex2, HintsAndFarQueriesGiveTheExactAnswer) {
   EXPECT_EQ(index.nearest(points[17], 17).index, 16);
 }
 
+TEST(KnnIndex2, MemoizedQueriesOfMovingPointsGiveTheExactAnswer) {
+  // ICP's use: contour points queried again and again as they drift, small steps and
+  // jumps, each with its previous answer and memo; a duplicate makes exact ties.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec2> points;
+  for (int i = 0; i < 200; ++i) {
+    const double t = 2.0 * M_PI * i / 200;
+    points.push_back({300 + 60 * std::cos(t) + 0.2 * u(rng), 200 + 40 * std::sin(t) + 0.2 * u(rng)});
+  }
+  points[50] = points[49];
+  const KnnIndex2 index(points, /*many_hinted_queries=*/true);
+  for (int walker = 0; walker < 200; ++walker) {
+    Vec2 query = points[walker];
+    NearestMemo memo;
+    int answer = walker;
+    for (int step = 0; step < 30; ++step) {
+      const double size = step % 7 == 6 ? 3.0 : 0.05 * std::pow(0.7, step);
+      query = {query.x + size * u(rng), query.y + size * u(rng)};
+      if (step == 20) query = points[49];  // exactly on the duplicate: the lower index wins
+      const Neighbor got = index.nearest(query, answer, memo);
+      const auto want = bruteForce(points, query, 1);
+      ASSERT_EQ(got.index, want[0].index);
+      ASSERT_EQ(got.squared_distance, want[0].squared_distance);
+      answer = got.index;
+    }
+  }
+  const KnnIndex2 one(std::vector<Vec2>{{1, 2}}, true);
+  NearestMemo memo;
+  for (double x : {0.0, 5.0, -3.0}) EXPECT_EQ(one.nearest({x, 0}, 0, memo).index, 0);
+}
+
 TEST(KnnIndex2, SmallAndEmpty) {
   const KnnIndex2 empty(std::vector<Vec2>{});
   std::vector<Neighbor> got{{3, 1.0}};
