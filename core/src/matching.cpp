@@ -52,30 +52,54 @@ struct Pair {
   double squared_distance = 0.0;
 };
 
-// Closest point to p on the two target edges around vertex j (the nearest vertex).
+// The two edges at a contour vertex, as vectors from it (to the previous and to the
+// next vertex) with their squared lengths. Constant over the ICP iterations: computed
+// once per registration.
+struct VertexEdges {
+  Vec2 to_previous, to_next;
+  double previous_len2, next_len2;
+};
+
+std::vector<VertexEdges> vertexEdges(const Polygon& polygon) {
+  const int n = static_cast<int>(polygon.size());
+  std::vector<VertexEdges> edges(n);
+  for (int j = 0; j < n; ++j) {
+    const Vec2 v = polygon[j];
+    VertexEdges& e = edges[j];
+    e.to_previous = polygon[j > 0 ? j - 1 : n - 1] - v;
+    e.to_next = polygon[j + 1 < n ? j + 1 : 0] - v;
+    e.previous_len2 = squaredNorm(e.to_previous);
+    e.next_len2 = squaredNorm(e.to_next);
+  }
+  return edges;
+}
+
+// Closest point to p on the two target edges around vertex v (the nearest vertex).
 // Pairing with vertices alone biases the fit: two samplings of the same outline
 // that are offset along it by a fraction of the spacing look like a small rotation
 // (about 0.4 deg for a 0.5 px spacing shifted by 0.37 of a step on a 60 px shape),
 // a fixed point ICP cannot leave. The closest point on the curve (as in Besl and
 // McKay) has no such bias. Edges not adjacent to the nearest vertex are ignored:
 // the difference is negligible on dense contours.
-Vec2 closestOnAdjacentEdges(const Polygon& target, int j, Vec2 p) {
-  const int n = static_cast<int>(target.size());
-  const Vec2 v = target[j];
+Vec2 closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
   Vec2 best = v;
   double best_d2 = squaredNorm(p - v);
-  for (const Vec2 w : {target[j > 0 ? j - 1 : n - 1], target[j + 1 < n ? j + 1 : 0]}) {
-    const Vec2 e = w - v;
-    const double len2 = squaredNorm(e);
-    if (len2 <= 0.0) continue;
-    const double t = std::clamp(dot(p - v, e) / len2, 0.0, 1.0);
+  const Vec2 from_v = p - v;
+  auto tryEdge = [&](Vec2 e, double len2) {
+    const double along = dot(from_v, e);
+    // Projected at or before v (or NaN): the closest point is v, not nearer than
+    // best. Skipping those edges saves a division and changes nothing.
+    if (len2 <= 0.0 || !(along > 0.0)) return;
+    const double t = std::min(along / len2, 1.0);  // = std::clamp(along / len2, 0.0, 1.0) here
     const Vec2 q = v + t * e;
     const double d2 = squaredNorm(p - q);
     if (d2 < best_d2) {
       best = q;
       best_d2 = d2;
     }
-  }
+  };
+  tryEdge(edges.to_previous, edges.previous_len2);
+  tryEdge(edges.to_next, edges.next_len2);
   return best;
 }
 
@@ -160,6 +184,7 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   const int keep = std::max(1, n - static_cast<int>(std::floor(trim * n)));
   std::vector<Pair> pairs(n);
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
+  const std::vector<VertexEdges> target_edges = vertexEdges(target);
   std::vector<NearestMemo> memos(n);       // per source vertex, what its last search learnt
   auto pairUp = [&](const RigidTransform& t) {
     const PreparedTransform fast(t);
@@ -169,7 +194,7 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
       const int hint = nearest_vertex[i] >= 0 ? nearest_vertex[i] : i > 0 ? nearest_vertex[i - 1] : -1;
       const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memos[i]);
       nearest_vertex[i] = nb.index;
-      const Vec2 q = closestOnAdjacentEdges(target, nb.index, p);
+      const Vec2 q = closestOnAdjacentEdges(target[nb.index], target_edges[nb.index], p);
       pairs[i] = {i, q, squaredNorm(q - p)};
     }
     // Total order (distance, then source index) keeps the trimmed set deterministic.
