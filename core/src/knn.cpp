@@ -88,8 +88,10 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
   Neighbor two[2];
   for (int i = 0; i < n && n > 1 && many_hinted_queries; ++i) {
     int count = 0;
-    const int before = (i + n - 1) % n;  // a neighbour along a contour bounds the search
-    search(points_[i], squaredNorm(points_[before] - points_[i]), two, 2, &count);
+    // The nearer neighbour along a contour bounds the search: the disk through it holds
+    // i and the point nearest to i.
+    const Vec2 before = points_[i > 0 ? i - 1 : n - 1], after = points_[i + 1 < n ? i + 1 : 0];
+    search(points_[i], std::min(squaredNorm(before - points_[i]), squaredNorm(after - points_[i])), two, 2, &count);
     const double c2 = two[0].index != i ? two[0].squared_distance : two[1].squared_distance;
     solo_[i] = 0.25 * c2 * (1.0 - 1e-6);
   }

@@ -184,18 +184,25 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   const int keep = std::max(1, n - static_cast<int>(std::floor(trim * n)));
   std::vector<Pair> pairs(n);
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
-  const std::vector<VertexEdges> target_edges = vertexEdges(target);
   std::vector<NearestMemo> memos(n);       // per source vertex, what its last search learnt
+  const std::vector<VertexEdges> target_edges = vertexEdges(target);
   auto pairUp = [&](const RigidTransform& t) {
     const PreparedTransform fast(t);
+    // Plain pointers: unlike the vectors they are not reloaded after each (rare) search call.
+    const Vec2* const from = source.data();
+    const Vec2* const to = target.data();
+    const VertexEdges* const edges = target_edges.data();
+    int* const nearest = nearest_vertex.data();
+    NearestMemo* const memo = memos.data();
+    Pair* const out = pairs.data();
     for (int i = 0; i < n; ++i) {
-      const Vec2 p = fast.apply(source[i]);
+      const Vec2 p = fast.apply(from[i]);
       // The last match, or on the first pass the previous vertex's (a neighbour along the contour).
-      const int hint = nearest_vertex[i] >= 0 ? nearest_vertex[i] : i > 0 ? nearest_vertex[i - 1] : -1;
-      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memos[i]);
-      nearest_vertex[i] = nb.index;
-      const Vec2 q = closestOnAdjacentEdges(target[nb.index], target_edges[nb.index], p);
-      pairs[i] = {i, q, squaredNorm(q - p)};
+      const int hint = nearest[i] >= 0 ? nearest[i] : i > 0 ? nearest[i - 1] : -1;
+      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memo[i]);
+      nearest[i] = nb.index;
+      const Vec2 q = closestOnAdjacentEdges(to[nb.index], edges[nb.index], p);
+      out[i] = {i, q, squaredNorm(q - p)};
     }
     // Total order (distance, then source index) keeps the trimmed set deterministic.
     std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(), [](const Pair& a, const Pair& b) {
