@@ -323,31 +323,32 @@ std::vector<Vec2> vertexNormals(const Polygon& polygon) {
   // With positive signedArea (clockwise on screen, y down) the outside lies to the
   // left of each edge direction d, i.e. along (d.y, -d.x). Flip for the other orientation.
   const double side = signedArea(polygon) < 0.0 ? -1.0 : 1.0;
-  std::vector<Vec2> edge_normal(n), edge_dir(n);
-  std::vector<bool> valid(n, false);
+  struct Edge {  // from vertex i to i + 1
+    Vec2 dir, normal;    // unit direction, outward unit normal
+    bool valid = false;  // non-zero length
+  };
+  std::vector<Edge> edges(n);
   for (int i = 0; i < n; ++i) {
-    const Vec2 d = polygon[(i + 1) % n] - polygon[i];
+    const Vec2 d = polygon[i + 1 < n ? i + 1 : 0] - polygon[i];
     const double len = norm(d);
     if (len <= 0.0) continue;
-    edge_dir[i] = (1.0 / len) * d;
-    edge_normal[i] = (side / len) * Vec2{d.y, -d.x};
-    valid[i] = true;
+    edges[i] = {(1.0 / len) * d, (side / len) * Vec2{d.y, -d.x}, true};
   }
   // Nearest non-degenerate edge before / from each vertex (duplicate vertices are skipped).
   auto valid_edge = [&](int start, int step) {
-    for (int k = 0, e = start; k < n; ++k, e = (e + step + n) % n)
-      if (valid[e]) return e;
+    for (int k = 0, e = start; k < n; ++k, e = step > 0 ? (e + 1 < n ? e + 1 : 0) : (e > 0 ? e - 1 : n - 1))
+      if (edges[e].valid) return e;
     return -1;
   };
   for (int i = 0; i < n; ++i) {
-    const int prev = valid_edge((i - 1 + n) % n, -1);
+    const int prev = valid_edge(i > 0 ? i - 1 : n - 1, -1);
     const int next = valid_edge(i, +1);
     if (prev < 0 || next < 0) continue;  // every edge has zero length: no direction
-    const Vec2 sum = edge_normal[prev] + edge_normal[next];
+    const Vec2 sum = edges[prev].normal + edges[next].normal;
     const double len = norm(sum);
     // Opposite edge normals: a zero-width hair whose tip is at this vertex; the
     // incoming direction points out through the tip.
-    normals[i] = len > 1e-9 ? (1.0 / len) * sum : edge_dir[prev];
+    normals[i] = len > 1e-9 ? (1.0 / len) * sum : edges[prev].dir;
   }
   return normals;
 }
