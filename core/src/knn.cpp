@@ -185,14 +185,31 @@ Neighbor KnnIndex2::nearestBeyond(Vec2 query, Neighbor hint) const {
 }
 
 Neighbor KnnIndex2::nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const {
-  // The hint and the nearer of its contour neighbours are two points, so the disk
-  // through the farther of them holds the two nearest.
+  // Downhill along the contour from the hint, to the first point no farther than
+  // either neighbour.
   const int n = size();
-  const double before = squaredNorm(points_[hint.index > 0 ? hint.index - 1 : n - 1] - query);
-  const double after = squaredNorm(points_[hint.index + 1 < n ? hint.index + 1 : 0] - query);
+  auto previous = [&](int i) { return i > 0 ? i - 1 : n - 1; };
+  auto next = [&](int i) { return i + 1 < n ? i + 1 : 0; };
+  Neighbor start = hint;
+  double before = squaredNorm(points_[previous(start.index)] - query);
+  double after = squaredNorm(points_[next(start.index)] - query);
+  while (before < start.squared_distance || after < start.squared_distance) {  // strictly downhill: ends
+    if (before < after) {
+      after = start.squared_distance;
+      start = {previous(start.index), before};
+      before = squaredNorm(points_[previous(start.index)] - query);
+    } else {
+      before = start.squared_distance;
+      start = {next(start.index), after};
+      after = squaredNorm(points_[next(start.index)] - query);
+    }
+  }
+  if (start.index != hint.index && start.squared_distance < solo_[start.index]) return start;
+  // The start and the nearer of its contour neighbours are two points, so the disk
+  // through the farther of them holds the two nearest.
   Neighbor two[2];
   int count = 0;
-  search(query, std::max(hint.squared_distance, std::min(before, after)), two, 2, &count);
+  search(query, std::max(start.squared_distance, std::min(before, after)), two, 2, &count);
   memo.query = query;
   memo.answer = two[0].index;
   // No second point: nothing else to be near (n == 1), or a NaN query (bound nothing).

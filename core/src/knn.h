@@ -80,7 +80,10 @@ class KnnIndex2 {
   void search(Vec2 query, double radius2, Neighbor* out, int capacity, int* count) const;
   // The nearest point, searched within the distance of `hint` (a point and its distance).
   Neighbor nearestBeyond(Vec2 query, Neighbor hint) const;
-  // The nearest point, searched with the second nearest, which fills `memo`.
+  // The nearest point, with the second nearest, which fills `memo`. The hint is often a
+  // contour neighbour's answer (ICP's first pass), a vertex or so away: downhill from
+  // it along the contour, the point reached may be answered at once (solo_), and
+  // otherwise bounds the search more tightly.
   Neighbor nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const;
 
   std::vector<Vec2> points_;     // as given
