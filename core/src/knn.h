@@ -59,10 +59,11 @@ class KnnIndex2 {
   }
   // Same result again, for a point that moves a little between queries: `memo` holds
   // what this point's previous query learnt (default-constructed at first) and is
-  // updated. Pass the previous answer as `hint`: if it is still nearer than `memo`'s
-  // bound on the other points, minus the distance moved (triangle inequality), it is
-  // answered at once. The bound is kept a little inside the true one, so the rounding
-  // of the distances compared cannot make another point tie or win.
+  // updated. Pass the previous answer as `hint` (at first, any valid index): if it is
+  // still nearer than `memo`'s bound on the other points, minus the distance moved
+  // (triangle inequality), it is answered at once. The bound is kept a little inside
+  // the true one, so the rounding of the distances compared cannot make another point
+  // tie or win.
   Neighbor nearest(Vec2 query, int hint, NearestMemo& memo) const {
     const double d2 = squaredNorm(points_[hint] - query);
     if (d2 < solo_[hint] ||
