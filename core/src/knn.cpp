@@ -88,8 +88,10 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
   Neighbor two[2];
   for (int i = 0; i < n && n > 1 && many_hinted_queries; ++i) {
     int count = 0;
-    const int before = (i + n - 1) % n;  // a neighbour along a contour bounds the search
-    search(points_[i], squaredNorm(points_[before] - points_[i]), two, 2, &count);
+    // The nearer neighbour along a contour bounds the search: the disk through it holds
+    // i and the point nearest to i.
+    const Vec2 before = points_[i > 0 ? i - 1 : n - 1], after = points_[i + 1 < n ? i + 1 : 0];
+    search(points_[i], std::min(squaredNorm(before - points_[i]), squaredNorm(after - points_[i])), two, 2, &count);
     const double c2 = two[0].index != i ? two[0].squared_distance : two[1].squared_distance;
     solo_[i] = 0.25 * c2 * (1.0 - 1e-6);
   }
@@ -176,12 +178,43 @@ Neighbor KnnIndex2::nearest(Vec2 query) const {
   return best;
 }
 
-Neighbor KnnIndex2::nearest(Vec2 query, int hint) const {
-  Neighbor best{hint, squaredNorm(points_[hint] - query)};
-  if (best.squared_distance < solo_[hint]) return best;  // no other point can be as near
+Neighbor KnnIndex2::nearestBeyond(Vec2 query, Neighbor hint) const {
   int count = 1;
-  search(query, best.squared_distance, &best, 1, &count);
-  return best;
+  search(query, hint.squared_distance, &hint, 1, &count);
+  return hint;
+}
+
+Neighbor KnnIndex2::nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const {
+  // Downhill along the contour from the hint, to the first point no farther than
+  // either neighbour.
+  const int n = size();
+  auto previous = [&](int i) { return i > 0 ? i - 1 : n - 1; };
+  auto next = [&](int i) { return i + 1 < n ? i + 1 : 0; };
+  Neighbor start = hint;
+  double before = squaredNorm(points_[previous(start.index)] - query);
+  double after = squaredNorm(points_[next(start.index)] - query);
+  while (before < start.squared_distance || after < start.squared_distance) {  // strictly downhill: ends
+    if (before < after) {
+      after = start.squared_distance;
+      start = {previous(start.index), before};
+      before = squaredNorm(points_[previous(start.index)] - query);
+    } else {
+      before = start.squared_distance;
+      start = {next(start.index), after};
+      after = squaredNorm(points_[next(start.index)] - query);
+    }
+  }
+  if (start.index != hint.index && start.squared_distance < solo_[start.index]) return start;
+  // The start and the nearer of its contour neighbours are two points, so the disk
+  // through the farther of them holds the two nearest.
+  Neighbor two[2];
+  int count = 0;
+  search(query, std::max(start.squared_distance, std::min(before, after)), two, 2, &count);
+  memo.query = query;
+  memo.answer = two[0].index;
+  // No second point: nothing else to be near (n == 1), or a NaN query (bound nothing).
+  memo.others = count == 2 ? std::sqrt(two[1].squared_distance) * (1.0 - 1e-9) : n == 1 ? kInfinity : 0.0;
+  return two[0];
 }
 
 }  // namespace tutrace

@@ -52,30 +52,54 @@ struct Pair {
   double squared_distance = 0.0;
 };
 
-// Closest point to p on the two target edges around vertex j (the nearest vertex).
+// The two edges at a contour vertex, as vectors from it (to the previous and to the
+// next vertex) with their squared lengths. Constant over the ICP iterations: computed
+// once per registration.
+struct VertexEdges {
+  Vec2 to_previous, to_next;
+  double previous_len2, next_len2;
+};
+
+std::vector<VertexEdges> vertexEdges(const Polygon& polygon) {
+  const int n = static_cast<int>(polygon.size());
+  std::vector<VertexEdges> edges(n);
+  for (int j = 0; j < n; ++j) {
+    const Vec2 v = polygon[j];
+    VertexEdges& e = edges[j];
+    e.to_previous = polygon[j > 0 ? j - 1 : n - 1] - v;
+    e.to_next = polygon[j + 1 < n ? j + 1 : 0] - v;
+    e.previous_len2 = squaredNorm(e.to_previous);
+    e.next_len2 = squaredNorm(e.to_next);
+  }
+  return edges;
+}
+
+// Closest point to p on the two target edges around vertex v (the nearest vertex).
 // Pairing with vertices alone biases the fit: two samplings of the same outline
 // that are offset along it by a fraction of the spacing look like a small rotation
 // (about 0.4 deg for a 0.5 px spacing shifted by 0.37 of a step on a 60 px shape),
 // a fixed point ICP cannot leave. The closest point on the curve (as in Besl and
 // McKay) has no such bias. Edges not adjacent to the nearest vertex are ignored:
 // the difference is negligible on dense contours.
-Vec2 closestOnAdjacentEdges(const Polygon& target, int j, Vec2 p) {
-  const int n = static_cast<int>(target.size());
-  const Vec2 v = target[j];
+Vec2 closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
   Vec2 best = v;
   double best_d2 = squaredNorm(p - v);
-  for (const Vec2 w : {target[j > 0 ? j - 1 : n - 1], target[j + 1 < n ? j + 1 : 0]}) {
-    const Vec2 e = w - v;
-    const double len2 = squaredNorm(e);
-    if (len2 <= 0.0) continue;
-    const double t = std::clamp(dot(p - v, e) / len2, 0.0, 1.0);
+  const Vec2 from_v = p - v;
+  auto tryEdge = [&](Vec2 e, double len2) {
+    const double along = dot(from_v, e);
+    // Projected at or before v (or NaN): the closest point is v, not nearer than
+    // best. Skipping those edges saves a division and changes nothing.
+    if (len2 <= 0.0 || !(along > 0.0)) return;
+    const double t = std::min(along / len2, 1.0);  // = std::clamp(along / len2, 0.0, 1.0) here
     const Vec2 q = v + t * e;
     const double d2 = squaredNorm(p - q);
     if (d2 < best_d2) {
       best = q;
       best_d2 = d2;
     }
-  }
+  };
+  tryEdge(edges.to_previous, edges.previous_len2);
+  tryEdge(edges.to_next, edges.next_len2);
   return best;
 }
 
@@ -160,16 +184,25 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   const int keep = std::max(1, n - static_cast<int>(std::floor(trim * n)));
   std::vector<Pair> pairs(n);
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
+  std::vector<NearestMemo> memos(n);       // per source vertex, what its last search learnt
+  const std::vector<VertexEdges> target_edges = vertexEdges(target);
   auto pairUp = [&](const RigidTransform& t) {
     const PreparedTransform fast(t);
+    // Plain pointers: unlike the vectors they are not reloaded after each (rare) search call.
+    const Vec2* const from = source.data();
+    const Vec2* const to = target.data();
+    const VertexEdges* const edges = target_edges.data();
+    int* const nearest = nearest_vertex.data();
+    NearestMemo* const memo = memos.data();
+    Pair* const out = pairs.data();
     for (int i = 0; i < n; ++i) {
-      const Vec2 p = fast.apply(source[i]);
+      const Vec2 p = fast.apply(from[i]);
       // The last match, or on the first pass the previous vertex's (a neighbour along the contour).
-      const int hint = nearest_vertex[i] >= 0 ? nearest_vertex[i] : i > 0 ? nearest_vertex[i - 1] : -1;
-      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint);
-      nearest_vertex[i] = nb.index;
-      const Vec2 q = closestOnAdjacentEdges(target, nb.index, p);
-      pairs[i] = {i, q, squaredNorm(q - p)};
+      const int hint = nearest[i] >= 0 ? nearest[i] : i > 0 ? nearest[i - 1] : -1;
+      const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memo[i]);
+      nearest[i] = nb.index;
+      const Vec2 q = closestOnAdjacentEdges(to[nb.index], edges[nb.index], p);
+      out[i] = {i, q, squaredNorm(q - p)};
     }
     // Total order (distance, then source index) keeps the trimmed set deterministic.
     std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(), [](const Pair& a, const Pair& b) {
@@ -290,31 +323,32 @@ std::vector<Vec2> vertexNormals(const Polygon& polygon) {
   // With positive signedArea (clockwise on screen, y down) the outside lies to the
   // left of each edge direction d, i.e. along (d.y, -d.x). Flip for the other orientation.
   const double side = signedArea(polygon) < 0.0 ? -1.0 : 1.0;
-  std::vector<Vec2> edge_normal(n), edge_dir(n);
-  std::vector<bool> valid(n, false);
+  struct Edge {  // from vertex i to i + 1
+    Vec2 dir, normal;    // unit direction, outward unit normal
+    bool valid = false;  // non-zero length
+  };
+  std::vector<Edge> edges(n);
   for (int i = 0; i < n; ++i) {
-    const Vec2 d = polygon[(i + 1) % n] - polygon[i];
+    const Vec2 d = polygon[i + 1 < n ? i + 1 : 0] - polygon[i];
     const double len = norm(d);
     if (len <= 0.0) continue;
-    edge_dir[i] = (1.0 / len) * d;
-    edge_normal[i] = (side / len) * Vec2{d.y, -d.x};
-    valid[i] = true;
+    edges[i] = {(1.0 / len) * d, (side / len) * Vec2{d.y, -d.x}, true};
   }
   // Nearest non-degenerate edge before / from each vertex (duplicate vertices are skipped).
   auto valid_edge = [&](int start, int step) {
-    for (int k = 0, e = start; k < n; ++k, e = (e + step + n) % n)
-      if (valid[e]) return e;
+    for (int k = 0, e = start; k < n; ++k, e = step > 0 ? (e + 1 < n ? e + 1 : 0) : (e > 0 ? e - 1 : n - 1))
+      if (edges[e].valid) return e;
     return -1;
   };
   for (int i = 0; i < n; ++i) {
-    const int prev = valid_edge((i - 1 + n) % n, -1);
+    const int prev = valid_edge(i > 0 ? i - 1 : n - 1, -1);
     const int next = valid_edge(i, +1);
     if (prev < 0 || next < 0) continue;  // every edge has zero length: no direction
-    const Vec2 sum = edge_normal[prev] + edge_normal[next];
+    const Vec2 sum = edges[prev].normal + edges[next].normal;
     const double len = norm(sum);
     // Opposite edge normals: a zero-width hair whose tip is at this vertex; the
     // incoming direction points out through the tip.
-    normals[i] = len > 1e-9 ? (1.0 / len) * sum : edge_dir[prev];
+    normals[i] = len > 1e-9 ? (1.0 / len) * sum : edges[prev].dir;
   }
   return normals;
 }
