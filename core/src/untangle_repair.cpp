@@ -1,6 +1,7 @@
 // Crossing repair shared by both untangling methods (see repairCrossings in untangle.h).
 #include <algorithm>
-#include <set>
+#include <bit>
+#include <cstdint>
 
 #include "tutrace/untangle.h"
 
@@ -22,6 +23,66 @@ int middleKey(const Polygon& cycle, int from, int steps) {
   return (from + steps / 2) % n;
 }
 
+// Marks in `split` the chords of `shape` (edges whose key interval on this frame spans
+// two key edges or more: step[e] >= 2) that findProperCrossings(shape) pairs with
+// some edge. Only those matter: a crossing of two single key edges splits nothing.
+// A chord (a few per frame) is tested against every edge with the same predicate,
+// chord first (the predicate is symmetric in the two segments). The grid of
+// findProperCrossings tests every pair whose bounding boxes overlap, box-disjoint
+// pairs only sometimes: one that passes the predicate anyway (rounding on nearly
+// collinear edges) sends the frame to findProperCrossings itself, as does a frame
+// with many chords.
+void markCrossedChords(const Polygon& shape, const std::vector<int>& step, const std::vector<int>& chords,
+                       std::vector<double>& side, std::vector<char>& split) {
+  const int m = static_cast<int>(shape.size());
+  if (m < 4 || chords.empty()) return;  // findProperCrossings reports nothing below 4 edges
+  if (chords.size() > 32) {
+    for (const Crossing& c : findProperCrossings(shape))
+      for (int e : {c.edge_a, c.edge_b})
+        if (step[e] >= 2) split[e] = 1;
+    return;
+  }
+  auto straddles = [](double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); };
+  const int padded = (m + 7) / 8 * 8;
+  side.resize(padded + 1);
+  std::vector<int> crossed;  // edges found crossing chords, marked once the frame is known to be exact
+  for (const int e : chords) {
+    const Vec2 a = shape[e], b = shape[e + 1 < m ? e + 1 : 0];
+    const Vec2 ab = b - a;
+    // Line side of each vertex, as segmentsCrossProperly(a, b, c, d) computes it; only
+    // edges whose ends lie strictly on opposite sides can cross. Few do: blocks of
+    // eight edges are skipped on their sign bits (branch-free), padded with vertex 0.
+    for (int k = 0; k < m; ++k) side[k] = cross(ab, shape[k] - a);
+    std::fill(side.begin() + m, side.end(), side[0]);
+    for (int block = 0; block < m; block += 8) {
+      std::uint64_t differ = 0;
+      for (int j = block; j < block + 8; ++j)
+        differ |= std::bit_cast<std::uint64_t>(side[j]) ^ std::bit_cast<std::uint64_t>(side[j + 1]);
+      if ((differ >> 63) == 0) continue;
+      for (int j = block; j < block + 8 && j < m; ++j) {
+        if (!straddles(side[j], side[j + 1])) continue;
+        const int j1 = j + 1 < m ? j + 1 : 0;
+        if (j == e || j1 == e || j == (e + 1 < m ? e + 1 : 0)) continue;  // the chord and its adjacent edges
+        const Vec2 c = shape[j], d = shape[j1];
+        if (!segmentsCrossProperly(a, b, c, d)) continue;
+        const bool boxes_overlap =
+            std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <= std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
+            std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <= std::min(std::max(a.y, b.y), std::max(c.y, d.y));
+        if (!boxes_overlap) {
+          for (const Crossing& x : findProperCrossings(shape))
+            for (int u : {x.edge_a, x.edge_b})
+              if (step[u] >= 2) split[u] = 1;
+          return;
+        }
+        crossed.push_back(e);
+        crossed.push_back(j);
+      }
+    }
+  }
+  for (const int u : crossed)
+    if (step[u] >= 2) split[u] = 1;
+}
+
 }  // namespace
 
 int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
@@ -31,23 +92,28 @@ int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
     const int m = cycle.vertexCount();
     if (m < 2) return inserted;
     // Chords (edge u -> u+1 of the cycle) that cross on some frame and can be split there.
-    std::set<int> split;
+    std::vector<char> split(m, 0);
     Polygon shape(m);
+    std::vector<int> step(m), chords;
+    std::vector<double> side;
     for (int f = 0; f < frames; ++f) {
       const Polygon& kc = complex.key_cycles[f];
       const int n = static_cast<int>(kc.size());
-      for (int v = 0; v < m; ++v) shape[v] = kc[cycle.at(v, f)];
-      for (const Crossing& c : findProperCrossings(shape))
-        for (int e : {c.edge_a, c.edge_b})
-          if (((cycle.at((e + 1) % m, f) - cycle.at(e, f)) % n + n) % n >= 2) split.insert(e);
+      chords.clear();
+      for (int v = 0; v < m; ++v) {
+        shape[v] = kc[cycle.at(v, f)];
+        step[v] = ((cycle.at((v + 1) % m, f) - cycle.at(v, f)) % n + n) % n;
+        if (step[v] >= 2) chords.push_back(v);
+      }
+      markCrossedChords(shape, step, chords, side, split);
     }
-    if (split.empty()) return inserted;
+    if (std::find(split.begin(), split.end(), 1) == split.end()) return inserted;
     std::vector<int> keys;
     keys.reserve(cycle.key_index.size() + split.size() * frames);
     for (int v = 0; v < m; ++v) {
       keys.insert(keys.end(), cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v) * frames,
                   cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v + 1) * frames);
-      if (!split.count(v)) continue;
+      if (!split[v]) continue;
       for (int f = 0; f < frames; ++f) {
         const Polygon& kc = complex.key_cycles[f];
         const int n = static_cast<int>(kc.size());
