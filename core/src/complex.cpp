@@ -1,6 +1,5 @@
 #include "tutrace/complex.h"
 
-#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -21,22 +20,36 @@ TutraceComplex buildComplex(std::vector<Polygon> key_cycles, const std::vector<F
   complex.temporal.resize(frames > 0 ? frames - 1 : 0);
   complex.out_offset.resize(complex.temporal.size());
   for (const FrameMatch& m : matches) complex.motion.push_back(m.transform);
+  // Sorted by (from, to) and unique without a sort: backward matches, listed by
+  // increasing `to`, are bucketed by `from` (a stable counting sort), and each bucket
+  // takes its one forward match at its place unless a backward match already is it.
+  std::vector<int> by_from;
   for (int f = 0; f + 1 < frames; ++f) {
     std::vector<TemporalEdge>& edges = complex.temporal[f];
     const FrameMatch& m = matches[f];
-    for (int i = 0; i < static_cast<int>(m.forward.size()); ++i)
-      if (m.forward[i] >= 0) edges.push_back({i, m.forward[i]});
-    for (int j = 0; j < static_cast<int>(m.backward.size()); ++j)
-      if (m.backward[j] >= 0) edges.push_back({m.backward[j], j});
-    std::sort(edges.begin(), edges.end(),
-              [](TemporalEdge a, TemporalEdge b) { return a.from != b.from ? a.from < b.from : a.to < b.to; });
-    edges.erase(std::unique(edges.begin(), edges.end(),
-                            [](TemporalEdge a, TemporalEdge b) { return a.from == b.from && a.to == b.to; }),
-                edges.end());
+    const int count = static_cast<int>(complex.key_cycles[f].size());
+    const int backward_count = static_cast<int>(m.backward.size());
     std::vector<int>& offset = complex.out_offset[f];
-    offset.assign(complex.key_cycles[f].size() + 1, 0);
-    for (const TemporalEdge& e : edges) ++offset[e.from + 1];
-    for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
+    offset.assign(count + 1, 0);  // first the backward buckets' starts, then the CSR
+    for (int j = 0; j < backward_count; ++j)
+      if (m.backward[j] >= 0) ++offset[m.backward[j] + 1];
+    for (int i = 1; i <= count; ++i) offset[i] += offset[i - 1];
+    by_from.resize(offset[count]);
+    for (int j = 0; j < backward_count; ++j)
+      if (m.backward[j] >= 0) by_from[offset[m.backward[j]]++] = j;  // offset[i]: end of bucket i now
+    edges.reserve(m.forward.size() + by_from.size());
+    int bucket_begin = 0;
+    for (int i = 0; i < count; ++i) {
+      const int bucket_end = offset[i];
+      offset[i] = static_cast<int>(edges.size());
+      const int forward = i < static_cast<int>(m.forward.size()) ? m.forward[i] : -1;
+      int k = bucket_begin;
+      for (; k < bucket_end && by_from[k] < forward; ++k) edges.push_back({i, by_from[k]});
+      if (forward >= 0 && (k == bucket_end || by_from[k] != forward)) edges.push_back({i, forward});
+      for (; k < bucket_end; ++k) edges.push_back({i, by_from[k]});
+      bucket_begin = bucket_end;
+    }
+    offset[count] = static_cast<int>(edges.size());
   }
   return complex;
 }
