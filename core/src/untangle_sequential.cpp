@@ -99,11 +99,18 @@ class Carrier {
     auto avAt = [&](int r) { return (anchor + r) % m; };
     key_at_.resize(n + 1);
     key_pos_.resize(n + 1);
-    key_normal_.resize(n + 1);
+    key_x_.resize(n + 1);
+    key_y_.resize(n + 1);
+    key_nx_.resize(n + 1);
+    key_ny_.resize(n + 1);
+    here_.resize(n + 1);
     for (int jj = 0; jj <= n; ++jj) {
       key_at_[jj] = (anchor_key + jj) % n;
       key_pos_[jj] = to[key_at_[jj]];
-      key_normal_[jj] = to_normals[key_at_[jj]];
+      key_x_[jj] = key_pos_[jj].x;
+      key_y_[jj] = key_pos_[jj].y;
+      key_nx_[jj] = to_normals[key_at_[jj]].x;
+      key_ny_[jj] = to_normals[key_at_[jj]].y;
     }
     row_pos_.resize(m);
     row_normal_.resize(m);
@@ -171,8 +178,11 @@ class Carrier {
       const int* const row_lo = lo_.data();
       const int* const row_hi = hi_.data();
       const double* const suffix = suffix_.data();
-      const Vec2* const key_pos = key_pos_.data();
-      const Vec2* const key_normal = key_normal_.data();
+      const double* const key_x = key_x_.data();
+      const double* const key_y = key_y_.data();
+      const double* const key_nx = key_nx_.data();
+      const double* const key_ny = key_ny_.data();
+      double* const here = here_.data();
       double* const cost = cost_.data();
       int* const back = back_.data();
       int prev_first = 0, prev_last = -1;  // kept cells of the previous row lie in [prev_first, prev_last]
@@ -181,45 +191,78 @@ class Carrier {
         double* const row = cost + r * width;
         const double* const previous = r > 0 ? cost + (r - 1) * width : nullptr;
         int* const row_back = back + r * width;
-        const Vec2 pos = row_pos_[r], normal = row_normal_[r];
-        const double weight = row_weight_[r], row_suffix = suffix[r];
+        const double row_suffix = suffix[r];
         const int start = r > 0 ? std::max(row_lo[r], prev_first) : 0;
         const int stop = row_hi[r];
         int first = -1, last = -1;
         int reach = prev_reach, next_reach = 0;
-        for (int jj = start; jj <= std::min(stop, reach); ++jj) {
+        int row_end = std::min(stop, reach);
+        // The row's placements first, in a loop the compiler vectorizes: placementCost's
+        // operations on the key vertices' coordinates, so the same bits. Past prev_reach
+        // a cell has no candidate from the previous row, only splits: no placement.
+        {
+          const Vec2 p = row_pos_[r], pn = row_normal_[r];
+          const double w = row_weight_[r];
+          for (int jj = start; jj <= row_end; ++jj) {
+            const double dx = p.x - key_x[jj], dy = p.y - key_y[jj];
+            const double along_normal = dx * key_nx[jj] + dy * key_ny[jj];
+            const double d2 = along_normal * along_normal + tangent * ((dx * dx + dy * dy) - along_normal * along_normal);
+            // d2 + 0.0 is d2: a sum with a square in it is never -0.0.
+            const double extra = pn.x * key_nx[jj] + pn.y * key_ny[jj] < 0.5 ? penalty : 0.0;
+            here[jj] = w * (d2 + extra);
+          }
+        }
+        for (int jj = start; jj <= row_end; ++jj) {
           double cell = kInfinity;
           int from = -1;  // predecessor key position * 2, + 1 for a split
           const int* const jumps_begin = jump_from + jump_begin[jj];
           const int* const jumps_end = jump_from + jump_begin[jj + 1];
           // An unreachable predecessor costs infinity, and infinity is never strictly
-          // cheaper: no need to test for it.
-          if (r == 0) {
-            if (jj == 0) cell = placementCost(pos, normal, weight, key_pos[0], key_normal[0], tangent, penalty);
+          // cheaper: no need to test for it. Row 0 has no previous row (prev_last = -1)
+          // and starts at the anchor's key vertex.
+          if (r == 0 && jj == 0) cell = here[0];
+          if (jumps_end - jumps_begin == 1) {
+            // Only the jump of one key edge (from jj - 1, always allowed): most key
+            // positions of a decimated contour. The same candidates in the same order.
+            const int s = jj - 1;
+            if (s >= prev_first && s <= prev_last) {
+              const double c = previous[s] + here[jj] + 0.0;
+              if (c < cell) { cell = c; from = 2 * s; }
+            }
+            if (jj <= prev_last) {
+              const double c = previous[jj] + here[jj] + merge;
+              if (c < cell) { cell = c; from = 2 * jj; }
+            }
+            if (s >= start) {  // a split: a further child of the same animated vertex
+              const double c = row[s] + split_cost;
+              if (c < cell) { cell = c; from = 2 * s + 1; }
+            }
           } else {
-            const double here = placementCost(pos, normal, weight, key_pos[jj], key_normal[jj], tangent, penalty);
             for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_last; ++jp) {
               if (*jp < prev_first) continue;
-              const double c = previous[*jp] + here + 0.0;
+              const double c = previous[*jp] + here[jj] + 0.0;
               if (c < cell) { cell = c; from = 2 * *jp; }
             }
             if (jj <= prev_last) {
-              const double c = previous[jj] + here + merge;
+              const double c = previous[jj] + here[jj] + merge;
               if (c < cell) { cell = c; from = 2 * jj; }
             }
-          }
-          // A split: a further child of the same animated vertex.
-          for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {
-            if (*jp < start) continue;
-            const double c = row[*jp] + split_cost;
-            if (c < cell) { cell = c; from = 2 * *jp + 1; }
+            for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {  // splits
+              if (*jp < start) continue;
+              const double c = row[*jp] + split_cost;
+              if (c < cell) { cell = c; from = 2 * *jp + 1; }
+            }
           }
           if (cell + row_suffix > limit) { cell = kInfinity; from = -1; }
           if (cell != kInfinity) {
             if (first < 0) first = jj;
             last = jj;
-            reach = std::max(reach, jump_reach[jj]);  // a split
-            next_reach = std::max({next_reach, jj, jump_reach[jj]});
+            const int jump_to = jump_reach[jj];  // >= jj
+            next_reach = std::max(next_reach, jump_to);
+            if (jump_to > reach) {  // a split reaches further (cells with no placement)
+              reach = jump_to;
+              row_end = std::min(stop, reach);
+            }
           }
           row[jj] = cell;
           row_back[jj] = from;
@@ -383,7 +426,9 @@ class Carrier {
   std::vector<int> by_x_;
   std::vector<double> xs_;
   std::vector<int> key_at_;
-  std::vector<Vec2> key_pos_, key_normal_;
+  std::vector<Vec2> key_pos_;
+  std::vector<double> key_x_, key_y_, key_nx_, key_ny_;  // key positions and normals, apart for vector loads
+  std::vector<double> here_;                            // [n + 1] the current row's placement costs
   std::vector<Vec2> row_pos_, row_normal_;
   std::vector<double> row_weight_;
   std::vector<int> jump_begin_, jump_from_, jump_reach_;
