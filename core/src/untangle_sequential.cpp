@@ -361,11 +361,15 @@ class Carrier {
           if (const double c = place(i, j); c < nearest_cost_[i]) { nearest_cost_[i] = c; nearest_[i] = j; }
       return;
     }
+    // Sorted as (x, index) pairs held together: no indirection in the comparisons, and
+    // the order is total, so the same as sorting indices by the same key.
+    sort_buffer_.resize(n);
+    for (int j = 0; j < n; ++j) sort_buffer_[j] = {to[j].x, j};
+    std::sort(sort_buffer_.begin(), sort_buffer_.end(),
+              [](const XKey& a, const XKey& b) { return a.x < b.x || (a.x == b.x && a.index < b.index); });
     by_x_.resize(n);
-    for (int j = 0; j < n; ++j) by_x_[j] = j;
-    std::sort(by_x_.begin(), by_x_.end(), [&](int a, int b) { return to[a].x < to[b].x || (to[a].x == to[b].x && a < b); });
     xs_.resize(n);
-    for (int k = 0; k < n; ++k) xs_[k] = to[by_x_[k]].x;
+    for (int k = 0; k < n; ++k) { by_x_[k] = sort_buffer_[k].index; xs_[k] = sort_buffer_[k].x; }
     for (int i = 0; i < m; ++i) {
       const double px = predicted_[i].x;
       const double slope = weight_[i] * factor;  // bound = slope * dx^2
@@ -423,6 +427,11 @@ class Carrier {
   std::vector<double> weight_;
   std::vector<int> nearest_;
   std::vector<double> nearest_cost_;
+  struct XKey {
+    double x;
+    int index;
+  };
+  std::vector<XKey> sort_buffer_;
   std::vector<int> by_x_;
   std::vector<double> xs_;
   std::vector<int> key_at_;
