@@ -28,8 +28,9 @@ double perimeter(const Polygon& polygon) {
   return sum;
 }
 
-// Min and max are exact, so any order gives the same box: two accumulators and, with
-// SSE2, x and y in one register, instead of four chains of dependent scalar min/max.
+// Min and max are exact, so for finite coordinates any order gives the same box: two
+// accumulators and, with SSE2, x and y in one register, instead of four chains of
+// dependent scalar min/max. (With a NaN the SSE2 and scalar paths may differ.)
 Box boundingBox(const Polygon& polygon) {
   const std::size_t n = polygon.size();
   Box box;
@@ -76,7 +77,8 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   const double span = std::max(max_x - min_x, max_y - min_y);
   cell = std::max(cell, span / 1024.0);  // bounds the grid size
   // One function places edges in cells and picks the cell that reports a pair, so any
-  // monotone one keeps every pair reported exactly once: a product, not a division.
+  // monotone one keeps every pair whose boxes meet (the only ones segmentsCrossProperly
+  // accepts) reported exactly once: a product, not a division.
   const double per_cell = 1.0 / cell;
   auto cellOf = [&](double v, double lo) { return static_cast<std::int64_t>((v - lo) * per_cell); };
   const std::int64_t columns = cellOf(max_x, min_x) + 1;

@@ -161,8 +161,8 @@ void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const 
   }
   // Each edge registered in a cell of the chords' joint box is met once (from the
   // top-left cell it shares with it) and tested against each chord whose bounding box
-  // its own meets: a proper crossing lies in both boxes, and an edge crossesOutside()
-  // would find crossing a chord lies in a cell of that chord's box, so in the joint one.
+  // its own meets, as segmentsCrossProperly requires: an edge crossesOutside() would
+  // find crossing a chord meets that chord's box, so its cells meet the joint box.
   struct Chord {
     Vec2 b;
     double min_x, min_y, max_x, max_y;

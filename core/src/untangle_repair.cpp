@@ -27,11 +27,9 @@ int middleKey(const Polygon& cycle, int from, int steps) {
 // two key edges or more: step[e] >= 2) that findProperCrossings(shape) pairs with
 // some edge. Only those matter: a crossing of two single key edges splits nothing.
 // A chord (a few per frame) is tested against every edge with the same predicate,
-// chord first (the predicate is symmetric in the two segments). The grid of
-// findProperCrossings tests every pair whose bounding boxes overlap, box-disjoint
-// pairs only sometimes: one that passes the predicate anyway (rounding on nearly
-// collinear edges) sends the frame to findProperCrossings itself, as does a frame
-// with many chords.
+// chord first (the predicate is symmetric in the two segments, and its box test makes
+// the answer independent of findProperCrossings' grid). A frame with many chords
+// (over 32: a broken correspondence, not the usual few) goes to findProperCrossings.
 void markCrossedChords(const Polygon& shape, const std::vector<int>& step, const std::vector<int>& chords,
                        std::vector<double>& side, std::vector<char>& split) {
   const int m = static_cast<int>(shape.size());
@@ -42,10 +40,8 @@ void markCrossedChords(const Polygon& shape, const std::vector<int>& step, const
         if (step[e] >= 2) split[e] = 1;
     return;
   }
-  auto straddles = [](double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); };
   const int padded = (m + 7) / 8 * 8;
   side.resize(padded + 1);
-  std::vector<int> crossed;  // edges found crossing chords, marked once the frame is known to be exact
   for (const int e : chords) {
     const Vec2 a = shape[e], b = shape[e + 1 < m ? e + 1 : 0];
     const Vec2 ab = b - a;
@@ -60,27 +56,16 @@ void markCrossedChords(const Polygon& shape, const std::vector<int>& step, const
         differ |= std::bit_cast<std::uint64_t>(side[j]) ^ std::bit_cast<std::uint64_t>(side[j + 1]);
       if ((differ >> 63) == 0) continue;
       for (int j = block; j < block + 8 && j < m; ++j) {
-        if (!straddles(side[j], side[j + 1])) continue;
+        if (!strictlyOpposite(side[j], side[j + 1])) continue;
         const int j1 = j + 1 < m ? j + 1 : 0;
         if (j == e || j1 == e || j == (e + 1 < m ? e + 1 : 0)) continue;  // the chord and its adjacent edges
         const Vec2 c = shape[j], d = shape[j1];
         if (!segmentsCrossProperly(a, b, c, d)) continue;
-        const bool boxes_overlap =
-            std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <= std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
-            std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <= std::min(std::max(a.y, b.y), std::max(c.y, d.y));
-        if (!boxes_overlap) {
-          for (const Crossing& x : findProperCrossings(shape))
-            for (int u : {x.edge_a, x.edge_b})
-              if (step[u] >= 2) split[u] = 1;
-          return;
-        }
-        crossed.push_back(e);
-        crossed.push_back(j);
+        split[e] = 1;  // a chord
+        if (step[j] >= 2) split[j] = 1;
       }
     }
   }
-  for (const int u : crossed)
-    if (step[u] >= 2) split[u] = 1;
 }
 
 }  // namespace
@@ -109,7 +94,7 @@ int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
     }
     if (std::find(split.begin(), split.end(), 1) == split.end()) return inserted;
     std::vector<int> keys;
-    keys.reserve(cycle.key_index.size() + split.size() * frames);
+    keys.reserve(cycle.key_index.size() + static_cast<std::size_t>(std::count(split.begin(), split.end(), 1)) * frames);
     for (int v = 0; v < m; ++v) {
       keys.insert(keys.end(), cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v) * frames,
                   cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v + 1) * frames);

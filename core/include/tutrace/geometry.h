@@ -33,7 +33,7 @@ inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y 
 using Polygon = std::vector<Vec2>;
 
 // Squared distance from p to the segment from a along ab (len2 = |ab|^2, 0 for a point).
-// Inline: spatial indexes store segments in this form and must get the same bits.
+// Inline: spatial indexes compute segments in this form and must get the same bits.
 inline double segmentDistanceSquared(Vec2 p, Vec2 a, Vec2 ab, double len2) {
   if (len2 <= 0.0) return squaredNorm(p - a);
   const double t = std::clamp(dot(p - a, ab) / len2, 0.0, 1.0);
@@ -46,14 +46,27 @@ inline double pointSegmentDistanceSquared(Vec2 p, Vec2 a, Vec2 b) {
 }
 inline double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) { return std::sqrt(pointSegmentDistanceSquared(p, a, b)); }
 
+// Orientations o1, o2 of two points against a line of strictly opposite signs: the
+// points stand strictly on both sides of it.
+inline bool strictlyOpposite(double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); }
+
+// True when the closed bounding boxes of segments [a, b] and [c, d] meet.
+inline bool segmentBoxesMeet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  return std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <= std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
+         std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <= std::min(std::max(a.y, b.y), std::max(c.y, d.y));
+}
+
 // True when segments [a, b] and [c, d] cross at a single interior point of both
 // ("proper" crossing). Touching at an endpoint, collinear overlap and zero-length
 // segments are not proper crossings; they are counted separately by the simplicity check.
-// Inline: hot in the crossing queries. Opposite strict orientation signs on both sides;
-// the second pair only when the first straddles (most pairs tested do not).
+// Inline: hot in the crossing queries. Opposite strict orientation signs on both sides,
+// the second pair only when the first straddles (most pairs tested do not). The boxes
+// must meet too: a crossing lies in both, and rounded orientations of nearly collinear
+// segments can straddle while the boxes miss; requiring it makes every crossing query
+// (whatever grid or prefilter it uses) report the same pairs.
 inline bool segmentsCrossProperly(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  auto straddles = [](double o1, double o2) { return (o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0); };
-  return straddles(cross(b - a, c - a), cross(b - a, d - a)) && straddles(cross(d - c, a - c), cross(d - c, b - c));
+  return strictlyOpposite(cross(b - a, c - a), cross(b - a, d - a)) &&
+         strictlyOpposite(cross(d - c, a - c), cross(d - c, b - c)) && segmentBoxesMeet(a, b, c, d);
 }
 
 // Shoelace signed area in image coordinates (y down). Tutrace orients every
