@@ -1,5 +1,7 @@
-// Private helper: run body(i) for i in [0, count) on the machine's cores. The first
-// exception thrown by any call is rethrown on the calling thread once all stop.
+// Private helpers: parallelFor runs body(i) for i in [0, count) on the machine's cores,
+// SharedLoop lets threads join a loop another one runs, CountedProgress reports from
+// either. The first exception thrown by any item is rethrown on the calling thread
+// once all stop.
 #pragma once
 
 #include <algorithm>
@@ -47,15 +49,17 @@ void parallelFor(int count, Body&& body) {
 // A loop over [0, count) run by one thread (run) that other threads may join while it
 // lasts (help): for work started in the background that the caller, once free, helps
 // finish instead of waiting for it. Each item runs once, on whichever thread takes it.
+// One run() per loop; help() before run() has started, or after it is over, returns
+// at once (so a caller that came too early just waits for the owner instead).
 class SharedLoop {
  public:
-  explicit SharedLoop(int count) : count_(count) {}
-
-  // Runs items until none is left, waits for those that helpers took, and rethrows the
-  // first exception any item threw.
-  void run(const std::function<void(int)>& body) {
+  // Runs items of body over [0, count) until none is left, waits for those that helpers
+  // took, and rethrows the first exception any item threw. Nothing when stopped.
+  void run(int count, const std::function<void(int)>& body) {
     {
       std::lock_guard lock(mutex_);
+      if (stopped_) return;
+      count_ = count;
       body_ = &body;
     }
     work(body);
@@ -65,7 +69,7 @@ class SharedLoop {
     if (error_) std::rethrow_exception(error_);
   }
 
-  // Runs items until none is left; returns at once when run() has not started or is over.
+  // Runs items until none is left.
   void help() {
     const std::function<void(int)>* body = nullptr;
     {
@@ -79,15 +83,24 @@ class SharedLoop {
     if (--helpers_ == 0) helpers_done_.notify_all();
   }
 
+  // Hands out no further item (those running finish), for a caller that abandons the
+  // loop's result: run() then returns early, its work incomplete.
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stopped_ = true;
+    next_ = count_;
+  }
+
  private:
   void work(const std::function<void(int)>& body) { runItems(next_, count_, body, mutex_, error_); }
 
-  const int count_;
+  int count_ = 0;  // set by run() before any item is handed out
   std::atomic<int> next_{0};
   std::mutex mutex_;
   std::condition_variable helpers_done_;
   const std::function<void(int)>* body_ = nullptr;
   int helpers_ = 0;
+  bool stopped_ = false;
   std::exception_ptr error_;
 };
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <future>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <tuple>
 
@@ -186,21 +187,35 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       case Stage::Untangle: {
         // Untangling carries the cycle frame by frame on one thread: the boundary index
         // the later stages need (it depends only on the contours) is built meanwhile on
-        // another core, and this thread helps finish it once untangling is done. The
-        // future's destructor waits for it should untangling throw.
-        detail::SharedLoop index_frames(frames);
+        // another core, and this thread (with any other idle core) helps finish it once
+        // untangling is done. Should untangling throw, the index is abandoned: the
+        // future's destructor waits only for the frame its thread is on.
+        const int cores = static_cast<int>(std::thread::hardware_concurrency());
+        detail::SharedLoop index_frames;
         std::future<std::shared_ptr<const FrameBoundaries>> indexing;
-        if (!out.boundaries && needsBoundaries(params) && std::thread::hardware_concurrency() > 1)
-          indexing = std::async(std::launch::async, [&index_frames, contours = out.contours] {
-            return indexBoundaries(contours, [&](int, const std::function<void(int)>& index) { index_frames.run(index); });
-          });
-        std::vector<Polygon> cycles(frames);
-        for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
-        auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
-        out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
-        out.complex = std::move(complex);
+        if (!out.boundaries && needsBoundaries(params) && cores > 1) {
+          try {
+            indexing = std::async(std::launch::async, [&index_frames, contours = out.contours] {
+              return indexBoundaries(contours, [&](int count, const std::function<void(int)>& index) {
+                index_frames.run(count, index);
+              });
+            });
+          } catch (const std::system_error&) {
+            // No thread to spare: the index is built on first use instead.
+          }
+        }
+        try {
+          std::vector<Polygon> cycles(frames);
+          for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
+          auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
+          out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
+          out.complex = std::move(complex);
+        } catch (...) {
+          index_frames.stop();
+          throw;
+        }
         if (indexing.valid()) {
-          index_frames.help();
+          detail::parallelFor(std::max(1, cores - 1), [&](int) { index_frames.help(); });
           out.boundaries = indexing.get();
         }
         break;

@@ -86,6 +86,28 @@ TEST(Pipeline, ProgressIsMonotoneAndCancellationIsNotCached) {
   EXPECT_EQ(pipeline.runCount(Stage::Contour), contour_runs + 1);
 }
 
+// Cancelled during untangling while the boundary index is being built beside it: the
+// run throws Cancelled without waiting for the whole index, caches neither, and the
+// next run builds both.
+TEST(Pipeline, CancelDuringUntanglingAbandonsTheBoundaryIndex) {
+  Pipeline pipeline(sample());
+  const PipelineParams params = productDefaults(640, 360);  // re-placement on: the index is wanted
+  std::atomic<bool> cancel{false};
+  Progress progress;
+  progress.cancel_flag = &cancel;
+  progress.callback = [&](const std::string& stage, double) {
+    if (stage.find("untangling") != std::string::npos) cancel = true;
+  };
+  EXPECT_THROW(pipeline.run(params, progress), Cancelled);
+  EXPECT_EQ(pipeline.runCount(Stage::Untangle), 0);
+  cancel = false;
+  progress.callback = nullptr;
+  const PipelineResult result = pipeline.run(params, progress);
+  EXPECT_EQ(pipeline.runCount(Stage::Untangle), 1);
+  ASSERT_TRUE(result.boundaries);
+  EXPECT_EQ(result.boundaries->frameCount(), static_cast<int>(result.contours->size()));
+}
+
 TEST(Pipeline, AnEmptyFrameBuiltByHandIsBadInputNotACrash) {
   auto masks = sample();
   masks->cleaned[5] = BitMask(masks->width, masks->height);

@@ -41,9 +41,9 @@ TEST(Threads, ProgressCallbackIsNeverConcurrentAndMonotone) {
 TEST(Threads, SharedLoopRunsEveryItemOnceWithHelpers) {
   constexpr int kItems = 2000;
   std::vector<std::atomic<int>> runs(kItems);
-  detail::SharedLoop loop(kItems);
+  detail::SharedLoop loop;
   const std::function<void(int)> body = [&](int i) { ++runs[i]; };
-  auto owner = std::async(std::launch::async, [&] { loop.run(body); });
+  auto owner = std::async(std::launch::async, [&] { loop.run(kItems, body); });
   loop.help();
   loop.help();
   owner.get();
@@ -52,13 +52,38 @@ TEST(Threads, SharedLoopRunsEveryItemOnceWithHelpers) {
 }
 
 TEST(Threads, SharedLoopRethrowsAnItemsException) {
-  detail::SharedLoop loop(100);
+  detail::SharedLoop loop;
   const std::function<void(int)> body = [&](int i) {
     if (i == 37) throw std::runtime_error("item 37 failed");
   };
-  auto owner = std::async(std::launch::async, [&] { loop.run(body); });
+  auto owner = std::async(std::launch::async, [&] { loop.run(100, body); });
   loop.help();
   EXPECT_THROW(owner.get(), std::runtime_error);
+}
+
+// A stopped loop hands out no further item: an abandoned background job ends with the
+// item it is on (the pipeline stops the boundary indexing when untangling throws).
+TEST(Threads, StoppedSharedLoopHandsOutNoFurtherItem) {
+  detail::SharedLoop loop;
+  std::atomic<int> ran{0};
+  std::promise<void> first_started;
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  const std::function<void(int)> body = [&](int i) {
+    if (ran++ == 0) first_started.set_value();
+    if (i == 0) released.wait();
+  };
+  auto owner = std::async(std::launch::async, [&] { loop.run(1000, body); });
+  first_started.get_future().wait();
+  loop.stop();
+  release.set_value();
+  owner.get();
+  EXPECT_LT(ran.load(), 1000);
+  EXPECT_GE(ran.load(), 1);
+  detail::SharedLoop never;
+  never.stop();
+  never.run(10, body);  // stopped before it started: runs nothing
+  EXPECT_LT(ran.load(), 1000);
 }
 
 }  // namespace
