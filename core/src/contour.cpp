@@ -92,7 +92,7 @@ class PaddedBits {
 };
 
 // Walks the outer boundary of the mask's foreground on pixel corners, calling
-// emit(corner, dir) for every crack (from corner (x, y), going dir) in order.
+// emit(corner, dir) for every crack (from that corner, going dir) in order.
 template <class Emit>
 void walkBoundary(const BitMask& mask, Emit emit) {
   // First foreground pixel in raster order: top-most row, then left-most. Its top-left

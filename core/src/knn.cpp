@@ -213,6 +213,7 @@ Neighbor KnnIndex2::nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) con
   memo.query = query;
   memo.answer = two[0].index;
   // No second point: nothing else to be near (n == 1), or a NaN query (bound nothing).
+  // The relative margin is far above the rounding of the distances later compared with it.
   memo.others = count == 2 ? std::sqrt(two[1].squared_distance) * (1.0 - 1e-9) : n == 1 ? kInfinity : 0.0;
   return two[0];
 }

@@ -49,8 +49,8 @@ bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
 }
 
 // The traced boundary of every frame, which re-placement and temporal pruning measure
-// against, indexed once (see FrameBoundaries) and kept with the contours in the cache.
-// The contours' traced boundaries, indexed in place (the index keeps the contours alive).
+// against, indexed once (see FrameBoundaries) in place (the index keeps the contours
+// alive) and kept with the contours in the cache.
 std::shared_ptr<const FrameBoundaries> indexBoundaries(const std::shared_ptr<const std::vector<DenseContour>>& contours,
                                                        const FrameBoundaries::ForEachFrame& for_each = {}) {
   std::vector<const Polygon*> boundaries;

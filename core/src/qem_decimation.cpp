@@ -461,8 +461,7 @@ class CandidateHeap {
       slot = static_cast<int>(heap_.size());
       heap_.push_back({cost, v});
     } else {
-      // Same key (a neighbour's collapse changed only the window): the sifts would not
-      // move it, since the costs are finite (finite points, finite quadrics).
+      // Same key (a neighbour's collapse changed only the window): no sift would move it.
       if (heap_[static_cast<std::size_t>(slot)].cost == cost) return;
       heap_[static_cast<std::size_t>(slot)].cost = cost;
     }

@@ -37,7 +37,8 @@ struct Line {
   bool valid = false;
 };
 
-// Total least-squares line through boundary points first..last (circular, inclusive).
+// Total least-squares line through boundary points first..last (circular, inclusive;
+// both are boundary indices, in [0, size)).
 Line fitSpan(const Polygon& boundary, int first, int last) {
   const int n = static_cast<int>(boundary.size());
   const int count = ((last - first) % n + n) % n + 1;

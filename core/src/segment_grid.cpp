@@ -11,11 +11,14 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   if (n == 0) return;
   const Box box = boundingBox(polygon);
   const double min_x = box.min_x, min_y = box.min_y, max_x = box.max_x, max_y = box.max_y;
+  // A non-finite coordinate gives no grid (every query answers as for no edge) rather
+  // than cell counts out of range.
+  if (!std::isfinite(max_x - min_x) || !std::isfinite(max_y - min_y)) return;
   min_x_ = min_x;
   min_y_ = min_y;
   cell_ = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;
-  // Keep the grid at most ~4096 cells a side whatever the spread.
-  cell_ = std::max({cell_, (max_x - min_x_) / 4096.0, (max_y - min_y_) / 4096.0, 1e-6});
+  // At most kMaxCellsPerSide + 1 cells a side whatever the spread (CellRange is int16).
+  cell_ = std::max({cell_, (max_x - min_x_) / kMaxCellsPerSide, (max_y - min_y_) / kMaxCellsPerSide, 1e-6});
   // Not cellX/cellY: they clamp to the grid, whose size is what is computed here.
   columns_ = static_cast<std::int64_t>(std::floor((max_x - min_x_) / cell_)) + 1;
   rows_ = static_cast<std::int64_t>(std::floor((max_y - min_y_) / cell_)) + 1;
@@ -154,7 +157,7 @@ void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const 
   const Polygon& polygon = *polygon_;
   const int n = static_cast<int>(polygon.size());
   u = (u % n + n) % n;
-  constexpr int kMaxChords = 64;
+  constexpr int kMaxChords = 64;  // on the stack; spatial pruning asks for l_max - 1 (4 by default)
   if (chords > kMaxChords) {
     for (int s = 2; s <= max_step; ++s) r_crosses[s - 2] = crossesOutside(polygon[u], polygon[(u + s) % n], u, s);
     return;
@@ -280,9 +283,11 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
     const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
     if (best <= (inside ? cleared(r - 1) : ring * ring)) break;
     const std::int64_t x0 = std::max<std::int64_t>(px - r, 0), x1 = std::min(px + r, columns_ - 1);
-    // Emptiness first, in O(1) per stretch of cells (the CSR starts are non-decreasing,
-    // so equal starts at both ends of a stretch mean it is empty): far queries cross
-    // many empty rings. Rows in ascending order: the first, the two sides, the last.
+    // A row's emptiness first, in O(1) per stretch of cells (the CSR starts are
+    // non-decreasing, so equal starts at both ends of a stretch mean it is empty): far
+    // queries cross many empty rings. The sides cell by cell, skipped whole when their
+    // column is already farther than `best`. Rows in ascending order: the first, the
+    // two sides, the last.
     auto scanRow = [&](std::int64_t cy) {
       const std::int64_t base = cy * columns_;
       if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) return false;

@@ -48,9 +48,11 @@ class SegmentGrid {
 
 
  private:
+  static constexpr double kMaxCellsPerSide = 4096.0;
   struct CellRange {
-    std::int16_t x0, y0, x1, y1;  // inclusive; a grid is at most 4097 cells a side
+    std::int16_t x0, y0, x1, y1;  // inclusive
   };
+  static_assert(kMaxCellsPerSide + 1 <= std::numeric_limits<std::int16_t>::max(), "cell indices must fit CellRange");
   std::int64_t cellX(double x) const;
   std::int64_t cellY(double y) const;
   // Squared distance from p to edge e, exactly as pointSegmentDistanceSquared. Computed

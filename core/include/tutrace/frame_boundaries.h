@@ -1,8 +1,8 @@
 // The traced boundary of every frame (the crack midpoints of its mask), together with
 // a spatial index over each that vertex re-placement and temporal pruning query for
 // point-to-boundary distances. Building the indexes costs about as much as both
-// stages' own work, so it is done once per set of contours, in parallel over frames,
-// and shared: the pipeline keeps it with its cached contours, so re-running the
+// stages' own work, so it is done once per set of contours, frames in parallel on the
+// threads the caller gives it, and shared: the pipeline keeps it with its cached contours, so re-running the
 // pruning stages (the editor's sliders) reuses it. The index type is private to core.
 #pragma once
 

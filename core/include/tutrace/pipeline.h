@@ -49,8 +49,9 @@ const char* stageName(Stage stage);
 
 struct PipelineResult {
   std::shared_ptr<const std::vector<DenseContour>> contours;  // [F]
-  // The contours' traced boundaries, indexed for the boundary stages; built on first
-  // use after the contours (null until then, and when no stage needed it).
+  // The contours' traced boundaries, indexed in place for the boundary stages; built
+  // beside untangling when a later stage needs it, else on first use (null until then,
+  // and when no stage needed it).
   std::shared_ptr<const FrameBoundaries> boundaries;
   std::shared_ptr<const std::vector<FrameMatch>> matches;     // [F-1]
   std::shared_ptr<const TutraceComplex> complex;
