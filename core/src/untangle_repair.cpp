@@ -3,6 +3,8 @@
 #include <bit>
 #include <cstdint>
 
+#include "untangle_repair.h"
+
 #include "tutrace/untangle.h"
 
 namespace tutrace {
@@ -22,6 +24,10 @@ int middleKey(const Polygon& cycle, int from, int steps) {
   }
   return (from + steps / 2) % n;
 }
+
+}  // namespace
+
+namespace detail {
 
 // Marks in `split` the chords of `shape` (edges whose key interval on this frame spans
 // two key edges or more: step[e] >= 2) that findProperCrossings(shape) pairs with
@@ -68,7 +74,7 @@ void markCrossedChords(const Polygon& shape, const std::vector<int>& step, const
   }
 }
 
-}  // namespace
+}  // namespace detail
 
 int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
   const int frames = cycle.frame_count;
@@ -90,7 +96,7 @@ int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
         step[v] = ((cycle.at((v + 1) % m, f) - cycle.at(v, f)) % n + n) % n;
         if (step[v] >= 2) chords.push_back(v);
       }
-      markCrossedChords(shape, step, chords, side, split);
+      detail::markCrossedChords(shape, step, chords, side, split);
     }
     if (std::find(split.begin(), split.end(), 1) == split.end()) return inserted;
     std::vector<int> keys;

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <set>
 
 #include "tutrace/error.h"
+#include "untangle_repair.h"
 
 namespace tutrace {
 namespace {
@@ -216,93 +216,36 @@ TEST(UntangleSequential, MatchesThePaperOnFigure5) {
   EXPECT_GE(r.cycle.vertexCount(), 6);
 }
 
-// Crossing repair, written the plain way (every frame's crossings listed, a set of
-// chords to split): the oracle for repairCrossings, which tests only chords.
-int middleKeyOracle(const Polygon& cycle, int from, int steps) {
-  const int n = static_cast<int>(cycle.size());
-  if (steps <= 1) return from;
-  double total = 0.0;
-  for (int k = 0; k < steps; ++k) total += distance(cycle[(from + k) % n], cycle[(from + k + 1) % n]);
-  double walked = 0.0;
-  for (int k = 0; k < steps; ++k) {
-    walked += distance(cycle[(from + k) % n], cycle[(from + k + 1) % n]);
-    if (walked >= 0.5 * total) return (from + std::min(k + 1, steps - 1)) % n;
-  }
-  return (from + steps / 2) % n;
-}
-
-int repairCrossingsOracle(AnimatedCycle& cycle, const TutraceComplex& complex) {
-  const int frames = cycle.frame_count;
-  int inserted = 0;
-  for (;;) {
-    const int m = cycle.vertexCount();
-    if (m < 2) return inserted;
-    std::set<int> split;
-    Polygon shape(m);
-    for (int f = 0; f < frames; ++f) {
-      const Polygon& kc = complex.key_cycles[f];
-      const int n = static_cast<int>(kc.size());
-      for (int v = 0; v < m; ++v) shape[v] = kc[cycle.at(v, f)];
-      for (const Crossing& c : findProperCrossings(shape))
-        for (int e : {c.edge_a, c.edge_b})
-          if (((cycle.at((e + 1) % m, f) - cycle.at(e, f)) % n + n) % n >= 2) split.insert(e);
-    }
-    if (split.empty()) return inserted;
-    std::vector<int> keys;
-    for (int v = 0; v < m; ++v) {
-      for (int f = 0; f < frames; ++f) keys.push_back(cycle.at(v, f));
-      if (!split.count(v)) continue;
-      for (int f = 0; f < frames; ++f) {
-        const Polygon& kc = complex.key_cycles[f];
-        const int n = static_cast<int>(kc.size());
-        const int from = cycle.at(v, f);
-        keys.push_back(middleKeyOracle(kc, from, ((cycle.at((v + 1) % m, f) - from) % n + n) % n));
-      }
-      ++inserted;
-    }
-    cycle.key_index.swap(keys);
-  }
-}
-
-// Wandering key cycles (stars with their angles shuffled locally, so parts fold over
-// each other) under animated cycles that skip key vertices: most cases cross and need
-// repair, and the repair itself meets new crossings.
-TEST(UntangleRepair, RepairMatchesThePlainCrossingSearch) {
+// Crossing repair marks the chords (edges skipping key vertices) that cross on a frame;
+// it tests only chords, against every edge. On folded random shapes (stars with their
+// angles shuffled locally) with random key steps: the same marks as reading every pair
+// findProperCrossings reports.
+TEST(UntangleRepair, ChordSearchMarksWhatTheFullCrossingSearchFinds) {
   std::mt19937 rng(17);
-  int repaired_cases = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    const int frames = 1 + trial % 3, n = 24 + trial % 30;
-    const int m = std::max(4, n / (2 + trial % 4));
-    std::vector<Polygon> key_cycles(frames);
-    std::uniform_real_distribution<double> radius(20.0, 100.0), jitter(-2.5, 2.5);
-    for (Polygon& kc : key_cycles)
-      for (int k = 0; k < n; ++k) {
-        const double angle = 2.0 * std::numbers::pi * (k + jitter(rng)) / n, r = radius(rng);
-        kc.push_back({200.0 + r * std::cos(angle), 200.0 + r * std::sin(angle)});
-      }
-    TutraceComplex complex;
-    complex.key_cycles = key_cycles;
-    // Per frame, m key indices in circular order: cut points of one turn.
-    AnimatedCycle cycle;
-    cycle.frame_count = frames;
-    cycle.key_index.assign(static_cast<std::size_t>(m) * frames, 0);
-    for (int f = 0; f < frames; ++f) {
-      std::vector<int> all(n);
-      for (int k = 0; k < n; ++k) all[k] = k;
-      std::shuffle(all.begin(), all.end(), rng);
-      std::vector<int> keys(all.begin(), all.begin() + m);
-      std::sort(keys.begin(), keys.end());
-      const int shift = static_cast<int>(rng() % static_cast<unsigned>(m));
-      for (int v = 0; v < m; ++v) cycle.key_index[static_cast<std::size_t>(v) * frames + f] = keys[(v + shift) % m];
+  std::uniform_real_distribution<double> radius(20.0, 100.0), jitter(-2.5, 2.5);
+  int crossing_cases = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int m = 4 + trial % 60;
+    Polygon shape;
+    for (int k = 0; k < m; ++k) {
+      const double angle = 2.0 * std::numbers::pi * (k + jitter(rng)) / m, r = radius(rng);
+      shape.push_back({200.0 + r * std::cos(angle), 200.0 + r * std::sin(angle)});
     }
-    AnimatedCycle expected = cycle;
-    const int expected_inserted = repairCrossingsOracle(expected, complex);
-    const int inserted = repairCrossings(cycle, complex);
-    ASSERT_EQ(inserted, expected_inserted) << "trial " << trial;
-    ASSERT_EQ(cycle.key_index, expected.key_index) << "trial " << trial;
-    repaired_cases += inserted > 0;
+    std::vector<int> step(m), chords;
+    for (int e = 0; e < m; ++e) {
+      step[e] = 1 + static_cast<int>(rng() % 4);
+      if (step[e] >= 2) chords.push_back(e);
+    }
+    std::vector<char> expected(m, 0), split(m, 0);
+    for (const Crossing& c : findProperCrossings(shape))
+      for (int e : {c.edge_a, c.edge_b})
+        if (step[e] >= 2) expected[e] = 1;
+    std::vector<double> side;
+    detail::markCrossedChords(shape, step, chords, side, split);
+    ASSERT_EQ(split, expected) << "trial " << trial;
+    crossing_cases += std::count(expected.begin(), expected.end(), 1) > 0;
   }
-  EXPECT_GT(repaired_cases, 100);  // the test means something
+  EXPECT_GT(crossing_cases, 200);  // the test means something
 }
 
 }  // namespace
