@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
 #include <stdexcept>
 
 #include "tutrace/prune_spatial.h"
@@ -207,6 +211,124 @@ TEST(PruneTemporal, ForcedKeyframesStay) {
   EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, (std::vector<int>{0, 19}));
   params.forced_keyframes = {7, 12};
   EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, (std::vector<int>{0, 7, 12, 19}));
+}
+
+// Temporal pruning with the boundary error, written the plain way: every deviation
+// from exact distances (every boundary edge), RDP span by span, then crossing keys. The
+// stage measures a frame exactly only where bounds leave a decision open; on shapes
+// without near-ties it must give the same keys, and the same largest deviation up to
+// rounding.
+double boundaryDistance(Vec2 p, const Polygon& boundary) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    best = std::min(best, pointSegmentDistanceSquared(p, boundary[i], boundary[(i + 1) % boundary.size()]));
+  return std::sqrt(best);
+}
+
+TemporalPruneResult plainPruneTemporal(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
+                                       double theta_kf) {
+  const int frames = polygon.frame_count, n = polygon.vertex_count;
+  auto sample = [&](const Polygon& shape, int k) {
+    const Vec2 v = shape[k / 2], w = shape[(k / 2 + 1) % n];
+    return k % 2 == 0 ? v : lerp(v, w, 0.5);
+  };
+  auto deviation = [&](int a, int b, int f) {
+    const double t = static_cast<double>(f - a) / (b - a);
+    Polygon shape(n);
+    for (int v = 0; v < n; ++v) shape[v] = lerp(polygon.at(v, a), polygon.at(v, b), t);
+    const Polygon own = polygon.frame(f);
+    double worst = 0.0;
+    for (int k = 0; k < 2 * n; ++k)
+      worst = std::max(worst, boundaryDistance(sample(shape, k), boundaries[f]) - boundaryDistance(sample(own, k), boundaries[f]));
+    return worst;
+  };
+  std::vector<char> is_key(frames, 0);
+  is_key[0] = is_key[frames - 1] = 1;
+  std::vector<std::pair<int, int>> todo{{0, frames - 1}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    if (b - a < 2) continue;
+    int worst_frame = a + 1;
+    double worst = deviation(a, b, a + 1);
+    for (int f = a + 2; f < b; ++f)
+      if (const double d = deviation(a, b, f); d > worst) { worst = d; worst_frame = f; }
+    if (worst <= theta_kf) continue;
+    is_key[worst_frame] = 1;
+    todo.push_back({a, worst_frame});
+    todo.push_back({worst_frame, b});
+  }
+  TemporalPruneResult result;
+  auto spanOf = [&](int f, int& a, int& b) {
+    a = f; b = f;
+    while (!is_key[a]) --a;
+    while (!is_key[b]) ++b;
+  };
+  for (;;) {
+    int worst_frame = 0;
+    std::size_t worst = 0;
+    for (int f = 0; f < frames; ++f) {
+      if (is_key[f]) continue;
+      int a, b;
+      spanOf(f, a, b);
+      const double t = static_cast<double>(f - a) / (b - a);
+      Polygon shape(n);
+      for (int v = 0; v < n; ++v) shape[v] = lerp(polygon.at(v, a), polygon.at(v, b), t);
+      if (const std::size_t c = findProperCrossings(shape).size(); c > worst) { worst = c; worst_frame = f; }
+    }
+    if (worst == 0) break;
+    is_key[worst_frame] = 1;
+    result.added_for_crossing.push_back(worst_frame);
+  }
+  for (int f = 0; f < frames; ++f) {
+    if (is_key[f]) { result.keyframes.push_back(f); continue; }
+    int a, b;
+    spanOf(f, a, b);
+    result.max_deviation = std::max(result.max_deviation, deviation(a, b, f));
+  }
+  return result;
+}
+
+TEST(PruneTemporal, BoundaryErrorMatchesThePlainComputation) {
+  std::mt19937 rng(5);
+  int split_cases = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const int frames = 6 + trial % 14, n = 10 + trial % 17;
+    std::uniform_real_distribution<double> wobble(-1.0, 1.0);
+    // A blob that breathes, drifts and turns; its boundary a dense polygon of the same
+    // blob, the animated vertices a little off it.
+    AnimatedPolygon polygon;
+    polygon.vertex_count = n;
+    polygon.frame_count = frames;
+    std::vector<Polygon> boundaries(frames);
+    const double speed = 0.05 + 0.02 * (trial % 5), breathe = 6.0 * (trial % 4);
+    for (int f = 0; f < frames; ++f) {
+      auto radius = [&](double angle) {
+        return 60.0 + breathe * std::sin(0.7 * f) + 12.0 * std::sin(3.0 * angle + speed * f * f);
+      };
+      const Vec2 centre{200.0 + 3.0 * f, 150.0 + 1.5 * f};
+      for (int k = 0; k < 200; ++k) {
+        const double angle = 2.0 * std::numbers::pi * k / 200;
+        boundaries[f].push_back(centre + radius(angle) * Vec2{std::cos(angle), std::sin(angle)});
+      }
+      for (int v = 0; v < n; ++v) {
+        const double angle = 2.0 * std::numbers::pi * (v + 0.3 * wobble(rng)) / n;
+        polygon.points.push_back(centre + (radius(angle) + 0.5 * wobble(rng)) * Vec2{std::cos(angle), std::sin(angle)});
+      }
+    }
+    // Thresholds every 0.3 px: many spans' largest deviation falls just below or above one.
+    for (double theta_kf = 0.3; theta_kf < 6.0; theta_kf += 0.3) {
+      const TemporalPruneResult plain = plainPruneTemporal(polygon, boundaries, theta_kf);
+      TemporalPruneParams params;
+      params.theta_kf = theta_kf;
+      const TemporalPruneResult stage = pruneTemporal(polygon, boundaries, params);
+      EXPECT_EQ(stage.keyframes, plain.keyframes) << "trial " << trial << " theta " << theta_kf;
+      EXPECT_EQ(stage.added_for_crossing, plain.added_for_crossing) << "trial " << trial << " theta " << theta_kf;
+      EXPECT_NEAR(stage.max_deviation, plain.max_deviation, 1e-9) << "trial " << trial << " theta " << theta_kf;
+      split_cases += plain.keyframes.size() > 2 && plain.keyframes.size() < static_cast<std::size_t>(frames);
+    }
+  }
+  EXPECT_GE(split_cases, 40);  // the test means something: keys kept and dropped
 }
 
 }  // namespace
