@@ -14,6 +14,12 @@ option(TUTRACE_BUILD_TESTS "Build the GoogleTest suite" ON)
 # suite then runs under ASan+UBSan and the fuzz targets are built beside it.
 option(TUTRACE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer; any report aborts" OFF)
 option(TUTRACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# The core's portable code paths on x86-64 too (CI builds them once: they are what other
+# architectures run, and must give the same bits as the SSE2 ones).
+option(TUTRACE_NO_SIMD "Build the core without its SSE2 and little-endian fast paths" OFF)
+if(TUTRACE_NO_SIMD)
+  add_compile_definitions(TUTRACE_NO_SIMD)
+endif()
 if(TUTRACE_SANITIZE)
   # no-recover: a UBSan report would otherwise print and carry on, leaving CI green.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

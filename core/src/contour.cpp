@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "qem_decimation.h"
+#include "simd.h"
 
 namespace tutrace {
 
@@ -76,7 +77,7 @@ class PaddedBits {
   // 0 and 1. Little-endian: the 8 bytes from byte bit / 8 hold both, whatever the word
   // boundaries (the right padding word keeps the read inside the array).
   int pair(std::size_t bit) const {
-    if constexpr (std::endian::native == std::endian::little) {
+    if constexpr (std::endian::native == std::endian::little && detail::kMachineFastPaths) {
       std::uint64_t bytes;
       std::memcpy(&bytes, reinterpret_cast<const unsigned char*>(words_.get()) + (bit >> 3), sizeof bytes);
       return static_cast<int>((bytes >> (bit & 7)) & 3);

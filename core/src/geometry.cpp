@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd.h"
 
 namespace tutrace {
 
@@ -35,7 +33,7 @@ Box boundingBox(const Polygon& polygon) {
   const std::size_t n = polygon.size();
   Box box;
   if (n == 0) return box;
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
   __m128d lo0 = _mm_loadu_pd(&polygon[0].x), hi0 = lo0, lo1 = lo0, hi1 = lo0;
   std::size_t i = 1;
   for (; i + 1 < n; i += 2) {

@@ -6,9 +6,7 @@
 #include <jpeglib.h>
 #include <stb_image.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd.h"
 
 #include <algorithm>
 #include <array>
@@ -119,7 +117,7 @@ void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresho
       const int count = std::min(64, w - x0);
       std::uint64_t color_bits = 0, alpha_bits = 0;
       int i = 0;
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
       // 8-bit grey, the usual mask file: 16 pixels per compare (SSE2 is baseline on x86-64).
       if constexpr (N == 1 && sizeof(T) == 1) {
         if (t.cut >= 1 && t.cut <= 255) {

@@ -31,9 +31,7 @@
 #include <limits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd.h"
 
 namespace tutrace {
 
@@ -43,7 +41,7 @@ namespace {
 // compare and a jump in the hot loops): sqrtsd itself, the same correctly rounded
 // result. Only a negative argument differs, in the sign of its NaN, which is never read.
 inline double sqrtNoErrno(double x) {
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
   const __m128d v = _mm_set_sd(x);
   return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
 #else
@@ -243,7 +241,7 @@ struct SegmentScan {
   // max(run, their distances up to i) for i < k, and run becomes the last of them.
   int leading(const Vec2* pts, int count, double& run, double* out) const {
     int i = 0;
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
     const Lanes s = lanes();
     __m128d m = _mm_set1_pd(run);
     for (; i + 2 <= count; i += 2) {
@@ -279,7 +277,7 @@ struct SegmentScan {
   // err2; out[i] = max(run, their distances from the last down to i) for i >= count - k.
   int trailing(const Vec2* pts, int count, double& run, double* out) const {
     int i = count;
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
     const Lanes s = lanes();
     __m128d m = _mm_set1_pd(run);
     for (; i >= 2; i -= 2) {
@@ -312,7 +310,7 @@ struct SegmentScan {
   }
 
  private:
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
   struct Lanes {
     __m128d ax, ay, abx, aby, len2, err2, zero, one;
     // Squared distances of pts[0] and pts[1], in that order.
@@ -894,7 +892,7 @@ namespace {
 // test is one packed operation, with the scalar form's arithmetic in every lane.
 class Cone {
  public:
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
   struct Direction {  // d = p - s, also swapped, and |d|^2
     __m128d d, swapped;
     double r2;
@@ -914,7 +912,7 @@ class Cone {
   void start(const Direction& d, double cos_a, double sin_a) { turn(d, cos_a, sin_a, first_, second_); }
   // cross(cw, d) >= 0 && cross(d, ccw) >= 0.
   bool contains(const Direction& d) const {
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
     const __m128d c = _mm_sub_pd(_mm_mul_pd(first_, d.swapped), _mm_mul_pd(second_, d.d));
     return _mm_movemask_pd(_mm_cmpge_pd(c, _mm_setzero_pd())) == 3;
 #else
@@ -926,7 +924,7 @@ class Cone {
   bool narrow(const Direction& d, double cos_a, double sin_a) {
     Limits first, second;
     turn(d, cos_a, sin_a, first, second);
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
     const __m128d inside = _mm_cmpgt_pd(_mm_sub_pd(_mm_mul_pd(first_, second), _mm_mul_pd(second_, first)), _mm_setzero_pd());
     if (_mm_movemask_pd(inside) == 0) return false;
     first_ = _mm_or_pd(_mm_and_pd(inside, first), _mm_andnot_pd(inside, first_));
@@ -941,7 +939,7 @@ class Cone {
   }
   // cross(cw, ccw) < 0.
   bool empty() const {
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
     const __m128d products = _mm_mul_pd(_mm_unpacklo_pd(first_, second_), _mm_unpackhi_pd(first_, second_));
     return _mm_cvtsd_f64(_mm_sub_sd(products, _mm_unpackhi_pd(products, products))) < 0.0;
 #else
@@ -950,7 +948,7 @@ class Cone {
   }
 
  private:
-#if defined(__SSE2__)
+#if TUTRACE_SSE2
   using Limits = __m128d;  // first: [cw.x, ccw.y], second: [cw.y, ccw.x]
   static void turn(const Direction& d, double cos_a, double sin_a, Limits& first, Limits& second) {
     const __m128d c = _mm_set1_pd(cos_a), s = _mm_set1_pd(sin_a);
