@@ -38,10 +38,10 @@ class FrameBoundaries {
   const Index& index() const { return *index_; }
 
  private:
-  void buildIndex(const ForEachFrame& for_each);
+  // The first constructor's copies, owned through the second.
+  FrameBoundaries(std::shared_ptr<const std::vector<Polygon>> copies, const ForEachFrame& for_each);
 
-  std::vector<Polygon> owned_;          // the first constructor's copies
-  std::shared_ptr<const void> owner_;   // or whatever holds them
+  std::shared_ptr<const void> owner_;  // keeps the polygons alive
   std::vector<const Polygon*> polygons_;
   std::unique_ptr<const Index> index_;
 };
