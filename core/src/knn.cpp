@@ -35,16 +35,10 @@ struct NearestSet {
 KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) : points_(points) {
   const int n = size();
   if (n == 0) return;
-  double x1 = points_[0].x, y1 = points_[0].y;
-  x0_ = x1;
-  y0_ = y1;
-  for (const Vec2 p : points_) {
-    x0_ = std::min(x0_, p.x);
-    y0_ = std::min(y0_, p.y);
-    x1 = std::max(x1, p.x);
-    y1 = std::max(y1, p.y);
-  }
-  const double w = x1 - x0_, h = y1 - y0_;
+  const Box box = boundingBox(points_);
+  x0_ = box.min_x;
+  y0_ = box.min_y;
+  const double w = box.max_x - x0_, h = box.max_y - y0_;
   // Cells about as wide as the spacing of consecutive points (a contour's sampling
   // step), or of one point per cell over the bounding box if that is finer.
   double spacing = 0.0;

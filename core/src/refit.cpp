@@ -137,5 +137,4 @@ RefitResult refitToBoundary(const AnimatedPolygon& polygon, const FrameBoundarie
   return result;
 }
 
-
 }  // namespace tutrace
