@@ -9,8 +9,10 @@
 #include <condition_variable>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "tutrace/progress.h"
@@ -32,18 +34,44 @@ void runItems(std::atomic<int>& next, int count, Body& body, std::mutex& mutex, 
   }
 }
 
+// Worker threads kept for the whole process, one per core beyond the first: starting
+// a thread costs about 60 us on the machines measured, and a pipeline run has some 20
+// parallel loops, many of them (temporal pruning's levels) far shorter than that.
+// Each loop is run by its caller, joined by whichever workers are idle, so loops may
+// nest and any number of threads may run loops at once.
+class WorkerPool {
+ public:
+  // The process's pool (created on first use, never destroyed: workers may still be
+  // idle in it while static destructors run).
+  static WorkerPool& shared();
+  // Runs call(context, i) for i in [0, count) on the calling thread and idle workers;
+  // returns once every item is done, rethrowing the first exception an item threw.
+  void run(int count, void (*call)(void*, int), void* context);
+  int workerCount() const { return static_cast<int>(workers_); }
+
+ private:
+  struct Loop;
+  WorkerPool();
+  void workerMain();
+
+  std::size_t workers_ = 0;
+  std::mutex mutex_;
+  std::condition_variable work_;      // a loop was opened
+  std::condition_variable finished_;  // a worker left a loop
+  std::vector<Loop*> open_;           // loops with items left, newest last
+};
+
 template <typename Body>
 void parallelFor(int count, Body&& body) {
-  const int threads = std::max(1, std::min<int>(count, static_cast<int>(std::thread::hardware_concurrency())));
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] { runItems(next, count, body, error_mutex, error); };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  if (count <= 0) return;
+  if (count == 1) {  // no thread to wake: the item runs here, exceptions as they are
+    body(0);
+    return;
+  }
+  using Fn = std::remove_reference_t<Body>;
+  WorkerPool::shared().run(
+      count, [](void* context, int i) { (*static_cast<Fn*>(context))(i); },
+      const_cast<void*>(static_cast<const void*>(std::addressof(body))));
 }
 
 // A loop over [0, count) run by one thread (run) that other threads may join while it

@@ -184,8 +184,8 @@ struct Span {
 };
 
 // Every in-between frame of the given spans, with its span's index, flattened so that one
-// parallelFor covers all of them (a thread start per span costs more than a short span's
-// work). The spans' middle frames come first: deviations tend to peak there, and the
+// parallelFor covers all of them (waking the workers once per span costs more than a
+// short span's work). The spans' middle frames come first: deviations tend to peak there, and the
 // first ones measured set the floors for the rest.
 void spanFrames(const std::vector<Span>& spans, std::vector<int>& r_span_of, std::vector<int>& r_frames) {
   r_span_of.clear();

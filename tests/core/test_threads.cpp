@@ -86,5 +86,46 @@ TEST(Threads, StoppedSharedLoopHandsOutNoFurtherItem) {
   EXPECT_LT(ran.load(), 1000);
 }
 
+// parallelFor runs on the process's worker pool: every item exactly once, loops nested
+// in another loop's items, loops started from several threads at once, and the
+// first exception of any item reaching the caller once every item has stopped.
+TEST(Threads, ParallelForRunsEveryItemOnceNestedAndFromManyThreads) {
+  constexpr int kOuter = 64, kInner = 50;
+  std::vector<std::atomic<int>> runs(kOuter * kInner);
+  const auto nested = [&] {
+    detail::parallelFor(kOuter, [&](int i) { detail::parallelFor(kInner, [&](int j) { ++runs[i * kInner + j]; }); });
+  };
+  std::vector<std::future<void>> callers;
+  for (int c = 0; c < 3; ++c) callers.push_back(std::async(std::launch::async, nested));
+  nested();
+  for (auto& c : callers) c.get();
+  for (int k = 0; k < kOuter * kInner; ++k) EXPECT_EQ(runs[k].load(), 4) << "item " << k;
+  int none = 0, one = 0;
+  detail::parallelFor(0, [&](int) { ++none; });
+  detail::parallelFor(1, [&](int i) { one += i + 1; });
+  EXPECT_EQ(none, 0);
+  EXPECT_EQ(one, 1);
+}
+
+TEST(Threads, ParallelForRethrowsAnItemsExceptionAfterAllStop) {
+  std::atomic<int> running{0};
+  const auto loop = [&] {
+    detail::parallelFor(1000, [&](int i) {
+      ++running;
+      if (i == 100) {
+        --running;
+        throw std::runtime_error("item 100 failed");
+      }
+      --running;
+    });
+  };
+  EXPECT_THROW(loop(), std::runtime_error);
+  EXPECT_EQ(running.load(), 0);  // no item still running once the caller has the exception
+  EXPECT_THROW(detail::parallelFor(1, [](int) { throw std::runtime_error("single item"); }), std::runtime_error);
+  int after = 0;
+  detail::parallelFor(10, [&](int) { ++after; });  // the pool still works
+  EXPECT_EQ(after, 10);
+}
+
 }  // namespace
 }  // namespace tutrace
