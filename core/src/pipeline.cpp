@@ -3,10 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
-#include <future>
 #include <optional>
-#include <system_error>
-#include <thread>
 #include <tuple>
 
 #include "parallel.h"
@@ -186,38 +183,33 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       }
       case Stage::Untangle: {
         // Untangling carries the cycle frame by frame on one thread: the boundary index
-        // the later stages need (it depends only on the contours) is built meanwhile on
-        // another core, and this thread (with any other idle core) helps finish it once
-        // untangling is done. Should untangling throw, the index is abandoned: the
-        // future's destructor waits only for the frame its thread is on.
-        const int cores = static_cast<int>(std::thread::hardware_concurrency());
+        // the later stages need (it depends only on the contours) is built meanwhile by
+        // a pool worker, as the loop's second item, and this thread helps finish it
+        // once untangling is done (with no worker, it builds it afterwards). Should
+        // untangling throw, the index is abandoned: the worker stops after its frame.
+        const bool index_now = !out.boundaries && needsBoundaries(params);
         detail::SharedLoop index_frames;
-        std::future<std::shared_ptr<const FrameBoundaries>> indexing;
-        if (!out.boundaries && needsBoundaries(params) && cores > 1) {
-          try {
-            indexing = std::async(std::launch::async, [&index_frames, contours = out.contours] {
-              return indexBoundaries(contours, [&](int count, const std::function<void(int)>& index) {
-                index_frames.run(count, index);
-              });
+        std::shared_ptr<const FrameBoundaries> index;
+        detail::parallelFor(index_now ? 2 : 1, [&](int item) {
+          if (item == 1) {
+            index = indexBoundaries(out.contours, [&](int count, const std::function<void(int)>& body) {
+              index_frames.run(count, body);
             });
-          } catch (const std::system_error&) {
-            // No thread to spare: the index is built on first use instead.
+            return;
           }
-        }
-        try {
-          std::vector<Polygon> cycles(frames);
-          for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
-          auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
-          out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
-          out.complex = std::move(complex);
-        } catch (...) {
-          index_frames.stop();
-          throw;
-        }
-        if (indexing.valid()) {
-          detail::parallelFor(std::max(1, cores - 1), [&](int) { index_frames.help(); });
-          out.boundaries = indexing.get();
-        }
+          try {
+            std::vector<Polygon> cycles(frames);
+            for (int f = 0; f < frames; ++f) cycles[f] = (*out.contours)[f].vertices;
+            auto complex = std::make_shared<TutraceComplex>(buildComplex(std::move(cycles), *out.matches));
+            out.untangled = std::make_shared<UntangleResult>(untangle(*complex, params.untangle, sub));
+            out.complex = std::move(complex);
+          } catch (...) {
+            index_frames.stop();
+            throw;
+          }
+          index_frames.help();
+        });
+        if (index_now) out.boundaries = std::move(index);
         break;
       }
       case Stage::PruneSpatial: {
