@@ -8,10 +8,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
-#include <thread>
 
+#include "parallel.h"
 #include "tutrace/atomic_file.h"
 #include "tutrace/error.h"
 #include "tutrace/raster.h"
@@ -40,32 +39,6 @@ const BitMask& rawOrCleaned(const MaskSequence& masks, int i) {
                                                          : masks.cleaned[static_cast<std::size_t>(i)];
 }
 
-// Runs body(i) for i in [0, count) on up to two threads (frames are independent).
-template <class F>
-void forFrames(int count, F body) {
-  const int threads = count >= 4 ? 2 : 1;
-  if (threads == 1) {
-    for (int i = 0; i < count; ++i) body(i);
-    return;
-  }
-  std::exception_ptr failure;
-  std::thread worker([&] {
-    try {
-      for (int i = 1; i < count; i += 2) body(i);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-  });
-  try {
-    for (int i = 0; i < count; i += 2) body(i);
-  } catch (...) {
-    worker.join();
-    throw;
-  }
-  worker.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
 double perPixelE4(long long pixels, const MaskSequence& masks, int frames) {
   const double total = static_cast<double>(masks.width) * masks.height * frames;
   return total > 0.0 ? 1e4 * static_cast<double>(pixels) / total : 0.0;
@@ -77,7 +50,7 @@ ShapeMetrics measureShape(const AnimatedShape& shape, const MaskSequence& masks)
   ShapeMetrics metrics;
   const int frames = masks.frameCount();
   metrics.frames.resize(static_cast<std::size_t>(frames));
-  forFrames(frames, [&](int i) {
+  detail::parallelFor(frames, [&](int i) {  // frames are independent
     FrameMetrics& fm = metrics.frames[static_cast<std::size_t>(i)];
     fm.frame = masks.first_frame + i;
     const Polygon polygon = shapeAt(shape, fm.frame);
@@ -107,7 +80,7 @@ double polygonSequenceErrorE4(const std::vector<Polygon>& polygons, const MaskSe
     throw Error(ErrorKind::BadUsage, "polygonSequenceErrorE4: " + std::to_string(polygons.size()) +
                                          " polygons for " + std::to_string(frames) + " frames");
   std::vector<long long> errors(static_cast<std::size_t>(frames), 0);
-  forFrames(frames, [&](int i) {
+  detail::parallelFor(frames, [&](int i) {  // frames are independent
     const BitMask raster = rasterizePolygon(polygons[static_cast<std::size_t>(i)], masks.width, masks.height);
     errors[static_cast<std::size_t>(i)] =
         static_cast<long long>(masks.cleaned[static_cast<std::size_t>(i)].countDifferent(raster));
