@@ -341,10 +341,11 @@ class Carrier {
 
   // nearest_[i], nearest_cost_[i]: the key vertex of `to` where animated vertex i is
   // cheapest to place (the lowest index among equals), as a scan of every key vertex
-  // finds it. A placement costs at least weight * min(1, tangential_weight) * dx^2
-  // (dx: horizontal offset, the normal penalty being >= 0), so key vertices are
-  // visited outwards in x order from the prediction and the scan stops on each side
-  // once that bound exceeds the best cost found: a few key vertices instead of all.
+  // finds it. A placement costs at least weight * min(1, tangential_weight) * |d|^2
+  // (d: the offset, the normal penalty being >= 0), so key vertices are visited
+  // outwards in x order from the prediction, the scan stops on each side once the bound
+  // of the horizontal offset alone exceeds the best cost found, and a key vertex whose
+  // own bound does is skipped: a few placements instead of all.
   template <class Place>
   void findNearest(const Polygon& to, const Place& place) {
     const int m = static_cast<int>(predicted_.size());
@@ -369,13 +370,23 @@ class Carrier {
               [](const XKey& a, const XKey& b) { return a.x < b.x || (a.x == b.x && a.index < b.index); });
     by_x_.resize(n);
     xs_.resize(n);
-    for (int k = 0; k < n; ++k) { by_x_[k] = sort_buffer_[k].index; xs_[k] = sort_buffer_[k].x; }
+    ys_.resize(n);
+    for (int k = 0; k < n; ++k) {
+      by_x_[k] = sort_buffer_[k].index;
+      xs_[k] = sort_buffer_[k].x;
+      ys_[k] = to[sort_buffer_[k].index].y;
+    }
     for (int i = 0; i < m; ++i) {
-      const double px = predicted_[i].x;
-      const double slope = weight_[i] * factor;  // bound = slope * dx^2
+      const double px = predicted_[i].x, py = predicted_[i].y;
+      const double slope = weight_[i] * factor;  // bound = slope * (dx^2 + dy^2)
       double best = kInfinity;
       int best_j = 0;
-      auto consider = [&](int j) {
+      // A key vertex whose bound already exceeds the best cost cannot beat it nor tie
+      // it: skipped without computing its placement.
+      auto consider = [&](int k, double dx) {
+        const double dy = ys_[k] - py;
+        if (slope * (dx * dx + dy * dy) > best) return;
+        const int j = by_x_[k];
         const double c = place(i, j);
         if (c < best || (c == best && j < best_j)) { best = c; best_j = j; }
       };
@@ -387,7 +398,7 @@ class Carrier {
         const bool go_left = dl <= dr;
         const double dx = go_left ? dl : dr;
         if (slope * dx * dx > best) break;  // the nearer side is past the bound, so both are
-        consider(by_x_[go_left ? left-- : right++]);
+        consider(go_left ? left-- : right++, dx);
       }
       nearest_[i] = best_j;
       nearest_cost_[i] = best;
@@ -433,7 +444,7 @@ class Carrier {
   };
   std::vector<XKey> sort_buffer_;
   std::vector<int> by_x_;
-  std::vector<double> xs_;
+  std::vector<double> xs_, ys_;
   std::vector<int> key_at_;
   std::vector<Vec2> key_pos_;
   std::vector<double> key_x_, key_y_, key_nx_, key_ny_;  // key positions and normals, apart for vector loads
