@@ -415,12 +415,25 @@ class Carrier {
     jump_from_.clear();
     jump_reach_.resize(n + 1);
     for (int t = 0; t <= n; ++t) jump_reach_[t] = t;
+    // pointSegmentDistance(...) <= tolerance without its square root: squared distances
+    // clearly on either side of the squared tolerance decide alone (the margin dwarfs
+    // the rounding of the root and of the square), the rare rest as before.
+    const double tolerance = params_.skip_tolerance;
+    const bool squares = tolerance >= 0.0 && tolerance < 1e150;
+    const double inside2 = squares ? tolerance * tolerance * (1.0 - 1e-12) : -1.0;
+    const double outside2 = squares ? tolerance * tolerance * (1.0 + 1e-12) : -1.0;
+    auto within = [&](double d2) {
+      if (d2 < inside2) return true;
+      if (d2 > outside2) return false;
+      return std::sqrt(d2) <= tolerance;
+    };
     for (int t = 0; t <= n; ++t) {
       jump_begin_[t] = static_cast<int>(jump_from_.size());
       for (int s = std::max(0, t - window); s < t; ++s) {
+        const Vec2 a = key_pos_[s], ab = key_pos_[t] - a;
+        const double len2 = squaredNorm(ab);
         bool ok = true;
-        for (int k = s + 1; k < t && ok; ++k)
-          ok = pointSegmentDistance(key_pos_[k], key_pos_[s], key_pos_[t]) <= params_.skip_tolerance;
+        for (int k = s + 1; k < t && ok; ++k) ok = within(segmentDistanceSquared(key_pos_[k], a, ab, len2));
         if (ok) {
           jump_from_.push_back(s);
           jump_reach_[s] = t;
