@@ -102,8 +102,12 @@ void walkBoundary(const BitMask& mask, Emit emit) {
   // mask has several components) and ignores holes (they have their own boundaries).
   int start_x = -1, start_y = -1;
   const std::vector<std::uint64_t>& words = mask.words();
-  for (std::size_t i = 0; i < words.size(); ++i)
-    if (words[i] != 0) {  // scan 64 pixels at a time; bit k of a row's word w is x = 64 w + k
+  // 64 pixels a word, 256 a test (most frames start many rows down); bit k of a row's
+  // word w is x = 64 w + k.
+  std::size_t i = 0;
+  while (i + 4 <= words.size() && (words[i] | words[i + 1] | words[i + 2] | words[i + 3]) == 0) i += 4;
+  for (; i < words.size(); ++i)
+    if (words[i] != 0) {
       const std::size_t per_row = static_cast<std::size_t>(mask.wordsPerRow());
       start_y = static_cast<int>(i / per_row);
       start_x = static_cast<int>((i % per_row) * 64 + static_cast<std::size_t>(std::countr_zero(words[i])));
