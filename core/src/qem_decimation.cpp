@@ -102,29 +102,37 @@ class LineTable {
 };
 
 // The terms of the edges along a polygon: consecutive edges mostly repeat their vector
-// (straight runs), so the last table entry is tried first. Equal vectors (== also
+// (straight runs) or alternate between two (a digital line of any slope steps along
+// two vectors), so the last two table entries are tried first. Equal vectors (== also
 // equates -0 and +0, as the table's index does) have the same entry; computed terms
 // are not reused.
 class LineLookup {
  public:
   explicit LineLookup(const LineTable& table) : table_(table) {}
   const LineTerms& of(Vec2 d) {
-    if (d.x == last_d_.x && d.y == last_d_.y) return *last_;
-    last_ = table_.find(d);
-    if (last_ != nullptr) {
-      last_d_ = d;
-      return *last_;
+    if (d.x == recent_[0].d.x && d.y == recent_[0].d.y) return *recent_[0].terms;
+    if (d.x == recent_[1].d.x && d.y == recent_[1].d.y) {
+      std::swap(recent_[0], recent_[1]);
+      return *recent_[0].terms;
     }
-    last_d_ = kNoEntry;
+    const LineTerms* found = table_.find(d);
+    if (found != nullptr) {
+      recent_[1] = recent_[0];
+      recent_[0] = {d, found};
+      return *found;
+    }
     other_ = LineTerms(d);
     return other_;
   }
 
  private:
   static constexpr Vec2 kNoEntry{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  struct Entry {
+    Vec2 d;  // the vector of terms (NaN: equal to none)
+    const LineTerms* terms;
+  };
   const LineTable& table_;
-  const LineTerms* last_ = nullptr;
-  Vec2 last_d_ = kNoEntry;  // the vector of last_ (NaN: equal to none)
+  Entry recent_[2] = {{kNoEntry, nullptr}, {kNoEntry, nullptr}};  // the last used first
   LineTerms other_;
 };
 
