@@ -490,7 +490,9 @@ class CandidateHeap {
     double cost;
     int v;
   };
-  static bool before(const Entry& a, const Entry& b) { return a.cost != b.cost ? a.cost < b.cost : a.v < b.v; }
+  // The same order as a.cost != b.cost ? a.cost < b.cost : a.v < b.v (NaN included),
+  // with the usual case, different costs, on one compare.
+  static bool before(const Entry& a, const Entry& b) { return a.cost < b.cost || (a.cost == b.cost && a.v < b.v); }
   void place(const Entry& e, int slot) {
     heap_[static_cast<std::size_t>(slot)] = e;
     slot_[static_cast<std::size_t>(e.v)] = slot;
@@ -570,7 +572,8 @@ class Decimator {
     // boxes (the test skipped for them).
     bool exact = true;
     for (int i = 0; i < vertices_ && exact; ++i)
-      for (double c : {pos_[i].x, pos_[i].y}) exact = exact && std::abs(c) <= 0x1p24 && 2.0 * c == std::trunc(2.0 * c);
+      for (double c : {pos_[i].x, pos_[i].y})  // 2c an integer: below 2^25 an int conversion is trunc
+        exact = exact && std::abs(c) <= 0x1p24 && 2.0 * c == static_cast<double>(static_cast<int>(2.0 * c));
     struct Box {
       Vec2 lo, hi;
     };
