@@ -152,19 +152,19 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
 
 void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const {
   const int chords = max_step - 1;
-  std::fill(r_crosses, r_crosses + std::max(chords, 0), 0);
   if (edge_cells_.empty() || chords <= 0) return;
   const Polygon& polygon = *polygon_;
   const int n = static_cast<int>(polygon.size());
   u = (u % n + n) % n;
   constexpr int kMaxChords = 64;  // on the stack; spatial pruning asks for l_max - 1 (4 by default)
   if (chords > kMaxChords) {
-    for (int s = 2; s <= max_step; ++s) r_crosses[s - 2] = crossesOutside(polygon[u], polygon[(u + s) % n], u, s);
+    for (int s = 2; s <= max_step; ++s)
+      if (!r_crosses[s - 2]) r_crosses[s - 2] = crossesOutside(polygon[u], polygon[(u + s) % n], u, s);
     return;
   }
-  // Each edge registered in a cell of the chords' joint box is met once (from the
-  // top-left cell it shares with it) and tested against each chord whose bounding box
-  // its own meets, as segmentsCrossProperly requires: an edge crossesOutside() would
+  // Each edge registered in a cell of the open chords' joint box is met once (from the
+  // top-left cell it shares with it) and tested against each open chord whose bounding
+  // box its own meets, as segmentsCrossProperly requires: an edge crossesOutside() would
   // find crossing a chord meets that chord's box, so its cells meet the joint box.
   struct Chord {
     Vec2 b;
@@ -173,14 +173,17 @@ void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const 
   Chord chord[kMaxChords];
   const Vec2 a = polygon[u];
   double all_min_x = a.x, all_min_y = a.y, all_max_x = a.x, all_max_y = a.y;
+  int open = 0;  // chords not yet known to cross
   for (int s = 2; s <= max_step; ++s) {
+    if (r_crosses[s - 2]) continue;
+    ++open;
     const Vec2 b = polygon[(u + s) % n];
     chord[s - 2] = {b, std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
     all_min_x = std::min(all_min_x, b.x); all_max_x = std::max(all_max_x, b.x);
     all_min_y = std::min(all_min_y, b.y); all_max_y = std::max(all_max_y, b.y);
   }
+  if (open == 0) return;
   const std::int64_t x0 = cellX(all_min_x), x1 = cellX(all_max_x), y0 = cellY(all_min_y), y1 = cellY(all_max_y);
-  int open = chords;  // chords not yet known to cross
   for (std::int64_t cy = y0; cy <= y1; ++cy)
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
       const std::int64_t c = cy * columns_ + cx;

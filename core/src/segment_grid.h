@@ -32,8 +32,9 @@ class SegmentGrid {
   // [skip_first, skip_first + skip_count).
   bool crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count) const;
   // The same for the fan of chords from vertex u to u + s, s = 2..max_step, each
-  // skipping the edges it replaces (u..u+s-1): r_crosses[s - 2] = crossesOutside(
-  // vertex u, vertex u + s, u, s), from one pass over the cells of their joint box.
+  // skipping the edges it replaces (u..u+s-1): sets r_crosses[s - 2] when crossesOutside(
+  // vertex u, vertex u + s, u, s), from one pass over the cells of their joint box. A
+  // chord whose entry is already set is not tested (nor counted in the box).
   void fanCrossesOutside(int u, int max_step, char* r_crosses) const;
   // Distance from p to the polygon's boundary (infinity for an empty polygon). With
   // `floor`, stops at the first edge found within `floor` and returns that edge's

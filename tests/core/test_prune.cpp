@@ -333,3 +333,105 @@ TEST(PruneTemporal, BoundaryErrorMatchesThePlainComputation) {
 
 }  // namespace
 }  // namespace tutrace
+
+namespace tutrace {
+namespace {
+
+// Spatial pruning written the plain way: every shortcut's exact weight, its crossings
+// tested against every edge of every frame, the same minimum circuit and re-solving.
+// The stage leaves out shortcuts that cannot win and tests each shortcut only until a
+// frame refuses it; it must still give the same circuit and the same total.
+// r_crossing counts the shortcuts refused for crossing an edge of the input.
+SpatialPruneResult plainPruneSpatial(const AnimatedPolygon& polygon, const SpatialPruneParams& params, int* r_crossing) {
+  const int n = polygon.vertex_count, frames = polygon.frame_count;
+  const int max_step = std::max(1, std::min(params.l_max, (n + 1) / 2 - 1));
+  const double forbidden = std::numeric_limits<double>::infinity();
+  std::vector<double> weight(static_cast<std::size_t>(n) * max_step);
+  for (int u = 0; u < n; ++u)
+    for (int s = 1; s <= max_step; ++s) {
+      bool skips_forced = false, crosses = false;
+      for (int v : params.forced) skips_forced = skips_forced || (((v - u) % n + n) % n > 0 && ((v - u) % n + n) % n < s);
+      for (int f = 0; f < frames && s > 1; ++f)
+        for (int e = 0; e < n; ++e)
+          crosses = crosses || ((e - u + n) % n >= s && segmentsCrossProperly(polygon.at(u, f), polygon.at((u + s) % n, f),
+                                                                            polygon.at(e, f), polygon.at((e + 1) % n, f)));
+      *r_crossing += crosses;
+      weight[static_cast<std::size_t>(u) * max_step + (s - 1)] =
+          skips_forced || crosses ? forbidden : shortcutWeight(polygon, u, s, params.w_base);
+    }
+  SpatialPruneResult result;
+  for (;;) {
+    double best_total = forbidden;
+    std::vector<int> best;
+    for (int start = 0; start < std::min(max_step, n); ++start) {
+      std::vector<double> cost(n + 1, forbidden);
+      std::vector<int> from(n + 1);
+      cost[0] = 0.0;
+      for (int i = 1; i <= n; ++i)
+        for (int s = 1; s <= std::min(max_step, i); ++s) {
+          const double c = cost[i - s] + weight[static_cast<std::size_t>((start + i - s) % n) * max_step + (s - 1)];
+          if (c < cost[i]) { cost[i] = c; from[i] = i - s; }
+        }
+      if (cost[n] < best_total) {
+        best_total = cost[n];
+        best.clear();
+        for (int i = n; i > 0; i = from[i]) best.push_back((start + from[i]) % n);
+        std::reverse(best.begin(), best.end());
+      }
+    }
+    std::rotate(best.begin(), std::min_element(best.begin(), best.end()), best.end());
+    result.kept = best;
+    result.total_weight = best_total;
+    const int m = static_cast<int>(best.size());
+    std::vector<int> offenders;
+    for (int f = 0; f < frames; ++f) {
+      Polygon shape(m);
+      for (int k = 0; k < m; ++k) shape[k] = polygon.at(best[k], f);
+      for (const Crossing& c : findProperCrossings(shape))
+        for (int e : {c.edge_a, c.edge_b})
+          if (((best[(e + 1) % m] - best[e]) % n + n) % n > 1) offenders.push_back(e);
+    }
+    std::sort(offenders.begin(), offenders.end());
+    offenders.erase(std::unique(offenders.begin(), offenders.end()), offenders.end());
+    if (offenders.empty()) return result;
+    for (int e : offenders) {
+      const int steps = ((best[(e + 1) % m] - best[e]) % n + n) % n;
+      weight[static_cast<std::size_t>(best[e]) * max_step + (steps - 1)] = forbidden;
+      ++result.forbidden_for_crossing;
+    }
+  }
+}
+
+TEST(PruneSpatial, MatchesThePlainComputation) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int crossing = 0, shortcuts = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // A star-shaped blob with spikes and notches that refuse shortcuts, breathing a
+    // little from frame to frame; folded on some trials by jittered angles.
+    const int n = 30 + trial * 3, frames = 2 + trial % 4;
+    std::vector<double> radius(n);
+    for (double& r : radius) r = unit(rng) < 0.15 ? 20.0 + 30.0 * unit(rng) : 40.0 + 2.0 * unit(rng);
+    AnimatedPolygon p;
+    p.vertex_count = n;
+    p.frame_count = frames;
+    for (int f = 0; f < frames; ++f)
+      for (int v = 0; v < n; ++v) {
+        const double jitter = trial % 2 == 0 ? 3.0 * (unit(rng) - 0.5) : 0.0;
+        const double angle = 2.0 * std::numbers::pi * (v + jitter) / n, r = radius[v] + 1.5 * unit(rng);
+        p.points.push_back({100.0 + r * std::cos(angle), 100.0 + r * std::sin(angle)});
+      }
+    SpatialPruneParams params{3 + trial % 6, std::vector<double>{0.0, 0.2, 0.5, 2.0}[trial % 4], {}};
+    if (trial % 5 == 0) params.forced = {trial % n, (trial * 7) % n};
+    const SpatialPruneResult fast = pruneSpatial(p, params), plain = plainPruneSpatial(p, params, &crossing);
+    EXPECT_EQ(fast.kept, plain.kept) << "trial " << trial;
+    EXPECT_EQ(fast.total_weight, plain.total_weight) << "trial " << trial;
+    EXPECT_EQ(fast.forbidden_for_crossing, plain.forbidden_for_crossing) << "trial " << trial;
+    shortcuts += n - static_cast<int>(plain.kept.size());
+  }
+  EXPECT_GT(crossing, 100);  // the test means something: shortcuts refused and taken
+  EXPECT_GT(shortcuts, 500);
+}
+
+}  // namespace
+}  // namespace tutrace

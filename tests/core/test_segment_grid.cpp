@@ -95,11 +95,16 @@ TEST(SegmentGrid, FanCrossingQueriesMatchSingleQueries) {
     int crossing = 0;
     for (const int max_step : {2, 5, 9})
       for (int u = 0; u < n; ++u) {
-        char fan[16];
+        char fan[16] = {};
         grid.fanCrossesOutside(u, max_step, fan);
+        // Again with every other chord set beforehand: those stay set, the rest are tested.
+        char some[16] = {};
+        for (int s = 2; s <= max_step; s += 2) some[s - 2] = 1;
+        grid.fanCrossesOutside(u, max_step, some);
         for (int s = 2; s <= max_step; ++s) {
           const bool single = grid.crossesOutside(shape[u], shape[(u + s) % n], u, s);
           EXPECT_EQ(fan[s - 2] != 0, single) << "u " << u << " s " << s << " max_step " << max_step;
+          EXPECT_EQ(some[s - 2] != 0, s % 2 == 0 || single) << "u " << u << " s " << s << " max_step " << max_step;
           crossing += single;
         }
       }
