@@ -74,16 +74,22 @@ std::vector<VertexEdges> vertexEdges(const Polygon& polygon) {
   return edges;
 }
 
+// A point of the target contour with its squared distance to the query.
+struct ClosestPoint {
+  Vec2 point;
+  double squared_distance;
+};
+
 // Closest point to p on the two target edges around vertex v (the nearest vertex).
 // Pairing with vertices alone biases the fit: two samplings of the same outline
 // that are offset along it by a fraction of the spacing look like a small rotation
 // (about 0.4 deg for a 0.5 px spacing shifted by 0.37 of a step on a 60 px shape),
 // a fixed point ICP cannot leave. The closest point on the curve (as in Besl and
 // McKay) has no such bias. Edges not adjacent to the nearest vertex are ignored:
-// the difference is negligible on dense contours.
-Vec2 closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
-  Vec2 best = v;
-  double best_d2 = squaredNorm(p - v);
+// the difference is negligible on dense contours. The squared distance comes along:
+// squaredNorm(p - q) is squaredNorm(q - p) bit for bit (negation is exact).
+ClosestPoint closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
+  ClosestPoint best{v, squaredNorm(p - v)};
   const Vec2 from_v = p - v;
   auto tryEdge = [&](Vec2 e, double len2) {
     const double along = dot(from_v, e);
@@ -93,10 +99,7 @@ Vec2 closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
     const double t = std::min(along / len2, 1.0);  // = std::clamp(along / len2, 0.0, 1.0) here
     const Vec2 q = v + t * e;
     const double d2 = squaredNorm(p - q);
-    if (d2 < best_d2) {
-      best = q;
-      best_d2 = d2;
-    }
+    if (d2 < best.squared_distance) best = {q, d2};
   };
   tryEdge(edges.to_previous, edges.previous_len2);
   tryEdge(edges.to_next, edges.next_len2);
@@ -201,8 +204,8 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
       const int hint = nearest[i] >= 0 ? nearest[i] : i > 0 ? nearest[i - 1] : -1;
       const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memo[i]);
       nearest[i] = nb.index;
-      const Vec2 q = closestOnAdjacentEdges(to[nb.index], edges[nb.index], p);
-      out[i] = {i, q, squaredNorm(q - p)};
+      const ClosestPoint q = closestOnAdjacentEdges(to[nb.index], edges[nb.index], p);
+      out[i] = {i, q.point, q.squared_distance};
     }
     // Total order (distance, then source index) keeps the trimmed set deterministic.
     std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(), [](const Pair& a, const Pair& b) {
