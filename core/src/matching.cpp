@@ -168,10 +168,16 @@ double stepNorm(const Coordinates& a, const Coordinates& b) {
   return std::sqrt(sum);
 }
 
-// `r_nearest` (optional) receives each source vertex's nearest target vertex at the
-// last pairing: a close hint for the matches under the final transform.
+// What the last ICP pairing learnt per source vertex: its nearest target vertex and
+// the memo of its searches, which answer most matches under the final transform at once.
+struct LastPairing {
+  std::vector<int> nearest;
+  std::vector<NearestMemo> memos;
+};
+
+// `r_last` (optional) receives the last pairing.
 RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, const KnnIndex2& target_index,
-                                const MatchParams& params, std::vector<int>* r_nearest = nullptr) {
+                                const MatchParams& params, LastPairing* r_last = nullptr) {
   RigidTransform transform;
   if (source.empty() || target.empty()) return transform;
 
@@ -274,7 +280,10 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
     have_step = true;
   }
   // No jump is left unchecked: jumps happen only when another iteration follows.
-  if (r_nearest) r_nearest->swap(nearest_vertex);
+  if (r_last) {
+    r_last->nearest.swap(nearest_vertex);
+    r_last->memos.swap(memos);
+  }
   return transform;
 }
 
@@ -282,12 +291,13 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
 // nearest candidates whose normal agrees, or -1. Accumulates squared residuals.
 // hints[i] (-1 for none) is a vertex of `to` likely near vertex i's answer; without
 // one, the previous vertex's answer (a neighbour along the contour) serves. Hints
-// only speed up the queries, never change their answers.
+// only speed up the queries, never change their answers; so do `memos` (optional:
+// per vertex of `from`, what earlier searches in `to_index` learnt; updated).
 std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& from_normals,
                                 const Polygon& to, const std::vector<Vec2>& to_normals,
                                 const KnnIndex2& to_index, const RigidTransform& transform,
-                                const std::vector<int>& hints, const MatchParams& params, double* sum_sq,
-                                int* accepted) {
+                                const std::vector<int>& hints, std::vector<NearestMemo>* memos,
+                                const MatchParams& params, double* sum_sq, int* accepted) {
   std::vector<int> match(from.size(), -1);
   if (to.empty() || params.candidates < 1) return match;
   const PreparedTransform fast(transform);
@@ -299,7 +309,9 @@ std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& fr
     if (hints[i] >= 0) hint = hints[i];
     // The nearest candidate usually agrees, and a nearest-point query is much cheaper
     // than the k nearest: those are gathered only when it does not.
-    const Neighbor nearest = hint < 0 ? to_index.nearest(p) : to_index.nearest(p, hint);
+    const Neighbor nearest = hint < 0 ? to_index.nearest(p)
+                             : memos  ? to_index.nearest(p, hint, (*memos)[i])
+                                      : to_index.nearest(p, hint);
     hint = nearest.index;
     const auto acceptIfAgreeing = [&](const Neighbor& c) {
       if (dot(normal, to_normals[c.index]) < params.min_normal_dot) return false;
@@ -383,8 +395,9 @@ FrameMatch matchContours(const PreparedContour& prepared_from, const PreparedCon
 
   const KnnIndex2& to_index = *prepared_to.index;
   const KnnIndex2& from_index = *prepared_from.index;
-  std::vector<int> forward_hints;
-  result.transform = registerWithIndex(from, to, to_index, params, &forward_hints);
+  LastPairing last;
+  result.transform = registerWithIndex(from, to, to_index, params, &last);
+  const std::vector<int>& forward_hints = last.nearest;
   const std::vector<Vec2>& from_normals = prepared_from.normals;
   const std::vector<Vec2>& to_normals = prepared_to.normals;
   // Backward hints: a vertex of `from` whose last ICP pairing was with this vertex of `to`.
@@ -399,11 +412,11 @@ FrameMatch matchContours(const PreparedContour& prepared_from, const PreparedCon
   double sum_sq = 0.0;
   int accepted = 0;
   result.forward = matchDirection(from, from_normals, to, to_normals, to_index, result.transform, forward_hints,
-                                  params, &sum_sq, &accepted);
+                                  &last.memos, params, &sum_sq, &accepted);
   double unused_sum = 0.0;
   int unused_count = 0;
   result.backward = matchDirection(to, to_normals, from, from_normals, from_index, result.transform.inverse(),
-                                   backward_hints, params, &unused_sum, &unused_count);
+                                   backward_hints, nullptr, params, &unused_sum, &unused_count);
   // Length guard: the median aligned match length of the pair, both directions.
   const PreparedTransform forward_motion(result.transform);
   auto length = [&](int i, int j) { return distance(forward_motion.apply(from[i]), to[j]); };
