@@ -76,17 +76,45 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
 
   // A query closer to point i than half the distance c_i from i to any other point is
   // nearer to i than to any other (triangle inequality): a hinted query that close to
-  // its hint is answered at once. Finding c_i costs about one query per point. Kept a little inside that
-  // radius, the margin dwarfs any rounding of the distances compared.
+  // its hint is answered at once. Kept a little inside that radius, the margin dwarfs
+  // any rounding of the distances compared.
   solo_.assign(n, 0.0);
+  if (n < 2 || !many_hinted_queries) return;
+  // Every pair of points in the same or adjacent cells, each distance computed once for
+  // both points (squaredNorm(a - b) is squaredNorm(b - a) bit for bit): a point that
+  // finds one nearer than a cell side (less the rounding allowance) has found c_i, as
+  // any point beyond the adjacent cells is farther.
+  std::vector<double> near2(n, kInfinity);  // by position in sorted_
+  auto pairWith = [&](int k, int from, int to) {
+    for (int l = from; l < to; ++l) {
+      const double d2 = squaredNorm(sorted_[l] - sorted_[k]);
+      near2[k] = std::min(near2[k], d2);
+      near2[l] = std::min(near2[l], d2);
+    }
+  };
+  for (int k = 0; k < n; ++k) {
+    const int cell = cell_of[order_[k]], cx = cell % nx_, cy = cell / nx_;
+    pairWith(k, k + 1, cell_start_[cell + 1]);
+    // The cells after this one in row order among its neighbours: each pair once.
+    if (cx + 1 < nx_) pairWith(k, cell_start_[cell + 1], cell_start_[cell + 2]);
+    if (cy + 1 < ny_) {
+      const int below = cell + nx_;
+      pairWith(k, cell_start_[cx > 0 ? below - 1 : below], cell_start_[cx + 1 < nx_ ? below + 2 : below + 1]);
+    }
+  }
+  const double conclusive = cell_ - slack_;
   Neighbor two[2];
-  for (int i = 0; i < n && n > 1 && many_hinted_queries; ++i) {
-    int count = 0;
-    // The nearer neighbour along a contour bounds the search: the disk through it holds
-    // i and the point nearest to i.
-    const Vec2 before = points_[i > 0 ? i - 1 : n - 1], after = points_[i + 1 < n ? i + 1 : 0];
-    search(points_[i], std::min(squaredNorm(before - points_[i]), squaredNorm(after - points_[i])), two, 2, &count);
-    const double c2 = two[0].index != i ? two[0].squared_distance : two[1].squared_distance;
+  for (int k = 0; k < n; ++k) {
+    const int i = order_[k];
+    double c2 = near2[k];
+    if (!(conclusive > 0.0 && c2 < conclusive * conclusive)) {
+      // The nearer neighbour along a contour bounds the search: the disk through it holds
+      // i and the point nearest to i.
+      int count = 0;
+      const Vec2 before = points_[i > 0 ? i - 1 : n - 1], after = points_[i + 1 < n ? i + 1 : 0];
+      search(points_[i], std::min(squaredNorm(before - points_[i]), squaredNorm(after - points_[i])), two, 2, &count);
+      c2 = two[0].index != i ? two[0].squared_distance : two[1].squared_distance;
+    }
     solo_[i] = 0.25 * c2 * (1.0 - 1e-6);
   }
 }
