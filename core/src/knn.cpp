@@ -76,24 +76,32 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
 
   // A query closer to point i than half the distance c_i from i to any other point is
   // nearer to i than to any other (triangle inequality): a hinted query that close to
-  // its hint is answered at once. Kept a little inside that radius, the margin dwarfs
+  // its hint is answered at once. Likewise within half the distance from i to any point
+  // but its neighbours in index order, if nearer than both of them (apart_): on a
+  // contour, about twice as far. Kept a little inside those radii, the margin dwarfs
   // any rounding of the distances compared.
   solo_.assign(n, 0.0);
+  apart_.assign(n, 0.0);
   if (n < 2 || !many_hinted_queries) return;
-  // Every pair of points in the same or adjacent cells, each distance computed once for
-  // both points (squaredNorm(a - b) is squaredNorm(b - a) bit for bit): a point that
-  // finds one nearer than a cell side (less the rounding allowance) has found c_i, as
-  // any point beyond the adjacent cells is farther.
-  std::vector<double> near2(n, kInfinity);  // by position in sorted_
+  // Every pair of points in the same or adjacent cells but neighbours in index order,
+  // each distance computed once for both points (squaredNorm(a - b) is squaredNorm(b - a)
+  // bit for bit). Any point beyond the adjacent cells lies farther than a cell side less
+  // the rounding allowance (`conclusive`): a nearer one found is the nearest.
+  std::vector<double> apart2(n, kInfinity);  // by position in sorted_
+  const Vec2* const at = sorted_.data();
+  const int* const index = order_.data();
+  double* const found = apart2.data();
   auto pairWith = [&](int k, int from, int to) {
+    const int i = index[k];
     for (int l = from; l < to; ++l) {
-      const double d2 = squaredNorm(sorted_[l] - sorted_[k]);
-      near2[k] = std::min(near2[k], d2);
-      near2[l] = std::min(near2[l], d2);
+      if (const int gap = std::abs(index[l] - i); gap == 1 || gap == n - 1) continue;
+      const double d2 = squaredNorm(at[l] - at[k]);
+      found[k] = std::min(found[k], d2);
+      found[l] = std::min(found[l], d2);
     }
   };
   for (int k = 0; k < n; ++k) {
-    const int cell = cell_of[order_[k]], cx = cell % nx_, cy = cell / nx_;
+    const int cell = cell_of[index[k]], cx = cell % nx_, cy = cell / nx_;
     pairWith(k, k + 1, cell_start_[cell + 1]);
     // The cells after this one in row order among its neighbours: each pair once.
     if (cx + 1 < nx_) pairWith(k, cell_start_[cell + 1], cell_start_[cell + 2]);
@@ -103,19 +111,25 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
     }
   }
   const double conclusive = cell_ - slack_;
+  const double conclusive2 = conclusive > 0.0 ? conclusive * conclusive : 0.0;
   Neighbor two[2];
   for (int k = 0; k < n; ++k) {
-    const int i = order_[k];
-    double c2 = near2[k];
-    if (!(conclusive > 0.0 && c2 < conclusive * conclusive)) {
+    const int i = index[k];
+    const Vec2 p = points_[i];
+    const double beside2 = std::min(squaredNorm(points_[i > 0 ? i - 1 : n - 1] - p),
+                                    squaredNorm(points_[i + 1 < n ? i + 1 : 0] - p));
+    double c2 = std::min(apart2[k], beside2);
+    if (!(c2 < conclusive2)) {
       // The nearer neighbour along a contour bounds the search: the disk through it holds
       // i and the point nearest to i.
       int count = 0;
-      const Vec2 before = points_[i > 0 ? i - 1 : n - 1], after = points_[i + 1 < n ? i + 1 : 0];
-      search(points_[i], std::min(squaredNorm(before - points_[i]), squaredNorm(after - points_[i])), two, 2, &count);
+      search(p, beside2, two, 2, &count);
       c2 = two[0].index != i ? two[0].squared_distance : two[1].squared_distance;
     }
     solo_[i] = 0.25 * c2 * (1.0 - 1e-6);
+    // On a contour the next point but one is often beyond the adjacent cells: the bound
+    // at hand serves rather than a search.
+    apart_[i] = 0.25 * std::min(apart2[k], conclusive2) * (1.0 - 1e-6);
   }
 }
 
@@ -226,7 +240,11 @@ Neighbor KnnIndex2::nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) con
       after = squaredNorm(points_[next(start.index)] - query);
     }
   }
-  if (start.index != hint.index && start.squared_distance < solo_[start.index]) return start;
+  if (start.index != hint.index &&
+      (start.squared_distance < solo_[start.index] ||
+       (start.squared_distance < apart_[start.index] && start.squared_distance < before &&
+        start.squared_distance < after)))
+    return start;
   // The start and the nearer of its contour neighbours are two points, so the disk
   // through the farther of them holds the two nearest.
   Neighbor two[2];

@@ -54,7 +54,7 @@ class KnnIndex2 {
   // The common early answer is inline: a call would cost about as much as its test.
   Neighbor nearest(Vec2 query, int hint) const {
     const double d2 = squaredNorm(points_[hint] - query);
-    if (d2 < solo_[hint]) return {hint, d2};  // no other point can be as near
+    if (d2 < solo_[hint] || alone(query, hint, d2)) return {hint, d2};  // no other point can be as near
     return nearestBeyond(query, {hint, d2});
   }
   // Same result again, for a point that moves a little between queries: `memo` holds
@@ -66,13 +66,22 @@ class KnnIndex2 {
   // tie or win.
   Neighbor nearest(Vec2 query, int hint, NearestMemo& memo) const {
     const double d2 = squaredNorm(points_[hint] - query);
-    if (d2 < solo_[hint] ||
+    if (d2 < solo_[hint] || alone(query, hint, d2) ||
         (memo.answer == hint && std::sqrt(d2) + norm(query - memo.query) < memo.others))
       return {hint, d2};
     return nearestTwo(query, {hint, d2}, memo);
   }
 
  private:
+  // Whether point i, at squared distance d2 from `query`, is surely the nearest by its
+  // clearance beyond its neighbours in index order (apart_), nearer than both of them
+  // outright (a tie goes to the general search, which breaks it by index).
+  bool alone(Vec2 query, int i, double d2) const {
+    if (!(d2 < apart_[i])) return false;
+    const int n = size();
+    return d2 < squaredNorm(points_[i > 0 ? i - 1 : n - 1] - query) &&
+           d2 < squaredNorm(points_[i + 1 < n ? i + 1 : 0] - query);
+  }
   // Offers to out[0 .. *count) (sorted, at most `capacity`) the points of the cells
   // that may hold an answer: those the disk of squared radius `radius2` touches when
   // it is finite (it must hold every answer), otherwise rings of cells around
@@ -83,7 +92,7 @@ class KnnIndex2 {
   Neighbor nearestBeyond(Vec2 query, Neighbor hint) const;
   // The nearest point, with the second nearest, which fills `memo`. The hint is often a
   // contour neighbour's answer (ICP's first pass), a vertex or so away: downhill from
-  // it along the contour, the point reached may be answered at once (solo_), and
+  // it along the contour, the point reached may be answered at once (solo_, apart_), and
   // otherwise bounds the search more tightly.
   Neighbor nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const;
 
@@ -96,6 +105,7 @@ class KnnIndex2 {
   std::vector<int> order_;       // point indices, by cell then index
   std::vector<Vec2> sorted_;     // points_[order_[k]]
   std::vector<double> solo_;     // [n] squared radius around point i where i is surely the nearest (or 0)
+  std::vector<double> apart_;    // [n] the same, if i is nearer than points i - 1 and i + 1 (or 0)
 };
 
 }  // namespace tutrace
