@@ -106,11 +106,19 @@ ClosestPoint closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
   return best;
 }
 
+// A transform with its sin and cos (PreparedTransform): an ICP iteration applies each
+// of its transforms several times, and computes their sin and cos once.
+struct Pose {
+  RigidTransform transform;
+  PreparedTransform fast;
+};
+Pose prepare(const RigidTransform& t) { return {t, PreparedTransform(t)}; }
+
 // Closed-form least-squares fit of target ~ scale * R * source + t over `pairs`
 // (2-D Procrustes / Umeyama). The angle comes from atan2 of the summed cross and dot
 // products of the centred pairs, so the result is always a proper rotation, never a
 // reflection. The scale is solved only when `similarity`; otherwise it stays 1.
-RigidTransform solveProcrustes(const Polygon& source, std::span<const Pair> pairs, bool similarity) {
+Pose solveProcrustes(const Polygon& source, std::span<const Pair> pairs, bool similarity) {
   Vec2 ms, mt;
   for (const Pair& p : pairs) {
     ms = ms + source[p.source];
@@ -133,13 +141,13 @@ RigidTransform solveProcrustes(const Polygon& source, std::span<const Pair> pair
     const double s = std::hypot(sum_cross, sum_dot) / sum_sq;
     if (s > 0.0) result.scale = s;
   }
-  result.translation = mt - result.scale * result.rotate(ms);
-  return result;
+  PreparedTransform fast(result);
+  result.translation = fast.translation = mt - result.scale * fast.rotate(ms);
+  return {result, fast};
 }
 
-// Sum of squared residuals of `transform` over `pairs`.
-double pairResidual(const Polygon& source, std::span<const Pair> pairs, const RigidTransform& transform) {
-  const PreparedTransform fast(transform);
+// Sum of squared residuals of the transform `fast` over `pairs`.
+double pairResidual(const Polygon& source, std::span<const Pair> pairs, const PreparedTransform& fast) {
   double sum = 0.0;
   for (const Pair& p : pairs) sum += squaredNorm(fast.apply(source[p.source]) - p.target);
   return sum;
@@ -151,9 +159,9 @@ double pairResidual(const Polygon& source, std::span<const Pair> pairs, const Ri
 struct Coordinates {
   double v[4];
 };
-Coordinates toCoordinates(const RigidTransform& t, Vec2 centre, double radius) {
-  const Vec2 c = t.apply(centre);
-  return {{c.x, c.y, radius * t.angle, radius * std::log(t.scale)}};
+Coordinates toCoordinates(const Pose& pose, Vec2 centre, double radius) {
+  const Vec2 c = pose.fast.apply(centre);
+  return {{c.x, c.y, radius * pose.transform.angle, radius * std::log(pose.transform.scale)}};
 }
 RigidTransform fromCoordinates(const Coordinates& k, Vec2 centre, double radius) {
   RigidTransform t;
@@ -195,8 +203,8 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
   std::vector<NearestMemo> memos(n);       // per source vertex, what its last search learnt
   const std::vector<VertexEdges> target_edges = vertexEdges(target);
-  auto pairUp = [&](const RigidTransform& t) {
-    const PreparedTransform fast(t);
+  auto pairUp = [&](const PreparedTransform& t) {
+    const PreparedTransform fast = t;  // a local copy: not reloaded after each store
     // Plain pointers: unlike the vectors they are not reloaded after each (rare) search call.
     const Vec2* const from = source.data();
     const Vec2* const to = target.data();
@@ -231,26 +239,27 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   // upper bound of the error plain ICP would have reached; otherwise ICP resumes
   // from the plain step.
   constexpr double kMaxJump = 8.0;
-  RigidTransform fallback;
+  Pose pose = prepare(transform);
+  Pose fallback = pose;
   double fallback_bound = 0.0;
   bool jumped = false;
   bool have_step = false;
   Coordinates last_step{};
   for (int iter = 0; iter < params.n_iter; ++iter) {
-    const double error = pairUp(transform);
+    const double error = pairUp(pose.fast);
     if (jumped && error > fallback_bound) {
-      transform = fallback;
-      pairUp(transform);
+      pose = fallback;
+      pairUp(pose.fast);
     }
     jumped = false;
     const std::span<const Pair> kept(pairs.data(), keep);
     // The fit maps the original source onto the paired targets directly, so it is the
     // full transform, not an increment to compose with the previous one.
-    const RigidTransform next = solveProcrustes(source, kept, params.similarity);
-    const Coordinates from = toCoordinates(transform, centre, radius);
+    const Pose next = solveProcrustes(source, kept, params.similarity);
+    const Coordinates from = toCoordinates(pose, centre, radius);
     const Coordinates to = toCoordinates(next, centre, radius);
     const double step = stepNorm(to, from);
-    transform = next;
+    pose = next;
     if (step < 1e-4) break;  // vertices move by about 1e-4 px at most: converged
 
     Coordinates delta;
@@ -268,9 +277,10 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
         Coordinates ahead = to;
         for (int d = 0; d < 4; ++d) ahead.v[d] += jump * delta.v[d];
         fallback = next;
-        fallback_bound = pairResidual(source, kept, next);
-        transform = fromCoordinates(ahead, centre, radius);
-        if (!params.similarity) transform.scale = 1.0;
+        fallback_bound = pairResidual(source, kept, next.fast);
+        RigidTransform jumped_to = fromCoordinates(ahead, centre, radius);
+        if (!params.similarity) jumped_to.scale = 1.0;
+        pose = prepare(jumped_to);
         jumped = true;
         have_step = false;  // the jump is not a plain step: start a new run
         continue;
@@ -284,7 +294,7 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
     r_last->nearest.swap(nearest_vertex);
     r_last->memos.swap(memos);
   }
-  return transform;
+  return pose.transform;
 }
 
 // For each vertex of `from`: the nearest vertex of `to` (after `transform`) among its
