@@ -74,16 +74,22 @@ std::vector<VertexEdges> vertexEdges(const Polygon& polygon) {
   return edges;
 }
 
+// A point of the target contour with its squared distance to the query.
+struct ClosestPoint {
+  Vec2 point;
+  double squared_distance;
+};
+
 // Closest point to p on the two target edges around vertex v (the nearest vertex).
 // Pairing with vertices alone biases the fit: two samplings of the same outline
 // that are offset along it by a fraction of the spacing look like a small rotation
 // (about 0.4 deg for a 0.5 px spacing shifted by 0.37 of a step on a 60 px shape),
 // a fixed point ICP cannot leave. The closest point on the curve (as in Besl and
 // McKay) has no such bias. Edges not adjacent to the nearest vertex are ignored:
-// the difference is negligible on dense contours.
-Vec2 closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
-  Vec2 best = v;
-  double best_d2 = squaredNorm(p - v);
+// the difference is negligible on dense contours. The squared distance comes along:
+// squaredNorm(p - q) is squaredNorm(q - p) bit for bit (negation is exact).
+ClosestPoint closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
+  ClosestPoint best{v, squaredNorm(p - v)};
   const Vec2 from_v = p - v;
   auto tryEdge = [&](Vec2 e, double len2) {
     const double along = dot(from_v, e);
@@ -93,21 +99,26 @@ Vec2 closestOnAdjacentEdges(Vec2 v, const VertexEdges& edges, Vec2 p) {
     const double t = std::min(along / len2, 1.0);  // = std::clamp(along / len2, 0.0, 1.0) here
     const Vec2 q = v + t * e;
     const double d2 = squaredNorm(p - q);
-    if (d2 < best_d2) {
-      best = q;
-      best_d2 = d2;
-    }
+    if (d2 < best.squared_distance) best = {q, d2};
   };
   tryEdge(edges.to_previous, edges.previous_len2);
   tryEdge(edges.to_next, edges.next_len2);
   return best;
 }
 
+// A transform with its sin and cos (PreparedTransform): an ICP iteration applies each
+// of its transforms several times, and computes their sin and cos once.
+struct Pose {
+  RigidTransform transform;
+  PreparedTransform fast;
+};
+Pose prepare(const RigidTransform& t) { return {t, PreparedTransform(t)}; }
+
 // Closed-form least-squares fit of target ~ scale * R * source + t over `pairs`
 // (2-D Procrustes / Umeyama). The angle comes from atan2 of the summed cross and dot
 // products of the centred pairs, so the result is always a proper rotation, never a
 // reflection. The scale is solved only when `similarity`; otherwise it stays 1.
-RigidTransform solveProcrustes(const Polygon& source, std::span<const Pair> pairs, bool similarity) {
+Pose solveProcrustes(const Polygon& source, std::span<const Pair> pairs, bool similarity) {
   Vec2 ms, mt;
   for (const Pair& p : pairs) {
     ms = ms + source[p.source];
@@ -130,13 +141,13 @@ RigidTransform solveProcrustes(const Polygon& source, std::span<const Pair> pair
     const double s = std::hypot(sum_cross, sum_dot) / sum_sq;
     if (s > 0.0) result.scale = s;
   }
-  result.translation = mt - result.scale * result.rotate(ms);
-  return result;
+  PreparedTransform fast(result);
+  result.translation = fast.translation = mt - result.scale * fast.rotate(ms);
+  return {result, fast};
 }
 
-// Sum of squared residuals of `transform` over `pairs`.
-double pairResidual(const Polygon& source, std::span<const Pair> pairs, const RigidTransform& transform) {
-  const PreparedTransform fast(transform);
+// Sum of squared residuals of the transform `fast` over `pairs`.
+double pairResidual(const Polygon& source, std::span<const Pair> pairs, const PreparedTransform& fast) {
   double sum = 0.0;
   for (const Pair& p : pairs) sum += squaredNorm(fast.apply(source[p.source]) - p.target);
   return sum;
@@ -148,9 +159,9 @@ double pairResidual(const Polygon& source, std::span<const Pair> pairs, const Ri
 struct Coordinates {
   double v[4];
 };
-Coordinates toCoordinates(const RigidTransform& t, Vec2 centre, double radius) {
-  const Vec2 c = t.apply(centre);
-  return {{c.x, c.y, radius * t.angle, radius * std::log(t.scale)}};
+Coordinates toCoordinates(const Pose& pose, Vec2 centre, double radius) {
+  const Vec2 c = pose.fast.apply(centre);
+  return {{c.x, c.y, radius * pose.transform.angle, radius * std::log(pose.transform.scale)}};
 }
 RigidTransform fromCoordinates(const Coordinates& k, Vec2 centre, double radius) {
   RigidTransform t;
@@ -165,10 +176,16 @@ double stepNorm(const Coordinates& a, const Coordinates& b) {
   return std::sqrt(sum);
 }
 
-// `r_nearest` (optional) receives each source vertex's nearest target vertex at the
-// last pairing: a close hint for the matches under the final transform.
+// What the last ICP pairing learnt per source vertex: its nearest target vertex and
+// the memo of its searches, which answer most matches under the final transform at once.
+struct LastPairing {
+  std::vector<int> nearest;
+  std::vector<NearestMemo> memos;
+};
+
+// `r_last` (optional) receives the last pairing.
 RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, const KnnIndex2& target_index,
-                                const MatchParams& params, std::vector<int>* r_nearest = nullptr) {
+                                const MatchParams& params, LastPairing* r_last = nullptr) {
   RigidTransform transform;
   if (source.empty() || target.empty()) return transform;
 
@@ -186,8 +203,8 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   std::vector<int> nearest_vertex(n, -1);  // per source vertex, the last one found: a search bound
   std::vector<NearestMemo> memos(n);       // per source vertex, what its last search learnt
   const std::vector<VertexEdges> target_edges = vertexEdges(target);
-  auto pairUp = [&](const RigidTransform& t) {
-    const PreparedTransform fast(t);
+  auto pairUp = [&](const PreparedTransform& t) {
+    const PreparedTransform fast = t;  // a local copy: not reloaded after each store
     // Plain pointers: unlike the vectors they are not reloaded after each (rare) search call.
     const Vec2* const from = source.data();
     const Vec2* const to = target.data();
@@ -201,8 +218,8 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
       const int hint = nearest[i] >= 0 ? nearest[i] : i > 0 ? nearest[i - 1] : -1;
       const Neighbor nb = hint < 0 ? target_index.nearest(p) : target_index.nearest(p, hint, memo[i]);
       nearest[i] = nb.index;
-      const Vec2 q = closestOnAdjacentEdges(to[nb.index], edges[nb.index], p);
-      out[i] = {i, q, squaredNorm(q - p)};
+      const ClosestPoint q = closestOnAdjacentEdges(to[nb.index], edges[nb.index], p);
+      out[i] = {i, q.point, q.squared_distance};
     }
     // Total order (distance, then source index) keeps the trimmed set deterministic.
     std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(), [](const Pair& a, const Pair& b) {
@@ -222,26 +239,27 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
   // upper bound of the error plain ICP would have reached; otherwise ICP resumes
   // from the plain step.
   constexpr double kMaxJump = 8.0;
-  RigidTransform fallback;
+  Pose pose = prepare(transform);
+  Pose fallback = pose;
   double fallback_bound = 0.0;
   bool jumped = false;
   bool have_step = false;
   Coordinates last_step{};
   for (int iter = 0; iter < params.n_iter; ++iter) {
-    const double error = pairUp(transform);
+    const double error = pairUp(pose.fast);
     if (jumped && error > fallback_bound) {
-      transform = fallback;
-      pairUp(transform);
+      pose = fallback;
+      pairUp(pose.fast);
     }
     jumped = false;
     const std::span<const Pair> kept(pairs.data(), keep);
     // The fit maps the original source onto the paired targets directly, so it is the
     // full transform, not an increment to compose with the previous one.
-    const RigidTransform next = solveProcrustes(source, kept, params.similarity);
-    const Coordinates from = toCoordinates(transform, centre, radius);
+    const Pose next = solveProcrustes(source, kept, params.similarity);
+    const Coordinates from = toCoordinates(pose, centre, radius);
     const Coordinates to = toCoordinates(next, centre, radius);
     const double step = stepNorm(to, from);
-    transform = next;
+    pose = next;
     if (step < 1e-4) break;  // vertices move by about 1e-4 px at most: converged
 
     Coordinates delta;
@@ -259,9 +277,10 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
         Coordinates ahead = to;
         for (int d = 0; d < 4; ++d) ahead.v[d] += jump * delta.v[d];
         fallback = next;
-        fallback_bound = pairResidual(source, kept, next);
-        transform = fromCoordinates(ahead, centre, radius);
-        if (!params.similarity) transform.scale = 1.0;
+        fallback_bound = pairResidual(source, kept, next.fast);
+        RigidTransform jumped_to = fromCoordinates(ahead, centre, radius);
+        if (!params.similarity) jumped_to.scale = 1.0;
+        pose = prepare(jumped_to);
         jumped = true;
         have_step = false;  // the jump is not a plain step: start a new run
         continue;
@@ -271,20 +290,24 @@ RigidTransform registerWithIndex(const Polygon& source, const Polygon& target, c
     have_step = true;
   }
   // No jump is left unchecked: jumps happen only when another iteration follows.
-  if (r_nearest) r_nearest->swap(nearest_vertex);
-  return transform;
+  if (r_last) {
+    r_last->nearest.swap(nearest_vertex);
+    r_last->memos.swap(memos);
+  }
+  return pose.transform;
 }
 
 // For each vertex of `from`: the nearest vertex of `to` (after `transform`) among its
 // nearest candidates whose normal agrees, or -1. Accumulates squared residuals.
 // hints[i] (-1 for none) is a vertex of `to` likely near vertex i's answer; without
 // one, the previous vertex's answer (a neighbour along the contour) serves. Hints
-// only speed up the queries, never change their answers.
+// only speed up the queries, never change their answers; so do `memos` (optional:
+// per vertex of `from`, what earlier searches in `to_index` learnt; updated).
 std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& from_normals,
                                 const Polygon& to, const std::vector<Vec2>& to_normals,
                                 const KnnIndex2& to_index, const RigidTransform& transform,
-                                const std::vector<int>& hints, const MatchParams& params, double* sum_sq,
-                                int* accepted) {
+                                const std::vector<int>& hints, std::vector<NearestMemo>* memos,
+                                const MatchParams& params, double* sum_sq, int* accepted) {
   std::vector<int> match(from.size(), -1);
   if (to.empty() || params.candidates < 1) return match;
   const PreparedTransform fast(transform);
@@ -296,7 +319,9 @@ std::vector<int> matchDirection(const Polygon& from, const std::vector<Vec2>& fr
     if (hints[i] >= 0) hint = hints[i];
     // The nearest candidate usually agrees, and a nearest-point query is much cheaper
     // than the k nearest: those are gathered only when it does not.
-    const Neighbor nearest = hint < 0 ? to_index.nearest(p) : to_index.nearest(p, hint);
+    const Neighbor nearest = hint < 0 ? to_index.nearest(p)
+                             : memos  ? to_index.nearest(p, hint, (*memos)[i])
+                                      : to_index.nearest(p, hint);
     hint = nearest.index;
     const auto acceptIfAgreeing = [&](const Neighbor& c) {
       if (dot(normal, to_normals[c.index]) < params.min_normal_dot) return false;
@@ -380,8 +405,9 @@ FrameMatch matchContours(const PreparedContour& prepared_from, const PreparedCon
 
   const KnnIndex2& to_index = *prepared_to.index;
   const KnnIndex2& from_index = *prepared_from.index;
-  std::vector<int> forward_hints;
-  result.transform = registerWithIndex(from, to, to_index, params, &forward_hints);
+  LastPairing last;
+  result.transform = registerWithIndex(from, to, to_index, params, &last);
+  const std::vector<int>& forward_hints = last.nearest;
   const std::vector<Vec2>& from_normals = prepared_from.normals;
   const std::vector<Vec2>& to_normals = prepared_to.normals;
   // Backward hints: a vertex of `from` whose last ICP pairing was with this vertex of `to`.
@@ -396,11 +422,11 @@ FrameMatch matchContours(const PreparedContour& prepared_from, const PreparedCon
   double sum_sq = 0.0;
   int accepted = 0;
   result.forward = matchDirection(from, from_normals, to, to_normals, to_index, result.transform, forward_hints,
-                                  params, &sum_sq, &accepted);
+                                  &last.memos, params, &sum_sq, &accepted);
   double unused_sum = 0.0;
   int unused_count = 0;
   result.backward = matchDirection(to, to_normals, from, from_normals, from_index, result.transform.inverse(),
-                                   backward_hints, params, &unused_sum, &unused_count);
+                                   backward_hints, nullptr, params, &unused_sum, &unused_count);
   // Length guard: the median aligned match length of the pair, both directions.
   const PreparedTransform forward_motion(result.transform);
   auto length = [&](int i, int j) { return distance(forward_motion.apply(from[i]), to[j]); };
