@@ -14,6 +14,7 @@
 
 #include "cli_test_support.h"
 #include "mask_test_support.h"
+#include "real_data.h"
 #include "tutrace/animated_shape.h"
 #include "tutrace/bitmask.h"
 #include "tutrace/geometry.h"
@@ -29,7 +30,7 @@ inline bool haveProgram(const std::string& name) {
 
 // The two shots of the round trips: the bundled sample and a real DAVIS sequence.
 inline std::string sampleInput() { return std::string(TUTRACE_SOURCE_DIR) + "/assets/sample"; }
-inline std::string realInput() { return std::string(TUTRACE_SOURCE_DIR) + "/../shared/data/real/blackswan"; }
+inline std::string realInput() { return (realDataFolder() / "blackswan").string(); }
 
 // Every format written by ONE CLI call into `out`, numbered from 1001:
 // shape.json, shape.lottie.json, shape.svg, shape.fxs, shape_nuke.py, shape_blender.py, frames/.

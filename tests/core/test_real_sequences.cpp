@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "real_data.h"
 #include "tutrace/metrics.h"
 #include "tutrace/pipeline.h"
 #include "tutrace/shape_json.h"
@@ -14,11 +15,6 @@ namespace tutrace {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path realDataFolder() {
-  if (const char* env = std::getenv("TUTRACE_REAL_DATA")) return env;
-  return fs::path(TUTRACE_SOURCE_DIR) / ".." / "shared" / "data" / "real";
-}
 
 std::vector<std::string> realSequences() {
   std::vector<std::string> names;

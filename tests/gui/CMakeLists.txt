@@ -25,9 +25,15 @@ if(NOT TUTRACE_SANITIZE)
   if(NOT TUTRACE_XVFB_RUN)
     message(FATAL_ERROR "xvfb-run is missing (Debian package xvfb): scripts/deps.sh installs it")
   endif()
+  # The real sequences as the core tests find them (tests/core/real_data.h).
+  if(DEFINED ENV{TUTRACE_REAL_DATA} AND NOT "$ENV{TUTRACE_REAL_DATA}" STREQUAL "")
+    set(TUTRACE_REAL_DATA_DIR "$ENV{TUTRACE_REAL_DATA}")
+  else()
+    set(TUTRACE_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real")
+  endif()
   add_test(NAME gui_window_under_xvfb
     COMMAND ${TUTRACE_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
             $<TARGET_FILE:tutrace-gui> --exit-after 10 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/xvfb_window.png
-            ${PROJECT_SOURCE_DIR}/../shared/data/real/parkour)
+            ${TUTRACE_REAL_DATA_DIR}/parkour)
   set_tests_properties(gui_window_under_xvfb PROPERTIES LABELS gui TIMEOUT 120)
 endif()
