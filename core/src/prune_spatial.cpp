@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "parallel.h"
+#include "prune_spatial_circuit.h"
 #include "segment_grid.h"
 
 namespace tutrace {
@@ -38,7 +39,10 @@ namespace {
 
 constexpr double kForbidden = std::numeric_limits<double>::infinity();
 
-// Minimum-weight circuit over weight[u * max_step + (s - 1)] (shortcut u -> u+s).
+}  // namespace
+
+namespace detail {
+
 std::vector<int> optimalCircuit(const std::vector<double>& weight, int n, int max_step, double* r_total) {
   double best_total = kForbidden;
   std::vector<int> best;
@@ -66,7 +70,7 @@ std::vector<int> optimalCircuit(const std::vector<double>& weight, int n, int ma
   return best;
 }
 
-}  // namespace
+}  // namespace detail
 
 SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPruneParams& params,
                                 const Progress& progress) {
@@ -141,7 +145,7 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
     if (slot % max_step != 0 && !open[slot]) weight[slot] = kForbidden;
   // Two shortcuts may still cross each other: forbid the ones involved and re-solve.
   for (;;) {
-    result.kept = optimalCircuit(weight, n, max_step, &result.total_weight);
+    result.kept = detail::optimalCircuit(weight, n, max_step, &result.total_weight);
     const int m = static_cast<int>(result.kept.size());
     // Only crossings of shortcuts matter: a circuit of single edges has none.
     bool has_shortcut = false;

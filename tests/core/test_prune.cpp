@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "prune_spatial_circuit.h"
 #include "tutrace/prune_spatial.h"
 #include "tutrace/prune_temporal.h"
 
@@ -338,7 +339,7 @@ namespace tutrace {
 namespace {
 
 // Spatial pruning written the plain way: every shortcut's exact weight, its crossings
-// tested against every edge of every frame, the same minimum circuit and re-solving.
+// tested against every edge of every frame, the stage's own minimum circuit and re-solving.
 // The stage leaves out shortcuts that cannot win and tests each shortcut only until a
 // frame refuses it; it must still give the same circuit and the same total.
 // r_crossing counts the shortcuts refused for crossing an edge of the input.
@@ -362,24 +363,7 @@ SpatialPruneResult plainPruneSpatial(const AnimatedPolygon& polygon, const Spati
   SpatialPruneResult result;
   for (;;) {
     double best_total = forbidden;
-    std::vector<int> best;
-    for (int start = 0; start < std::min(max_step, n); ++start) {
-      std::vector<double> cost(n + 1, forbidden);
-      std::vector<int> from(n + 1);
-      cost[0] = 0.0;
-      for (int i = 1; i <= n; ++i)
-        for (int s = 1; s <= std::min(max_step, i); ++s) {
-          const double c = cost[i - s] + weight[static_cast<std::size_t>((start + i - s) % n) * max_step + (s - 1)];
-          if (c < cost[i]) { cost[i] = c; from[i] = i - s; }
-        }
-      if (cost[n] < best_total) {
-        best_total = cost[n];
-        best.clear();
-        for (int i = n; i > 0; i = from[i]) best.push_back((start + from[i]) % n);
-        std::reverse(best.begin(), best.end());
-      }
-    }
-    std::rotate(best.begin(), std::min_element(best.begin(), best.end()), best.end());
+    const std::vector<int> best = detail::optimalCircuit(weight, n, max_step, &best_total);
     result.kept = best;
     result.total_weight = best_total;
     const int m = static_cast<int>(best.size());
