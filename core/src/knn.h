@@ -35,8 +35,9 @@ struct NearestMemo {
 // kd-tree descent at the few hundred points a contour has.
 class KnnIndex2 {
  public:
-  // many_hinted_queries: also find each point's clearance (about one query per point),
-  // which answers hinted nearest() queries close to their hint at once (ICP).
+  // many_hinted_queries: also find each point's clearances (one sweep over the pairs of
+  // points in neighbouring cells, a search for the few it leaves open), which answer
+  // hinted nearest() queries close to their hint at once (ICP).
   explicit KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries = false);
 
   int size() const { return static_cast<int>(points_.size()); }

@@ -15,9 +15,9 @@ struct WorkerPool::Loop {
   std::exception_ptr error;
   int active = 0;
 
-  void work() {
+  void work(int first = -1) {
     auto item = [this](int i) { call(context, i); };
-    runItems(next, count, item, error_mutex, error);
+    runItems(next, count, item, error_mutex, error, first);
   }
 };
 
@@ -61,6 +61,9 @@ void WorkerPool::run(int count, void (*call)(void*, int), void* context) {
   loop.count = count;
   loop.call = call;
   loop.context = context;
+  // Item 0 is the caller's, claimed before any worker can see the loop.
+  const int first = count > 0 ? 0 : -1;
+  loop.next = count > 0 ? 1 : 0;
   if (workers_ > 0) {
     {
       std::lock_guard lock(mutex_);
@@ -72,7 +75,7 @@ void WorkerPool::run(int count, void (*call)(void*, int), void* context) {
     else
       for (int i = 0; i < count - 1; ++i) work_.notify_one();
   }
-  loop.work();
+  loop.work(first);
   if (workers_ > 0) {
     std::unique_lock lock(mutex_);
     const auto it = std::find(open_.begin(), open_.end(), &loop);

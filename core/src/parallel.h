@@ -19,11 +19,13 @@
 
 namespace tutrace::detail {
 
-// Items handed out one at a time from `next` until `count`; the first exception is
-// kept in r_error (under `mutex`) and stops the handing out. One thread's share of a loop.
+// Items handed out one at a time from `next` until `count`, after item `first` if it
+// is one the caller already claimed; the first exception is kept in r_error (under
+// `mutex`) and stops the handing out. One thread's share of a loop.
 template <typename Body>
-void runItems(std::atomic<int>& next, int count, Body& body, std::mutex& mutex, std::exception_ptr& r_error) {
-  for (int i = next++; i < count; i = next++) {
+void runItems(std::atomic<int>& next, int count, Body& body, std::mutex& mutex, std::exception_ptr& r_error,
+              int first = -1) {
+  for (int i = first >= 0 ? first : next++; i < count; i = next++) {
     try {
       body(i);
     } catch (...) {
@@ -44,10 +46,10 @@ class WorkerPool {
   // The process's pool (created on first use, never destroyed: workers may still be
   // idle in it while static destructors run).
   static WorkerPool& shared();
-  // Runs call(context, i) for i in [0, count) on the calling thread and idle workers;
-  // returns once every item is done, rethrowing the first exception an item threw.
+  // Runs call(context, i) for i in [0, count) on the calling thread and idle workers,
+  // item 0 always on the calling thread; returns once every item is done, rethrowing
+  // the first exception an item threw.
   void run(int count, void (*call)(void*, int), void* context);
-  int workerCount() const { return static_cast<int>(workers_); }
 
  private:
   struct Loop;

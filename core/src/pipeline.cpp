@@ -182,11 +182,12 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         break;
       }
       case Stage::Untangle: {
-        // Untangling carries the cycle frame by frame on one thread: the boundary index
-        // the later stages need (it depends only on the contours) is built meanwhile by
-        // a pool worker, as the loop's second item, and this thread helps finish it
-        // once untangling is done (with no worker, it builds it afterwards). Should
-        // untangling throw, the index is abandoned: the worker stops after its frame.
+        // Untangling carries the cycle frame by frame on one thread (the loop's first
+        // item, always this thread's): the boundary index the later stages need (it
+        // depends only on the contours) is built meanwhile by a pool worker, as the
+        // second item, and this thread helps finish it once untangling is done (with no
+        // worker free, it builds it afterwards). Should untangling throw, the index is
+        // abandoned: the worker stops after its frame.
         const bool index_now = !out.boundaries && needsBoundaries(params);
         detail::SharedLoop index_frames;
         std::shared_ptr<const FrameBoundaries> index;

@@ -103,8 +103,10 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
       const std::size_t slot = static_cast<std::size_t>(u) * max_step + (s - 1);
       bool forbidden = false;
       for (int k = 1; k < s && !forbidden; ++k) forbidden = is_forced[(u + k) % n];
-      const double limit = w_base >= 0.0 ? (s - 1) * w_base + 1e-9 * (n + s) * s * w_base
-                                         : std::numeric_limits<double>::infinity();
+      // No cut for a negative or tiny w_base (below 1e-100 the square of the limit would
+      // lose its precision to underflow).
+      const double limit = w_base == 0.0 || w_base >= 1e-100 ? (s - 1) * w_base + 1e-9 * (n + s) * s * w_base
+                                                             : std::numeric_limits<double>::infinity();
       const double cap2 = limit * limit * (1.0 + 1e-6);
       const double worst2 = forbidden ? 0.0 : worstDeviation2(polygon, u, s, cap2);
       weight[slot] = forbidden || worst2 > cap2 ? kForbidden : w_base + std::sqrt(worst2);

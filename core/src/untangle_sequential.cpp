@@ -420,8 +420,9 @@ class Carrier {
     // the rounding of the root and of the square), the rare rest as before.
     const double tolerance = params_.skip_tolerance;
     const bool squares = tolerance >= 0.0 && tolerance < 1e150;
+    // Otherwise (negative, huge, NaN) every distance takes the exact test.
     const double inside2 = squares ? tolerance * tolerance * (1.0 - 1e-12) : -1.0;
-    const double outside2 = squares ? tolerance * tolerance * (1.0 + 1e-12) : -1.0;
+    const double outside2 = squares ? tolerance * tolerance * (1.0 + 1e-12) : std::numeric_limits<double>::infinity();
     auto within = [&](double d2) {
       if (d2 < inside2) return true;
       if (d2 > outside2) return false;

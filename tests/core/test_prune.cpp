@@ -405,7 +405,8 @@ TEST(PruneSpatial, MatchesThePlainComputation) {
         const double angle = 2.0 * std::numbers::pi * (v + jitter) / n, r = radius[v] + 1.5 * unit(rng);
         p.points.push_back({100.0 + r * std::cos(angle), 100.0 + r * std::sin(angle)});
       }
-    SpatialPruneParams params{3 + trial % 6, std::vector<double>{0.0, 0.2, 0.5, 2.0}[trial % 4], {}};
+    // w_base also negative (no shortcut is cut up front) and tiny (its square would underflow).
+    SpatialPruneParams params{3 + trial % 5, std::vector<double>{0.0, 0.2, 0.5, 2.0, -0.3, 1e-160}[trial % 6], {}};
     if (trial % 5 == 0) params.forced = {trial % n, (trial * 7) % n};
     const SpatialPruneResult fast = pruneSpatial(p, params), plain = plainPruneSpatial(p, params, &crossing);
     EXPECT_EQ(fast.kept, plain.kept) << "trial " << trial;

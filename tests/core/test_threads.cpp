@@ -6,6 +6,7 @@
 #include <atomic>
 #include <future>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "parallel.h"
@@ -100,6 +101,15 @@ TEST(Threads, ParallelForRunsEveryItemOnceNestedAndFromManyThreads) {
   nested();
   for (auto& c : callers) c.get();
   for (int k = 0; k < kOuter * kInner; ++k) EXPECT_EQ(runs[k].load(), 4) << "item " << k;
+  // Item 0 is always the caller's (the pipeline runs untangling there).
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int count : {2, 3, 50}) {
+    std::atomic<bool> first_here{false};
+    detail::parallelFor(count, [&](int i) {
+      if (i == 0) first_here = std::this_thread::get_id() == caller;
+    });
+    EXPECT_TRUE(first_here.load()) << count;
+  }
   int none = 0, one = 0;
   detail::parallelFor(0, [&](int) { ++none; });
   detail::parallelFor(1, [&](int i) { one += i + 1; });

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -193,6 +194,34 @@ TEST(UntangleSequential, ABumpThatAppearsSplitsAndIsFollowed) {
   }
   const AnimatedPolygon positions = cyclePositions(r.cycle, complex);
   for (int f = 0; f < 6; ++f) EXPECT_TRUE(isSimple(positions.frame(f)));
+}
+
+// A skip tolerance beyond every deviation allows every jump of the window, however it
+// is written: a huge or infinite one (no squared test) gives the same cycle as 1e6 px.
+TEST(UntangleSequential, UnboundedSkipToleranceAllowsEveryJump) {
+  // Every other frame has extra key vertices 0.7 px off the top side, for the jumps to
+  // skip (refusing every jump of more than one key edge changes the cycle).
+  std::vector<Polygon> cycles;
+  for (int f = 0; f < 6; ++f) {
+    Polygon p = sampledSquare(40, 4, {0, 0});
+    if (f % 2 == 1)
+      for (int k = 3; k >= 0; --k) p.insert(p.begin() + k + 1, Vec2{10.0 * k + 5.0, -0.7});
+    cycles.push_back(p);
+  }
+  const TutraceComplex complex = complexWithMotion(cycles);
+  auto cycleWith = [&](double tolerance) {
+    UntangleParams params;
+    params.skip_tolerance = tolerance;
+    params.retire_tolerance = -1.0;
+    return untangleSequential(complex, params).cycle;
+  };
+  const auto reference = cycleWith(1e6);
+  for (const double tolerance : {1e200, std::numeric_limits<double>::infinity()}) {
+    const auto cycle = cycleWith(tolerance);
+    ASSERT_EQ(cycle.vertexCount(), reference.vertexCount()) << tolerance;
+    for (int v = 0; v < cycle.vertexCount(); ++v)
+      for (int f = 0; f < 6; ++f) EXPECT_EQ(cycle.at(v, f), reference.at(v, f)) << tolerance << " vertex " << v;
+  }
 }
 
 TEST(UntangleSequential, StraightRunsAreRetired) {

@@ -25,7 +25,8 @@ if(NOT TUTRACE_SANITIZE)
   if(NOT TUTRACE_XVFB_RUN)
     message(FATAL_ERROR "xvfb-run is missing (Debian package xvfb): scripts/deps.sh installs it")
   endif()
-  # The real sequences as the core tests find them (tests/core/real_data.h).
+  # The real sequences as the core tests find them (tests/core/real_data.h), but read
+  # when CMake configures, not when the test runs.
   if(DEFINED ENV{TUTRACE_REAL_DATA} AND NOT "$ENV{TUTRACE_REAL_DATA}" STREQUAL "")
     set(TUTRACE_REAL_DATA_DIR "$ENV{TUTRACE_REAL_DATA}")
   else()
