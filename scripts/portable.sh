@@ -6,6 +6,7 @@
 # Usage: scripts/portable.sh FAST_BUILD_DIR   (e.g. build-test, after scripts/test.sh)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+source "$root/scripts/real_data.sh"
 fast="${1:?usage: scripts/portable.sh FAST_BUILD_DIR}"
 build="${TUTRACE_PORTABLE_BUILD:-$root/build-portable}"
 rm -rf "$build"
@@ -13,7 +14,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTUTRACE_NO_SIMD=ON -DT
 cmake --build "$build" -j2 --target tutrace tutrace_tests
 "$build/tests/tutrace_tests"
 inputs=("$root/assets/sample")
-real="$root/../shared/data/real"
+real="${TUTRACE_REAL_DATA:-$root/../shared/data/real}"
 if [ -d "$real" ]; then
   for d in "$real"/*/; do inputs+=("${d%/}"); done
 fi

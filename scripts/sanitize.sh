@@ -8,6 +8,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${TUTRACE_ASAN_BUILD:-$root/build-asan}"
 source "$root/scripts/deps.sh"
+source "$root/scripts/real_data.sh"
 tutrace_install_deps "${TUTRACE_RELIABILITY_PACKAGES[@]}"
 source "$root/scripts/sanitizer_env.sh"
 

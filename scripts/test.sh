@@ -5,6 +5,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${TUTRACE_TEST_BUILD:-$root/build-test}"
 source "$root/scripts/deps.sh"
+source "$root/scripts/real_data.sh"
 phase() { printf '\n=== %s (%s)\n' "$1" "$(date +%T)"; phase_start=$(date +%s); }
 phase_end() { printf '=== %s took %ds\n' "$1" "$(( $(date +%s) - phase_start ))"; }
 

@@ -10,6 +10,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${TUTRACE_TSAN_BUILD:-$root/build-tsan}"
 filter="${1:-Pipeline*:Threads*:MaskSequence*:RealSequences*:Davis*:BadInputs*:Cli*:AtomicWrite*}"
 source "$root/scripts/deps.sh"
+source "$root/scripts/real_data.sh"
 tutrace_install_deps "${TUTRACE_RELIABILITY_PACKAGES[@]}"
 source "$root/scripts/sanitizer_env.sh"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
