@@ -1,6 +1,7 @@
 #include "parallel.h"
 
 #include <algorithm>
+#include <thread>
 
 namespace tutrace::detail {
 
@@ -62,8 +63,7 @@ void WorkerPool::run(int count, void (*call)(void*, int), void* context) {
   loop.call = call;
   loop.context = context;
   // Item 0 is the caller's, claimed before any worker can see the loop.
-  const int first = count > 0 ? 0 : -1;
-  loop.next = count > 0 ? 1 : 0;
+  loop.next = 1;
   if (workers_ > 0) {
     {
       std::lock_guard lock(mutex_);
@@ -75,7 +75,7 @@ void WorkerPool::run(int count, void (*call)(void*, int), void* context) {
     else
       for (int i = 0; i < count - 1; ++i) work_.notify_one();
   }
-  loop.work(first);
+  loop.work(0);
   if (workers_ > 0) {
     std::unique_lock lock(mutex_);
     const auto it = std::find(open_.begin(), open_.end(), &loop);

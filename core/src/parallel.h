@@ -11,7 +11,6 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -46,9 +45,9 @@ class WorkerPool {
   // The process's pool (created on first use, never destroyed: workers may still be
   // idle in it while static destructors run).
   static WorkerPool& shared();
-  // Runs call(context, i) for i in [0, count) on the calling thread and idle workers,
-  // item 0 always on the calling thread; returns once every item is done, rethrowing
-  // the first exception an item threw.
+  // Runs call(context, i) for i in [0, count), count >= 1, on the calling thread and
+  // idle workers, item 0 always on the calling thread; returns once every item is
+  // done, rethrowing the first exception an item threw.
   void run(int count, void (*call)(void*, int), void* context);
 
  private:

@@ -127,19 +127,20 @@ SpatialPruneResult pruneSpatial(const AnimatedPolygon& polygon, const SpatialPru
     if (progress.cancelled()) throw Cancelled{};
     const Polygon shape = polygon.frame(f);
     const detail::SegmentGrid grid(shape);
-    // Per chord u -> u+s, s >= 2: whether it was closed, and then whether it is now.
-    std::vector<char> closed(max_step - 1), fan(max_step - 1);
+    // Per chord u -> u+s, s >= 2: closed (before the test, or by it). Closing a chord
+    // that was closed already changes nothing.
+    std::vector<char> fan(max_step - 1);
     for (int u = 0; u < n; ++u) {
       char* open_u = open.data() + static_cast<std::size_t>(u) * max_step + 1;
       int last = 0;  // the longest open chord's step
       for (int s = 2; s <= max_step; ++s) {
-        fan[s - 2] = closed[s - 2] = !std::atomic_ref<char>(open_u[s - 2]).load(std::memory_order_relaxed);
-        if (!closed[s - 2]) last = s;
+        fan[s - 2] = !std::atomic_ref<char>(open_u[s - 2]).load(std::memory_order_relaxed);
+        if (!fan[s - 2]) last = s;
       }
       if (last == 0) continue;
       grid.fanCrossesOutside(u, last, fan.data());
       for (int s = 2; s <= last; ++s)
-        if (fan[s - 2] && !closed[s - 2]) std::atomic_ref<char>(open_u[s - 2]).store(0, std::memory_order_relaxed);
+        if (fan[s - 2]) std::atomic_ref<char>(open_u[s - 2]).store(0, std::memory_order_relaxed);
     }
     counted.itemDone();
   });
