@@ -4,7 +4,7 @@ add_library(tutrace_core STATIC ${TUTRACE_CORE_SOURCES})
 target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
-  PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG nlohmann_json::nlohmann_json)
+  PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
 add_executable(tutrace tools/cli.cpp)
 target_link_libraries(tutrace PRIVATE tutrace_core tutrace_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

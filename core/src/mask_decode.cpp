@@ -1,84 +1,36 @@
-// Decoding one mask image with stb_image and binarizing it immediately to 1 bit per
-// pixel. The file is read into memory once so the size check (stbi_info), the PNG
-// CRC check and the decode all look at the same bytes.
+// Decoding one mask image and binarizing it to 1 bit per pixel. The file is never read
+// whole up front: its header is read first (image_header.h), the declared size is
+// checked against the pixel limit and against the file, then the image data is
+// checked (png_check.h, the TGA RLE walk), and only then decoded. PNG, BMP and TGA
+// decode with stb_image reading the file through callbacks; JPEG with libjpeg-turbo
+// and PGM/PPM here, both row by row straight into the masks.
 #include "mask_decode.h"
 
+#include <fcntl.h>
 #include <jpeglib.h>
+#include <jerror.h>
 #include <stb_image.h>
-
-#include "simd.h"
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
-#include <climits>
 #include <cstring>
-#include <fstream>
+#include <exception>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "image_bytes.h"
+#include "image_header.h"
+#include "simd.h"
 #include "tutrace/error.h"
 
 namespace tutrace::detail {
 namespace {
-
-[[noreturn]] void fail(const std::string& path, int frame, const std::string& problem) {
-  throw Error(ErrorKind::BadInput, path + " (frame " + std::to_string(frame) + "): " + problem, path, frame);
-}
-
-std::vector<unsigned char> readWholeFile(const std::string& path, int frame) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) fail(path, frame, "cannot open file: " + std::string(std::strerror(errno)));
-  std::streamoff size = in.tellg();
-  if (size < 0) fail(path, frame, "cannot read file");
-  if (size == 0) fail(path, frame, "empty file (0 bytes)");
-  if (size > INT_MAX) fail(path, frame, "file too large to decode (" + std::to_string(size) + " bytes)");
-  std::vector<unsigned char> data(static_cast<std::size_t>(size));
-  in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(data.data()), size)) fail(path, frame, "read error");
-  return data;
-}
-
-std::uint32_t readBE32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
-}
-
-// stb_image skips PNG CRCs, so a bit flip in IDAT would silently decode to a wrong
-// mask. Walk the chunks ourselves; also catches truncation stb might tolerate.
-void checkPngChunks(const std::vector<unsigned char>& data, const std::string& path, int frame) {
-  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (data.size() < 8 || std::memcmp(data.data(), kSignature, 8) != 0) return;  // not a PNG: stb decides
-  std::size_t pos = 8;
-  while (pos + 8 <= data.size()) {
-    std::uint32_t length = readBE32(&data[pos]);
-    std::string type;
-    for (int i = 0; i < 4; ++i) {
-      unsigned char c = data[pos + 4 + static_cast<std::size_t>(i)];
-      type += std::isalpha(c) ? static_cast<char>(c) : '?';
-    }
-    if (length > 0x7fffffffu) fail(path, frame, "corrupt PNG (bad length in chunk " + type + ")");
-    if (pos + 12 + length > data.size())
-      fail(path, frame, "truncated PNG (chunk " + type + " cut short: " + std::to_string(data.size()) + " bytes in file)");
-    std::uint32_t stored = readBE32(&data[pos + 8 + length]);
-    if (crc32(&data[pos + 4], length + 4) != stored) fail(path, frame, "corrupt PNG (bad CRC in chunk " + type + ")");
-    if (type == "IEND") return;
-    pos += 12 + length;
-  }
-  fail(path, frame, "truncated PNG (no IEND chunk; " + std::to_string(data.size()) + " bytes in file)");
-}
-
-// The header's size against the pixel limit, before anything is decoded.
-void checkFrameSize(int width, int height, std::int64_t max_pixels, const std::string& path, int frame) {
-  const std::int64_t pixels = std::int64_t{width} * height;
-  if (pixels > max_pixels)
-    fail(path, frame, "frame too large: " + std::to_string(width) + "x" + std::to_string(height) + " = " +
-                          std::to_string(pixels) + " pixels, the limit is " + std::to_string(max_pixels) + " pixels");
-  if (width <= 0 || height <= 0) fail(path, frame, "image has no pixels");
-}
 
 // Smallest integer value that passes `value >= threshold * scale`.
 std::int64_t cutoff(double threshold, double scale) {
@@ -91,28 +43,34 @@ struct Thresholds {
   int luma_cut;  // Rec.709 weights x 10000: integer luma test (65535 x 10000 fits in an int)
 };
 
-// One image with N channels of type T. Mode and channel count are fixed per call so the
-// inner loop is branch-light; each 64-pixel word is built in a register and stored once.
+// Binarizes rows of N channels of type T. Mode and channel count are fixed per
+// instance so the inner loop is branch-light; each 64-pixel word is built in a register
+// and stored once. Trivially destructible: a JPEG error may longjmp over it.
 template <typename T, int N>
-void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresholds t, int full) {
-  constexpr bool kAlpha = N == 2 || N == 4;
-  const int w = out.width, h = out.height;
-  const bool want_alpha_mask = kAlpha && (mode == ChannelMode::Alpha || mode == ChannelMode::Auto);
-  const bool want_color_mask = mode != ChannelMode::Alpha;
-  const bool luma = mode == ChannelMode::Luma;
-  out.color = BitMask(w, h);
-  if (want_alpha_mask && mode == ChannelMode::Auto) out.alpha = BitMask(w, h);
-  BitMask& alpha_target = mode == ChannelMode::Auto ? out.alpha : out.color;
-  // Alpha mode on a file without alpha: the whole image is opaque, so all foreground.
-  if (mode == ChannelMode::Alpha && !kAlpha) {
-    for (int y = 0; y < h; ++y) out.color.setSpan(y, 0, w);
-    return;
+class RowBinarizer {
+ public:
+  static constexpr bool kAlpha = N == 2 || N == 4;
+
+  RowBinarizer(DecodedFrame& out, ChannelMode mode, Thresholds t, int full)
+      : out_(&out), mode_(mode), t_(t), full_(full), min_alpha_(full) {
+    const int w = out.width, h = out.height;
+    want_alpha_mask_ = kAlpha && (mode == ChannelMode::Alpha || mode == ChannelMode::Auto);
+    want_color_mask_ = mode != ChannelMode::Alpha;
+    out.color = BitMask(w, h);
+    if (want_alpha_mask_ && mode == ChannelMode::Auto) out.alpha = BitMask(w, h);
+    alpha_target_ = mode == ChannelMode::Auto ? &out.alpha : &out.color;
+    // Alpha mode on a file without alpha: the whole image is opaque, so all foreground.
+    all_set_ = mode == ChannelMode::Alpha && !kAlpha;
+    if (all_set_)
+      for (int y = 0; y < h; ++y) out.color.setSpan(y, 0, w);
   }
-  int min_alpha = full;
-  for (int y = 0; y < h; ++y) {
-    const T* p = pixels + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * N;
-    std::uint64_t* color_row = out.color.row(y);
-    std::uint64_t* alpha_row = want_alpha_mask ? alpha_target.row(y) : nullptr;
+
+  void row(int y, const T* p) {
+    if (all_set_) return;
+    const int w = out_->width;
+    const bool luma = mode_ == ChannelMode::Luma;
+    std::uint64_t* color_row = out_->color.row(y);
+    std::uint64_t* alpha_row = want_alpha_mask_ ? alpha_target_->row(y) : nullptr;
     for (int x0 = 0; x0 < w; x0 += 64) {
       const int count = std::min(64, w - x0);
       std::uint64_t color_bits = 0, alpha_bits = 0;
@@ -120,8 +78,8 @@ void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresho
 #if TUTRACE_SSE2
       // 8-bit grey, the usual mask file: 16 pixels per compare (SSE2 is baseline on x86-64).
       if constexpr (N == 1 && sizeof(T) == 1) {
-        if (t.cut >= 1 && t.cut <= 255) {
-          const __m128i cut = _mm_set1_epi8(static_cast<char>(t.cut));
+        if (t_.cut >= 1 && t_.cut <= 255) {
+          const __m128i cut = _mm_set1_epi8(static_cast<char>(t_.cut));
           for (; i + 16 <= count; i += 16, p += 16) {
             const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
             const __m128i passes = _mm_cmpeq_epi8(_mm_max_epu8(v, cut), v);  // unsigned v >= cut
@@ -134,48 +92,154 @@ void binarizeImage(const T* pixels, DecodedFrame& out, ChannelMode mode, Thresho
         const int r = p[0], g = N >= 3 ? p[1] : p[0], b = N >= 3 ? p[2] : p[0];
         if constexpr (kAlpha) {
           const int a = p[N - 1];
-          min_alpha = std::min(min_alpha, a);
-          alpha_bits |= std::uint64_t{a >= t.cut} << i;
+          min_alpha_ = std::min(min_alpha_, a);
+          alpha_bits |= std::uint64_t{a >= t_.cut} << i;
         }
-        if (!want_color_mask) continue;  // alpha mode: only the alpha test counts
-        const bool fg = luma ? 2126 * r + 7152 * g + 722 * b >= t.luma_cut : std::max({r, g, b}) >= t.cut;
+        if (!want_color_mask_) continue;  // alpha mode: only the alpha test counts
+        const bool fg = luma ? 2126 * r + 7152 * g + 722 * b >= t_.luma_cut : std::max({r, g, b}) >= t_.cut;
         color_bits |= std::uint64_t{fg} << i;
       }
-      if (want_color_mask) color_row[x0 >> 6] = color_bits;
-      if (want_alpha_mask) alpha_row[x0 >> 6] = alpha_bits;
+      if (want_color_mask_) color_row[x0 >> 6] = color_bits;
+      if (want_alpha_mask_) alpha_row[x0 >> 6] = alpha_bits;
     }
   }
-  out.alpha_non_opaque = kAlpha && min_alpha < full;
+
+  void finish() { out_->alpha_non_opaque = kAlpha && min_alpha_ < full_; }
+
+ private:
+  DecodedFrame* out_;
+  ChannelMode mode_;
+  Thresholds t_;
+  int full_;
+  int min_alpha_;
+  bool want_alpha_mask_ = false;
+  bool want_color_mask_ = false;
+  bool all_set_ = false;
+  BitMask* alpha_target_ = nullptr;
+};
+
+template <typename T, int N, typename NextRow>
+void binarizeRowsAs(DecodedFrame& out, ChannelMode mode, Thresholds t, int full, NextRow& next_row) {
+  RowBinarizer<T, N> binarizer(out, mode, t, full);
+  for (int y = 0; y < out.height; ++y) binarizer.row(y, next_row(y));
+  binarizer.finish();
 }
 
-template <typename T>
-void binarize(const T* pixels, DecodedFrame& out, ChannelMode mode, double threshold, int full) {
+// Binarizes out.height rows of out.channels channels; next_row(y) gives row y, values
+// in [0, full] (full: the file's full scale, 255, 65535 or a PNM maxval).
+template <typename T, typename NextRow>
+void binarizeRows(DecodedFrame& out, ChannelMode mode, double threshold, int full, NextRow&& next_row) {
   // Thresholds outside [0, 1] clamp to "everything" / "nothing" without overflowing.
   const auto clampCut = [](std::int64_t c, std::int64_t top) { return static_cast<int>(std::clamp<std::int64_t>(c, 0, top + 1)); };
   const Thresholds t{clampCut(cutoff(threshold, full), full),
                      clampCut(cutoff(threshold, full * 10000.0), std::int64_t{full} * 10000)};
   switch (out.channels) {
-    case 1: binarizeImage<T, 1>(pixels, out, mode, t, full); break;
-    case 2: binarizeImage<T, 2>(pixels, out, mode, t, full); break;
-    case 3: binarizeImage<T, 3>(pixels, out, mode, t, full); break;
-    default: binarizeImage<T, 4>(pixels, out, mode, t, full); break;
+    case 1: binarizeRowsAs<T, 1>(out, mode, t, full, next_row); break;
+    case 2: binarizeRowsAs<T, 2>(out, mode, t, full, next_row); break;
+    case 3: binarizeRowsAs<T, 3>(out, mode, t, full, next_row); break;
+    default: binarizeRowsAs<T, 4>(out, mode, t, full, next_row); break;
   }
 }
+
+// --- PNG, BMP, TGA: stb_image through callbacks ------------------------------------
+
+// stb_image is C: nothing may throw through it, so a read error is kept for later.
+struct StbStream {
+  ByteReader reader;
+  std::exception_ptr error;
+};
+
+int stbRead(void* user, char* data, int size) {
+  auto* s = static_cast<StbStream*>(user);
+  try {
+    return static_cast<int>(s->reader.read(data, static_cast<std::size_t>(size)));
+  } catch (...) {
+    s->error = std::current_exception();
+    return 0;
+  }
+}
+void stbSkip(void* user, int n) { static_cast<StbStream*>(user)->reader.skip(n); }
+int stbEof(void* user) {
+  auto* s = static_cast<StbStream*>(user);
+  return s->error || s->reader.atEnd();
+}
+
+DecodedFrame decodeWithStb(const ImageHeader& header, const ByteSource& source, ChannelMode mode, double threshold) {
+  // Masks are never flipped, whatever another part of the program set globally.
+  stbi_set_flip_vertically_on_load_thread(0);
+  const stbi_io_callbacks callbacks{stbRead, stbSkip, stbEof};
+  StbStream stream{ByteReader(source), nullptr};
+  const bool is16 = header.bits == 16;
+  int w = 0, h = 0, n = 0;
+  struct Free { void operator()(void* p) const { stbi_image_free(p); } };
+  std::unique_ptr<void, Free> pixels(is16 ? static_cast<void*>(stbi_load_16_from_callbacks(&callbacks, &stream, &w, &h, &n, 0))
+                                          : static_cast<void*>(stbi_load_from_callbacks(&callbacks, &stream, &w, &h, &n, 0)));
+  if (stream.error) std::rethrow_exception(stream.error);
+  if (!pixels) source.fail(std::string("cannot decode image (") + stbi_failure_reason() + ")");
+  if (w != header.width || h != header.height || n < 1 || n > 4)
+    source.fail("inconsistent image header (" + std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(n) +
+                " channels)");
+  DecodedFrame out;
+  out.width = w;
+  out.height = h;
+  out.channels = n;
+  out.bits = is16 ? 16 : 8;
+  out.has_alpha = n == 2 || n == 4;
+  const std::size_t row = static_cast<std::size_t>(w) * static_cast<std::size_t>(n);
+  if (is16) {
+    const auto* p = static_cast<const std::uint16_t*>(pixels.get());
+    binarizeRows<std::uint16_t>(out, mode, threshold, 65535, [&](int y) { return p + row * static_cast<std::size_t>(y); });
+  } else {
+    const auto* p = static_cast<const unsigned char*>(pixels.get());
+    binarizeRows<unsigned char>(out, mode, threshold, 255, [&](int y) { return p + row * static_cast<std::size_t>(y); });
+  }
+  return out;
+}
+
+// --- PGM / PPM -----------------------------------------------------------------------
+
+// Binary PGM/PPM, thresholded against the file's own maxval (a maxval-1 mask is 0/1).
+// A sample above maxval is corrupt data, not a brighter pixel.
+DecodedFrame decodePnm(const ImageHeader& header, const ByteSource& source, ChannelMode mode, double threshold) {
+  DecodedFrame out;
+  out.width = header.width;
+  out.height = header.height;
+  out.channels = header.pnm_channels;
+  out.bits = header.bits;
+  const std::size_t samples = static_cast<std::size_t>(header.width) * static_cast<std::size_t>(header.pnm_channels);
+  const std::size_t bytes = samples * static_cast<std::size_t>(header.bits / 8);
+  std::vector<unsigned char> raw(bytes);
+  std::vector<std::uint16_t> wide(header.bits == 16 ? samples : 0);
+  ByteReader reader(source, header.pnm_data_offset);
+  const int maxval = header.pnm_maxval;
+  auto readRow = [&](int y) {
+    if (reader.read(raw.data(), bytes) != bytes) source.fail("truncated PGM/PPM (row " + std::to_string(y) + " cut short)");
+    int top = 0;
+    if (header.bits == 16) {
+      for (std::size_t i = 0; i < samples; ++i) {
+        wide[i] = static_cast<std::uint16_t>((raw[2 * i] << 8) | raw[2 * i + 1]);
+        top = std::max<int>(top, wide[i]);
+      }
+    } else if (maxval < 255) {
+      top = *std::max_element(raw.begin(), raw.end());
+    }
+    if (top > maxval)
+      source.fail("corrupt PGM/PPM (a sample of " + std::to_string(top) + " in row " + std::to_string(y) + " is over maxval " +
+                  std::to_string(maxval) + ")");
+  };
+  if (header.bits == 16)
+    binarizeRows<std::uint16_t>(out, mode, threshold, maxval, [&](int y) { readRow(y); return wide.data(); });
+  else
+    binarizeRows<unsigned char>(out, mode, threshold, maxval, [&](int y) { readRow(y); return raw.data(); });
+  return out;
+}
+
+// --- JPEG: libjpeg-turbo -------------------------------------------------------------
 
 // JPEG goes through libjpeg-turbo, not stb_image: stb's JPEG decoder asserts (aborts the
 // process) on some corrupt Huffman data (found by fuzz_mask_decode), and libjpeg-turbo
 // is hardened against hostile files. Corrupt-data warnings are errors here: a mask
 // with a patched-over gap would be traced as if it were right.
-//
-// What stb_image would take for a JPEG (it is tried first): 0xff, any 0xff fill bytes,
-// then the SOI code 0xd8. All of it goes to libjpeg, so stb never parses JPEG data.
-bool isJpeg(const std::vector<unsigned char>& data) {
-  if (data.empty() || data[0] != 0xff) return false;
-  std::size_t i = 1;
-  while (i < data.size() && data[i] == 0xff) ++i;
-  return i < data.size() && data[i] == 0xd8;
-}
-
 struct JpegErrorManager {
   jpeg_error_mgr base;  // first member: libjpeg hands back a pointer to it
   std::jmp_buf escape;
@@ -192,113 +256,160 @@ void jpegEmitMessage(j_common_ptr info, int level) {
   if (level < 0) jpegErrorExit(info);  // a warning: corrupt or truncated data
 }
 
-// Decodes to 8-bit gray (1 channel) or RGB (3). Only trivially destructible locals live
-// between setjmp and longjmp; `pixels` is the caller's, constructed before.
-bool decodeJpeg(const std::vector<unsigned char>& data, std::int64_t max_pixels, std::vector<unsigned char>& pixels,
-                int& width, int& height, int& channels, std::string& error) {
+// libjpeg reads the file through a ByteReader, a piece at a time. At the end of the
+// file it gets a fake EOI after a "premature end" warning, which is an error here.
+struct JpegSource {
+  jpeg_source_mgr base;  // first member
+  ByteReader* reader;
+  volatile bool read_failed;  // read after a longjmp
+  JOCTET buffer[16 * 1024];
+};
+
+boolean jpegFill(j_decompress_ptr info) {
+  auto* src = reinterpret_cast<JpegSource*>(info->src);
+  std::size_t n = 0;
+  try {
+    n = src->reader->read(src->buffer, sizeof src->buffer);
+  } catch (...) {
+    src->read_failed = true;
+  }
+  if (n == 0) {
+    WARNMS(info, JWRN_JPEG_EOF);
+    src->buffer[0] = 0xff;
+    src->buffer[1] = JPEG_EOI;
+    n = 2;
+  }
+  src->base.next_input_byte = src->buffer;
+  src->base.bytes_in_buffer = n;
+  return TRUE;
+}
+
+void jpegSkip(j_decompress_ptr info, long count) {
+  auto* src = reinterpret_cast<JpegSource*>(info->src);
+  while (count > static_cast<long>(src->base.bytes_in_buffer)) {
+    count -= static_cast<long>(src->base.bytes_in_buffer);
+    jpegFill(info);
+  }
+  if (count > 0) {
+    src->base.next_input_byte += count;
+    src->base.bytes_in_buffer -= static_cast<std::size_t>(count);
+  }
+}
+
+void jpegNothing(j_decompress_ptr) {}
+
+// Decodes to 8-bit gray (1 channel) or RGB (3), binarizing each scanline as it comes.
+// Only trivially destructible locals live between setjmp and longjmp; `row` and `out`
+// are the caller's, constructed before.
+bool decodeJpegRows(ByteReader& reader, DecodedFrame& out, std::vector<unsigned char>& row, ChannelMode mode,
+                    double threshold, std::string& error) {
   jpeg_decompress_struct info;
   JpegErrorManager manager;
+  JpegSource source;
   info.err = jpeg_std_error(&manager.base);
   manager.base.error_exit = jpegErrorExit;
   manager.base.emit_message = jpegEmitMessage;
   manager.message[0] = '\0';
+  source.reader = &reader;
+  source.read_failed = false;
   if (setjmp(manager.escape)) {
     jpeg_destroy_decompress(&info);
-    error = manager.message;
+    error = source.read_failed ? "read error" : manager.message;
     return false;
   }
   jpeg_create_decompress(&info);
-  jpeg_mem_src(&info, data.data(), static_cast<unsigned long>(data.size()));
+  source.base.next_input_byte = nullptr;
+  source.base.bytes_in_buffer = 0;
+  source.base.init_source = jpegNothing;
+  source.base.fill_input_buffer = jpegFill;
+  source.base.skip_input_data = jpegSkip;
+  source.base.resync_to_restart = jpeg_resync_to_restart;
+  source.base.term_source = jpegNothing;
+  info.src = &source.base;
   jpeg_read_header(&info, TRUE);
-  width = static_cast<int>(info.image_width);
-  height = static_cast<int>(info.image_height);
-  if (std::int64_t{width} * height > max_pixels || width <= 0 || height <= 0) {
+  if (static_cast<int>(info.image_width) != out.width || static_cast<int>(info.image_height) != out.height ||
+      (info.num_components != 1 && info.num_components != 3) || info.jpeg_color_space == JCS_CMYK ||
+      info.jpeg_color_space == JCS_YCCK) {
     jpeg_destroy_decompress(&info);
-    channels = 0;  // the caller's checkFrameSize reports it
-    return true;
+    error = "the frame header does not match the first one read";
+    return false;
   }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
   jpeg_start_decompress(&info);
-  channels = static_cast<int>(info.output_components);
-  pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels));
-  while (info.output_scanline < info.output_height) {
-    JSAMPROW row = pixels.data() + static_cast<std::size_t>(info.output_scanline) * static_cast<std::size_t>(width) *
-                                       static_cast<std::size_t>(channels);
-    jpeg_read_scanlines(&info, &row, 1);
-  }
+  out.channels = static_cast<int>(info.output_components);
+  row.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.channels));
+  binarizeRows<unsigned char>(out, mode, threshold, 255, [&](int) {
+    JSAMPROW rows[1] = {row.data()};
+    jpeg_read_scanlines(&info, rows, 1);
+    return row.data();
+  });
   jpeg_finish_decompress(&info);
   jpeg_destroy_decompress(&info);
   return true;
 }
 
-}  // namespace
-
-std::uint32_t crc32(const unsigned char* data, std::size_t size) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  std::uint32_t c = 0xffffffffu;
-  for (std::size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xffu] ^ (c >> 8);
-  return c ^ 0xffffffffu;
+DecodedFrame decodeJpeg(const ImageHeader& header, const ByteSource& source, ChannelMode mode, double threshold) {
+  DecodedFrame out;
+  out.width = header.width;
+  out.height = header.height;
+  out.bits = 8;
+  ByteReader reader(source);
+  std::vector<unsigned char> row;
+  std::string error;
+  if (!decodeJpegRows(reader, out, row, mode, threshold, error))
+    source.fail("corrupt or truncated JPEG (libjpeg: " + error + ")");
+  return out;
 }
+
+DecodedFrame decodeSource(const ByteSource& source, ChannelMode mode, double threshold, std::int64_t max_pixels) {
+  if (source.size() == 0) source.fail("empty file (0 bytes)");
+  const ImageHeader header = readImageHeader(source);
+  checkFrameSize(header.width, header.height, max_pixels, source);
+  checkImageData(header, source);
+  switch (header.format) {
+    case ImageFormat::Jpeg: return decodeJpeg(header, source, mode, threshold);
+    case ImageFormat::Pnm: return decodePnm(header, source, mode, threshold);
+    default: return decodeWithStb(header, source, mode, threshold);
+  }
+}
+
+// An open file descriptor, closed on every path.
+struct FileHandle {
+  int fd = -1;
+  ~FileHandle() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
 
 DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, double threshold,
                          std::int64_t max_pixels) {
-  return decodeFrameFromMemory(readWholeFile(path, frame), path, frame, mode, threshold, max_pixels);
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
+  FileHandle file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
+  if (file.fd < 0) failFrame(path, frame, "cannot open file: " + std::string(std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(file.fd, &st) != 0) failFrame(path, frame, "cannot read file: " + std::string(std::strerror(errno)));
+  if (!S_ISREG(st.st_mode)) failFrame(path, frame, "not a regular file");
+  const ByteSource source(file.fd, static_cast<std::int64_t>(st.st_size), path, frame);
+  return decodeSource(source, mode, threshold, max_pixels);
 }
 
-DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::string& path, int frame,
+DecodedFrame decodeFrameFromMemory(const std::vector<unsigned char>& data, const std::string& path, int frame,
                                    ChannelMode mode, double threshold, std::int64_t max_pixels) {
-  if (data.empty()) fail(path, frame, "empty file (0 bytes)");
-  if (data.size() > INT_MAX) fail(path, frame, "file too large to decode (" + std::to_string(data.size()) + " bytes)");
-  checkPngChunks(data, path, frame);
-  if (isJpeg(data)) {
-    DecodedFrame out;
-    std::vector<unsigned char> pixels;
-    std::string error;
-    if (!decodeJpeg(data, max_pixels, pixels, out.width, out.height, out.channels, error))
-      fail(path, frame, "corrupt or truncated JPEG (libjpeg: " + error + ")");
-    checkFrameSize(out.width, out.height, max_pixels, path, frame);
-    data.clear();
-    data.shrink_to_fit();
-    out.bits = 8;
-    out.has_alpha = false;
-    binarize(pixels.data(), out, mode, threshold, 255);
-    return out;
-  }
-  const int len = static_cast<int>(data.size());
-  // Masks are never flipped, whatever another part of the program set globally.
-  stbi_set_flip_vertically_on_load_thread(0);
-  DecodedFrame out;
-  int comp = 0;
-  if (!stbi_info_from_memory(data.data(), len, &out.width, &out.height, &comp))
-    fail(path, frame, std::string("not a readable image (") + stbi_failure_reason() + ")");
-  checkFrameSize(out.width, out.height, max_pixels, path, frame);
-  const bool is16 = stbi_is_16_bit_from_memory(data.data(), len) != 0;
-  int w = 0, h = 0, n = 0;
-  struct Free { void operator()(void* p) const { stbi_image_free(p); } };
-  std::unique_ptr<void, Free> pixels_buf(is16 ? static_cast<void*>(stbi_load_16_from_memory(data.data(), len, &w, &h, &n, 0))
-                                              : static_cast<void*>(stbi_load_from_memory(data.data(), len, &w, &h, &n, 0)));
-  if (!pixels_buf) fail(path, frame, std::string("cannot decode image (") + stbi_failure_reason() + ")");
-  data.clear();
-  data.shrink_to_fit();
-  if (w != out.width || h != out.height || n < 1 || n > 4)
-    fail(path, frame, "inconsistent image header (" + std::to_string(w) + "x" + std::to_string(h) + ", " +
-                          std::to_string(n) + " channels)");
-  out.channels = n;
-  out.bits = is16 ? 16 : 8;
-  out.has_alpha = n == 2 || n == 4;
-  if (is16)
-    binarize(static_cast<const std::uint16_t*>(pixels_buf.get()), out, mode, threshold, 65535);
-  else
-    binarize(static_cast<const unsigned char*>(pixels_buf.get()), out, mode, threshold, 255);
-  return out;
+  const ByteSource source(data.data(), data.size(), path, frame);
+  return decodeSource(source, mode, threshold, max_pixels);
+}
+
+FrameSize readFrameSize(const std::string& path, int frame) {
+  FileHandle file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
+  if (file.fd < 0) failFrame(path, frame, "cannot open file: " + std::string(std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(file.fd, &st) != 0 || !S_ISREG(st.st_mode)) failFrame(path, frame, "not a regular file");
+  const ByteSource source(file.fd, static_cast<std::int64_t>(st.st_size), path, frame);
+  if (source.size() == 0) source.fail("empty file (0 bytes)");
+  const ImageHeader header = readImageHeader(source);
+  return {header.width, header.height};
 }
 
 }  // namespace tutrace::detail

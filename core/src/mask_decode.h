@@ -28,17 +28,19 @@ struct DecodedFrame {
 };
 
 // Decodes `path` (shown as frame `frame` in messages). Throws Error(BadInput) naming the
-// file, the frame and the problem: unreadable, empty, corrupt (including a PNG chunk
-// with a bad CRC, which stb_image does not check), truncated, or over `max_pixels`.
+// file, the frame and the problem: unreadable, not a regular file, empty, an unsupported
+// format or variant, corrupt (including a PNG chunk with a bad CRC, which stb_image does
+// not check), truncated, or over `max_pixels` (checked on the header, before anything
+// is allocated for the image). See image_header.h for the formats.
 DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, double threshold,
                          std::int64_t max_pixels);
 
 // The same on the file's bytes, already read (`path` only names it in messages); the
-// entry point of the mask loader fuzz target. `data` is consumed (freed before binarizing).
-DecodedFrame decodeFrameFromMemory(std::vector<unsigned char> data, const std::string& path, int frame,
+// entry point of the mask loader fuzz target.
+DecodedFrame decodeFrameFromMemory(const std::vector<unsigned char>& data, const std::string& path, int frame,
                                    ChannelMode mode, double threshold, std::int64_t max_pixels);
 
-// CRC-32 (ISO 3309, as used by PNG and zlib) of `size` bytes.
-std::uint32_t crc32(const unsigned char* data, std::size_t size);
+// Width and height from the header only. Throws like decodeFrame.
+FrameSize readFrameSize(const std::string& path, int frame);
 
 }  // namespace tutrace::detail

@@ -28,8 +28,6 @@
 #include <optional>
 #include <thread>
 
-#include <stb_image.h>
-
 #include "mask_decode.h"
 #include "tutrace/mask_cleaning.h"
 
@@ -586,13 +584,7 @@ namespace tutrace {
 FrameSize probeFrameSize(const std::string& input) {
   const SequenceListing listing = listSequence(input);
   const SequenceFile& first = listing.files.front();
-  FrameSize size;
-  int channels = 0;
-  if (!stbi_info(first.path.c_str(), &size.width, &size.height, &channels))
-    throw Error(ErrorKind::BadInput, first.path + " (frame " + std::to_string(first.frame) +
-                                         "): not a readable image (" + stbi_failure_reason() + ")",
-                first.path, first.frame);
-  return size;
+  return detail::readFrameSize(first.path, first.frame);
 }
 
 }  // namespace tutrace

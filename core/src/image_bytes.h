@@ -1,0 +1,62 @@
+// Private to tutrace_core: the bytes of one image file, read on demand. A hostile
+// file may declare a huge image in a few bytes, or be huge itself; reading it piece
+// by piece lets the header and the size checks come before any large read or
+// allocation.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tutrace::detail {
+
+// Throws Error(BadInput) "PATH (frame N): problem" naming the file and the frame.
+[[noreturn]] void failFrame(const std::string& path, int frame, const std::string& problem);
+
+// An open file (read with pread, not owned) or a buffer in memory. Reads are
+// positioned, so several readers may walk the same source.
+class ByteSource {
+ public:
+  ByteSource(const unsigned char* data, std::size_t size, std::string path, int frame);
+  ByteSource(int fd, std::int64_t size, std::string path, int frame);
+
+  std::int64_t size() const { return size_; }
+  // Up to `count` bytes at `offset`; fewer only at the end of the source. A read error
+  // throws like fail().
+  std::size_t read(std::int64_t offset, void* out, std::size_t count) const;
+  const std::string& path() const { return path_; }
+  int frame() const { return frame_; }
+  [[noreturn]] void fail(const std::string& problem) const { failFrame(path_, frame_, problem); }
+
+ private:
+  const unsigned char* data_ = nullptr;
+  int fd_ = -1;
+  std::int64_t size_ = 0;
+  std::string path_;
+  int frame_ = 0;
+};
+
+// Sequential reading of a ByteSource through a small buffer.
+class ByteReader {
+ public:
+  explicit ByteReader(const ByteSource& source, std::int64_t offset = 0);
+  std::int64_t position() const { return buffer_start_ + static_cast<std::int64_t>(next_); }
+  bool atEnd() const { return position() >= source_->size(); }
+  // Copies up to `count` bytes; fewer only at the end.
+  std::size_t read(void* out, std::size_t count);
+  int byte();  // the next byte, or -1 at the end
+  void skip(std::int64_t count);
+  const ByteSource& source() const { return *source_; }
+
+ private:
+  bool refill();
+
+  const ByteSource* source_;
+  std::vector<unsigned char> buffer_;
+  std::int64_t buffer_start_ = 0;  // source offset of buffer_[0]
+  std::size_t filled_ = 0;
+  std::size_t next_ = 0;
+};
+
+}  // namespace tutrace::detail
