@@ -139,6 +139,9 @@ int runWindow(const WindowOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past the file size limit a save fails with EFBIG and is reported; SIGXFSZ would end
+  // the editor and lose the session.
+  std::signal(SIGXFSZ, SIG_IGN);
   tutrace::app::HeadlessOptions headless;
   WindowOptions window;
   bool is_headless = false;

@@ -135,6 +135,7 @@ bool Editor::saveProject(const std::string& path) {
   try {
     Project p = doc_.project;
     p.current_frame = frame_;
+    refuseOverwritingInputs(path, p);
     tutrace::saveProject(path, p);
     std::error_code ec;
     fs::remove(autosavePath(), ec);  // the unsaved (or previous project's) autosave
@@ -157,6 +158,7 @@ bool Editor::exportShape(const std::string& path, int exporter) {
     return false;
   }
   try {
+    refuseOverwritingInputs(path, doc_.project);
     list[exporter].write(path, shape());
     notify("Exported " + path);
     return true;

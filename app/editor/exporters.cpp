@@ -4,6 +4,7 @@
 #include "editor/exporters.h"
 
 #include "tutrace/export.h"
+#include "tutrace/output_plan.h"
 
 namespace tutrace::app {
 
@@ -21,6 +22,13 @@ const std::vector<Exporter>& exporters() {
     return result;
   }();
   return list;
+}
+
+void refuseOverwritingInputs(const std::string& path, const Project& project) {
+  OutputPlan plan;
+  plan.protectSequence(project.input);
+  if (!project.plate.empty()) plan.protectSequence(project.plate, "plate");
+  plan.addFile(path);
 }
 
 }  // namespace tutrace::app

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tutrace/animated_shape.h"
+#include "tutrace/project_file.h"
 
 namespace tutrace::app {
 
@@ -18,5 +19,10 @@ struct Exporter {
 };
 
 const std::vector<Exporter>& exporters();
+
+// Throws Error(OutputFailed) when `path` is one of the files of the project's mask or
+// plate sequence (an export or a save there would destroy the input), or when the
+// checked writer would refuse it (atomic_file.h).
+void refuseOverwritingInputs(const std::string& path, const Project& project);
 
 }  // namespace tutrace::app

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 #include "tutrace/atomic_file.h"
@@ -40,7 +41,7 @@ constexpr std::array kExporters{
              writeText<exportSilhouette>},
     Exporter{"lottie", ".lottie.json", "Lottie animation, one animated path", false, writeText<exportLottie>},
     Exporter{"svg", ".svg", "animated SVG (SMIL), opens in a browser", false, writeText<exportSvg>},
-    Exporter{"svg-frames", "", "one static SVG per frame in a folder", true, writeSvgFrames},
+    Exporter{"svg-frames", "", "one static SVG per frame in a folder", true, writeSvgFrames, svgFrameFileName},
 };
 
 }  // namespace
@@ -105,6 +106,15 @@ std::vector<const Exporter*> exportersForPath(std::string_view path) {
     best.push_back(&e);
   }
   return best;
+}
+
+std::vector<std::string> exportedFiles(const Exporter& exporter, const std::string& path, int first_frame, int last_frame,
+                                       const ExportSettings& settings) {
+  if (!exporter.writes_folder || !exporter.frame_file_name) return {path};
+  std::vector<std::string> files;
+  for (int f = first_frame; f <= last_frame; ++f)
+    files.push_back((std::filesystem::path(path) / exporter.frame_file_name(settings.targetFrame(f))).string());
+  return files;
 }
 
 std::string exportShapeJson(const AnimatedShape& shape, const ExportSettings& settings) {

@@ -167,6 +167,16 @@ void appendBytes(void* context, void* data, int size) {
 
 }  // namespace
 
+std::vector<std::string> overlayPaths(const std::string& directory, const MaskSequence& masks) {
+  std::vector<std::string> paths;
+  for (int i = 0; i < masks.frameCount(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", masks.first_frame + i);
+    paths.push_back((std::filesystem::path(directory) / name).string());
+  }
+  return paths;
+}
+
 void writeOverlays(const std::string& directory, const AnimatedShape& shape, const MaskSequence& masks) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -174,11 +184,10 @@ void writeOverlays(const std::string& directory, const AnimatedShape& shape, con
   if (ec || !fs::is_directory(directory))
     throw Error(ErrorKind::OutputFailed, "cannot create overlay folder " + directory + ": " + ec.message(), directory);
   const int width = masks.width, height = masks.height;
+  const std::vector<std::string> paths = overlayPaths(directory, masks);
   for (int i = 0; i < masks.frameCount(); ++i) {
     const int frame = masks.first_frame + i;
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-    const std::string path = (fs::path(directory) / name).string();
+    const std::string& path = paths[static_cast<std::size_t>(i)];
 
     // Pixels: the cleaned mask (the target) in grey, differences with the raster tinted.
     const Polygon polygon = shapeAt(shape, frame);

@@ -4,13 +4,12 @@
 // Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 pipeline limit (untangling cap),
 // 4 output could not be written or was refused.
 #include <sys/resource.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -20,6 +19,7 @@
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
 #include "tutrace/metrics.h"
+#include "tutrace/output_plan.h"
 #include "tutrace/pipeline.h"
 #include "tutrace/shape_json.h"
 
@@ -184,38 +184,15 @@ SequenceParams sequenceParams(const Options& o) {
   return p;
 }
 
-// An output that is one of the input frames would destroy the user's data: refuse it
-// (compared by device and inode, so other spellings of the same path are caught).
-void refuseOutputOverInput(const std::string& output, const MaskSequence& masks) {
-  struct stat out_stat {};
-  if (::stat(output.c_str(), &out_stat) != 0) return;
-  for (std::size_t i = 0; i < masks.paths.size(); ++i) {
-    struct stat in_stat {};
-    if (::stat(masks.paths[i].c_str(), &in_stat) == 0 && in_stat.st_dev == out_stat.st_dev &&
-        in_stat.st_ino == out_stat.st_ino)
-      throw Error(ErrorKind::OutputFailed,
-                  "refusing to write " + output + ": it is input frame " + std::to_string(masks.first_frame + i) +
-                      " (" + masks.paths[i] + ")", output, masks.first_frame + static_cast<int>(i));
-  }
-}
-
-void checkOutputFolder(const std::string& output) {
-  namespace fs = std::filesystem;
-  const fs::path parent = fs::path(output).has_parent_path() ? fs::path(output).parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw Error(ErrorKind::OutputFailed, "cannot write " + output + ": " + parent.string() + " is not a folder", output);
-  if (fs::is_directory(output, ec))
-    throw Error(ErrorKind::OutputFailed, "cannot write " + output + ": it is a folder", output);
-}
-
 struct PlannedOutput {
   const Exporter* exporter = nullptr;
   std::string path;
 };
 
-// Every output of the command line, formats resolved, checked before any work is done.
-std::vector<PlannedOutput> planOutputs(const Options& o) {
+// Every output of the command line, formats resolved, checked before any work is done
+// (output_plan.h), the input frames protected. A folder output's files are added once
+// the frames are known (planFolderFiles).
+std::vector<PlannedOutput> planOutputs(const Options& o, OutputPlan& files) {
   std::vector<PlannedOutput> plan;
   if (!o.output.empty()) {
     const Exporter* chosen = nullptr;
@@ -245,15 +222,25 @@ std::vector<PlannedOutput> planOutputs(const Options& o) {
                                            " (got \"" + spec + "\")");
     plan.push_back({exporter, spec.substr(equals + 1)});
   }
+  files.protectSequence(o.input);
   for (const PlannedOutput& out : plan) {
-    std::error_code ec;
-    if (!out.exporter->writes_folder) {
-      checkOutputFolder(out.path);
-    } else if (std::filesystem::exists(out.path, ec) && !std::filesystem::is_directory(out.path, ec)) {
-      throw Error(ErrorKind::OutputFailed, "cannot write frames into " + out.path + ": it is not a folder", out.path);
-    }
+    if (out.exporter->writes_folder) files.addFolder(out.path);
+    else files.addFile(out.path);
   }
+  if (!o.report_json.empty()) files.addFile(o.report_json);
+  if (!o.overlay_dir.empty()) files.addFolder(o.overlay_dir);
   return plan;
+}
+
+// The files the folder outputs will hold, one per frame of `masks`.
+void planFolderFiles(const Options& o, const std::vector<PlannedOutput>& outputs, const MaskSequence& masks,
+                     const ExportSettings& settings, OutputPlan& files) {
+  for (const PlannedOutput& out : outputs)
+    if (out.exporter->writes_folder)
+      for (const std::string& file : exportedFiles(*out.exporter, out.path, masks.first_frame, masks.lastFrame(), settings))
+        files.addFile(file);
+  if (!o.overlay_dir.empty())
+    for (const std::string& file : overlayPaths(o.overlay_dir, masks)) files.addFile(file);
 }
 
 double peakMemoryMiB() {
@@ -323,14 +310,14 @@ int runCommand(const Options& o, bool evaluate) {
   Progress progress;
   progress.callback = [&bar](const std::string& stage, double fraction) { bar(stage, fraction); };
 
-  const std::vector<PlannedOutput> outputs = planOutputs(o);
+  OutputPlan output_files;
+  const std::vector<PlannedOutput> outputs = planOutputs(o, output_files);
   if (!evaluate && outputs.empty()) throw Error(ErrorKind::BadUsage, "run needs -o PATH or --export FORMAT=PATH");
   const FrameRate fps = parseFrameRate(o.fps);
   auto masks = std::make_shared<MaskSequence>(loadMaskSequence(o.input, sequenceParams(o), progress.sub("loading", 0.0, 0.2)));
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) printReport(*masks);
-  for (const PlannedOutput& out : outputs)
-    if (!out.exporter->writes_folder) refuseOutputOverInput(out.path, *masks);
+  planFolderFiles(o, outputs, *masks, {fps, o.first_frame_number.value_or(masks->source_first_frame)}, output_files);
 
   PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(masks->width, masks->height);
   params.match.similarity = o.params.match.similarity;
@@ -427,6 +414,9 @@ int runCommand(const Options& o, bool evaluate) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past the file size limit (ulimit -f) a write fails with EFBIG, reported as exit 4
+  // with the temporary file removed, instead of SIGXFSZ ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   // `tutrace INPUT ...` is `tutrace run INPUT ...`.
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] != "run" && args[0] != "eval" && args[0] != "--help" && args[0] != "-h" &&

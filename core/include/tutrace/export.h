@@ -48,6 +48,8 @@ struct Exporter {
   bool writes_folder = false;
   // Writes atomically; throws Error(OutputFailed) naming the file.
   void (*write)(const std::string& path, const AnimatedShape& shape, const ExportSettings& settings) = nullptr;
+  // Folder writers: the name of the file of one target frame.
+  std::string (*frame_file_name)(long long target_frame) = nullptr;
 };
 
 std::span<const Exporter> exporters();
@@ -56,6 +58,11 @@ const Exporter* findExporter(std::string_view name);
 // The exporters whose extension is the longest suffix of `path` matched by any
 // (".lottie.json" beats ".json"); empty when none matches, two for ".py".
 std::vector<const Exporter*> exportersForPath(std::string_view path);
+
+// The files `exporter` writes for `path` and the shape frames first..last: `path`
+// itself, or for a folder writer one file per frame inside it.
+std::vector<std::string> exportedFiles(const Exporter& exporter, const std::string& path, int first_frame, int last_frame,
+                                       const ExportSettings& settings);
 
 // The text of each single-file format (what `write` stores), for tests and the GUI.
 std::string exportShapeJson(const AnimatedShape& shape, const ExportSettings& settings);

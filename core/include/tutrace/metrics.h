@@ -39,6 +39,8 @@ double polygonSequenceErrorE4(const std::vector<Polygon>& polygons, const MaskSe
 // Writes one PNG per frame into `directory` (created if needed): the mask in grey,
 // the shape's outline, its vertices, keyframes marked by a frame border. Atomic
 // writes. Throws Error(OutputFailed) naming the file on failure.
+// overlayPaths: the files it writes, one per frame of `masks` (frame_0000.png, ...).
+std::vector<std::string> overlayPaths(const std::string& directory, const MaskSequence& masks);
 void writeOverlays(const std::string& directory, const AnimatedShape& shape, const MaskSequence& masks);
 
 }  // namespace tutrace
