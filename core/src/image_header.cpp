@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "png_check.h"
 
@@ -180,12 +181,10 @@ ImageHeader readBmp(const ByteSource& source) {
   h.width = static_cast<int>(width);
   h.height = static_cast<int>(height);
   if (width > kMaxSide || height > kMaxSide) return h;  // checkFrameSize refuses it
-  std::int64_t palette = 0;
-  if (header_size == 12) {
-    if (bpp < 24) palette = (offset - 14 - 24) / 3;
-  } else if (bpp < 16) {
-    palette = (offset - header_end) / 4;
-  }
+  // stb_image sizes an OS/2 palette 12 bytes short and reads its last entries from
+  // uninitialised memory.
+  if (header_size == 12 && bpp < 24) source.fail("OS/2 BMP with a colour palette is not supported");
+  const std::int64_t palette = bpp < 16 ? (offset - header_end) / 4 : 0;
   if (palette == 0 && offset != header_end) source.fail("corrupt BMP (the pixel data does not start after the header)");
   if (bpp < 16 && (palette <= 0 || palette > 256)) source.fail("corrupt BMP (a palette of " + std::to_string(palette) + " colours)");
   const bool easy = bpp == 24 || (bpp == 32 && masks[2] == 0xff && masks[1] == 0xff00 && masks[0] == 0xff0000 &&
@@ -197,20 +196,22 @@ ImageHeader readBmp(const ByteSource& source) {
   }
   const std::int64_t row = bpp == 1 ? (width + 7) / 8 : bpp == 4 ? (width + 1) / 2 : width * (bpp / 8);
   const std::int64_t stride = (row + 3) / 4 * 4;
+  h.data_offset = offset;
   h.data_end = offset + (height - 1) * stride + row;
+  h.row_bytes = row;
+  h.row_stride = stride;
+  if (bpp <= 8) {
+    h.index_bits = bpp;
+    h.palette_size = static_cast<int>(palette);
+  }
   return h;
 }
 
 // --- TGA (the variants stb_image reads) -------------------------------------------
 
-struct TgaLayout {
-  bool rle = false;
-  int pixel_bytes = 0;
-  std::int64_t data_start = 0;
-};
-
-// Whether the first 18 bytes are a TGA header stb_image takes; TGA has no signature.
-bool tgaLayout(const std::array<unsigned char, 18>& b, TgaLayout& layout) {
+// Whether the first 18 bytes are a TGA header stb_image takes (TGA has no signature),
+// and where its pixel data lies.
+bool readTgaLayout(const std::array<unsigned char, 18>& b, ImageHeader& h) {
   const int colormap_type = b[1], type = b[2], colormap_bits = b[7], bpp = b[16];
   const int width = static_cast<int>(le16(&b[12])), height = static_cast<int>(le16(&b[14]));
   const bool indexed = colormap_type == 1;
@@ -227,44 +228,95 @@ bool tgaLayout(const std::array<unsigned char, 18>& b, TgaLayout& layout) {
   const bool grey = !indexed && (type & 7) == 3;
   const bool rgb16 = bits == 15 || (bits == 16 && !grey);
   const int components = bits == 8 ? 1 : bits == 16 && grey ? 2 : rgb16 ? 3 : bits / 8;
-  layout.rle = type >= 8;
-  layout.pixel_bytes = indexed ? bpp / 8 : rgb16 ? 2 : components;
-  // stb_image skips the ID field, then (indexed) the first-entry count in bytes and the palette.
-  const int palette_entry = rgb16 ? 2 : components;
-  layout.data_start = 18 + b[0] + (indexed ? le16(&b[3]) + std::int64_t{le16(&b[5])} * palette_entry : 0);
+  h.format = ImageFormat::Tga;
+  h.width = width;
+  h.height = height;
+  h.tga_rle = type >= 8;
+  h.tga_pixel_bytes = indexed ? bpp / 8 : rgb16 ? 2 : components;
+  // stb_image skips the ID field, then the palette (of `components` bytes an entry).
+  const std::int64_t palette_entry = rgb16 ? 2 : components;
+  h.data_offset = 18 + b[0] + (indexed ? le16(&b[5]) * palette_entry : 0);
+  h.data_end = h.tga_rle ? 0 : h.data_offset + std::int64_t{width} * height * h.tga_pixel_bytes;
+  if (indexed) {
+    h.index_bits = bpp;
+    h.palette_size = static_cast<int>(le16(&b[5]));
+  }
   return true;
 }
 
 ImageHeader readTga(const ByteSource& source, const std::array<unsigned char, 18>& b) {
   ImageHeader h;
-  h.format = ImageFormat::Tga;
-  h.width = static_cast<int>(le16(&b[12]));
-  h.height = static_cast<int>(le16(&b[14]));
-  TgaLayout layout;
-  tgaLayout(b, layout);
-  if (b[1] == 1 && le16(&b[5]) == 0) source.fail("corrupt TGA (an empty palette)");
-  h.data_end = layout.rle ? 0 : layout.data_start + std::int64_t{h.width} * h.height * layout.pixel_bytes;
+  readTgaLayout(b, h);
+  if (b[1] == 1) {
+    if (h.palette_size == 0) source.fail("corrupt TGA (an empty palette)");
+    // stb_image would skip this many bytes, not entries, and misplace every colour.
+    if (le16(&b[3]) != 0) source.fail("TGA whose palette starts at entry " + std::to_string(le16(&b[3])) + " is not supported");
+  }
   return h;
 }
 
-// Walks the RLE packets: stb_image reads a packet header, then one pixel (a run) or
-// up to the remaining count of pixels (a literal packet), until the image is full.
-void checkTgaRle(const ImageHeader& h, const std::array<unsigned char, 18>& b, const ByteSource& source) {
-  TgaLayout layout;
-  tgaLayout(b, layout);
-  ByteReader r(source, layout.data_start);
+// Palette indices of `count` pixels of `pixel_bytes` bytes each (8- or 16-bit LE).
+void checkIndices(const unsigned char* p, std::int64_t count, int pixel_bytes, const ImageHeader& h, const ByteSource& source) {
+  for (std::int64_t i = 0; i < count; ++i, p += pixel_bytes) {
+    const std::uint32_t index = pixel_bytes == 2 ? le16(p) : *p;
+    if (index >= static_cast<std::uint32_t>(h.palette_size))
+      source.fail("corrupt TGA (a palette index of " + std::to_string(index) + ", the palette has " +
+                  std::to_string(h.palette_size) + " colours)");
+  }
+}
+
+// Walks the pixel data as stb_image reads it: without RLE, width x height pixels; with
+// RLE, a packet header, then one pixel (a run) or up to the remaining count of pixels
+// (a literal packet), until the image is full. Palette indices are checked on the way.
+void checkTgaData(const ImageHeader& h, const ByteSource& source) {
   const std::int64_t total = std::int64_t{h.width} * h.height;
-  std::int64_t pixels = 0;
-  while (pixels < total) {
+  const bool indexed = h.index_bits > 0;
+  ByteReader r(source, h.data_offset);
+  std::vector<unsigned char> pixels(indexed ? 128 * 2 : 0);
+  if (!h.tga_rle) {
+    if (source.size() < h.data_end)
+      source.fail("truncated TGA (a " + sizeText(h.width, h.height) + " TGA of this kind needs " + std::to_string(h.data_end) +
+                  " bytes, the file has " + std::to_string(source.size()) + ")");
+    for (std::int64_t done = 0; indexed && done < total; done += 128) {
+      const std::int64_t n = std::min<std::int64_t>(128, total - done);
+      r.read(pixels.data(), static_cast<std::size_t>(n * h.tga_pixel_bytes));
+      checkIndices(pixels.data(), n, h.tga_pixel_bytes, h, source);
+    }
+    return;
+  }
+  std::int64_t done = 0;
+  while (done < total) {
     const int packet = r.byte();
     const std::int64_t count = 1 + (packet & 127);
-    const std::int64_t taken = std::min(count, total - pixels);
-    const std::int64_t bytes = (packet & 128) ? layout.pixel_bytes : taken * layout.pixel_bytes;
+    const std::int64_t taken = std::min(count, total - done);
+    const std::int64_t listed = (packet & 128) ? 1 : taken;
+    const std::int64_t bytes = listed * h.tga_pixel_bytes;
     if (packet < 0 || r.position() + bytes > source.size())
-      source.fail("truncated TGA (the RLE data ends after " + std::to_string(pixels) + " of the " + sizeText(h.width, h.height) +
+      source.fail("truncated TGA (the RLE data ends after " + std::to_string(done) + " of the " + sizeText(h.width, h.height) +
                   " = " + std::to_string(total) + " pixels)");
-    r.skip(bytes);
-    pixels += taken;
+    if (indexed) {
+      r.read(pixels.data(), static_cast<std::size_t>(bytes));
+      checkIndices(pixels.data(), listed, h.tga_pixel_bytes, h, source);
+    } else {
+      r.skip(bytes);
+    }
+    done += taken;
+  }
+}
+
+// A BMP's palette indices, row by row, when the palette is shorter than the index range.
+void checkBmpIndices(const ImageHeader& h, const ByteSource& source) {
+  if (h.index_bits == 0 || h.palette_size >= (1 << h.index_bits)) return;
+  std::vector<unsigned char> row(static_cast<std::size_t>(h.row_bytes));
+  for (int y = 0; y < h.height; ++y) {
+    source.read(h.data_offset + y * h.row_stride, row.data(), row.size());
+    for (int x = 0; x < h.width; ++x) {
+      const int bit = x * h.index_bits;
+      const int index = (row[static_cast<std::size_t>(bit / 8)] >> (8 - h.index_bits - bit % 8)) & ((1 << h.index_bits) - 1);
+      if (index >= h.palette_size)
+        source.fail("corrupt BMP (a palette index of " + std::to_string(index) + ", the palette has " +
+                    std::to_string(h.palette_size) + " colours)");
+    }
   }
 }
 
@@ -313,8 +365,8 @@ ImageHeader readPnm(const ByteSource& source, char kind) {
   h.pnm_channels = kind == '5' ? 1 : 3;
   h.pnm_maxval = static_cast<int>(maxval);
   h.bits = maxval > 255 ? 16 : 8;
-  h.pnm_data_offset = r.position();  // just past the single whitespace after maxval
-  h.data_end = h.pnm_data_offset + width * height * h.pnm_channels * (h.bits / 8);
+  h.data_offset = r.position();  // just past the single whitespace after maxval
+  h.data_end = h.data_offset + width * height * h.pnm_channels * (h.bits / 8);
   return h;
 }
 
@@ -339,8 +391,8 @@ ImageHeader readImageHeader(const ByteSource& source) {
   if (isJpegStart(source)) return readJpeg(source);
   if (got >= 2 && start[0] == 'B' && start[1] == 'M') return readBmp(source);
   if (got >= 2 && start[0] == 'P' && start[1] >= '1' && start[1] <= '6') return readPnm(source, static_cast<char>(start[1]));
-  TgaLayout layout;
-  if (got == start.size() && tgaLayout(start, layout)) return readTga(source, start);
+  ImageHeader tga;
+  if (got == start.size() && readTgaLayout(start, tga)) return readTga(source, start);
   source.fail("not a readable image (not a PNG, JPEG, BMP, TGA, PGM or PPM file)");
 }
 
@@ -354,21 +406,18 @@ void checkFrameSize(int width, int height, std::int64_t max_pixels, const ByteSo
 }
 
 void checkImageData(const ImageHeader& h, const ByteSource& source) {
-  if (h.format == ImageFormat::Png) {
-    checkPng(h, source);
-    return;
-  }
-  if (h.format == ImageFormat::Jpeg) return;
-  if (h.format == ImageFormat::Tga && h.data_end == 0) {
-    std::array<unsigned char, 18> b{};
-    source.read(0, b.data(), b.size());
-    checkTgaRle(h, b, source);
-    return;
+  switch (h.format) {
+    case ImageFormat::Png: checkPng(h, source); return;
+    case ImageFormat::Jpeg: return;
+    case ImageFormat::Tga: checkTgaData(h, source); return;
+    case ImageFormat::Bmp:
+    case ImageFormat::Pnm: break;
   }
   if (source.size() < h.data_end)
     source.fail(std::string("truncated ") + formatName(h) + " (a " + sizeText(h.width, h.height) + " " + formatName(h) +
                 " of this kind needs " + std::to_string(h.data_end) + " bytes, the file has " +
                 std::to_string(source.size()) + ")");
+  if (h.format == ImageFormat::Bmp) checkBmpIndices(h, source);
 }
 
 }  // namespace tutrace::detail

@@ -25,8 +25,19 @@ struct ImageHeader {
   int width = 0;
   int height = 0;
   int bits = 8;  // per channel as decoded: 16 for a 16-bit PNG and a PNM with maxval > 255
-  // BMP, TGA, PNM: the first byte past the data the decoder reads.
+  // BMP, TGA, PNM: where the pixel data starts, and the first byte past the data the
+  // decoder reads (TGA RLE: 0, found by walking the packets).
+  std::int64_t data_offset = 0;
   std::int64_t data_end = 0;
+  // BMP and TGA with a colour palette: every index must name an entry, since stb_image
+  // reads a BMP's missing entries from uninitialised memory and turns a TGA's into entry 0.
+  int index_bits = 0;  // 0: no palette; BMP 1, 4 or 8; TGA 8 or 16
+  int palette_size = 0;
+  std::int64_t row_bytes = 0;   // BMP: bytes holding one row's pixels
+  std::int64_t row_stride = 0;  // BMP: bytes between rows
+  // TGA
+  bool tga_rle = false;
+  int tga_pixel_bytes = 0;
   // PNG
   int png_color_type = 0;
   int png_depth = 0;
@@ -35,7 +46,6 @@ struct ImageHeader {
   // PNM
   int pnm_channels = 0;  // 1 (P5, PGM) or 3 (P6, PPM)
   int pnm_maxval = 0;
-  std::int64_t pnm_data_offset = 0;
 };
 
 // Format and declared size. Throws Error(BadInput) naming the file and frame: not one of
@@ -47,8 +57,9 @@ ImageHeader readImageHeader(const ByteSource& source);
 void checkFrameSize(int width, int height, std::int64_t max_pixels, const ByteSource& source);
 
 // The file holds every byte of image data the header declares: uncompressed BMP, TGA
-// and PNM by size, TGA RLE by walking its packets, PNG by png_check.h. JPEG is checked
-// while it decodes (libjpeg reports a premature end).
+// and PNM by size, TGA RLE by walking its packets, PNG by png_check.h; and every palette
+// index names an entry. JPEG is checked while it decodes (libjpeg reports a premature
+// end).
 void checkImageData(const ImageHeader& header, const ByteSource& source);
 
 }  // namespace tutrace::detail

@@ -210,7 +210,7 @@ DecodedFrame decodePnm(const ImageHeader& header, const ByteSource& source, Chan
   const std::size_t bytes = samples * static_cast<std::size_t>(header.bits / 8);
   std::vector<unsigned char> raw(bytes);
   std::vector<std::uint16_t> wide(header.bits == 16 ? samples : 0);
-  ByteReader reader(source, header.pnm_data_offset);
+  ByteReader reader(source, header.data_offset);
   const int maxval = header.pnm_maxval;
   auto readRow = [&](int y) {
     if (reader.read(raw.data(), bytes) != bytes) source.fail("truncated PGM/PPM (row " + std::to_string(y) + " cut short)");
