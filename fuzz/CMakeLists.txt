@@ -9,7 +9,9 @@ foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# Repairs PNG CRCs before decoding, so mutations reach the inflate and stb_image.
+target_link_libraries(fuzz_mask_decode PRIVATE ZLIB::ZLIB)
 
 # Writes the committed seed corpora (plain executable, not a fuzzer).
 add_executable(tutrace-fuzz-seeds make_seeds.cpp)
-target_link_libraries(tutrace-fuzz-seeds PRIVATE tutrace_core tutrace_warnings tutrace_stb)
+target_link_libraries(tutrace-fuzz-seeds PRIVATE tutrace_core tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB)

@@ -1,26 +1,58 @@
-// Mask loader: file bytes -> decoded image -> 1-bit masks -> cleaning, in every
-// channel mode. The only acceptable failure is Error(BadInput) naming the file.
-// Input: byte 0 chooses the channel mode and threshold, the rest is the file.
+// Mask loader: file bytes -> header checks -> decoded image -> 1-bit masks -> cleaning,
+// in every channel mode, for every format (PNG, JPEG, BMP, TGA, PGM/PPM). The only
+// acceptable failure is Error(BadInput) naming the file; a frame that decodes has the
+// size its header declares.
+// Input: byte 0 bits 0-1 the channel mode, bit 2 "repair PNG CRCs" (mutations then
+// reach the inflate and the decoder instead of stopping at the CRC check), bits 3-7 the
+// threshold (/31); the rest is the file.
+#include <zlib.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "fuzz_check.h"
+#include "image_header.h"
 #include "mask_decode.h"
 #include "tutrace/error.h"
 #include "tutrace/mask_cleaning.h"
+
+namespace {
+
+std::uint32_t be32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+}
+
+// Rewrites the CRC of every complete chunk of a PNG.
+void repairPngCrcs(std::vector<unsigned char>& png) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (png.size() < 8 || !std::equal(kSignature, kSignature + 8, png.begin())) return;
+  for (std::size_t pos = 8; pos + 12 <= png.size();) {
+    const std::size_t length = be32(&png[pos]);
+    if (length > png.size() - pos - 12) return;
+    const auto crc = static_cast<std::uint32_t>(crc32(0, &png[pos + 4], static_cast<uInt>(length + 4)));
+    for (int i = 0; i < 4; ++i) png[pos + 8 + length + static_cast<std::size_t>(i)] = static_cast<unsigned char>(crc >> (24 - 8 * i));
+    pos += 12 + length;
+  }
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tutrace;
   if (size < 1) return 0;
   const ChannelMode mode = static_cast<ChannelMode>(data[0] & 3);
-  const double threshold = static_cast<double>(data[0] >> 2) / 63.0;
+  const double threshold = static_cast<double>(data[0] >> 3) / 31.0;
+  std::vector<unsigned char> file(data + 1, data + size);
+  if (data[0] & 4) repairPngCrcs(file);
   // Small limit: the fuzzer explores headers, not the allocator (the limit itself is tested).
   constexpr std::int64_t kMaxPixels = 1 << 16;
   const std::string path = "fuzz.png";
   try {
-    detail::DecodedFrame d = detail::decodeFrameFromMemory(std::vector<unsigned char>(data + 1, data + size), path, 7,
-                                                           mode, threshold, kMaxPixels);
+    detail::DecodedFrame d = detail::decodeFrameFromMemory(file, path, 7, mode, threshold, kMaxPixels);
+    const detail::ImageHeader header = detail::readImageHeader(detail::ByteSource(file.data(), file.size(), path, 7));
+    FUZZ_CHECK(d.width == header.width && d.height == header.height);
     FUZZ_CHECK(d.width > 0 && d.height > 0 && std::int64_t{d.width} * d.height <= kMaxPixels);
     FUZZ_CHECK(d.channels >= 1 && d.channels <= 4 && (d.bits == 8 || d.bits == 16));
     FUZZ_CHECK(d.color.width() == d.width && d.color.height() == d.height);

@@ -2,13 +2,19 @@
 // build-asan/fuzz/tutrace-fuzz-seeds fuzz/corpus). Small valid inputs of every kind each
 // target reads, so the fuzzers start from deep inside the parsers.
 #include <stb_image_write.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+// After <cstdio>: libjpeg's header uses FILE and size_t without including them.
+#include <jpeglib.h>
 
 #include "tutrace/pipeline.h"
 #include "tutrace/project_file.h"
@@ -44,6 +50,183 @@ std::vector<unsigned char> disc(int w, int h, int channels) {
   return px;
 }
 
+// Byte 0 of a mask seed (see fuzz_mask_decode.cpp): the channel mode, whether PNG CRCs
+// are repaired before decoding, and a threshold of 16/31.
+std::string modeByte(int mode, bool repair_crc = false) {
+  return std::string(1, static_cast<char>((mode & 3) | (repair_crc ? 4 : 0) | (16 << 3)));
+}
+
+std::string le16(std::uint32_t v) { return {static_cast<char>(v & 0xff), static_cast<char>((v >> 8) & 0xff)}; }
+std::string le32(std::uint32_t v) { return le16(v & 0xffff) + le16(v >> 16); }
+std::string be32(std::uint32_t v) { return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)}; }
+
+std::string pngChunk(const char* type, const std::string& data) {
+  const std::string body = std::string(type, 4) + data;
+  return be32(static_cast<std::uint32_t>(data.size())) + body +
+         be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+}
+
+// A PNG of `w` x `h` samples (0..2^depth-1 each, `channels` per pixel), filter 0 rows,
+// Adam7 when `interlaced`; `extra` chunks (PLTE, tRNS) go before IDAT.
+std::string pngVariant(int w, int h, int depth, int color_type, int channels, bool interlaced, const std::string& extra) {
+  static constexpr int kPass[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4}, {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+  static constexpr int kWhole[1][4] = {{0, 0, 1, 1}};
+  std::string raw;
+  for (int p = 0; p < (interlaced ? 7 : 1); ++p) {
+    const int* pass = interlaced ? kPass[p] : kWhole[0];
+    for (int y = pass[1]; y < h; y += pass[3]) {
+      if (pass[0] >= w) break;
+      raw += '\0';
+      std::uint32_t bits = 0;
+      int filled = 0;
+      for (int x = pass[0]; x < w; x += pass[2])
+        for (int c = 0; c < channels; ++c) {
+          const int on = (x * 3 + y * 5 + c) % 7 < 3;
+          const std::uint32_t value = on ? (1u << depth) - 1 : (c == channels - 1 && channels > 1 ? 1 : 0);
+          if (depth == 16) {
+            raw += static_cast<char>(value >> 8);
+            raw += static_cast<char>(value & 0xff);
+            continue;
+          }
+          bits = (bits << depth) | value;
+          filled += depth;
+          if (filled == 8) raw += static_cast<char>(bits), bits = 0, filled = 0;
+        }
+      if (filled) raw += static_cast<char>(bits << (8 - filled));
+    }
+  }
+  std::string z(compressBound(static_cast<uLong>(raw.size())), '\0');
+  uLongf z_size = static_cast<uLongf>(z.size());
+  compress2(reinterpret_cast<Bytef*>(z.data()), &z_size, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()), 6);
+  z.resize(z_size);
+  const std::string ihdr = be32(static_cast<std::uint32_t>(w)) + be32(static_cast<std::uint32_t>(h)) + static_cast<char>(depth) +
+                           static_cast<char>(color_type) + std::string(2, '\0') + static_cast<char>(interlaced ? 1 : 0);
+  return "\x89PNG\r\n\x1a\n" + pngChunk("IHDR", ihdr) + extra + pngChunk("IDAT", z) + pngChunk("IEND", "");
+}
+
+// A BMP of a w x h checker: `bpp` 1, 4, 8 (palette), 16 (5-5-5), 24 or 32 (BGRA), with
+// the 12-byte OS/2, 40-byte or 108-byte (V4, bit fields) info header.
+std::string bmpVariant(int w, int h, int bpp, int header_size, bool top_down) {
+  const int palette = bpp <= 8 ? 1 << bpp : 0;
+  const int entry = header_size == 12 ? 3 : 4;
+  const int row = (w * bpp + 7) / 8, stride = (row + 3) / 4 * 4;
+  std::string data;
+  for (int r = 0; r < h; ++r) {
+    std::string line(static_cast<std::size_t>(stride), '\0');
+    for (int x = 0; x < w; ++x) {
+      const bool on = ((x / 2) + (r / 2)) % 2 == 0;
+      if (bpp < 8) {
+        if (on) line[static_cast<std::size_t>(x * bpp / 8)] |= static_cast<char>(((1 << bpp) - 1) << (8 - bpp - (x * bpp) % 8));
+      } else {
+        for (int b = 0; b < bpp / 8; ++b) line[static_cast<std::size_t>(x * (bpp / 8) + b)] = on ? '\xff' : (b == 3 ? '\x80' : '\0');
+      }
+    }
+    data += line;
+  }
+  std::string info;
+  if (header_size == 12) {
+    info = le32(12) + le16(static_cast<std::uint32_t>(w)) + le16(static_cast<std::uint32_t>(h)) + le16(1) + le16(static_cast<std::uint32_t>(bpp));
+  } else {
+    const bool fields = header_size >= 108 && (bpp == 16 || bpp == 32);
+    info = le32(static_cast<std::uint32_t>(header_size)) + le32(static_cast<std::uint32_t>(w)) +
+           le32(static_cast<std::uint32_t>(top_down ? -h : h)) + le16(1) + le16(static_cast<std::uint32_t>(bpp)) +
+           le32(fields ? 3 : 0) + le32(static_cast<std::uint32_t>(data.size())) + le32(2835) + le32(2835) +
+           le32(static_cast<std::uint32_t>(palette)) + le32(0);
+    if (header_size >= 108) {
+      const bool wide = bpp == 32;
+      info += le32(wide ? 0xff0000u : 0x7c00u) + le32(wide ? 0xff00u : 0x3e0u) + le32(wide ? 0xffu : 0x1fu) + le32(wide ? 0xff000000u : 0);
+      info += std::string(static_cast<std::size_t>(header_size) - info.size(), '\0');
+    }
+  }
+  std::string colours;
+  for (int i = 0; i < palette; ++i) colours += std::string(3, static_cast<char>(i * 255 / (palette - 1))) + (entry == 4 ? std::string(1, '\0') : "");
+  const std::uint32_t offset = static_cast<std::uint32_t>(14 + info.size() + colours.size());
+  return "BM" + le32(offset + static_cast<std::uint32_t>(data.size())) + le32(0) + le32(offset) + info + colours + data;
+}
+
+// A TGA with a colour map (type 1, or 9 with RLE) of 8-bit indices into 24-bit colours.
+std::string tgaIndexed(int w, int h, bool rle) {
+  std::string out = std::string(1, '\0') + '\x01' + static_cast<char>(rle ? 9 : 1) + le16(0) + le16(2) + '\x18' + le32(0) +
+                    le16(static_cast<std::uint32_t>(w)) + le16(static_cast<std::uint32_t>(h)) + '\x08' + '\x20';
+  out += std::string("\0\0\0\xff\xff\xff", 6);
+  for (int i = 0; i < w * h;) {
+    const int run = std::min(w * h - i, 5);
+    if (rle) out += static_cast<char>(0x80 | (run - 1)), out += static_cast<char>((i / 5) % 2);
+    else for (int k = 0; k < run; ++k) out += static_cast<char>((i / 5) % 2);
+    i += run;
+  }
+  return out;
+}
+
+// A JPEG written by libjpeg: grey, RGB, CMYK (refused as a mask), progressive or with
+// restart markers, so the fuzzer starts inside each of libjpeg's decoding paths.
+std::string jpegVariant(int w, int h, int components, bool progressive, int restart_rows) {
+  jpeg_compress_struct info;
+  jpeg_error_mgr err;
+  info.err = jpeg_std_error(&err);
+  jpeg_create_compress(&info);
+  unsigned char* buffer = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&info, &buffer, &size);
+  info.image_width = static_cast<JDIMENSION>(w);
+  info.image_height = static_cast<JDIMENSION>(h);
+  info.input_components = components;
+  info.in_color_space = components == 1 ? JCS_GRAYSCALE : components == 3 ? JCS_RGB : JCS_CMYK;
+  jpeg_set_defaults(&info);
+  jpeg_set_quality(&info, 80, TRUE);
+  if (progressive) jpeg_simple_progression(&info);
+  info.restart_in_rows = restart_rows;
+  jpeg_start_compress(&info, TRUE);
+  const std::vector<unsigned char> px = disc(w, h, components);
+  while (info.next_scanline < info.image_height) {
+    JSAMPROW row = const_cast<unsigned char*>(px.data()) + info.next_scanline * static_cast<std::size_t>(w * components);
+    jpeg_write_scanlines(&info, &row, 1);
+  }
+  jpeg_finish_compress(&info);
+  std::string bytes(reinterpret_cast<char*>(buffer), size);
+  jpeg_destroy_compress(&info);
+  std::free(buffer);
+  return bytes;
+}
+
+// The variants the plain writers above never produce: every PNG colour type and bit
+// depth, interlaced, palette with transparency; BMP palettes, bit fields, OS/2 and
+// top-down; TGA colour maps, RLE and not; PGM/PPM maxvals; JPEG progressive, restarts.
+void variantSeeds(const fs::path& dir) {
+  const std::string plte = pngChunk("PLTE", std::string("\0\0\0\xff\xff\xff\x80\x80\x80\x40\x40\x40", 12));
+  put(dir / "v_png_gray1.png", modeByte(0) + pngVariant(9, 7, 1, 0, 1, false, ""));
+  put(dir / "v_png_gray4_interlaced.png", modeByte(3, true) + pngVariant(11, 9, 4, 0, 1, true, ""));
+  put(dir / "v_png_gray16_trns.png", modeByte(0, true) + pngVariant(6, 5, 16, 0, 1, false, pngChunk("tRNS", std::string("\0\0", 2))));
+  put(dir / "v_png_rgb16_interlaced.png", modeByte(2) + pngVariant(10, 9, 16, 2, 3, true, ""));
+  put(dir / "v_png_palette2_trns.png", modeByte(1, true) + pngVariant(7, 6, 2, 3, 1, false, plte + pngChunk("tRNS", "\x00")));
+  put(dir / "v_png_gray_alpha16.png", modeByte(1) + pngVariant(5, 5, 16, 4, 2, false, ""));
+  put(dir / "v_png_rgba8_interlaced.png", modeByte(0, true) + pngVariant(9, 9, 8, 6, 4, true, ""));
+  int k = 0;
+  for (int bpp : {1, 4, 8, 16, 24, 32})
+    for (int header : {12, 40, 108}) {
+      if (header == 12 && bpp != 24) continue;  // OS/2 palettes are refused; OS/2 has no bit fields
+      put(dir / ("v_bmp" + std::to_string(bpp) + "_h" + std::to_string(header) + ".bmp"), modeByte(k++) + bmpVariant(9, 5, bpp, header, false));
+    }
+  put(dir / "v_bmp24_top_down.bmp", modeByte(0) + bmpVariant(7, 6, 24, 40, true));
+  put(dir / "v_bmp8_top_down.bmp", modeByte(3) + bmpVariant(7, 6, 8, 40, true));
+  put(dir / "v_tga_indexed.tga", modeByte(0) + tgaIndexed(6, 5, false));
+  put(dir / "v_tga_indexed_rle.tga", modeByte(2) + tgaIndexed(6, 5, true));
+  stbi_write_tga_with_rle = 0;
+  std::string tga = modeByte(3);
+  const std::vector<unsigned char> px = disc(6, 5, 2);
+  stbi_write_tga_to_func(append, &tga, 6, 5, 2, px.data());
+  put(dir / "v_tga_uncompressed_gray_alpha.tga", tga);
+  stbi_write_tga_with_rle = 1;
+  put(dir / "v_pgm_maxval1.pgm", modeByte(0) + "P5\n# mask\n3 2\n1\n" + std::string("\0\1\1\1\0\0", 6));
+  put(dir / "v_pgm_maxval1000.pgm", modeByte(2) + "P5 2 2 1000\n" + std::string("\x03\xe8\0\0\x01\xf4\x03\xe7", 8));
+  put(dir / "v_ppm_maxval7.ppm", modeByte(1) + "P6\n2 1\n7\n" + std::string("\7\0\3\0\7\7", 6));
+  put(dir / "v_ppm16.ppm", modeByte(3) + "P6 1 2 65535\n" + std::string(12, '\x80'));
+  put(dir / "v_pgm_ascii.pgm", modeByte(0) + "P2\n2 2\n255\n0 255\n255 0\n");
+  put(dir / "v_jpeg_gray_progressive.jpg", modeByte(0) + jpegVariant(17, 9, 1, true, 0));
+  put(dir / "v_jpeg_rgb_restarts.jpg", modeByte(2) + jpegVariant(16, 24, 3, false, 1));
+  put(dir / "v_jpeg_cmyk.jpg", modeByte(1) + jpegVariant(8, 8, 4, false, 0));
+}
+
 void maskSeeds(const fs::path& dir) {
   fs::create_directories(dir);
   stbi_write_png_compression_level = 1;
@@ -51,8 +234,8 @@ void maskSeeds(const fs::path& dir) {
   for (int channels = 1; channels <= 4; ++channels)
     for (int size : {1, 5, 12}) {
       const std::vector<unsigned char> px = disc(size, size + 1, channels);
-      const char mode = static_cast<char>((k++ % 4) | (32 << 2));  // every channel mode, threshold 0.5
-      std::string png(1, mode), bmp(1, mode), tga(1, mode), jpg(1, mode);
+      const std::string mode = modeByte(k++ % 4);  // every channel mode
+      std::string png = mode, bmp = mode, tga = mode, jpg = mode;
       stbi_write_png_to_func(append, &png, size, size + 1, channels, px.data(), size * channels);
       stbi_write_bmp_to_func(append, &bmp, size, size + 1, channels, px.data());
       stbi_write_tga_to_func(append, &tga, size, size + 1, channels, px.data());
@@ -63,9 +246,10 @@ void maskSeeds(const fs::path& dir) {
       put(dir / (stem + ".tga"), tga);
       put(dir / (stem + ".jpg"), jpg);
     }
-  put(dir / "gray.pgm", std::string(1, '\x83') + "P5\n4 3\n255\n" + std::string("\0\xff\xff\0\0\xff\xff\0\0\xff\xff\0", 12));
-  put(dir / "rgb.ppm", std::string(1, '\x80') + "P6\n2 2\n255\n" + std::string(12, '\x90'));
-  put(dir / "gray16.pgm", std::string(1, '\x80') + "P5\n2 1\n65535\n" + std::string("\xff\xff\0\0", 4));
+  put(dir / "gray.pgm", modeByte(3) + "P5\n4 3\n255\n" + std::string("\0\xff\xff\0\0\xff\xff\0\0\xff\xff\0", 12));
+  put(dir / "rgb.ppm", modeByte(0) + "P6\n2 2\n255\n" + std::string(12, '\x90'));
+  put(dir / "gray16.pgm", modeByte(0) + "P5\n2 1\n65535\n" + std::string("\xff\xff\0\0", 4));
+  variantSeeds(dir);
 }
 
 void nameSeeds(const fs::path& dir) {

@@ -1,12 +1,15 @@
 // Nothing lost: a write that fails midway (the file size limit, RLIMIT_FSIZE, with
 // SIGXFSZ ignored so write() returns EFBIG instead of killing the process) leaves the
 // previous output byte for byte, and no temporary file behind. Run in a forked child
-// so the limit never touches the test process.
+// so the limit never touches the test process. And what the checked writer refuses,
+// it refuses before creating anything (the CLI cases: test_hostile_outputs.cpp).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 
 #include <csignal>
 #include <filesystem>
@@ -85,6 +88,48 @@ TEST(AtomicWrite, CliKeepsThePreviousShapeAndExitsFour) {
   EXPECT_EQ(code, 4);
   EXPECT_EQ(testing::readFile(path), previous);
   EXPECT_EQ(entriesIn(out.str()), 1) << "a temporary file was left behind";
+}
+
+TEST(AtomicWrite, RefusalsCreateNothing) {
+  TempDir dir;
+  namespace fs = std::filesystem;
+  ASSERT_EQ(::mkfifo(dir.file("fifo").c_str(), 0644), 0);
+  fs::create_directories(dir.file("folder"));
+  testing::writeFile(dir.file("linked"), "two names\n");
+  fs::create_hard_link(dir.file("linked"), dir.file("other-name"));
+  fs::create_symlink("nothing-here", dir.file("dangling"));
+  for (const char* name : {"fifo", "folder", "linked", "dangling", "missing-folder/file"}) {
+    SCOPED_TRACE(name);
+    EXPECT_THROW(checkOutputTarget(dir.file(name)), Error);
+    try {
+      writeFileAtomically(dir.file(name), "data");
+      ADD_FAILURE() << "written";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::OutputFailed);
+      EXPECT_EQ(e.path(), dir.file(name));
+    }
+  }
+  EXPECT_EQ(entriesIn(dir.str()), 5);
+  EXPECT_TRUE(fs::is_fifo(dir.file("fifo")));
+  EXPECT_EQ(testing::readFile(dir.file("other-name")), "two names\n");
+}
+
+TEST(AtomicWrite, WritesThroughASymbolicLinkKeepingTheMode) {
+  TempDir dir;
+  namespace fs = std::filesystem;
+  fs::create_directories(dir.file("real"));
+  testing::writeFile(dir.file("real/file.txt"), "old\n");
+  ASSERT_EQ(::chmod(dir.file("real/file.txt").c_str(), 0600), 0);
+  fs::create_symlink("real/file.txt", dir.file("link.txt"));
+  const OutputTarget target = checkOutputTarget(dir.file("link.txt"));
+  EXPECT_TRUE(target.through_link);
+  EXPECT_TRUE(target.exists);
+  writeFileAtomically(dir.file("link.txt"), "new\n");
+  EXPECT_TRUE(fs::is_symlink(dir.file("link.txt")));
+  EXPECT_EQ(testing::readFile(dir.file("real/file.txt")), "new\n");
+  EXPECT_EQ(fs::status(dir.file("real/file.txt")).permissions() & fs::perms::all, fs::perms(0600));
+  EXPECT_EQ(entriesIn(dir.file("real")), 1);
+  EXPECT_EQ(entriesIn(dir.str()), 2);
 }
 
 }  // namespace
