@@ -2,7 +2,7 @@
 // spline, VECTOR handles, LINEAR F-curves with constant extrapolation), run from the
 // Text Editor or `blender -b --factory-startup --python shape.py -- [--blend F]
 // [--render DIR]`. Reference: Blender 3.4 Python API (bpy.types.Mask,
-// MaskSplinePoint) and ../shared/docs/export-formats.md section 3.
+// MaskSplinePoint) and docs/formats.md section 3.
 //
 // Traps handled: new keys are Bezier-eased (set LINEAR); keys go through the Mask ID
 // with the full data path (a point cannot key itself); the mask's anti-aliased edge

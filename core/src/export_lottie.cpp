@@ -1,6 +1,6 @@
 // Lottie (Bodymovin JSON): one shape layer, one group holding one animated path
 // ("sh"), a white fill and the group transform. Reference: lottie/lottie-spec
-// docs/specs/properties.md and ../shared/docs/export-formats.md section 4
+// docs/specs/properties.md and docs/formats.md section 4
 // (rendered back with Debian's librlottie in tests/core/test_export_lottie.cpp).
 //
 // Composition frames are target frames: ip = first frame of the lifetime, op = one

@@ -1,7 +1,7 @@
 // Nuke: a Python script that builds a Roto node with one closed shape, run from the
 // Script Editor or as `nuke -t shape.py [out.nk]`. Reference: Foundry's Nuke Python
 // API (nuke.rotopaint: Shape, ShapeControlPoint, AnimCurve keys) and
-// ../shared/docs/export-formats.md section 1.
+// docs/formats.md section 1.
 //
 // Why a script and not a .nk: the .nk text of a multi-key roto point could not be
 // established from a real file saved by Nuke, while the Python API is documented.

@@ -1,6 +1,6 @@
 // SilhouetteFX shape file (.fxs, read by Silhouette's "Silhouette Shapes" import and
 // by Mocha). Layout and coordinates as in magnoborgo/NukeFXSExporter, summarised in
-// ../shared/docs/export-formats.md section 2: origin at the image centre, y down,
+// docs/formats.md section 2: origin at the image centre, y down,
 // 1.0 = the image height, x times the pixel aspect; numbers in %f notation.
 //
 // Key frames are relative to sessionStartFrame, which is the plate's first frame

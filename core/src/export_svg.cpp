@@ -1,6 +1,6 @@
 // SVG 1.1 with SMIL animation: one <path> whose "d" is animated by
 // <animate calcMode="linear">, and static per-frame SVGs. Reference: SVG 1.1
-// section 19 (animation), ../shared/docs/export-formats.md section 5.
+// section 19 (animation), docs/formats.md section 5.
 //
 // Time, not frames: the lifetime's first frame is t = 0 and frame f is at
 // (f - first) / fps; fill="freeze" holds the last value. keyTimes are written with

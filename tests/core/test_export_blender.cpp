@@ -3,7 +3,7 @@
 // compositor's Mask node, and each PNG is compared with the core rasterizer. The
 // saved .blend is reopened to check the keys stayed LINEAR. Blender is required: a
 // machine without it fails here (scripts/deps.sh installs Debian's blender).
-// See ../shared/docs/export-formats.md section 3.
+// See docs/formats.md section 3.
 #include <stb_image.h>
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 // Lottie export rendered back by a real reader: Debian's librlottie (C API), every
 // frame compared with the core rasterizer (rlottie's alpha thresholded at 128).
-// See ../shared/docs/export-formats.md section 4.
+// See docs/formats.md section 4.
 #include <rlottie_capi.h>
 
 #include <cstdint>

@@ -30,7 +30,7 @@ TEST(ExportSilhouette, GoldenFileOfTheSmallShot) {
   expectGolden("small.fxs", exportSilhouette(shape, defaultExportSettings(shape)));
 }
 
-// The triangle example of export-formats.md section 2, written from its pixel coordinates.
+// The triangle example of docs/formats.md section 2, written from its pixel coordinates.
 TEST(ExportSilhouette, MatchesTheDocumentedExample) {
   AnimatedShape shape;
   shape.width = 1920;

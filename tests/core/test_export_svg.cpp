@@ -2,7 +2,7 @@
 // at both lifetime ends), the per-frame SVGs, and a real reader: headless Chromium
 // renders every frame of the sample (one page, one inline copy of the SVG per frame,
 // each seeked with setCurrentTime) and each is compared with the core rasterizer.
-// See ../shared/docs/export-formats.md section 5.
+// See docs/formats.md section 5.
 #include <stb_image.h>
 
 #include <cstdlib>

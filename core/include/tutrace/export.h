@@ -1,6 +1,6 @@
 // Exporters: the animated shape written for the artists' tools, as a table of
 // backends (name, file extension, writer). Formats, conventions and the traps each
-// writer avoids are recorded in ../shared/docs/export-formats.md; every writer keeps
+// writer avoids are recorded in docs/formats.md; every writer keeps
 // N and the vertex order across keys, writes the first and last key so holds come
 // out right, and writes plain fixed-point numbers.
 //
