@@ -1,281 +1,38 @@
-// Mask sequence loading: listing (folder or printf pattern), parallel decoding,
-// one binarization decision for the whole sequence, validation and cleaning.
+// Mask sequence loading, in phases that loadMaskSequence runs one after the other:
+// select the frames -> decode them (on the worker pool) and check their sizes ->
+// binarize (one channel decision for the whole sequence) -> hold gaps -> trim and
+// hold empty frames -> clean. Each phase appends its warnings to the report, so
+// their order is the phases' order.
 //
 // Decisions (see also mask_sequence.h):
-// - Folder input lists regular files with a png/jpg/jpeg/bmp/tga/pgm/ppm extension
-//   (case-insensitive); names starting with '.' are skipped (editor and macOS
-//   "._" side files would otherwise break the numbering).
-// - The number of a file is the LAST run of digits in its stem (pattern input: the
-//   digits matched by the pattern's %d field). A run longer than 18 digits counts as
-//   no number. If any file has no number, ALL files are numbered by their position
-//   (0, 1, ...) in natural name order (digit runs compared as numbers), with
-//   has_number false; nothing else is reported for that case.
-// - Two files with the same number (shot.1.png, shot.01.png) are an error naming both.
 // - --frames A:B must lie inside the listing's frames; gaps only matter inside it.
 //   With GapPolicy::Hold, missing frames at the very start of the range (no previous
 //   frame to hold) are trimmed with a warning.
 // - A frame held for a gap or for emptiness repeats the previous frame's raw mask and
 //   path.
+// - Of several bad frames, the error names the lowest one, whichever thread decoded it.
 #include "tutrace/mask_sequence.h"
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
-#include <cmath>
 #include <exception>
-#include <filesystem>
-#include <map>
 #include <optional>
 #include <thread>
 
 #include <stb_image.h>
 
 #include "mask_decode.h"
+#include "parallel.h"
+#include "sequence_listing_detail.h"
 #include "tutrace/mask_cleaning.h"
 
 namespace tutrace {
 namespace {
 
-namespace fs = std::filesystem;
+using detail::DetailedListing;
 
 [[noreturn]] void badInput(const std::string& message, const std::string& path = {}, int frame = -1) {
   throw Error(ErrorKind::BadInput, message, path, frame);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool isImageExtension(const fs::path& p) {
-  static const char* const kExtensions[] = {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".pgm", ".ppm"};
-  const std::string ext = lower(p.extension().string());
-  return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
-}
-
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-
-// Natural order: digit runs compare as numbers, so "a9" < "a10"; ties fall back to
-// plain comparison so the order is total.
-bool naturalLess(const std::string& a, const std::string& b) {
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (isDigit(a[i]) && isDigit(b[j])) {
-      std::size_t ie = i, je = j;
-      while (ie < a.size() && isDigit(a[ie])) ++ie;
-      while (je < b.size() && isDigit(b[je])) ++je;
-      std::size_t is = i, js = j;
-      while (is + 1 < ie && a[is] == '0') ++is;
-      while (js + 1 < je && b[js] == '0') ++js;
-      if (ie - is != je - js) return ie - is < je - js;
-      int c = a.compare(is, ie - is, b, js, je - js);
-      if (c != 0) return c < 0;
-      i = ie;
-      j = je;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  if ((i < a.size()) != (j < b.size())) return j < b.size();
-  return a < b;
-}
-
-// One listed file plus where its number sits in the file name (to name missing files).
-struct Entry {
-  SequenceFile file;
-  std::string name;           // file name without folder
-  std::size_t digit_pos = 0;  // in `name`
-  std::size_t digit_len = 0;  // 0: no number
-};
-
-struct Listing {
-  SequenceListing pub;
-  std::vector<Entry> entries;  // same order as pub.files
-  fs::path dir;
-};
-
-std::optional<long long> parseNumber(const std::string& digits) {
-  if (digits.empty() || digits.size() > 18) return std::nullopt;
-  return std::stoll(digits);
-}
-
-// Last digit run of the stem of `name`.
-void findNumber(Entry& e) {
-  const std::string stem = fs::path(e.name).stem().string();
-  std::size_t end = stem.size();
-  while (end > 0 && !isDigit(stem[end - 1])) --end;
-  std::size_t begin = end;
-  while (begin > 0 && isDigit(stem[begin - 1])) --begin;
-  if (auto n = parseNumber(stem.substr(begin, end - begin))) {
-    e.file.number = *n;
-    e.file.has_number = true;
-    e.digit_pos = begin;
-    e.digit_len = end - begin;
-  }
-}
-
-struct Pattern {
-  std::string prefix, suffix;
-  std::size_t width = 1;
-};
-
-// Parses the file-name part of a printf pattern: exactly one %d, %Nd or %0Nd; "%%" is a
-// literal percent sign.
-Pattern parsePattern(const std::string& name, const std::string& input) {
-  Pattern p;
-  std::string* out = &p.prefix;
-  bool seen = false;
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    if (name[i] != '%') {
-      *out += name[i];
-      continue;
-    }
-    if (i + 1 < name.size() && name[i + 1] == '%') {
-      *out += '%';
-      ++i;
-      continue;
-    }
-    std::size_t j = i + 1;
-    while (j < name.size() && isDigit(name[j])) ++j;
-    if (j >= name.size() || name[j] != 'd' || seen)
-      badInput("invalid sequence pattern " + input + ": expected exactly one %d, %Nd or %0Nd field", input);
-    std::string digits = name.substr(i + 1, j - i - 1);
-    p.width = digits.empty() ? 1 : std::max<std::size_t>(1, std::stoul(digits.substr(0, 6)));
-    seen = true;
-    out = &p.suffix;
-    i = j;
-  }
-  if (!seen) badInput("invalid sequence pattern " + input + ": no %d field", input);
-  return p;
-}
-
-std::string formatNumber(long long number, std::size_t width) {
-  std::string s = std::to_string(number);
-  if (s.size() < width) s.insert(0, width - s.size(), '0');
-  return s;
-}
-
-// Everything listSequence does after reading the folder: filter, number, order, find
-// the gaps. `names` are the regular files of `dir`, in any order. No disk access, so
-// the sequence scanner fuzz target drives it directly (via listSequenceNames).
-Listing orderNames(const std::string& input, const fs::path& dir, const std::optional<Pattern>& pattern,
-                   const std::vector<std::string>& names) {
-  Listing listing;
-  listing.dir = dir;
-  for (const std::string& name : names) {
-    Entry e;
-    e.name = name;
-    if (e.name.empty() || e.name[0] == '.') continue;
-    e.file.path = (listing.dir / e.name).string();
-    if (pattern) {
-      const Pattern& p = *pattern;
-      if (e.name.size() < p.prefix.size() + p.suffix.size() + p.width) continue;
-      if (e.name.compare(0, p.prefix.size(), p.prefix) != 0) continue;
-      if (e.name.compare(e.name.size() - p.suffix.size(), p.suffix.size(), p.suffix) != 0) continue;
-      std::string digits = e.name.substr(p.prefix.size(), e.name.size() - p.prefix.size() - p.suffix.size());
-      if (!std::all_of(digits.begin(), digits.end(), isDigit)) continue;
-      auto n = parseNumber(digits);
-      if (!n) continue;
-      e.file.number = *n;
-      e.file.has_number = true;
-      e.digit_pos = p.prefix.size();
-      e.digit_len = digits.size();
-    } else {
-      if (!isImageExtension(fs::path(e.name))) continue;
-      findNumber(e);
-    }
-    listing.entries.push_back(std::move(e));
-  }
-  if (listing.entries.empty()) {
-    if (pattern) badInput("no file matches the sequence pattern " + input, input);
-    badInput("no image (png, jpg, jpeg, bmp, tga, pgm, ppm) in folder " + input, input);
-  }
-
-  auto& entries = listing.entries;
-  const bool all_numbered = std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.file.has_number; });
-  if (all_numbered) {
-    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-      return a.file.number != b.file.number ? a.file.number < b.file.number : a.name < b.name;
-    });
-    for (std::size_t i = 1; i < entries.size(); ++i)
-      if (entries[i].file.number == entries[i - 1].file.number)
-        badInput("two files have the same frame number " + std::to_string(entries[i].file.number) + ": " +
-                     entries[i - 1].file.path + " and " + entries[i].file.path,
-                 entries[i].file.path);
-    // Frames are ints and per-frame tables are allocated over the span, so a span
-    // over a million frames (11 hours at 24 fps) is refused rather than allocated.
-    if (entries.back().file.number - entries.front().file.number > 1000000LL)
-      badInput("frame numbers span too wide a range (" + entries.front().file.path + " to " + entries.back().file.path + ")",
-               entries.back().file.path);
-  } else {
-    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return naturalLess(a.name, b.name); });
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      entries[i].file.number = static_cast<long long>(i);
-      entries[i].file.has_number = false;
-      entries[i].digit_len = 0;
-    }
-  }
-  const long long first = entries.front().file.number;
-  listing.pub.source_first_frame = first;
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    entries[i].file.frame = static_cast<int>(entries[i].file.number - first);
-    if (i > 0)
-      for (int f = entries[i - 1].file.frame + 1; f < entries[i].file.frame; ++f) listing.pub.missing_frames.push_back(f);
-    listing.pub.files.push_back(entries[i].file);
-  }
-
-  if (pattern) {
-    listing.pub.pattern = input;
-  } else {
-    // Describe the folder as a pattern when every file shares the text around its number.
-    const Entry& e0 = entries.front();
-    bool uniform = all_numbered;
-    bool same_width = true;
-    for (const Entry& e : entries) {
-      if (!uniform) break;
-      uniform = e.name.compare(0, e.digit_pos, e0.name, 0, e0.digit_pos) == 0 &&
-                e.name.substr(e.digit_pos + e.digit_len) == e0.name.substr(e0.digit_pos + e0.digit_len);
-      same_width = same_width && e.digit_len == e0.digit_len;
-    }
-    if (uniform) {
-      std::string field = same_width && e0.digit_len > 1 ? "%0" + std::to_string(e0.digit_len) + "d" : "%d";
-      listing.pub.pattern = (listing.dir / (e0.name.substr(0, e0.digit_pos) + field + e0.name.substr(e0.digit_pos + e0.digit_len))).string();
-    } else {
-      listing.pub.pattern = (listing.dir / "*").string() + " (" + std::to_string(entries.size()) + " images)";
-    }
-  }
-  return listing;
-}
-
-Listing listDetailed(const std::string& input) {
-  std::error_code ec;
-  const fs::path in(input);
-  const bool is_dir = fs::is_directory(in, ec);
-  fs::path dir;
-  std::optional<Pattern> pattern;
-  if (is_dir) {
-    dir = in;
-  } else if (in.filename().string().find('%') != std::string::npos) {
-    dir = in.has_parent_path() ? in.parent_path() : fs::path(".");
-    pattern = parsePattern(in.filename().string(), input);
-    if (!fs::is_directory(dir, ec))
-      badInput("input folder not found: " + dir.string() + " (from pattern " + input + ")", input);
-  } else if (fs::exists(in, ec)) {
-    badInput("input " + input + " is a file; give its folder or a pattern such as dir/shot.%04d.png", input);
-  } else {
-    badInput("input folder not found: " + input, input);
-  }
-
-  fs::directory_iterator it(dir, ec);
-  if (ec) badInput("cannot list folder " + dir.string() + ": " + ec.message(), dir.string());
-  std::vector<std::string> names;
-  for (const fs::directory_entry& de : it) {
-    std::error_code fec;
-    if (de.is_regular_file(fec)) names.push_back(de.path().filename().string());
-  }
-  return orderNames(input, dir, pattern, names);
 }
 
 // "3-5, 9" for {3, 4, 5, 9}.
@@ -294,168 +51,163 @@ std::string formatFrames(const std::vector<int>& frames) {
 
 std::string plural(const std::vector<int>& frames) { return frames.size() == 1 ? "frame " : "frames "; }
 
-// The file name a missing frame would have, modelled on the previous listed file.
-std::string expectedPath(const Listing& listing, int frame) {
-  const Entry* model = &listing.entries.front();
-  for (const Entry& e : listing.entries)
-    if (e.file.frame < frame) model = &e;
-  const long long number = listing.pub.source_first_frame + frame;
-  std::string name = model->name;
-  name.replace(model->digit_pos, model->digit_len, formatNumber(number, model->digit_len));
-  return (listing.dir / name).string();
-}
-
 std::string describeFile(const std::string& path, int frame) { return path + " (frame " + std::to_string(frame) + ")"; }
 
 void warn(MaskSequence& seq, const std::string& message, std::vector<int> frames, std::string path = {}) {
   seq.report.push_back({Severity::Warning, message, std::move(path), std::move(frames)});
 }
 
-}  // namespace
-
-const char* channelModeName(ChannelMode mode) {
-  switch (mode) {
-    case ChannelMode::Auto: return "auto";
-    case ChannelMode::Alpha: return "alpha";
-    case ChannelMode::Luma: return "luma";
-    case ChannelMode::Any: return "any";
-  }
-  return "unknown";
-}
-
-SequenceListing listSequence(const std::string& input) { return listDetailed(input).pub; }
-
-SequenceListing listSequenceNames(const std::string& input, const std::vector<std::string>& names) {
-  const fs::path in(input);
-  std::optional<Pattern> pattern;
-  fs::path dir = in;
-  if (in.filename().string().find('%') != std::string::npos) {
-    dir = in.has_parent_path() ? in.parent_path() : fs::path(".");
-    pattern = parsePattern(in.filename().string(), input);
-  }
-  return orderNames(input, dir, pattern, names).pub;
-}
-
-MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& params, const Progress& progress) {
+// Throws Error(BadUsage) for parameters no input could satisfy.
+void checkParams(const SequenceParams& params) {
   if (!(params.threshold >= 0.0 && params.threshold <= 1.0))
     throw Error(ErrorKind::BadUsage, "threshold must be in [0, 1], got " + std::to_string(params.threshold));
   if (params.max_frame_pixels <= 0) throw Error(ErrorKind::BadUsage, "max_frame_pixels must be positive");
+}
 
-  const Listing listing = listDetailed(input);
-  const auto& entries = listing.entries;
-  const int listing_last = entries.back().file.frame;
-  int range_first = 0, range_last = listing_last;
+struct FrameSelection {
+  int first = 0;  // the range, inclusive
+  int last = 0;
+  std::vector<int> file_of;                // per frame of the range: index in listing.pub.files, -1 if missing
+  std::vector<const SequenceFile*> files;  // the listed files of the range, in frame order (at least one)
+
+  int count() const { return last - first + 1; }
+};
+
+// The frames of the range (params.frames, else the whole listing) and the file showing
+// each. Throws Error(BadInput) for a range outside the listing, and for missing frames
+// unless on_gap is Hold and the range has at least one file.
+FrameSelection selectFrames(const DetailedListing& listing, const SequenceParams& params, const std::string& input) {
+  const std::vector<SequenceFile>& files = listing.pub.files;
+  const int listing_last = files.back().frame;
+  FrameSelection sel;
+  sel.last = listing_last;
   if (params.frames) {
-    range_first = params.frames->first;
-    range_last = params.frames->last;
-    if (range_first > range_last || range_first < 0 || range_last > listing_last)
-      badInput("frame range " + std::to_string(range_first) + ":" + std::to_string(range_last) +
+    sel.first = params.frames->first;
+    sel.last = params.frames->last;
+    if (sel.first > sel.last || sel.first < 0 || sel.last > listing_last)
+      badInput("frame range " + std::to_string(sel.first) + ":" + std::to_string(sel.last) +
                    " is outside the sequence " + listing.pub.pattern + " (frames 0:" + std::to_string(listing_last) +
                    ", file numbers " + std::to_string(listing.pub.source_first_frame) + " to " +
-                   std::to_string(entries.back().file.number) + ")",
+                   std::to_string(files.back().number) + ")",
                input);
   }
 
-  // Which listed file (if any) shows each frame of the range.
-  const int range_count = range_last - range_first + 1;
-  std::vector<int> entry_of(static_cast<std::size_t>(range_count), -1);
-  std::vector<std::size_t> to_decode;  // entry indices in frame order
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    int f = entries[i].file.frame;
-    if (f < range_first || f > range_last) continue;
-    entry_of[static_cast<std::size_t>(f - range_first)] = static_cast<int>(i);
-    to_decode.push_back(i);
+  sel.file_of.assign(static_cast<std::size_t>(sel.count()), -1);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const int f = files[i].frame;
+    if (f < sel.first || f > sel.last) continue;
+    sel.file_of[static_cast<std::size_t>(f - sel.first)] = static_cast<int>(i);
+    sel.files.push_back(&files[i]);
   }
   std::vector<int> missing;
-  for (int f = range_first; f <= range_last; ++f)
-    if (entry_of[static_cast<std::size_t>(f - range_first)] < 0) missing.push_back(f);
-  if (!missing.empty() && (params.on_gap == GapPolicy::Stop || to_decode.empty())) {
+  for (int f = sel.first; f <= sel.last; ++f)
+    if (sel.file_of[static_cast<std::size_t>(f - sel.first)] < 0) missing.push_back(f);
+  if (!missing.empty() && (params.on_gap == GapPolicy::Stop || sel.files.empty())) {
     std::string names;
-    for (std::size_t k = 0; k < missing.size() && k < 8; ++k) names += (k ? ", " : "") + expectedPath(listing, missing[k]);
+    for (std::size_t k = 0; k < missing.size() && k < 8; ++k)
+      names += (k ? ", " : "") + detail::expectedPath(listing, missing[k]);
     if (missing.size() > 8) names += ", and " + std::to_string(missing.size() - 8) + " more";
     badInput(std::string("gap in the sequence ") + listing.pub.pattern + ": missing " + plural(missing) +
                  formatFrames(missing) + " (no file " + names + ")" +
-                 (to_decode.empty() ? "; no file at all in the selected frames" : "; the gap policy 'hold' would repeat the previous frame"),
-             expectedPath(listing, missing.front()), missing.front());
+                 (sel.files.empty() ? "; no file at all in the selected frames" : "; the gap policy 'hold' would repeat the previous frame"),
+             detail::expectedPath(listing, missing.front()), missing.front());
   }
+  return sel;
+}
 
-  // Decode in parallel (2 threads). Workers take frames in increasing order, so when a
-  // frame fails every earlier frame has been taken and the first error is deterministic.
-  const Progress decode_progress = progress.sub("decode", 0.0, 0.8);
-  const std::size_t n = to_decode.size();
-  std::vector<std::optional<detail::DecodedFrame>> decoded(n);
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<std::size_t> next{0}, done{0};
-  std::atomic<bool> stop{false}, cancelled{false};
-  auto worker = [&](bool reporter) {
-    while (!stop.load()) {
-      if (progress.cancelled()) {
-        cancelled = true;
-        stop = true;
-        break;
-      }
-      std::size_t k = next++;
-      if (k >= n) break;
-      const SequenceFile& file = entries[to_decode[k]].file;
-      try {
-        decoded[k] = detail::decodeFrame(file.path, file.frame, params.channel, params.threshold, params.max_frame_pixels);
-      } catch (...) {
-        errors[k] = std::current_exception();
-        stop = true;
-      }
-      std::size_t d = ++done;
-      // Only the calling thread reports, so the callback never runs concurrently.
-      if (reporter) decode_progress.report(static_cast<double>(d) / static_cast<double>(n));
+void checkSameSize(const detail::DecodedFrame& frame, const SequenceFile& file, const detail::DecodedFrame& first,
+                   const SequenceFile& first_file) {
+  if (frame.width != first.width || frame.height != first.height)
+    badInput(describeFile(file.path, file.frame) + ": frame size differs from the first frame (" + first_file.path +
+                 "): expected " + std::to_string(first.width) + "x" + std::to_string(first.height) + ", found " +
+                 std::to_string(frame.width) + "x" + std::to_string(frame.height),
+             file.path, file.frame);
+}
+
+// Decodes `files` on the worker pool. Returns one frame per file, in order, all of the
+// first one's size; or throws Cancelled, or the error of the lowest frame that fails to
+// decode or has another size. Progress is reported from the calling thread only (the
+// callback need not be thread-safe). Each thread holds one file's bytes at a time.
+std::vector<detail::DecodedFrame> decodeFrames(const std::vector<const SequenceFile*>& files,
+                                               const SequenceParams& params, const Progress& progress) {
+  const int n = static_cast<int>(files.size());
+  std::vector<std::optional<detail::DecodedFrame>> decoded(files.size());
+  std::vector<std::exception_ptr> errors(files.size());
+  // The pool hands items out in increasing order, so when frame k fails every lower
+  // frame has been taken; only frames above the lowest failure are skipped, so all
+  // frames below it are decoded and the first error does not depend on timing.
+  std::atomic<int> lowest_failure{n};
+  std::atomic<bool> cancelled{false};
+  std::atomic<int> done{0};
+  const std::thread::id caller = std::this_thread::get_id();
+  detail::parallelFor(n, [&](int k) {
+    if (cancelled || k > lowest_failure) return;
+    if (progress.cancelled()) {
+      cancelled = true;
+      return;
     }
-  };
-  {
-    std::optional<std::thread> helper;
-    if (n > 1) helper.emplace(worker, false);
-    worker(true);
-    if (helper) helper->join();
-  }
+    const SequenceFile& file = *files[static_cast<std::size_t>(k)];
+    try {
+      decoded[static_cast<std::size_t>(k)] =
+          detail::decodeFrame(file.path, file.frame, params.channel, params.threshold, params.max_frame_pixels);
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+      int lowest = lowest_failure;
+      while (k < lowest && !lowest_failure.compare_exchange_weak(lowest, k)) {
+      }
+    }
+    const int finished = ++done;
+    if (std::this_thread::get_id() == caller) progress.report(static_cast<double>(finished) / static_cast<double>(n));
+  });
   if (cancelled) throw Cancelled{};
-  for (std::size_t k = 0; k < n; ++k) {
+
+  std::vector<detail::DecodedFrame> frames;
+  frames.reserve(files.size());
+  for (std::size_t k = 0; k < files.size(); ++k) {
     if (errors[k]) std::rethrow_exception(errors[k]);
-    if (!decoded[k]) break;  // unreachable: only an earlier error stops the workers
-    const SequenceFile& file = entries[to_decode[k]].file;
-    if (decoded[k]->width != decoded[0]->width || decoded[k]->height != decoded[0]->height)
-      badInput(describeFile(file.path, file.frame) + ": frame size differs from the first frame (" +
-                   entries[to_decode[0]].file.path + "): expected " + std::to_string(decoded[0]->width) + "x" +
-                   std::to_string(decoded[0]->height) + ", found " + std::to_string(decoded[k]->width) + "x" +
-                   std::to_string(decoded[k]->height),
-               file.path, file.frame);
+    frames.push_back(std::move(decoded[k].value()));
+    checkSameSize(frames.back(), *files[k], frames.front(), *files.front());
   }
+  return frames;
+}
 
-  MaskSequence seq;
-  seq.width = decoded[0]->width;
-  seq.height = decoded[0]->height;
-  seq.source_first_frame = listing.pub.source_first_frame;
+// How frames are binarized, as messages print it.
+struct BinarizationRule {
+  std::string test;       // e.g. "max(R,G,B)"
+  std::string threshold;  // e.g. "0.5"
+};
 
-  // One binarization decision for the whole sequence.
+// Decides the channel for the whole sequence (Auto: alpha when any frame has a
+// non-opaque alpha) and turns `decoded` (consumed) into one mask per frame. Sets
+// seq.channel_used; reports the decision, and a warning when channel alpha is asked of
+// images without one.
+std::vector<BitMask> binarize(std::vector<detail::DecodedFrame>& decoded, const std::vector<const SequenceFile*>& files,
+                              const SequenceParams& params, MaskSequence& seq, BinarizationRule& rule) {
+  const std::size_t n = decoded.size();
   ChannelMode used = params.channel;
   std::string auto_reason;
   if (used == ChannelMode::Auto) {
     used = ChannelMode::Any;
     auto_reason = " (auto: no frame has a non-opaque alpha channel)";
     for (std::size_t k = 0; k < n; ++k)
-      if (decoded[k]->alpha_non_opaque) {
+      if (decoded[k].alpha_non_opaque) {
         used = ChannelMode::Alpha;
-        auto_reason = " (auto: " + describeFile(entries[to_decode[k]].file.path, entries[to_decode[k]].file.frame) +
-                      " has a non-opaque alpha channel)";
+        auto_reason = " (auto: " + describeFile(files[k]->path, files[k]->frame) + " has a non-opaque alpha channel)";
         break;
       }
   }
   seq.channel_used = used;
-  const std::string t = [&] { std::string s = std::to_string(params.threshold); s.erase(s.find_last_not_of('0') + 1); if (s.back() == '.') s += '0'; return s; }();
-  const char* test = used == ChannelMode::Alpha ? "alpha" : used == ChannelMode::Luma ? "Rec.709 luma" : "max(R,G,B)";
-  seq.report.push_back({Severity::Info, std::string("binarization: channel ") + channelModeName(used) + " (" + test +
-                                            " >= " + t + ")" + auto_reason, {}, {}});
+  rule.threshold = std::to_string(params.threshold);
+  rule.threshold.erase(rule.threshold.find_last_not_of('0') + 1);
+  if (rule.threshold.back() == '.') rule.threshold += '0';
+  rule.test = used == ChannelMode::Alpha ? "alpha" : used == ChannelMode::Luma ? "Rec.709 luma" : "max(R,G,B)";
+  seq.report.push_back({Severity::Info, std::string("binarization: channel ") + channelModeName(used) + " (" + rule.test +
+                                            " >= " + rule.threshold + ")" + auto_reason, {}, {}});
   std::vector<BitMask> masks(n);
   std::vector<int> no_alpha;
   for (std::size_t k = 0; k < n; ++k) {
-    detail::DecodedFrame& d = *decoded[k];
-    if (used == ChannelMode::Alpha && !d.has_alpha) no_alpha.push_back(entries[to_decode[k]].file.frame);
+    detail::DecodedFrame& d = decoded[k];
+    if (used == ChannelMode::Alpha && !d.has_alpha) no_alpha.push_back(files[k]->frame);
     if (params.channel == ChannelMode::Auto && used == ChannelMode::Alpha) {
       if (d.has_alpha) {
         masks[k] = std::move(d.alpha);
@@ -466,29 +218,42 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
     } else {
       masks[k] = std::move(d.color);
     }
-    decoded[k].reset();
+    d = {};
   }
   if (!no_alpha.empty())
     warn(seq, "channel alpha on images without an alpha channel: everything is opaque, so all foreground on " +
                   plural(no_alpha) + formatFrames(no_alpha), no_alpha);
+  return masks;
+}
 
-  // Frames of the range, holding the previous frame over gaps.
+// Consecutive frames from `first` on, with the file shown on each.
+struct FrameRun {
+  int first = 0;
   std::vector<BitMask> raw;
   std::vector<std::string> paths;
+};
+
+// Every frame of the range in order, from `masks` (consumed, one per selected file); a
+// missing frame holds the previous one, and missing frames before the first file are
+// trimmed. Reports both.
+FrameRun holdGaps(const DetailedListing& listing, const FrameSelection& sel, std::vector<BitMask>& masks,
+                  MaskSequence& seq) {
+  FrameRun run;
+  run.first = sel.first;
   std::vector<int> gap_held, head_missing;
-  int start = range_first;
-  for (std::size_t k = 0, f = 0; f < static_cast<std::size_t>(range_count); ++f) {
-    int e = entry_of[f];
+  for (std::size_t k = 0, f = 0; f < static_cast<std::size_t>(sel.count()); ++f) {
+    const int e = sel.file_of[f];
+    const int frame = sel.first + static_cast<int>(f);
     if (e >= 0) {
-      raw.push_back(std::move(masks[k++]));
-      paths.push_back(entries[static_cast<std::size_t>(e)].file.path);
-    } else if (raw.empty()) {
-      head_missing.push_back(range_first + static_cast<int>(f));
-      start = range_first + static_cast<int>(f) + 1;
+      run.raw.push_back(std::move(masks[k++]));
+      run.paths.push_back(listing.pub.files[static_cast<std::size_t>(e)].path);
+    } else if (run.raw.empty()) {
+      head_missing.push_back(frame);
+      run.first = frame + 1;
     } else {
-      gap_held.push_back(range_first + static_cast<int>(f));
-      raw.push_back(raw.back());
-      paths.push_back(paths.back());
+      gap_held.push_back(frame);
+      run.raw.push_back(run.raw.back());
+      run.paths.push_back(run.paths.back());
     }
   }
   if (!head_missing.empty())
@@ -496,10 +261,20 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
                   " at the start of the selected range: nothing to hold, trimmed", head_missing);
   if (!gap_held.empty())
     warn(seq, "gap in the sequence: missing " + plural(gap_held) + formatFrames(gap_held) + " (e.g. no file " +
-                  expectedPath(listing, gap_held.front()) + "), held the previous frame", gap_held);
+                  detail::expectedPath(listing, gap_held.front()) + "), held the previous frame", gap_held);
+  return run;
+}
 
-  // Empty frames: trim head and tail, stop or hold in mid-shot.
-  // Full frames are legal but usually a wrong threshold or channel: say so.
+// Trims empty frames at the head and tail of `run` and holds (on_empty Hold) or refuses
+// empty ones in mid-shot; warns about full frames, which are legal but usually a wrong
+// threshold or channel. Throws Error(BadInput) when every frame is empty. Sets
+// seq.first_frame.
+void trimEmptyFrames(FrameRun& run, const DetailedListing& listing, const FrameSelection& sel,
+                     const SequenceParams& params, const BinarizationRule& rule, const std::string& input,
+                     MaskSequence& seq) {
+  std::vector<BitMask>& raw = run.raw;
+  std::vector<std::string>& paths = run.paths;
+  const int start = run.first;
   std::vector<char> empty(raw.size());
   std::vector<int> full;
   const std::size_t frame_pixels = static_cast<std::size_t>(seq.width) * static_cast<std::size_t>(seq.height);
@@ -513,8 +288,8 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
                   ": the shape there is the frame border (check --channel and --threshold)", full);
   auto first_ne = std::find(empty.begin(), empty.end(), 0);
   if (first_ne == empty.end())
-    badInput("every frame is empty (no pixel passes " + std::string(test) + " >= " + t + ") in " + listing.pub.pattern +
-                 ", frames " + std::to_string(start) + " to " + std::to_string(range_last),
+    badInput("every frame is empty (no pixel passes " + rule.test + " >= " + rule.threshold + ") in " +
+                 listing.pub.pattern + ", frames " + std::to_string(start) + " to " + std::to_string(sel.last),
              input);
   const std::size_t lo = static_cast<std::size_t>(first_ne - empty.begin());
   std::size_t hi = raw.size() - 1;
@@ -532,9 +307,10 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
     if (!empty[i]) continue;
     const int frame = start + static_cast<int>(i);
     if (params.on_empty == EmptyPolicy::Stop)
-      badInput(describeFile(paths[i], frame) + ": empty frame (no pixel passes " + test + " >= " + t +
-                   ") in mid-shot, between non-empty frames " + std::to_string(start + static_cast<int>(lo)) + " and " +
-                   std::to_string(start + static_cast<int>(hi)) + "; the empty policy 'hold' would repeat the previous frame",
+      badInput(describeFile(paths[i], frame) + ": empty frame (no pixel passes " + rule.test + " >= " +
+                   rule.threshold + ") in mid-shot, between non-empty frames " +
+                   std::to_string(start + static_cast<int>(lo)) + " and " + std::to_string(start + static_cast<int>(hi)) +
+                   "; the empty policy 'hold' would repeat the previous frame",
                paths[i], frame);
     raw[i] = raw[i - 1];
     paths[i] = paths[i - 1];
@@ -547,10 +323,16 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
   raw.erase(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(lo));
   paths.erase(paths.begin() + static_cast<std::ptrdiff_t>(hi) + 1, paths.end());
   paths.erase(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(lo));
-  seq.first_frame = start + static_cast<int>(lo);
+  run.first = start + static_cast<int>(lo);
+  seq.first_frame = run.first;
+}
 
-  // Cleaning is sequential: each choice follows the previous frame's.
-  const Progress clean_progress = progress.sub("clean", 0.8, 1.0);
+// Cleans every frame of `run` (consumed into seq.raw, seq.paths, seq.cleaned) and
+// reports the frames with several components, a kept component that is not the
+// largest, or filled holes. Sequential: each choice follows the previous frame's.
+void cleanFrames(FrameRun& run, MaskSequence& seq, const Progress& progress) {
+  const std::vector<BitMask>& raw = run.raw;
+  const std::vector<std::string>& paths = run.paths;
   std::vector<int> multi, flips, holes;
   seq.cleaned.reserve(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
@@ -561,7 +343,7 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
     if (r.chose_non_largest) flips.push_back(frame);
     if (r.hole_count > 0) holes.push_back(frame);
     seq.cleaned.push_back(std::move(r.cleaned));
-    clean_progress.report(static_cast<double>(i + 1) / static_cast<double>(raw.size()));
+    progress.report(static_cast<double>(i + 1) / static_cast<double>(raw.size()));
   }
   if (!multi.empty())
     warn(seq, "several separate foreground components on " + plural(multi) + formatFrames(multi) +
@@ -574,14 +356,39 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
   if (!holes.empty())
     warn(seq, "holes filled on " + plural(holes) + formatFrames(holes), holes,
          paths[static_cast<std::size_t>(holes.front() - seq.first_frame)]);
-  seq.raw = std::move(raw);
-  seq.paths = std::move(paths);
-  return seq;
+  seq.raw = std::move(run.raw);
+  seq.paths = std::move(run.paths);
 }
 
-}  // namespace tutrace
+}  // namespace
 
-namespace tutrace {
+const char* channelModeName(ChannelMode mode) {
+  switch (mode) {
+    case ChannelMode::Auto: return "auto";
+    case ChannelMode::Alpha: return "alpha";
+    case ChannelMode::Luma: return "luma";
+    case ChannelMode::Any: return "any";
+  }
+  return "unknown";
+}
+
+MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& params, const Progress& progress) {
+  checkParams(params);
+  const DetailedListing listing = detail::listSequenceDetailed(input);
+  const FrameSelection sel = selectFrames(listing, params, input);
+  std::vector<detail::DecodedFrame> decoded = decodeFrames(sel.files, params, progress.sub("decode", 0.0, 0.8));
+
+  MaskSequence seq;
+  seq.width = decoded.front().width;
+  seq.height = decoded.front().height;
+  seq.source_first_frame = listing.pub.source_first_frame;
+  BinarizationRule rule;
+  std::vector<BitMask> masks = binarize(decoded, sel.files, params, seq, rule);
+  FrameRun run = holdGaps(listing, sel, masks, seq);
+  trimEmptyFrames(run, listing, sel, params, rule, input, seq);
+  cleanFrames(run, seq, progress.sub("clean", 0.8, 1.0));
+  return seq;
+}
 
 FrameSize probeFrameSize(const std::string& input) {
   const SequenceListing listing = listSequence(input);

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "mask_test_support.h"
 #include "parallel.h"
 
 #include "tutrace/pipeline.h"
@@ -135,6 +136,41 @@ TEST(Threads, ParallelForRethrowsAnItemsExceptionAfterAllStop) {
   int after = 0;
   detail::parallelFor(10, [&](int) { ++after; });  // the pool still works
   EXPECT_EQ(after, 10);
+}
+
+// Loading decodes on the worker pool: of several bad frames the error always names the
+// lowest (a size mismatch counts at its frame, like a decoding error), and progress is
+// reported from the calling thread only.
+TEST(Threads, LoadingNamesTheLowestBadFrameAndReportsFromTheCaller) {
+  testing::TempDir dir;
+  constexpr int kFrames = 40;
+  const auto name = [](int frame) { return "shot." + std::to_string(1000 + frame) + ".png"; };
+  for (int f = 0; f < kFrames; ++f) ASSERT_TRUE(testing::writeRectMask(dir.file(name(f)), 16, 12, 2, 3, 6, 7));
+  ASSERT_TRUE(testing::writeRectMask(dir.file(name(11)), 20, 12, 2, 3, 6, 7));
+  testing::writeFile(dir.file(name(17)), "");
+  testing::writeFile(dir.file(name(29)), "");
+  const auto failingFrame = [&] {
+    try {
+      loadMaskSequence(dir.str(), {});
+    } catch (const Error& e) {
+      return e.frame();
+    }
+    return -1;
+  };
+  for (int run = 0; run < 20; ++run) ASSERT_EQ(failingFrame(), 11) << "run " << run;
+  ASSERT_TRUE(testing::writeRectMask(dir.file(name(11)), 16, 12, 2, 3, 6, 7));
+  for (int run = 0; run < 20; ++run) ASSERT_EQ(failingFrame(), 17) << "run " << run;
+
+  testing::writeFile(dir.file(name(17)), testing::readFile(dir.file(name(0))));
+  testing::writeFile(dir.file(name(29)), testing::readFile(dir.file(name(0))));
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> elsewhere{0};
+  Progress progress;
+  progress.callback = [&](const std::string&, double) {
+    if (std::this_thread::get_id() != caller) ++elsewhere;
+  };
+  EXPECT_EQ(loadMaskSequence(dir.str(), {}, progress).frameCount(), kFrames);
+  EXPECT_EQ(elsewhere.load(), 0);
 }
 
 }  // namespace

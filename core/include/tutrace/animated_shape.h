@@ -12,7 +12,7 @@
 namespace tutrace {
 
 struct Keyframe {
-  int frame = 0;              // frame numbering of mask_sequence.h
+  int frame = 0;              // frame numbering of sequence_listing.h
   std::vector<Vec2> points;   // [vertex_count]
 };
 

@@ -32,7 +32,7 @@ class Error : public std::runtime_error {
 enum class Severity { Info, Warning, Error };
 
 // One line of a validation or pipeline report. `frames` lists every frame the
-// message concerns (frame numbering of the sequence, see mask_sequence.h).
+// message concerns (frame numbering of the sequence, see sequence_listing.h).
 struct Diagnostic {
   Severity severity = Severity::Info;
   std::string message;

@@ -1,11 +1,7 @@
-// Mask sequence input: listing, decoding, binarization, validation and cleaning.
-// Input: a folder of images or a printf pattern (shot.%04d.png). Output: one
-// 1-bit-per-pixel mask per frame (raw and cleaned) plus a validation report.
-//
-// Frame numbering, used everywhere in Tutrace: frame = file number - first file
-// number of the full listing (the 0-based index when there is no gap);
-// source_first_frame keeps that first file number (e.g. 1001). A file without a
-// number is ordered by name and numbered by its position in the listing.
+// Mask sequence loading: decoding, binarization, validation and cleaning of the files
+// a sequence listing names (sequence_listing.h; every frame number here is in its
+// frame numbering). Output: one 1-bit-per-pixel mask per frame (raw and cleaned) plus
+// a validation report.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +12,7 @@
 #include "tutrace/bitmask.h"
 #include "tutrace/error.h"
 #include "tutrace/progress.h"
+#include "tutrace/sequence_listing.h"
 
 namespace tutrace {
 
@@ -29,7 +26,7 @@ enum class GapPolicy { Stop, Hold };    // a missing file number mid-sequence
 enum class EmptyPolicy { Stop, Hold };  // an all-background frame mid-shot
 
 struct FrameRange {
-  int first = 0;  // inclusive, in the frame numbering above
+  int first = 0;  // inclusive, in the frame numbering of sequence_listing.h
   int last = 0;   // inclusive
 };
 
@@ -42,34 +39,10 @@ struct SequenceParams {
   std::int64_t max_frame_pixels = 16384LL * 16384LL;   // larger frames are refused
 };
 
-struct SequenceFile {
-  std::string path;
-  long long number = 0;     // number parsed from the name (position if none)
-  bool has_number = false;
-  int frame = 0;            // number - first number of the listing
-};
-
-struct SequenceListing {
-  std::vector<SequenceFile> files;     // sorted by number (then name)
-  long long source_first_frame = 0;    // number of the first file of the full listing
-  std::vector<int> missing_frames;     // frame numbers with no file, between the first and last
-  std::string pattern;                 // printable description, e.g. "dir/shot.%04d.png"
-};
-
-// Lists the frames of INPUT (a folder or a printf pattern). Throws
-// Error(BadInput) when the folder does not exist or holds no image.
-SequenceListing listSequence(const std::string& input);
-
-// listSequence without reading the disk: `names` are the file names (no folder) of
-// the regular files in the folder, in any order; `input` is that folder, or a printf
-// pattern when its last component contains '%'. Same filtering, numbering, order,
-// gaps and errors as listSequence (which calls the same code).
-SequenceListing listSequenceNames(const std::string& input, const std::vector<std::string>& names);
-
 struct MaskSequence {
   int width = 0;
   int height = 0;
-  long long source_first_frame = 0;  // see the frame numbering above
+  long long source_first_frame = 0;  // see the frame numbering of sequence_listing.h
   int first_frame = 0;               // frame number of raw[0] / cleaned[0] (after trimming)
   std::vector<std::string> paths;    // file shown for each frame (a held frame repeats its source)
   std::vector<BitMask> raw;          // binarized input, one per frame

@@ -17,7 +17,7 @@ namespace tutrace {
 // One edit: animated vertex `vertex` sits at `position` on `frame` (absolute pixels).
 struct Pin {
   int vertex = 0;       // id in the untangled cycle (UntangleResult::cycle)
-  int frame = 0;        // frame numbering of mask_sequence.h
+  int frame = 0;        // frame numbering of sequence_listing.h
   Vec2 position;        // where the artist put it
   Vec2 anchor;          // where the pipeline had it when pinned: remapping looks near here
   bool orphaned = false;  // an upstream re-run found no animated vertex near the anchor
