@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tutrace/error.h"
+
 namespace tutrace {
 
 struct SequenceFile {
