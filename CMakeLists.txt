@@ -10,6 +10,19 @@ endif()
 
 option(TUTRACE_BUILD_TESTS "Build the GoogleTest suite" ON)
 
+# The real DAVIS mask sequences (one folder each) that the tests and benchmarks run
+# on: non-commercial data, kept outside the repository, by default beside the checkout.
+# A TUTRACE_REAL_DATA environment variable seeds the first configure; at run time, when
+# set, it overrides the folder for the test and bench executables (the Xvfb window
+# test's command is fixed when CMake configures).
+if(NOT "$ENV{TUTRACE_REAL_DATA}" STREQUAL "")
+  set(TUTRACE_REAL_DATA_DEFAULT "$ENV{TUTRACE_REAL_DATA}")
+else()
+  get_filename_component(TUTRACE_REAL_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data/real" ABSOLUTE)
+endif()
+set(TUTRACE_REAL_DATA "${TUTRACE_REAL_DATA_DEFAULT}" CACHE PATH
+  "Folder of the real mask sequences (one sub-folder each) for the tests and benchmarks")
+
 # Reliability builds (README "Reliability"). One clang tree can have both: the test
 # suite then runs under ASan+UBSan and the fuzz targets are built beside it.
 option(TUTRACE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer; any report aborts" OFF)

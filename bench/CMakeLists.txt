@@ -9,8 +9,7 @@ add_executable(tutrace-bench-untangle untangle_scaling.cpp $<TARGET_OBJECTS:tutr
 target_link_libraries(tutrace-bench-untangle PRIVATE tutrace_synthetic tutrace_warnings)
 
 add_executable(tutrace-bench-e2e end_to_end.cpp $<TARGET_OBJECTS:tutrace_alloc_tracker>)
-target_link_libraries(tutrace-bench-e2e PRIVATE tutrace_synthetic tutrace_warnings)
-target_compile_definitions(tutrace-bench-e2e PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tutrace-bench-e2e PRIVATE tutrace_synthetic tutrace_real_data tutrace_warnings)
 
 # Memory bench for big shots (README "Reliability"). Built with everything, never run
 # by ctest or CI: it writes about 100 8K PNGs and takes minutes.
@@ -30,7 +29,8 @@ target_link_libraries(tutrace_baselines PUBLIC tutrace_core
   PRIVATE ${POTRACE_LIBRARY} tutrace_stb nlohmann_json::nlohmann_json tutrace_warnings)
 
 add_executable(tutrace-bench-compare compare.cpp)
-target_link_libraries(tutrace-bench-compare PRIVATE tutrace_baselines tutrace_synthetic CLI11::CLI11 tutrace_warnings)
+target_link_libraries(tutrace-bench-compare PRIVATE tutrace_baselines tutrace_synthetic tutrace_real_data CLI11::CLI11
+  tutrace_warnings)
 target_compile_definitions(tutrace-bench-compare PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}" TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
 add_dependencies(tutrace-bench-compare tutrace)

@@ -1,7 +1,7 @@
 // tutrace-bench-compare: Tutrace against frame-by-frame Potrace and VTracer on every
-// real sequence (../shared/data/real) and the bundled sample, on the same decoded and
-// cleaned masks; prints a markdown report (table, versions and options, the per-sequence
-// fidelity-vs-simplicity sweep with its SVG plot, timing rows). See --help.
+// real sequence (realDataFolder() of real_data.h) and the bundled sample, on the same
+// decoded and cleaned masks; prints a markdown report (table, versions and options, the
+// per-sequence fidelity-vs-simplicity sweep with its SVG plot, timing rows). See --help.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -20,6 +20,7 @@
 
 #include "baselines/process.h"
 #include "compare_table.h"
+#include "real_data.h"
 #include "synthetic_shots.h"
 
 namespace {
@@ -147,7 +148,7 @@ std::string loadAverage() {
 
 int main(int argc, char** argv) {
   CLI::App app{"Tutrace against frame-by-frame Potrace and VTracer: markdown table, plots, timing rows"};
-  std::string data = (fs::path(TUTRACE_SOURCE_DIR) / ".." / "shared" / "data" / "real").lexically_normal().string();
+  std::string data = realDataFolder().lexically_normal().string();
   std::string sample = (fs::path(TUTRACE_SOURCE_DIR) / "assets" / "sample").string();
   std::string plots = (fs::path(TUTRACE_BINARY_DIR) / "bench-plots").string();
   std::string cache = (fs::path(TUTRACE_BINARY_DIR) / "vtracer-node").string();

@@ -1,7 +1,7 @@
 // tutrace-bench-e2e [SEQUENCE...]: wall time and peak heap of every stage, from the
 // files on disk to the shape, with the product defaults. With no argument: the longest
-// real sequence in ../shared/data/real (cows, 104 frames) and a generated 300-frame
-// crawling worm (480x264) written to a temporary folder first.
+// real sequence (cows, 104 frames, in realDataFolder() of real_data.h) and a generated
+// 300-frame crawling worm (480x264) written to a temporary folder first.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "alloc_tracker.h"
+#include "real_data.h"
 #include "synthetic_shots.h"
 #include "tutrace/metrics.h"
 #include "tutrace/pipeline.h"
@@ -72,7 +73,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs(argv + 1, argv + argc);
   fs::path worm_dir;
   if (inputs.empty()) {
-    const fs::path real = fs::path(TUTRACE_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "cows";
+    const fs::path real = realDataFolder() / "cows";
     if (fs::exists(real)) inputs.push_back(real.lexically_normal().string());
     worm_dir = fs::temp_directory_path() / ("tutrace_worm_" + std::to_string(::getpid()));
     synthetic::writePngSequence(synthetic::crawlingWorm(300, 480, 264), worm_dir.string());

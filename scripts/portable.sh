@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The core's portable code paths (no SSE2, no little-endian word reads), built on this
 # machine with TUTRACE_NO_SIMD: the core test suite, then `tutrace run` on the bundled
-# sample and every sequence in ../shared/data/real (when present), both presets, whose
-# shape JSON must equal the fast build's byte for byte. Needs the fast build's CLI.
+# sample and every real sequence (in the fast build's TUTRACE_REAL_DATA folder, or the
+# one the environment variable names, when present), both presets, whose shape JSON
+# must equal the fast build's byte for byte. Needs the fast build's CLI.
 # Usage: scripts/portable.sh FAST_BUILD_DIR   (e.g. build-test, after scripts/test.sh)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,7 +15,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTUTRACE_NO_SIMD=ON -DT
 cmake --build "$build" -j2 --target tutrace tutrace_tests
 "$build/tests/tutrace_tests"
 inputs=("$root/assets/sample")
-real="${TUTRACE_REAL_DATA:-$root/../shared/data/real}"
+real="${TUTRACE_REAL_DATA:-$(sed -n 's/^TUTRACE_REAL_DATA:PATH=//p' "$fast/CMakeCache.txt")}"
 if [ -d "$real" ]; then
   for d in "$real"/*/; do inputs+=("${d%/}"); done
 fi

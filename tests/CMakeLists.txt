@@ -1,5 +1,11 @@
 find_package(GTest REQUIRED)
 
+# Where the tests and benchmarks find the real sequences: realDataFolder() in
+# support/real_data.h, from TUTRACE_REAL_DATA (top-level CMakeLists.txt).
+add_library(tutrace_real_data INTERFACE)
+target_include_directories(tutrace_real_data INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(tutrace_real_data INTERFACE TUTRACE_REAL_DATA_DIR="${TUTRACE_REAL_DATA}")
+
 # Generated shots with known motion, shared by the tests and the benchmarks.
 add_library(tutrace_synthetic STATIC support/synthetic_shots.cpp)
 target_include_directories(tutrace_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -8,8 +14,8 @@ target_link_libraries(tutrace_synthetic PUBLIC tutrace_core PRIVATE tutrace_warn
 include(GoogleTest)
 file(GLOB TUTRACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(tutrace_tests ${TUTRACE_TEST_SOURCES})
-target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_synthetic tutrace_warnings tutrace_stb
-  nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_synthetic tutrace_real_data tutrace_warnings
+  tutrace_stb nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")

@@ -1,6 +1,6 @@
 // The pipeline (paper and sequential untangling) on the first ten frames of every real DAVIS sequence in
-// ../shared/data/real (TUTRACE_REAL_DATA overrides the folder): a valid shape that is
-// simple on every frame, with the paper's defaults.
+// realDataFolder() (support/real_data.h): a valid shape that is simple on every frame,
+// with the paper's defaults.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -17,24 +17,18 @@ add_test(NAME gui_headless_screenshot
 set_tests_properties(gui_headless_screenshot PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1;DISPLAY=;WAYLAND_DISPLAY=")
 
-# The editor in a real window (GLFW + GLX) under Xvfb for 10 s on a real sequence, then
-# a grab of the window. Not in the sanitizer tree: X and Mesa's GLX libraries keep
-# allocations alive that LeakSanitizer would report as theirs.
+# The editor in a real window (GLFW + GLX) under Xvfb for 10 s on a real sequence
+# (TUTRACE_REAL_DATA, top-level CMakeLists.txt), then a grab of the window. Not in the
+# sanitizer tree: X and Mesa's GLX libraries keep allocations alive that LeakSanitizer
+# would report as theirs.
 find_program(TUTRACE_XVFB_RUN xvfb-run)
 if(NOT TUTRACE_SANITIZE)
   if(NOT TUTRACE_XVFB_RUN)
     message(FATAL_ERROR "xvfb-run is missing (Debian package xvfb): scripts/deps.sh installs it")
   endif()
-  # The real sequences as the core tests find them (tests/core/real_data.h), but read
-  # when CMake configures, not when the test runs.
-  if(DEFINED ENV{TUTRACE_REAL_DATA} AND NOT "$ENV{TUTRACE_REAL_DATA}" STREQUAL "")
-    set(TUTRACE_REAL_DATA_DIR "$ENV{TUTRACE_REAL_DATA}")
-  else()
-    set(TUTRACE_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real")
-  endif()
   add_test(NAME gui_window_under_xvfb
     COMMAND ${TUTRACE_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
             $<TARGET_FILE:tutrace-gui> --exit-after 10 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/xvfb_window.png
-            ${TUTRACE_REAL_DATA_DIR}/parkour)
+            ${TUTRACE_REAL_DATA}/parkour)
   set_tests_properties(gui_window_under_xvfb PROPERTIES LABELS gui TIMEOUT 120)
 endif()
