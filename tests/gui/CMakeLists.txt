@@ -20,15 +20,17 @@ set_tests_properties(gui_headless_screenshot PROPERTIES LABELS gui TIMEOUT 300
 # The editor in a real window (GLFW + GLX) under Xvfb for 10 s on a real sequence
 # (TUTRACE_REAL_DATA, top-level CMakeLists.txt), then a grab of the window. Not in the
 # sanitizer tree: X and Mesa's GLX libraries keep allocations alive that LeakSanitizer
-# would report as theirs.
-find_program(TUTRACE_XVFB_RUN xvfb-run)
+# would report as theirs. Without xvfb-run (Debian package xvfb) it is left out.
 if(NOT TUTRACE_SANITIZE)
-  if(NOT TUTRACE_XVFB_RUN)
-    message(FATAL_ERROR "xvfb-run is missing (Debian package xvfb): scripts/deps.sh installs it")
+  find_program(TUTRACE_XVFB_RUN xvfb-run)
+  if(TUTRACE_XVFB_RUN)
+    add_test(NAME gui_window_under_xvfb
+      COMMAND ${TUTRACE_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+              $<TARGET_FILE:tutrace-gui> --exit-after 10 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/xvfb_window.png
+              ${TUTRACE_REAL_DATA}/parkour)
+    set_tests_properties(gui_window_under_xvfb PROPERTIES LABELS gui TIMEOUT 120)
+  else()
+    message(STATUS "xvfb-run not found (Debian package xvfb; scripts/deps.sh installs it): "
+                   "the window test gui_window_under_xvfb is skipped")
   endif()
-  add_test(NAME gui_window_under_xvfb
-    COMMAND ${TUTRACE_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
-            $<TARGET_FILE:tutrace-gui> --exit-after 10 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/xvfb_window.png
-            ${TUTRACE_REAL_DATA}/parkour)
-  set_tests_properties(gui_window_under_xvfb PROPERTIES LABELS gui TIMEOUT 120)
 endif()
