@@ -1,18 +1,24 @@
 // The editor: document, undo, worker and views, drawn into whatever GL context is
 // current (a GLFW window or an OSMesa buffer). The host calls draw() between
 // ImGui::NewFrame() and ImGui::Render(); nothing here knows about the window.
+// One class over several files, by concern: editor.cpp (the frame), editor_edits.cpp
+// (the document's edits and the worker's results), editor_documents.cpp (open, save,
+// export, recovery); the menus, modals, status bar and shortcuts drive its public side.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "editor/document.h"
+#include "editor/document_files.h"
+#include "editor/file_browser.h"
+#include "editor/frame_textures.h"
+#include "editor/modals.h"
 #include "editor/pipeline_worker.h"
-#include "editor/plate_image.h"
 #include "editor/views.h"
 #include "render/viewport_renderer.h"
 
@@ -39,25 +45,40 @@ class Editor {
   // After the GL context and the imgui renderer backend exist.
   bool initGraphics(std::string* error);
 
-  void openSequence(const std::string& input);
-  bool openProject(const std::string& path);
-  bool saveProject(const std::string& path);
-  bool exportShape(const std::string& path, int exporter);
-  void setPlate(const std::string& input);
-  // Plate frames decode off the UI thread; the last one stays shown meanwhile.
-  bool plateLoading() const { return plate_decoder_.busy(); }
-  void waitForPlate() const { plate_decoder_.waitIdle(); }
-  void onDrop(const std::vector<std::string>& paths);
-  // The GLFW drop callback's arguments as they come (main.cpp forwards them here).
-  void onDrop(int count, const char** paths);
-
   void draw();  // one UI frame
-  void quit();  // autosave, then quitRequested() turns true
-  bool quitRequested() const { return quit_requested_; }
   // True while the UI changes without input (playing, computing, dragging).
   bool animating() const;
 
-  // --- state the views read and edit --------------------------------------------
+  // --- documents ------------------------------------------------------------------
+  void openSequence(const std::string& input);
+  bool openProject(const std::string& path);
+  bool saveProject(const std::string& path);
+  // Saves under the project's path, or asks where when the document was never saved.
+  void saveProjectOrAsk();
+  void askWhereToSaveProject();
+  bool exportShape(const std::string& path, int exporter);
+  void setPlate(const std::string& input);
+  bool plateLoading() const { return textures_.plateLoading(); }
+  void waitForPlate() const { textures_.waitForPlate(); }
+  void onDrop(const std::vector<std::string>& paths);
+  // The GLFW drop callback's arguments as they come (main.cpp forwards them here).
+  void onDrop(int count, const char** paths);
+  void quit();  // autosave, then quitRequested() turns true
+  bool quitRequested() const { return quit_requested_; }
+  const std::string& projectPath() const { return files_.projectPath(); }
+  bool dirty() const { return files_.dirty(); }  // edits since the last save
+  const std::vector<std::string>& recentFiles() const { return files_.recent(); }
+  // Where the autosave of this document goes (beside the project, or under the state directory).
+  std::string autosavePath() const { return files_.autosavePath(doc_.project.input); }
+  // The autosave offered for recovery (the modal is open while this is set).
+  const std::optional<std::string>& recoveryOffered() const { return files_.recoveryOffered(); }
+  void recoverAutosave();  // its edits become one undo entry
+  void discardAutosave();
+  // Screen centres of the recovery modal's buttons in the last frame (for tests), or (-1, -1).
+  ImVec2 recoverButton() const { return modals_.recover_button; }
+  ImVec2 discardButton() const { return modals_.discard_button; }
+
+  // --- the document and its edits ---------------------------------------------------
   const Document& document() const { return doc_; }
   Document& liveDocument() { return doc_; }  // live edits (drags, sliders) before commit
   // Records the live document as one undo entry and asks the worker for a re-run.
@@ -67,14 +88,37 @@ class Editor {
   void undo();
   void redo();
   const UndoStack& undoStack() const { return undo_; }
+  // Marks the live document changed (the shown shape is recomposed).
+  void touch() { ++live_version_; }
+  // False while an upstream re-run is pending: vertex ids are about to change.
+  bool canEdit() const;
 
+  // Pins: add or move the pin of control point `point` on the current frame.
+  void pinPoint(int point, Vec2 position);
+  void addKeyframeHere();
+  void deleteKeyframeHere();
+  void deletePin(std::size_t index);
+  void reattachOrphan(std::size_t index);
+  // Deletes the pins of the selected points on the current frame.
+  void unpinSelectionHere();
+
+  const std::set<int>& selection() const { return selection_; }
+  void selectAllPoints();
+  void clearSelection() { selection_.clear(); }
+  const KeyVertexPick& pickedKeyVertex() const { return picked_; }
+  void pickKeyVertex(int frame, int key) { picked_ = {frame, key}; }
+
+  // --- results ----------------------------------------------------------------------
   const PipelineSnapshot* snapshot() const { return snapshot_.get(); }
   bool stale() const { return snapshot_ && snapshot_->generation < doc_.generation; }
   // The shape on screen: the snapshot's result with the live document's edits.
   const AnimatedShape& shape();
   PipelineWorker& worker() { return *worker_; }
   const std::optional<std::string>& lastError() const { return last_error_; }
+  void notify(std::string text, bool error = false);
+  const Notice* latestNotice() const { return notices_.empty() ? nullptr : &notices_.back(); }
 
+  // --- playback and views -------------------------------------------------------------
   int frame() const { return frame_; }
   void setFrame(int frame);
   int firstFrame() const;
@@ -86,49 +130,52 @@ class Editor {
   CompositeSettings& composite() { return composite_; }
   ViewportView& viewport() { return viewport_; }
   TimelineView& timeline() { return timeline_; }
-  const EditorConfig& config() const { return config_; }
-  ViewportRenderer& renderer() { return renderer_; }
-  const std::string& projectPath() const { return project_path_; }
-  const std::vector<std::string>& recentFiles() const { return recent_; }
-  void notify(std::string text, bool error = false);
-  // Marks the live document changed (the shown shape is recomposed).
-  void touch() { ++live_version_; }
-  // False while an upstream re-run is pending: vertex ids are about to change.
-  bool canEdit() const;
+  void fitView() { viewport_.fit_pending = true; }
   int sideTab() const { return side_tab_; }
   void setSideTab(int tab) { side_tab_ = tab; }
   FileBrowser& browser() { return browser_; }
-  // Where the autosave of this document goes (beside the project, or under the state directory).
-  std::string autosavePath() const;
-  // The autosave offered for recovery (the modal is open while this is set).
-  const std::optional<std::string>& recoveryOffered() const { return recovery_path_; }
-  // Screen centres of the recovery modal's buttons in the last frame (for tests), or (-1, -1).
-  ImVec2 recoverButton() const { return recover_button_; }
-  ImVec2 discardButton() const { return discard_button_; }
-
-  // Pins: add or move the pin of control point `point` on the current frame.
-  void pinPoint(int point, Vec2 position);
-  void addKeyframeHere();
-  void deleteKeyframeHere();
-  void deletePin(std::size_t index);
-  void reattachOrphan(std::size_t index);
-
-  // Keyboard shortcuts are handled only when no text field is active.
-  void handleShortcuts();
+  void showControls() { modals_.show_controls = true; }
+  const EditorConfig& config() const { return config_; }
+  ViewportRenderer& renderer() { return renderer_; }
 
  private:
+  // The EditSink the views get: each edit goes to the editor, then shown_ is refreshed
+  // so the rest of the view's draw sees it.
+  class ViewEdits final : public EditSink {
+   public:
+    explicit ViewEdits(Editor& editor) : editor_(editor) {}
+    void seekFrame(int frame) override;
+    void setPlaying(bool playing) override;
+    void select(std::set<int> points) override;
+    void inspectKeyVertex(int frame, int key) override;
+    void setLayers(const LayerToggles& layers) override;
+    void setComposite(const CompositeSettings& composite) override;
+    void movePoints(const std::vector<PointMove>& moves) override;
+    PipelineParams& liveParameters() override;
+    void parametersChanged(bool rerun_now) override;
+    void commit() override;
+    void addKeyframeHere() override;
+    void deleteKeyframeHere() override;
+    void deletePin(std::size_t index) override;
+    void reattachOrphan(std::size_t index) override;
+
+   private:
+    Editor& editor_;
+  };
+
+  // The frame (editor.cpp).
+  void advancePlayback(double seconds);
+  void refreshShown();
+  void drawViewer(ImVec2 position, ImVec2 size);
+  void drawInspector(ImVec2 position, ImVec2 size);
+  void drawTimeline(ImVec2 position, ImVec2 size);
+  // Results (editor_edits.cpp).
   void adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot);
   void pollWorker();
-  void uploadFrame();
-  void drawMenuBar();
-  void drawStatusBar(float y, float height);
-  void drawModals();
-  void drawProgressOverlay();
-  void autosave(bool force);
-  void offerRecovery();
-  void addRecent(const std::string& path);
-  void loadRecent();
+  // Documents (editor_documents.cpp).
   void startDocument(Project project, const std::string& project_path);
+  Project projectToSave() const;  // the document with the frame on screen
+  void autosave();
 
   EditorConfig config_;
   Document doc_;
@@ -137,6 +184,7 @@ class Editor {
   std::unique_ptr<PipelineWorker> worker_;
   std::shared_ptr<const PipelineSnapshot> snapshot_;
   std::optional<std::string> last_error_;
+  DocumentFiles files_;
 
   // The composed shape, rebuilt when the document or the snapshot changes.
   AnimatedShape shape_;
@@ -146,17 +194,8 @@ class Editor {
   int frame_ = 0;
   bool playing_ = false;
   double play_accumulator_ = 0.0;
-  int uploaded_frame_ = -1;
-  std::uint64_t uploaded_version_ = 0;
-  std::vector<std::uint8_t> layer_pixels_;  // the layer texture's pixels, reused
-  const void* layer_pixels_masks_ = nullptr;  // the sequence they were built for
-
-  // Plate (optional backdrop) frames: paths by frame.
-  std::vector<std::string> plate_paths_;
-  long long plate_first_number_ = 0;
-  int plate_uploaded_frame_ = -1;
-  PlateDecoder plate_decoder_;
-  int plate_requested_frame_ = -1;  // sent to the decoder, not uploaded yet
+  std::set<int> selection_;  // selected control points
+  KeyVertexPick picked_;     // shown in the complex debugger
 
   LayerToggles layers_;
   CompositeSettings composite_;
@@ -167,19 +206,15 @@ class Editor {
   DiagnosticsPanel diagnostics_;
   ComplexDebugger debugger_;
   FileBrowser browser_;
+  Modals modals_;
+  ViewSnapshot shown_;
+  ViewEdits view_edits_{*this};
   ViewportRenderer renderer_;
+  FrameTextures textures_;
   bool graphics_ready_ = false;
 
-  std::string project_path_;
-  std::vector<std::string> recent_;
   std::vector<Notice> notices_;
-  double notice_time_ = 0.0;
-  bool dirty_ = false;             // edits since the last save
-  double since_autosave_ = 0.0;
-  std::optional<std::string> recovery_path_;  // an autosave to offer
-  ImVec2 recover_button_{-1, -1}, discard_button_{-1, -1};
   bool quit_requested_ = false;
-  bool show_about_ = false;
   int side_tab_ = 0;
 };
 

@@ -1,6 +1,8 @@
 // File > Open / Save / Export dialog: a folder browser inside ImGui. A folder holding
 // images is shown as a sequence (frame count); selecting it describes the sequence
 // (pattern, frame range, size, gaps) from the core's listing.
+#include "editor/file_browser.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>

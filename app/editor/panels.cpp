@@ -1,9 +1,12 @@
 // Side panels: parameters, layers with legend, diagnostics, complex debugger.
+#include "editor/views.h"
+
 #include <algorithm>
 #include <cstdio>
 
+#include "editor/document.h"
 #include "editor/edit_model.h"
-#include "editor/editor.h"
+#include "editor/pipeline_worker.h"
 #include "editor/theme.h"
 
 namespace tutrace::app {
@@ -16,7 +19,7 @@ enum class Rerun { Live, OnRelease };
 // Pruning parameters re-run live while dragging; upstream ones on release. Each
 // drag or typed edit is one undo entry.
 template <typename T>
-void parameterRow(Editor& editor, const char* label, const char* unit, const char* tip, T* value, T lo, T hi,
+void parameterRow(EditSink& editor, const char* label, const char* unit, const char* tip, T* value, T lo, T hi,
                   const char* format, Rerun rerun) {
   ImGui::PushID(label);
   ImGui::AlignTextToFramePadding();
@@ -27,10 +30,7 @@ void parameterRow(Editor& editor, const char* label, const char* unit, const cha
   constexpr ImGuiDataType type = std::is_same_v<T, int> ? ImGuiDataType_S32 : ImGuiDataType_Double;
   const bool changed = ImGui::SliderScalar("##v", type, value, &lo, &hi, format, ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nCtrl+click to type a value", tip);
-  if (changed) {
-    editor.touch();
-    if (rerun == Rerun::Live) editor.requestRun();
-  }
+  if (changed) editor.parametersChanged(rerun == Rerun::Live);
   if (ImGui::IsItemDeactivatedAfterEdit()) editor.commit();
   ImGui::SameLine();
   ImGui::TextColored(theme::kTextDim, "%s", unit);
@@ -58,9 +58,9 @@ ImU32 toU32(const ImVec4& c) { return ImGui::ColorConvertFloat4ToU32(c); }
 
 }  // namespace
 
-void ParameterPanel::draw(Editor& editor) {
-  PipelineParams& p = editor.liveDocument().project.params;
-  const PipelineSnapshot* snap = editor.snapshot();
+void ParameterPanel::draw(const ViewSnapshot& shown, EditSink& editor) {
+  PipelineParams& p = editor.liveParameters();
+  const PipelineSnapshot* snap = shown.pipeline;
   // Section title with the stage's state from the last run: cached, or its time.
   auto header = [&](const char* title, Stage s) {
     ImGui::TextColored(theme::kTextDim, "%s", title);
@@ -68,7 +68,7 @@ void ParameterPanel::draw(Editor& editor) {
       const int i = static_cast<int>(s);
       char badge[32];
       if (snap->result.stage_cached[i]) std::snprintf(badge, sizeof badge, "cached");
-      else if (editor.config().screenshot_mode) std::snprintf(badge, sizeof badge, "ran");
+      else if (shown.screenshot_mode) std::snprintf(badge, sizeof badge, "ran");
       else std::snprintf(badge, sizeof badge, "%.2f s", snap->result.stage_seconds[i]);
       ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(badge).x);
       ImGui::TextColored(theme::kTextDim, "%s", badge);
@@ -94,7 +94,7 @@ void ParameterPanel::draw(Editor& editor) {
                &p.temporal.theta_kf, 0.1, 20.0, "%.2f", Rerun::Live);
   if (snap) {
     ImGui::Spacing();
-    const AnimatedShape& s = editor.shape();
+    const AnimatedShape& s = *shown.shape;
     ImGui::TextColored(theme::kTextDim, "%d points  x  %d keys  =  %d control points", s.vertexCount(),
                        s.keyframeCount(), s.vertexCount() * s.keyframeCount());
     ImGui::TextColored(theme::kTextDim, "error %.2f e-4   crossing frames %d", snap->metrics.error_cleaned_e4,
@@ -102,23 +102,28 @@ void ParameterPanel::draw(Editor& editor) {
   }
 }
 
-void LayersPanel::draw(Editor& editor) {
-  LayerToggles& l = editor.layers();
-  CompositeSettings& c = editor.composite();
-  ImGui::Checkbox("Mask", &l.mask);
+void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
+  // The widgets edit copies, sent back as one edit when one changed.
+  LayerToggles l = shown.layers;
+  CompositeSettings c = shown.composite;
+  bool changed = ImGui::Checkbox("Mask", &l.mask);
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
-  ImGui::SliderFloat("##mask_opacity", &c.mask_opacity, 0.0f, 1.0f, "opacity %.2f");
-  ImGui::Checkbox("Plate", &l.plate);
+  changed |= ImGui::SliderFloat("##mask_opacity", &c.mask_opacity, 0.0f, 1.0f, "opacity %.2f");
+  changed |= ImGui::Checkbox("Plate", &l.plate);
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
-  ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
-  ImGui::Checkbox("Dense contour  (D)", &l.contour);
-  ImGui::Checkbox("Tutrace complex  (C)", &l.complex);
-  ImGui::Checkbox("Trajectories  (T)", &l.trajectories);
-  ImGui::Checkbox("Animated shape", &l.shape);
-  ImGui::Checkbox("Onion skin  (O)", &l.onion);
-  ImGui::Checkbox("QC: shape vs mask  (Q)", &l.qc);
+  changed |= ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
+  changed |= ImGui::Checkbox("Dense contour  (D)", &l.contour);
+  changed |= ImGui::Checkbox("Tutrace complex  (C)", &l.complex);
+  changed |= ImGui::Checkbox("Trajectories  (T)", &l.trajectories);
+  changed |= ImGui::Checkbox("Animated shape", &l.shape);
+  changed |= ImGui::Checkbox("Onion skin  (O)", &l.onion);
+  changed |= ImGui::Checkbox("QC: shape vs mask  (Q)", &l.qc);
+  if (changed) {
+    edits.setLayers(l);
+    edits.setComposite(c);
+  }
   ImGui::Spacing();
   sectionTitle("LEGEND");
   legendSwatch(toU32(c.mask_color)); ImGui::TextUnformatted("mask (cleaned)");
@@ -145,16 +150,16 @@ void LayersPanel::draw(Editor& editor) {
   }
 }
 
-void DiagnosticsPanel::draw(Editor& editor) {
-  const PipelineSnapshot* snap = editor.snapshot();
-  if (editor.lastError()) {
+void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
+  const PipelineSnapshot* snap = shown.pipeline;
+  if (shown.last_error) {
     ImGui::PushTextWrapPos();
-    ImGui::TextColored(theme::kError, "%s", editor.lastError()->c_str());
+    ImGui::TextColored(theme::kError, "%s", shown.last_error->c_str());
     ImGui::PopTextWrapPos();
   }
   if (!snap) return;
   // Orphaned pins first: the artist decides (reattach or delete), never silent.
-  const auto& pins = editor.document().project.pins;
+  const auto& pins = shown.document->project.pins;
   int orphans = 0;
   for (std::size_t i = 0; i < pins.size(); ++i) {
     if (!pins[i].orphaned) continue;
@@ -162,11 +167,11 @@ void DiagnosticsPanel::draw(Editor& editor) {
     ImGui::PushID(static_cast<int>(i));
     ImGui::TextColored(theme::kWarning, "Orphaned pin: frame %d near (%.1f, %.1f)", pins[i].frame, pins[i].anchor.x,
                        pins[i].anchor.y);
-    if (ImGui::SmallButton("Go")) editor.setFrame(pins[i].frame);
+    if (ImGui::SmallButton("Go")) edits.seekFrame(pins[i].frame);
     ImGui::SameLine();
-    if (ImGui::SmallButton("Reattach")) editor.reattachOrphan(i);
+    if (ImGui::SmallButton("Reattach")) edits.reattachOrphan(i);
     ImGui::SameLine();
-    if (ImGui::SmallButton("Delete")) editor.deletePin(i);
+    if (ImGui::SmallButton("Delete")) edits.deletePin(i);
     ImGui::PopID();
   }
   if (orphans) ImGui::Separator();
@@ -188,9 +193,9 @@ void DiagnosticsPanel::draw(Editor& editor) {
       ImGui::PushID(row++);
       if (!frames.empty() && ImGui::SmallButton("Go")) {
         // Cycle through the listed frames on repeated clicks.
-        const int frame = editor.frame();
+        const int frame = shown.frame;
         auto it = std::upper_bound(frames.begin(), frames.end(), frame);
-        editor.setFrame(it == frames.end() ? frames.front() : *it);
+        edits.seekFrame(it == frames.end() ? frames.front() : *it);
       }
       if (!frames.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%zu frame(s); click again for the next", frames.size());
       ImGui::PopID();
@@ -234,29 +239,34 @@ void DiagnosticsPanel::draw(Editor& editor) {
   }
 }
 
-void ComplexDebugger::draw(Editor& editor) {
-  const PipelineSnapshot* snap = editor.snapshot();
+void ComplexDebugger::draw(const ViewSnapshot& shown, EditSink& edits) {
+  const PipelineSnapshot* snap = shown.pipeline;
   if (!snap || !snap->result.complex || !snap->result.untangled) return;
   const TutraceComplex& cx = *snap->result.complex;
   const AnimatedCycle& cycle = snap->result.untangled->cycle;
-  ViewportView& vp = editor.viewport();
+  const KeyVertexPick& picked = shown.picked;
+  const std::set<int>& selection = *shown.selection;
   const int first = snap->masks->first_frame;
-  const int f = editor.frame() - first;
-  ImGui::TextColored(theme::kTextDim, "Frame %d: %d key vertices, %d animated vertices", editor.frame(),
+  const int f = shown.frame - first;
+  ImGui::TextColored(theme::kTextDim, "Frame %d: %d key vertices, %d animated vertices", shown.frame,
                      cx.cycleSize(f), cycle.vertexCount());
-  if (!editor.layers().complex) {
+  if (!shown.layers.complex) {
     ImGui::TextWrapped("Turn on the complex layer (C) and click a key vertex in the viewer.");
-    if (ImGui::Button("Show complex")) editor.layers().complex = true;
+    if (ImGui::Button("Show complex")) {
+      LayerToggles layers = shown.layers;
+      layers.complex = true;
+      edits.setLayers(layers);
+    }
   }
-  if (vp.picked_frame < 0 || vp.picked_frame >= cx.frameCount() || vp.picked_key >= cx.cycleSize(vp.picked_frame)) {
+  if (picked.frame < 0 || picked.frame >= cx.frameCount() || picked.key >= cx.cycleSize(picked.frame)) {
     ImGui::TextColored(theme::kTextDim, "No key vertex picked.");
   } else {
-    const int pf = vp.picked_frame, pk = vp.picked_key;
+    const int pf = picked.frame, pk = picked.key;
     const Vec2 pos = cx.key_cycles[pf][pk];
     ImGui::Separator();
     ImGui::Text("Key vertex %d of frame %d", pk, pf + first);
     ImGui::TextColored(theme::kTextDim, "at (%.1f, %.1f)", pos.x, pos.y);
-    if (pf + first != editor.frame() && ImGui::SmallButton("Go to its frame")) editor.setFrame(pf + first);
+    if (pf + first != shown.frame && ImGui::SmallButton("Go to its frame")) edits.seekFrame(pf + first);
     if (ImGui::BeginTable("edges", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
       ImGui::TableSetupColumn("direction");
       ImGui::TableSetupColumn("frame");
@@ -290,7 +300,7 @@ void ComplexDebugger::draw(Editor& editor) {
       char label[96];
       if (point >= 0) std::snprintf(label, sizeof label, "animated %d  ->  control point %d", v, point);
       else std::snprintf(label, sizeof label, "animated %d  (pruned)", v);
-      if (ImGui::Selectable(label, point >= 0 && vp.selection.count(point) > 0) && point >= 0) vp.selection = {point};
+      if (ImGui::Selectable(label, point >= 0 && selection.count(point) > 0) && point >= 0) edits.select({point});
       ImGui::PopID();
     }
     if (through == 0) ImGui::TextColored(theme::kWarning, "none: this key vertex is skipped by the animated cycle");
@@ -310,8 +320,8 @@ void ComplexDebugger::draw(Editor& editor) {
       ImGui::TableNextColumn();
       char label[32];
       std::snprintf(label, sizeof label, "%d -> %d", first + static_cast<int>(g), first + static_cast<int>(g) + 1);
-      if (ImGui::Selectable(label, editor.frame() == first + static_cast<int>(g), ImGuiSelectableFlags_SpanAllColumns))
-        editor.setFrame(first + static_cast<int>(g));
+      if (ImGui::Selectable(label, shown.frame == first + static_cast<int>(g), ImGuiSelectableFlags_SpanAllColumns))
+        edits.seekFrame(first + static_cast<int>(g));
       ImGui::TableNextColumn();
       ImGui::Text("%d", counts[g]);
     }

@@ -1,10 +1,13 @@
 // The timeline: transport, scrubbing, keyframe markers, pins of the selection,
 // matching / warning flags, and the per-frame error curve with jump-to-worst.
+#include "editor/views.h"
+
 #include <algorithm>
 #include <cmath>
 
+#include "editor/document.h"
 #include "editor/edit_model.h"
-#include "editor/editor.h"
+#include "editor/pipeline_worker.h"
 #include "editor/theme.h"
 
 namespace tutrace::app {
@@ -47,37 +50,37 @@ bool iconButton(const char* id, int icon, bool active = false) {
 
 }  // namespace
 
-void TimelineView::draw(Editor& editor) {
-  const PipelineSnapshot* snap = editor.snapshot();
-  const int first = editor.firstFrame(), last = editor.lastFrame();
-  const int frame = editor.frame();
+void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
+  const PipelineSnapshot* snap = shown.pipeline;
+  const int first = shown.first_frame, last = shown.last_frame;
+  const int frame = shown.frame;
 
   // Transport row.
-  if (iconButton("##first", 0)) editor.setFrame(first);
+  if (iconButton("##first", 0)) edits.seekFrame(first);
   ImGui::SameLine(0, 2);
-  if (iconButton("##prev", 1)) editor.setFrame(frame - 1);
+  if (iconButton("##prev", 1)) edits.seekFrame(frame - 1);
   ImGui::SameLine(0, 2);
-  if (iconButton("##play", editor.playing() ? 3 : 2, editor.playing())) editor.setPlaying(!editor.playing());
+  if (iconButton("##play", shown.playing ? 3 : 2, shown.playing)) edits.setPlaying(!shown.playing);
   ImGui::SameLine(0, 2);
-  if (iconButton("##next", 4)) editor.setFrame(frame + 1);
+  if (iconButton("##next", 4)) edits.seekFrame(frame + 1);
   ImGui::SameLine(0, 2);
-  if (iconButton("##last", 5)) editor.setFrame(last);
+  if (iconButton("##last", 5)) edits.seekFrame(last);
   ImGui::SameLine(0, 12);
   ImGui::SetNextItemWidth(90);
   int typed = frame;
-  if (ImGui::InputInt("##frame", &typed, 1, 10)) editor.setFrame(typed);
+  if (ImGui::InputInt("##frame", &typed, 1, 10)) edits.seekFrame(typed);
   ImGui::SameLine();
   if (snap) {
     ImGui::TextColored(theme::kTextDim, "%d - %d   file %lld   %.0f fps", first, last,
-                       snap->masks->source_first_frame + frame, editor.shape().fps);
+                       snap->masks->source_first_frame + frame, shown.shape->fps);
   } else {
     ImGui::TextColored(theme::kTextDim, "no sequence");
   }
   ImGui::SameLine(0, 20);
-  if (ImGui::Button("Key +")) editor.addKeyframeHere();
+  if (ImGui::Button("Key +")) edits.addKeyframeHere();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a keyframe at this frame (K)");
   ImGui::SameLine(0, 4);
-  if (ImGui::Button("Key -")) editor.deleteKeyframeHere();
+  if (ImGui::Button("Key -")) edits.deleteKeyframeHere();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the keyframe at this frame and its pins (Shift+K)");
   int worst = -1;
   if (snap) {
@@ -86,7 +89,7 @@ void TimelineView::draw(Editor& editor) {
       if (m.error_pixels_cleaned > worst_error) { worst_error = m.error_pixels_cleaned; worst = m.frame; }
   }
   ImGui::SameLine(0, 20);
-  if (ImGui::Button("Worst frame") && worst >= 0) editor.setFrame(worst);
+  if (ImGui::Button("Worst frame") && worst >= 0) edits.seekFrame(worst);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Jump to the frame with the largest shape-vs-mask error");
 
   // Tracks.
@@ -107,7 +110,7 @@ void TimelineView::draw(Editor& editor) {
   auto xOf = [&](double f) { return track_min.x + static_cast<float>((f - first) / span) * width; };
   if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     const float mx = ImGui::GetIO().MousePos.x;
-    editor.setFrame(first + static_cast<int>(std::lround((mx - track_min.x) / width * span)));
+    edits.seekFrame(first + static_cast<int>(std::lround((mx - track_min.x) / width * span)));
     scrubbing = true;
   } else {
     scrubbing = false;
@@ -143,8 +146,8 @@ void TimelineView::draw(Editor& editor) {
   keys_y = y + key_h * 0.5f;
   track_first = first;
   track_last = last;
-  const AnimatedShape& shape = editor.shape();
-  const Project& project = editor.document().project;
+  const AnimatedShape& shape = *shown.shape;
+  const Project& project = shown.document->project;
   for (const Keyframe& k : shape.keyframes) {
     const bool pinned = std::any_of(project.pins.begin(), project.pins.end(),
                                     [&](const Pin& p) { return !p.orphaned && p.frame == k.frame; });
@@ -156,7 +159,7 @@ void TimelineView::draw(Editor& editor) {
   y += key_h;
   // Selected points: their own pins.
   label("Selection", y, sel_h);
-  const auto& selection = editor.viewport().selection;
+  const std::set<int>& selection = *shown.selection;
   for (const Pin& p : project.pins) {
     if (p.orphaned) continue;
     const int point = controlPointOf(snap->result, p.vertex);

@@ -1,11 +1,14 @@
 // The viewport: image layers (GPU), vector overlays (ImDrawList), pan/zoom, point
 // selection and drags (pins), and key-vertex picking for the complex debugger.
+#include "editor/views.h"
+
 #include <algorithm>
 #include <cmath>
 
+#include "editor/document.h"
 #include "editor/edit_model.h"
-#include "editor/editor.h"
 #include "editor/keys.h"
+#include "editor/pipeline_worker.h"
 #include "editor/theme.h"
 
 namespace tutrace::app {
@@ -38,7 +41,7 @@ void ViewportView::fit(ImVec2 canvas_size, int width, int height) {
                     (canvas_size.y - view.zoom * static_cast<float>(height)) * 0.5f);
 }
 
-void ViewportView::draw(Editor& editor) {
+void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRenderer& image) {
   ImGuiIO& io = ImGui::GetIO();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   canvas_min = ImGui::GetCursorScreenPos();
@@ -49,9 +52,9 @@ void ViewportView::draw(Editor& editor) {
 
   ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
   const bool hovered = ImGui::IsItemHovered();
-  const PipelineSnapshot* snap = editor.snapshot();
+  const PipelineSnapshot* snap = shown.pipeline;
   if (!snap) {
-    const char* text = editor.worker().status().busy ? "Loading the sequence..." : "No sequence";
+    const char* text = shown.computing ? "Loading the sequence..." : "No sequence";
     const ImVec2 t = ImGui::CalcTextSize(text);
     dl->AddText(ImVec2(canvas_min.x + (size.x - t.x) * 0.5f, canvas_min.y + (size.y - t.y) * 0.5f),
                 ImGui::GetColorU32(theme::kTextDim), text);
@@ -87,17 +90,18 @@ void ViewportView::draw(Editor& editor) {
   dl->PushClipRect(canvas_min, canvas_max, true);
   dl->AddRect(ImVec2(image_min.x - 1, image_min.y - 1), ImVec2(image_max.x + 1, image_max.y + 1),
               IM_COL32(70, 72, 78, 255));
-  LayerToggles& layers = editor.layers();
-  CompositeSettings composite = editor.composite();
+  const LayerToggles& layers = shown.layers;
+  CompositeSettings composite = shown.composite;
   if (!layers.mask) composite.mask_opacity = 0.0f;
   if (!layers.plate) composite.plate_opacity = 0.0f;
   composite.qc = layers.qc;
-  editor.renderer().draw(dl, image_min, image_max, composite);
+  image.draw(dl, image_min, image_max, composite);
 
-  const int frame = editor.frame();
+  const int frame = shown.frame;
   const int f = frame - masks.first_frame;
   const PipelineResult& result = snap->result;
-  const AnimatedShape& shape = editor.shape();
+  const AnimatedShape& shape = *shown.shape;
+  const std::set<int>& selection = *shown.selection;
 
   if (layers.onion && shape.vertexCount() > 0) {
     for (int d = 2; d >= 1; --d) {
@@ -127,6 +131,7 @@ void ViewportView::draw(Editor& editor) {
       polyline(dl, view, cx.key_cycles[g], withAlpha(color, d == 0 ? 1.0f : 0.7f), d == 0 ? 1.4f : 1.0f);
       for (Vec2 p : cx.key_cycles[g]) dl->AddCircleFilled(view.toScreen(p), d == 0 ? 2.6f : 2.0f, color, 8);
     }
+    const int picked_frame = shown.picked.frame, picked_key = shown.picked.key;
     if (picked_frame >= 0 && picked_frame < cx.frameCount() && picked_key >= 0 &&
         picked_key < cx.cycleSize(picked_frame)) {
       const ImVec2 p = view.toScreen(cx.key_cycles[picked_frame][picked_key]);
@@ -157,7 +162,7 @@ void ViewportView::draw(Editor& editor) {
   const bool on_key = std::any_of(shape.keyframes.begin(), shape.keyframes.end(),
                                   [&](const Keyframe& k) { return k.frame == frame; });
   std::vector<char> pinned(points.size(), 0);
-  for (const Pin& pin : editor.document().project.pins)
+  for (const Pin& pin : shown.document->project.pins)
     if (!pin.orphaned && pin.frame == frame) {
       const int point = controlPointOf(result, pin.vertex);
       if (point >= 0 && point < static_cast<int>(pinned.size())) pinned[point] = 1;
@@ -177,14 +182,16 @@ void ViewportView::draw(Editor& editor) {
   // Mouse: click selects, drag on a point pins, drag on empty space box-selects.
   if (!space && ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (hovered_point >= 0) {
+      std::set<int> chosen = selection;
       if (io.KeyCtrl) {
-        if (!selection.erase(hovered_point)) selection.insert(hovered_point);
+        if (!chosen.erase(hovered_point)) chosen.insert(hovered_point);
       } else if (io.KeyShift) {
-        selection.insert(hovered_point);
-      } else if (!selection.count(hovered_point)) {
-        selection = {hovered_point};
+        chosen.insert(hovered_point);
+      } else if (!chosen.count(hovered_point)) {
+        chosen = {hovered_point};
       }
-      if (editor.canEdit() && selection.count(hovered_point)) {
+      edits.select(std::move(chosen));
+      if (shown.can_edit && selection.count(hovered_point)) {
         dragging = true;
         drag_moved = false;
         drag_start_image = view.toImage(io.MousePos);
@@ -202,9 +209,7 @@ void ViewportView::draw(Editor& editor) {
         if (d2 < best) { best = d2; pick = i; }
       }
       if (pick >= 0) {
-        picked_frame = f;
-        picked_key = pick;
-        editor.setSideTab(2);
+        edits.inspectKeyVertex(f, pick);
       } else {
         boxing = true;
         box_start = io.MousePos;
@@ -220,12 +225,14 @@ void ViewportView::draw(Editor& editor) {
       const Vec2 delta = now - drag_start_image;
       if (delta.x != 0.0 || delta.y != 0.0) {
         drag_moved = true;
+        std::vector<PointMove> moves;
         std::size_t k = 0;
-        for (int p : selection) editor.pinPoint(p, drag_start_positions[k++] + delta);
+        for (int p : selection) moves.push_back({p, drag_start_positions[k++] + delta});
+        edits.movePoints(moves);
       }
     } else {
       dragging = false;
-      if (drag_moved) editor.commit();  // one undo entry per drag
+      if (drag_moved) edits.commit();  // one undo entry per drag
     }
   }
   if (boxing) {
@@ -237,12 +244,14 @@ void ViewportView::draw(Editor& editor) {
     } else {
       boxing = false;
       const bool moved = b.x - a.x > 2 || b.y - a.y > 2;
-      if (!io.KeyShift && !io.KeyCtrl) selection.clear();
+      std::set<int> chosen = selection;
+      if (!io.KeyShift && !io.KeyCtrl) chosen.clear();
       if (moved)
         for (std::size_t i = 0; i < points.size(); ++i) {
           const ImVec2 s = view.toScreen(points[i]);
-          if (s.x >= a.x && s.x <= b.x && s.y >= a.y && s.y <= b.y) selection.insert(static_cast<int>(i));
+          if (s.x >= a.x && s.x <= b.x && s.y >= a.y && s.y <= b.y) chosen.insert(static_cast<int>(i));
         }
+      edits.select(std::move(chosen));
     }
   }
 
@@ -265,7 +274,7 @@ void ViewportView::draw(Editor& editor) {
       }
     }
   }
-  if (editor.stale()) {
+  if (shown.stale) {
     const char* text = "stale: showing the previous result";
     dl->AddText(ImVec2(canvas_min.x + 12, canvas_max.y - 22), ImGui::GetColorU32(theme::kWarning), text);
   }

@@ -1,6 +1,7 @@
 // The editor's views, imgui_demo style: each is a struct holding its own UI state
-// plus a draw function that reads the editor's state and emits edits through it.
-// Views never mutate pipeline results.
+// plus a draw function that reads a ViewSnapshot (what it shows, read-only) and asks
+// for changes through an EditSink. Views never see the editor, and never mutate
+// pipeline results.
 #pragma once
 
 #include <set>
@@ -8,11 +9,18 @@
 #include <vector>
 
 #include "imgui.h"
+#include "render/viewport_renderer.h"
 #include "tutrace/geometry.h"
+
+namespace tutrace {
+struct AnimatedShape;
+struct PipelineParams;
+}  // namespace tutrace
 
 namespace tutrace::app {
 
-class Editor;
+struct Document;
+struct PipelineSnapshot;
 
 struct LayerToggles {
   bool mask = true;
@@ -23,6 +31,68 @@ struct LayerToggles {
   bool shape = true;
   bool onion = false;
   bool qc = false;
+};
+
+// A key vertex of the Tutrace complex picked for the complex debugger (frame index
+// from 0, key vertex index), or frame -1 when none is.
+struct KeyVertexPick {
+  int frame = -1;
+  int key = -1;
+};
+
+// What the views show, read-only. The editor fills it before the views draw and again
+// after every edit a view asks for, so the rest of that view's draw sees the edit. The
+// pointers are the editor's own objects, not copies; document, shape and selection are
+// never null.
+struct ViewSnapshot {
+  const PipelineSnapshot* pipeline = nullptr;  // the last result; null before the first
+  const Document* document = nullptr;          // the live document, edits not committed yet included
+  const AnimatedShape* shape = nullptr;        // the pipeline's shape with the document's edits
+  const std::set<int>* selection = nullptr;    // selected control points
+  const std::string* last_error = nullptr;     // the last run's failure; null when it succeeded
+  KeyVertexPick picked;
+  LayerToggles layers;
+  CompositeSettings composite;
+  int frame = 0, first_frame = 0, last_frame = 0;
+  bool playing = false;
+  bool stale = false;      // the result is older than the document: it is shown until the next one
+  bool can_edit = false;   // false while an upstream re-run is pending: vertex ids are about to change
+  bool computing = false;  // the worker is running a job
+  bool screenshot_mode = false;  // no timings on screen
+};
+
+// A control point dragged to an image position on the current frame.
+struct PointMove {
+  int point = 0;
+  Vec2 position;
+};
+
+// The edits a view may ask for. Drags and slider drags change the live document and
+// end with commit(), so each is one undo entry.
+class EditSink {
+ public:
+  virtual void seekFrame(int frame) = 0;  // clamped to the sequence
+  virtual void setPlaying(bool playing) = 0;
+  virtual void select(std::set<int> points) = 0;
+  // Picks a key vertex and brings the complex debugger forward.
+  virtual void inspectKeyVertex(int frame, int key) = 0;
+  virtual void setLayers(const LayerToggles& layers) = 0;
+  virtual void setComposite(const CompositeSettings& composite) = 0;
+  // Pins each point at its position on the current frame (live, no undo entry).
+  virtual void movePoints(const std::vector<PointMove>& moves) = 0;
+  // The live parameters, for sliders that write through a pointer; each change is
+  // reported with parametersChanged (rerun_now: re-run while dragging, not on release).
+  virtual PipelineParams& liveParameters() = 0;
+  virtual void parametersChanged(bool rerun_now) = 0;
+  // Records the live document as one undo entry and asks for a re-run.
+  virtual void commit() = 0;
+  virtual void addKeyframeHere() = 0;
+  virtual void deleteKeyframeHere() = 0;  // and its pins
+  virtual void deletePin(std::size_t index) = 0;
+  virtual void reattachOrphan(std::size_t index) = 0;  // to the nearest animated vertex, whatever the distance
+
+ protected:
+  ~EditSink() = default;
 };
 
 // Image <-> screen mapping of the viewport: screen = origin + pan + image * zoom.
@@ -40,7 +110,6 @@ struct ViewportView {
   ViewTransform view;
   bool fit_pending = true;     // fit the image on the next frame (open, F key, resize)
   ImVec2 last_size{0, 0};
-  std::set<int> selection;     // selected control points
   int hovered_point = -1;
   // Drag of selected points: the pins before the drag and the grab offset.
   bool dragging = false;
@@ -51,12 +120,10 @@ struct ViewportView {
   bool boxing = false;
   bool space_panned = false;  // Space was used to pan: its release does not toggle play
   ImVec2 box_start{0, 0};
-  // Complex debugger pick: key vertex (frame, index) or frame -1.
-  int picked_frame = -1;
-  int picked_key = -1;
   ImVec2 canvas_min{0, 0}, canvas_max{0, 0};
 
-  void draw(Editor& editor);
+  // `image` composites the frame's layers under the overlays.
+  void draw(const ViewSnapshot& shown, EditSink& edits, ViewportRenderer& image);
   void fit(ImVec2 canvas_size, int width, int height);
 };
 
@@ -66,47 +133,23 @@ struct TimelineView {
   // Geometry of the last draw (screen px), for tests: x of a frame, y of the key row.
   float track_x0 = 0, track_x1 = 0, keys_y = 0;
   int track_first = 0, track_last = 0;
-  void draw(Editor& editor);
+  void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 
 struct ParameterPanel {
-  void draw(Editor& editor);
+  void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 
 struct LayersPanel {
-  void draw(Editor& editor);
+  void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 
 struct DiagnosticsPanel {
-  void draw(Editor& editor);
+  void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 
 struct ComplexDebugger {
-  void draw(Editor& editor);
-};
-
-// File > Open / Export dialog inside ImGui: a folder browser that recognises image
-// sequences (pattern, frame range, size) and project files.
-struct FileBrowser {
-  enum class Mode { OpenSequence, OpenProject, OpenPlate, SaveProject, Export };
-  bool open_requested = false;
-  Mode mode = Mode::OpenSequence;
-  std::string directory;
-  std::string file_name;   // save modes
-  int exporter = 0;        // Export mode: index into exporters()
-  std::string selected;    // entry chosen in the list
-  std::string info;        // what the selected entry is (sequence pattern, range, size)
-  std::string error;
-  // center: where the last draw put the entry on screen (for tests), or (-1, -1).
-  struct Entry { std::string name; bool is_dir = false; int images = 0; ImVec2 center{-1, -1}; };
-  std::vector<Entry> entries;
-  std::string listed_directory;
-  ImVec2 action_center{-1, -1};  // the Open / Save button of the last draw (for tests)
-
-  void open(Mode m, const std::string& start_directory, const std::string& name = {});
-  void draw(Editor& editor);
-  void refresh();
-  void describe(const std::string& path);
+  void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 
 }  // namespace tutrace::app

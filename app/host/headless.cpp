@@ -67,8 +67,7 @@ int runHeadless(const HeadlessOptions& o) {
     double best_y = 1e18;
     for (int i = 0; i < static_cast<int>(cycle.size()); ++i)
       if (cycle[i].y < best_y) { best_y = cycle[i].y; best = i; }  // the topmost key vertex
-    editor.viewport().picked_frame = f;
-    editor.viewport().picked_key = best;
+    editor.pickKeyVertex(f, best);
   } else if (layers.qc) {
     editor.setSideTab(0);
   }
@@ -76,7 +75,8 @@ int runHeadless(const HeadlessOptions& o) {
   if (o.zoom > 0.0) {
     ViewportView& vp = editor.viewport();
     Vec2 focus{editor.snapshot()->masks->width * 0.5, editor.snapshot()->masks->height * 0.5};
-    if (vp.picked_frame >= 0) focus = editor.snapshot()->result.complex->key_cycles[vp.picked_frame][vp.picked_key];
+    const KeyVertexPick& picked = editor.pickedKeyVertex();
+    if (picked.frame >= 0) focus = editor.snapshot()->result.complex->key_cycles[picked.frame][picked.key];
     vp.view.zoom = static_cast<float>(o.zoom);
     vp.view.pan = ImVec2(vp.last_size.x * 0.5f - static_cast<float>(focus.x) * vp.view.zoom,
                          vp.last_size.y * 0.5f - static_cast<float>(focus.y) * vp.view.zoom);

@@ -1,0 +1,146 @@
+// The editor's side of a document's life: opening (a sequence, a project, a drop),
+// saving, exporting, the plate, recovering an autosave and quitting. What is kept on
+// disk, and when, is DocumentFiles' part (document_files.h).
+#include <filesystem>
+
+#include "editor/editor.h"
+#include "editor/exporters.h"
+#include "tutrace/error.h"
+
+namespace fs = std::filesystem;
+
+namespace tutrace::app {
+
+void Editor::startDocument(Project project, const std::string& project_path) {
+  worker_->cancel();
+  doc_ = Document{};
+  doc_.project = std::move(project);
+  doc_.pin_space = idSpaceOf(doc_.project.params);
+  doc_.generation = next_generation_++;
+  undo_.reset(doc_);
+  snapshot_.reset();
+  last_error_.reset();
+  frame_ = doc_.project.current_frame;
+  viewport_.fit_pending = true;
+  selection_.clear();
+  picked_ = {};
+  textures_.invalidateLayers();
+  touch();
+  setPlate(doc_.project.plate);
+  requestRun();
+  files_.opened(project_path, doc_.project);
+}
+
+void Editor::openSequence(const std::string& input) {
+  startDocument(projectForSequence(input), "");
+  files_.addRecent(doc_.project.input);
+}
+
+bool Editor::openProject(const std::string& path) {
+  try {
+    Project project = loadProject(path);
+    startDocument(std::move(project), path);
+    files_.addRecent(path);
+    return true;
+  } catch (const Error& e) {
+    notify(e.what(), true);
+    return false;
+  }
+}
+
+Project Editor::projectToSave() const {
+  Project project = doc_.project;
+  project.current_frame = frame_;
+  return project;
+}
+
+bool Editor::saveProject(const std::string& path) {
+  try {
+    files_.save(path, projectToSave());
+    notify("Saved " + path);
+    return true;
+  } catch (const Error& e) {
+    notify(e.what(), true);
+    return false;
+  }
+}
+
+void Editor::saveProjectOrAsk() {
+  if (files_.projectPath().empty()) askWhereToSaveProject();
+  else saveProject(files_.projectPath());
+}
+
+void Editor::askWhereToSaveProject() { browser_.open(FileBrowser::Mode::SaveProject, "", "shot.tutrace"); }
+
+bool Editor::exportShape(const std::string& path, int exporter) {
+  const auto& list = exporters();
+  if (!snapshot_ || exporter < 0 || exporter >= static_cast<int>(list.size())) {
+    notify("Nothing to export yet: the pipeline has not produced a shape", true);
+    return false;
+  }
+  try {
+    list[exporter].write(path, shape());
+    notify("Exported " + path);
+    return true;
+  } catch (const Error& e) {
+    notify(e.what(), true);
+    return false;
+  }
+}
+
+void Editor::setPlate(const std::string& input) {
+  doc_.project.plate = input;
+  try {
+    textures_.setPlate(input, renderer_);
+  } catch (const Error& e) {
+    notify(std::string("Plate: ") + e.what(), true);
+  }
+}
+
+void Editor::onDrop(int count, const char** paths) {
+  if (count <= 0 || !paths) return;
+  onDrop(std::vector<std::string>(paths, paths + count));
+}
+
+void Editor::onDrop(const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  const fs::path p(paths.front());
+  std::error_code ec;
+  if (p.extension() == ".tutrace") {
+    openProject(p.string());
+  } else if (fs::is_directory(p, ec)) {
+    openSequence(p.string());
+  } else {
+    openSequence(p.parent_path().string());  // a frame of a sequence: its folder
+  }
+}
+
+void Editor::recoverAutosave() {
+  const std::optional<std::string> path = files_.takeRecovery();
+  if (!path) return;
+  try {
+    doc_.project = loadProject(*path);
+    doc_.pin_space = idSpaceOf(doc_.project.params);
+    setPlate(doc_.project.plate);
+    commit();  // the recovered edits are one undo step, and unsaved
+  } catch (const Error& e) {
+    notify(e.what(), true);
+  }
+}
+
+void Editor::discardAutosave() { files_.discardRecovery(); }
+
+void Editor::autosave() {
+  try {
+    files_.autosave(projectToSave());
+  } catch (const Error& e) {
+    notify(std::string("Autosave failed: ") + e.what(), true);
+  }
+}
+
+void Editor::quit() {
+  if (files_.dirty()) autosave();
+  quit_requested_ = true;
+}
+
+}  // namespace tutrace::app
