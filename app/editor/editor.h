@@ -169,7 +169,8 @@ class Editor {
   void drawViewer(ImVec2 position, ImVec2 size);
   void drawInspector(ImVec2 position, ImVec2 size);
   void drawTimeline(ImVec2 position, ImVec2 size);
-  // Results (editor_edits.cpp).
+  // Edits and results (editor_edits.cpp).
+  void restore(const Document& state);  // an undo stack state becomes the live document
   void adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot);
   void pollWorker();
   // Documents (editor_documents.cpp).

@@ -26,16 +26,15 @@ void Editor::commit() {
 }
 
 void Editor::undo() {
-  if (!undo_.canUndo()) return;
-  doc_ = undo_.undo();
-  requestRun();
-  undo_.amend(doc_);
-  files_.markDirty();
+  if (undo_.canUndo()) restore(undo_.undo());
 }
 
 void Editor::redo() {
-  if (!undo_.canRedo()) return;
-  doc_ = undo_.redo();
+  if (undo_.canRedo()) restore(undo_.redo());
+}
+
+void Editor::restore(const Document& state) {
+  doc_ = state;
   requestRun();
   undo_.amend(doc_);
   files_.markDirty();

@@ -8,9 +8,12 @@ namespace tutrace::app {
 
 namespace {
 
-ImVec2 itemCenter() {
+// A button whose screen centre is kept in `center` (tests click it there).
+bool buttonAt(const char* label, ImVec2* center) {
+  const bool pressed = ImGui::Button(label, ImVec2(120, 0));
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  return ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+  *center = ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+  return pressed;
 }
 
 }  // namespace
@@ -23,16 +26,12 @@ void Modals::draw(Editor& editor) {
     ImGui::TextUnformatted("An autosave newer than this document exists:");
     ImGui::TextColored(theme::kTextDim, "%s", editor.recoveryOffered() ? editor.recoveryOffered()->c_str() : "");
     ImGui::Spacing();
-    const bool recover = ImGui::Button("Recover", ImVec2(120, 0));
-    recover_button = itemCenter();
-    if (recover) {
+    if (buttonAt("Recover", &recover_button)) {
       editor.recoverAutosave();
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    const bool discard = ImGui::Button("Discard", ImVec2(120, 0));
-    discard_button = itemCenter();
-    if (discard) {
+    if (buttonAt("Discard", &discard_button)) {
       editor.discardAutosave();
       ImGui::CloseCurrentPopup();
     }
