@@ -51,7 +51,7 @@ void Editor::draw() {
   const ImVec2 display = io.DisplaySize;
   const float body_bottom = display.y - kStatusBarHeight - timeline_.height;
   const float viewer_width = std::max(200.0f, display.x - kSidePanelWidth);
-  refreshShown();
+  refreshShown();  // after the shortcuts and the menu bar, which change the editor directly
   drawViewer(ImVec2(0, menu_height), ImVec2(viewer_width, body_bottom - menu_height));
   drawInspector(ImVec2(viewer_width, menu_height), ImVec2(display.x - viewer_width, body_bottom - menu_height));
   drawTimeline(ImVec2(0, body_bottom), ImVec2(display.x, timeline_.height));

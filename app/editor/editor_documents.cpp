@@ -1,9 +1,10 @@
 // The editor's side of a document's life: opening (a sequence, a project, a drop),
 // saving, exporting, the plate, recovering an autosave and quitting. What is kept on
 // disk, and when, is DocumentFiles' part (document_files.h).
+#include "editor/editor.h"
+
 #include <filesystem>
 
-#include "editor/editor.h"
 #include "editor/exporters.h"
 #include "tutrace/error.h"
 

@@ -1,9 +1,10 @@
 // The editor's document edits: commits and undo, the worker's results adopted, the
 // composed shape, the frame, and the pin, keyframe and selection edits.
+#include "editor/editor.h"
+
 #include <algorithm>
 
 #include "editor/edit_model.h"
-#include "editor/editor.h"
 
 namespace tutrace::app {
 
