@@ -10,6 +10,7 @@
 
 #include "contour_test_util.h"
 #include "qem_decimation.h"
+#include "straight_runs.h"
 #include "tutrace/raster.h"
 
 namespace tutrace {
