@@ -17,20 +17,24 @@
 // circular order, so animated vertices never swap (no twist). The cut point is the
 // animated vertex whose prediction lands closest to a key vertex.
 // At the end, animated vertices that stay within `retire_tolerance` of their
-// neighbours' chord on every frame carry no shape and are retired, which bounds N.
+// neighbours' chord on every frame carry no shape and are retired, which bounds N
+// (untangle_retire.h).
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <string>
+#include <vector>
 
 #include "tutrace/error.h"
 #include "tutrace/untangle.h"
+#include "untangle_retire.h"
 
 namespace tutrace {
 
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kMergePenalty = 1.0;  // several animated vertices on one key vertex
 
 struct FrameNodes {
   std::vector<int> key;     // key vertex index on this frame, in circular order
@@ -60,13 +64,65 @@ class Carrier {
   // Nodes of frame f+1 from those of frame f; r_splits counts added animated vertices.
   // Not const: it reuses the work buffers below, so a step allocates almost nothing.
   FrameNodes step(int f, const FrameNodes& current, int* r_splits) {
-    const Polygon& from = complex_.key_cycles[f];
     const Polygon& to = complex_.key_cycles[f + 1];
-    const std::vector<Vec2>& from_normals = normals_[f];
     const std::vector<Vec2>& to_normals = normals_[f + 1];
     const int m = static_cast<int>(current.key.size());
     const int n = static_cast<int>(to.size());
     const int window = std::max(1, params_.max_skip);
+    predict(f, current);
+    const double tangential = params_.tangential_weight;
+    const double normal_penalty = params_.normal_penalty;
+    auto place = [&](int i, int j) {
+      return placementCost(predicted_[i], predicted_normal_[i], weight_[i], to[j], to_normals[j], tangential,
+                           normal_penalty);
+    };
+
+    // Cut point: the best-placed animated vertex and its key vertex; and each animated
+    // vertex's best key vertex, which centres the band the dynamic program searches.
+    nearest_.assign(m, 0);
+    Unrolled frame{m, n, 0, 0};
+    double best = kInfinity;
+    findNearest(to, place);
+    for (int i = 0; i < m; ++i)
+      if (nearest_cost_[i] < best) { best = nearest_cost_[i]; frame.anchor = i; frame.anchor_key = nearest_[i]; }
+
+    unroll(frame, to, to_normals);
+    buildJumps(n, window);
+    setBands(frame, window);
+    int end = search(frame);
+    if (end < 0) {
+      std::fill(lo_.begin(), lo_.end(), 0);
+      std::fill(hi_.begin(), hi_.end(), n);
+      end = search(frame);
+    }
+    if (end < 0) throw Error(ErrorKind::BadInput, "untangling: no order-preserving correspondence between frames " +
+                                                      std::to_string(f) + " and " + std::to_string(f + 1));
+    FrameNodes next = walkBack(frame, end);
+    *r_splits += static_cast<int>(next.key.size()) - m;
+    return next;
+  }
+
+ private:
+  struct Cell {
+    int r, jj;
+  };
+
+  // One frame pair, cut at the anchor: rows r = 0..m-1 are the animated vertices from
+  // the anchor on, and unwrapped key positions jj = 0..n the key vertices of the next
+  // frame from the anchor's key vertex on.
+  struct Unrolled {
+    int m, n;
+    int anchor, anchor_key;
+    int animated(int r) const { return (anchor + r) % m; }  // the animated vertex of row r
+  };
+
+  // predicted_, predicted_normal_: where frame f's ICP motion takes each animated
+  // vertex's key vertex and normal; weight_: its placement weight, spare_weight for a
+  // vertex that shares its key vertex with the previous one.
+  void predict(int f, const FrameNodes& current) {
+    const Polygon& from = complex_.key_cycles[f];
+    const std::vector<Vec2>& from_normals = normals_[f];
+    const int m = static_cast<int>(current.key.size());
     const PreparedTransform motion(complex_.motion[f]);
     predicted_.resize(m);
     predicted_normal_.resize(m);
@@ -78,25 +134,13 @@ class Carrier {
       // on this frame: it may move cheaply to where detail appears instead of a split.
       if (current.key[i] == current.key[(i + m - 1) % m]) weight_[i] = params_.spare_weight;
     }
-    const double tangential = params_.tangential_weight;
-    const double normal_penalty = params_.normal_penalty;
-    auto place = [&](int i, int j) {
-      return placementCost(predicted_[i], predicted_normal_[i], weight_[i], to[j], to_normals[j], tangential,
-                           normal_penalty);
-    };
+  }
 
-    // Cut point: the best-placed animated vertex and its key vertex; and each animated
-    // vertex's best key vertex, which centres the band the dynamic program searches.
-    nearest_.assign(m, 0);
-    int anchor = 0, anchor_key = 0;
-    double best = kInfinity;
-    findNearest(to, place);
-    for (int i = 0; i < m; ++i)
-      if (nearest_cost_[i] < best) { best = nearest_cost_[i]; anchor = i; anchor_key = nearest_[i]; }
-
-    // From here on, rows r = 0..m-1 are the animated vertices from the anchor on, and
-    // unwrapped key positions jj = 0..n the key vertices from the anchor's key vertex on.
-    auto avAt = [&](int r) { return (anchor + r) % m; };
+  // The key vertices by unwrapped position (key_at_, key_pos_ and their coordinates and
+  // normals apart, key_x_ .. key_ny_) and the predictions by row (row_pos_, row_normal_,
+  // row_weight_), in the dynamic program's order.
+  void unroll(const Unrolled& frame, const Polygon& to, const std::vector<Vec2>& to_normals) {
+    const int m = frame.m, n = frame.n;
     key_at_.resize(n + 1);
     key_pos_.resize(n + 1);
     key_x_.resize(n + 1);
@@ -105,7 +149,7 @@ class Carrier {
     key_ny_.resize(n + 1);
     here_.resize(n + 1);
     for (int jj = 0; jj <= n; ++jj) {
-      key_at_[jj] = (anchor_key + jj) % n;
+      key_at_[jj] = (frame.anchor_key + jj) % n;
       key_pos_[jj] = to[key_at_[jj]];
       key_x_[jj] = key_pos_[jj].x;
       key_y_[jj] = key_pos_[jj].y;
@@ -116,23 +160,25 @@ class Carrier {
     row_normal_.resize(m);
     row_weight_.resize(m);
     for (int r = 0; r < m; ++r) {
-      row_pos_[r] = predicted_[avAt(r)];
-      row_normal_[r] = predicted_normal_[avAt(r)];
-      row_weight_[r] = weight_[avAt(r)];
+      row_pos_[r] = predicted_[frame.animated(r)];
+      row_normal_[r] = predicted_normal_[frame.animated(r)];
+      row_weight_[r] = weight_[frame.animated(r)];
     }
-    buildJumps(n, window);
+  }
 
-    // Band: row r searches key positions around its best key vertex (unwrapped relative
-    // to the anchor and made monotone from both ends), so a frame costs O(M * band *
-    // window) instead of O(M * n * window). A band that admits no solution (a detail
-    // closing far from every prediction) falls back to the whole grid.
+  // Band: row r searches key positions [lo_[r], hi_[r]] around its best key vertex
+  // (unwrapped relative to the anchor and made monotone from both ends), so a frame
+  // costs O(M * band * window) instead of O(M * n * window). A band that admits no
+  // solution (a detail closing far from every prediction) falls back to the whole grid.
+  void setBands(const Unrolled& frame, int window) {
+    const int m = frame.m, n = frame.n;
     const int band = std::max(16, 2 * window);
     centre_front_.resize(m);
     centre_back_.resize(m);
     lo_.resize(m);
     hi_.resize(m);
     for (int r = 0; r < m; ++r) {
-      int jj = ((nearest_[avAt(r)] - anchor_key) % n + n) % n;
+      int jj = ((nearest_[frame.animated(r)] - frame.anchor_key) % n + n) % n;
       if (jj + n / 2 < static_cast<int>(static_cast<long long>(r) * n / m)) jj += n;
       centre_front_[r] = centre_back_[r] = std::min(jj, n);
     }
@@ -143,180 +189,180 @@ class Carrier {
       hi_[r] = std::min(n, std::max(centre_front_[r], centre_back_[r]) + band);
     }
     lo_[0] = 0;
+  }
 
-    // cost[r * (n + 1) + jj]: animated vertex r's last child sits on key jj. Each row
-    // reads only cells written by the current search, so nothing is cleared.
+  // The end of the cheapest assignment within the bands (its key position in the last
+  // row), or -1. Bounds are tried in turn before the unbounded search: multiples of a
+  // lower bound of the optimum (each row placed on its cheapest key vertex), plus one
+  // merge per row as a floor. On the real sequences the optimum is 1-50 times that lower
+  // bound (median about 3), so the factors grow fast: a failed search costs as much as
+  // the extra cells a looser bound keeps. Most frames end within the first two.
+  // Only sound when every placement and penalty is >= 0 (see placementCost).
+  int search(const Unrolled& frame) {
+    const int m = frame.m;
+    const bool bounded = params_.spare_weight >= 0.0 && params_.tangential_weight >= 0.0 &&
+                         params_.tangential_weight <= 1.0 && params_.normal_penalty >= 0.0 &&
+                         params_.split_penalty >= 0.0 && m > 0 && m < 100000;
+    if (bounded) {
+      suffix_.assign(m, 0.0);
+      for (int r = m - 2; r >= 0; --r) suffix_[r] = suffix_[r + 1] + nearest_cost_[frame.animated(r + 1)];
+      const double lower = suffix_[0] + nearest_cost_[frame.anchor];
+      for (const double factor : {2.5, 6.0, 15.0, 48.0})
+        if (const int end = solve(m, frame.n, factor * lower + m); end >= 0) return end;
+    }
+    suffix_.assign(m, 0.0);
+    return solve(m, frame.n, kInfinity);
+  }
+
+  // The dynamic program over rows r = 0..m-1 and key positions jj = 0..n, within the
+  // bands: cost_[r * (n + 1) + jj] is the cheapest assignment whose row r's last child
+  // sits on key jj, back_ its predecessor. Returns the end, or -1 when there is none
+  // within `bound`. Each row reads only cells written by the current search, so nothing
+  // is cleared. Candidates are tried in increasing predecessor position and replace the
+  // best only when strictly cheaper (merges before splits): the tie-breaking of the
+  // plain O(window) scan, which this reproduces while visiting only the allowed jumps.
+  //
+  // It also drops every cell that cannot lie on a path no dearer than `bound`: its cost
+  // plus the cheapest placements of the rows after it (suffix_) exceeds the bound.
+  // Placements and penalties are >= 0, so the full search's path, when no dearer than
+  // the bound, loses none of its cells; every other cell only loses candidates, so its
+  // cost can only grow and never undercuts (nor ties ahead of) the full search's choice.
+  // Hence an end no dearer than the bound is exactly the full search's end, with the same
+  // cells and predecessors. A row is computed from the previous row's first kept cell to
+  // as far as a kept cell can jump.
+  int solve(int m, int n, double bound) {
     const std::size_t width = static_cast<std::size_t>(n) + 1;
     if (cost_.size() < static_cast<std::size_t>(m) * width) {
       cost_.resize(static_cast<std::size_t>(m) * width);
       back_.resize(cost_.size());
     }
-    const double merge_penalty = 1.0;
-    const double split_penalty = params_.split_penalty;
-    // Candidates are tried in increasing predecessor position and replace the best only
-    // when strictly cheaper (merges before splits): the tie-breaking of the plain
-    // O(window) scan, which this reproduces while visiting only the allowed jumps.
-    //
-    // solve(bound) also drops every cell that cannot lie on a path no dearer than
-    // `bound`: its cost plus the cheapest placements of the rows after it (suffix_)
-    // exceeds the bound. Placements and penalties are >= 0, so the full search's path,
-    // when no dearer than the bound, loses none of its cells; every other cell only
-    // loses candidates, so its cost can only grow and never undercuts (nor ties
-    // ahead of) the full search's choice. Hence an end no dearer than the bound is
-    // exactly the full search's end, with the same cells and predecessors. A row is
-    // computed from the previous row's first kept cell to as far as a kept cell can
-    // jump. Returns the end, or -1 when there is none within the bound.
-    auto solve = [&](double bound) {
-      // Relative slack absorbing the rounding of the sums compared (far below any cost gap).
-      const double limit = bound + 1e-9 * bound;
-      // Plain local copies: the stores below cannot alias them, so they stay in registers.
-      const int rows = m;
-      const double merge = merge_penalty, split_cost = split_penalty, tangent = tangential, penalty = normal_penalty;
-      const int* const jump_begin = jump_begin_.data();
-      const int* const jump_from = jump_from_.data();
-      const int* const jump_reach = jump_reach_.data();
-      const int* const row_lo = lo_.data();
-      const int* const row_hi = hi_.data();
-      const double* const suffix = suffix_.data();
-      const double* const key_x = key_x_.data();
-      const double* const key_y = key_y_.data();
-      const double* const key_nx = key_nx_.data();
-      const double* const key_ny = key_ny_.data();
-      double* const here = here_.data();
-      double* const cost = cost_.data();
-      int* const back = back_.data();
-      int prev_first = 0, prev_last = -1;  // kept cells of the previous row lie in [prev_first, prev_last]
-      int prev_reach = 0;                  // farthest key position they can jump to
-      for (int r = 0; r < rows; ++r) {
-        double* const row = cost + r * width;
-        const double* const previous = r > 0 ? cost + (r - 1) * width : nullptr;
-        int* const row_back = back + r * width;
-        const double row_suffix = suffix[r];
-        const int start = r > 0 ? std::max(row_lo[r], prev_first) : 0;
-        const int stop = row_hi[r];
-        int first = -1, last = -1;
-        int reach = prev_reach, next_reach = 0;
-        int row_end = std::min(stop, reach);
-        // The row's placements first, in a loop the compiler vectorizes: placementCost's
-        // operations on the key vertices' coordinates, so the same bits. Past prev_reach
-        // a cell has no candidate from the previous row, only splits: no placement.
-        {
-          const Vec2 p = row_pos_[r], pn = row_normal_[r];
-          const double w = row_weight_[r];
-          for (int jj = start; jj <= row_end; ++jj) {
-            const double dx = p.x - key_x[jj], dy = p.y - key_y[jj];
-            const double along_normal = dx * key_nx[jj] + dy * key_ny[jj];
-            const double d2 = along_normal * along_normal + tangent * ((dx * dx + dy * dy) - along_normal * along_normal);
-            // d2 + 0.0 is d2: a sum with a square in it is never -0.0.
-            const double extra = pn.x * key_nx[jj] + pn.y * key_ny[jj] < 0.5 ? penalty : 0.0;
-            here[jj] = w * (d2 + extra);
-          }
-        }
+    // Relative slack absorbing the rounding of the sums compared (far below any cost gap).
+    const double limit = bound + 1e-9 * bound;
+    // Plain local copies: the stores below cannot alias them, so they stay in registers.
+    const int rows = m;
+    const double merge = kMergePenalty, split_cost = params_.split_penalty, tangent = params_.tangential_weight,
+                 penalty = params_.normal_penalty;
+    const int* const jump_begin = jump_begin_.data();
+    const int* const jump_from = jump_from_.data();
+    const int* const jump_reach = jump_reach_.data();
+    const int* const row_lo = lo_.data();
+    const int* const row_hi = hi_.data();
+    const double* const suffix = suffix_.data();
+    const double* const key_x = key_x_.data();
+    const double* const key_y = key_y_.data();
+    const double* const key_nx = key_nx_.data();
+    const double* const key_ny = key_ny_.data();
+    double* const here = here_.data();
+    double* const cost = cost_.data();
+    int* const back = back_.data();
+    int prev_first = 0, prev_last = -1;  // kept cells of the previous row lie in [prev_first, prev_last]
+    int prev_reach = 0;                  // farthest key position they can jump to
+    for (int r = 0; r < rows; ++r) {
+      double* const row = cost + r * width;
+      const double* const previous = r > 0 ? cost + (r - 1) * width : nullptr;
+      int* const row_back = back + r * width;
+      const double row_suffix = suffix[r];
+      const int start = r > 0 ? std::max(row_lo[r], prev_first) : 0;
+      const int stop = row_hi[r];
+      int first = -1, last = -1;
+      int reach = prev_reach, next_reach = 0;
+      int row_end = std::min(stop, reach);
+      // The row's placements first, in a loop the compiler vectorizes: placementCost's
+      // operations on the key vertices' coordinates, so the same bits. Past prev_reach
+      // a cell has no candidate from the previous row, only splits: no placement.
+      {
+        const Vec2 p = row_pos_[r], pn = row_normal_[r];
+        const double w = row_weight_[r];
         for (int jj = start; jj <= row_end; ++jj) {
-          double cell = kInfinity;
-          int from = -1;  // predecessor key position * 2, + 1 for a split
-          const int* const jumps_begin = jump_from + jump_begin[jj];
-          const int* const jumps_end = jump_from + jump_begin[jj + 1];
-          // An unreachable predecessor costs infinity, and infinity is never strictly
-          // cheaper: no need to test for it. Row 0 has no previous row (prev_last = -1)
-          // and starts at the anchor's key vertex.
-          if (r == 0 && jj == 0) cell = here[0];
-          if (jumps_end - jumps_begin == 1) {
-            // Only the jump of one key edge (from jj - 1, always allowed): most key
-            // positions of a decimated contour. The same candidates in the same order.
-            const int s = jj - 1;
-            if (s >= prev_first && s <= prev_last) {
-              const double c = previous[s] + here[jj] + 0.0;
-              if (c < cell) { cell = c; from = 2 * s; }
-            }
-            if (jj <= prev_last) {
-              const double c = previous[jj] + here[jj] + merge;
-              if (c < cell) { cell = c; from = 2 * jj; }
-            }
-            if (s >= start) {  // a split: a further child of the same animated vertex
-              const double c = row[s] + split_cost;
-              if (c < cell) { cell = c; from = 2 * s + 1; }
-            }
-          } else {
-            for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_last; ++jp) {
-              if (*jp < prev_first) continue;
-              const double c = previous[*jp] + here[jj] + 0.0;
-              if (c < cell) { cell = c; from = 2 * *jp; }
-            }
-            if (jj <= prev_last) {
-              const double c = previous[jj] + here[jj] + merge;
-              if (c < cell) { cell = c; from = 2 * jj; }
-            }
-            for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {  // splits
-              if (*jp < start) continue;
-              const double c = row[*jp] + split_cost;
-              if (c < cell) { cell = c; from = 2 * *jp + 1; }
-            }
-          }
-          if (cell + row_suffix > limit) { cell = kInfinity; from = -1; }
-          if (cell != kInfinity) {
-            if (first < 0) first = jj;
-            last = jj;
-            const int jump_to = jump_reach[jj];  // >= jj
-            next_reach = std::max(next_reach, jump_to);
-            if (jump_to > reach) {  // a split reaches further (cells with no placement)
-              reach = jump_to;
-              row_end = std::min(stop, reach);
-            }
-          }
-          row[jj] = cell;
-          row_back[jj] = from;
+          const double dx = p.x - key_x[jj], dy = p.y - key_y[jj];
+          const double along_normal = dx * key_nx[jj] + dy * key_ny[jj];
+          const double d2 = along_normal * along_normal + tangent * ((dx * dx + dy * dy) - along_normal * along_normal);
+          // d2 + 0.0 is d2: a sum with a square in it is never -0.0.
+          const double extra = pn.x * key_nx[jj] + pn.y * key_ny[jj] < 0.5 ? penalty : 0.0;
+          here[jj] = w * (d2 + extra);
         }
-        if (first < 0) return -1;
-        prev_first = first;
-        prev_last = last;
-        prev_reach = next_reach;
       }
-      // Close the cycle: from the last animated vertex's key back round to the anchor's.
-      int end = -1;
-      double end_cost = kInfinity;
-      const double* last_row = cost_.data() + (m - 1) * width;
-      auto close = [&](int jj, double extra) {
-        if (jj < prev_first || jj > prev_last || last_row[jj] == kInfinity) return;
-        const double total = last_row[jj] + extra;
-        if (total < end_cost) { end_cost = total; end = jj; }
-      };
-      for (int k = jump_begin_[n]; k < jump_begin_[n + 1]; ++k) close(jump_from_[k], 0.0);
-      close(n, merge_penalty);
-      return end_cost <= bound ? end : -1;
-    };
-    // Bounds tried in turn before the unbounded search: multiples of a lower bound of
-    // the optimum (each row placed on its cheapest key vertex), plus one merge per row
-    // as a floor. On the real sequences the optimum is 1-50 times that lower bound
-    // (median about 3), so the factors grow fast: a failed search costs as much as
-    // the extra cells a looser bound keeps. Most frames end within the first two.
-    // Only sound when every placement and penalty is >= 0 (see placementCost).
-    const bool bounded = params_.spare_weight >= 0.0 && tangential >= 0.0 && tangential <= 1.0 &&
-                         normal_penalty >= 0.0 && split_penalty >= 0.0 && m > 0 && m < 100000;
-    auto search = [&]() {
-      if (bounded) {
-        suffix_.assign(m, 0.0);
-        for (int r = m - 2; r >= 0; --r) suffix_[r] = suffix_[r + 1] + nearest_cost_[avAt(r + 1)];
-        const double lower = suffix_[0] + nearest_cost_[anchor];
-        for (const double factor : {2.5, 6.0, 15.0, 48.0})
-          if (const int end = solve(factor * lower + m); end >= 0) return end;
+      for (int jj = start; jj <= row_end; ++jj) {
+        double cell = kInfinity;
+        int from = -1;  // predecessor key position * 2, + 1 for a split
+        const int* const jumps_begin = jump_from + jump_begin[jj];
+        const int* const jumps_end = jump_from + jump_begin[jj + 1];
+        // An unreachable predecessor costs infinity, and infinity is never strictly
+        // cheaper: no need to test for it. Row 0 has no previous row (prev_last = -1)
+        // and starts at the anchor's key vertex.
+        if (r == 0 && jj == 0) cell = here[0];
+        if (jumps_end - jumps_begin == 1) {
+          // Only the jump of one key edge (from jj - 1, always allowed): most key
+          // positions of a decimated contour. The same candidates in the same order.
+          const int s = jj - 1;
+          if (s >= prev_first && s <= prev_last) {
+            const double c = previous[s] + here[jj] + 0.0;
+            if (c < cell) { cell = c; from = 2 * s; }
+          }
+          if (jj <= prev_last) {
+            const double c = previous[jj] + here[jj] + merge;
+            if (c < cell) { cell = c; from = 2 * jj; }
+          }
+          if (s >= start) {  // a split: a further child of the same animated vertex
+            const double c = row[s] + split_cost;
+            if (c < cell) { cell = c; from = 2 * s + 1; }
+          }
+        } else {
+          for (const int* jp = jumps_begin; jp != jumps_end && *jp <= prev_last; ++jp) {
+            if (*jp < prev_first) continue;
+            const double c = previous[*jp] + here[jj] + 0.0;
+            if (c < cell) { cell = c; from = 2 * *jp; }
+          }
+          if (jj <= prev_last) {
+            const double c = previous[jj] + here[jj] + merge;
+            if (c < cell) { cell = c; from = 2 * jj; }
+          }
+          for (const int* jp = jumps_begin; jp != jumps_end; ++jp) {  // splits
+            if (*jp < start) continue;
+            const double c = row[*jp] + split_cost;
+            if (c < cell) { cell = c; from = 2 * *jp + 1; }
+          }
+        }
+        if (cell + row_suffix > limit) { cell = kInfinity; from = -1; }
+        if (cell != kInfinity) {
+          if (first < 0) first = jj;
+          last = jj;
+          const int jump_to = jump_reach[jj];  // >= jj
+          next_reach = std::max(next_reach, jump_to);
+          if (jump_to > reach) {  // a split reaches further (cells with no placement)
+            reach = jump_to;
+            row_end = std::min(stop, reach);
+          }
+        }
+        row[jj] = cell;
+        row_back[jj] = from;
       }
-      suffix_.assign(m, 0.0);
-      return solve(kInfinity);
-    };
-    int end = search();
-    if (end < 0) {
-      std::fill(lo_.begin(), lo_.end(), 0);
-      std::fill(hi_.begin(), hi_.end(), n);
-      end = search();
+      if (first < 0) return -1;
+      prev_first = first;
+      prev_last = last;
+      prev_reach = next_reach;
     }
-    if (end < 0) throw Error(ErrorKind::BadInput, "untangling: no order-preserving correspondence between frames " +
-                                                      std::to_string(f) + " and " + std::to_string(f + 1));
-    // Walk back to the fixed start (anchor, key 0). The walk meets every row, from the
-    // last, and each row's children in decreasing key position: reversed, it lists
-    // them in cycle order.
+    // Close the cycle: from the last animated vertex's key back round to the anchor's.
+    int end = -1;
+    double end_cost = kInfinity;
+    const double* last_row = cost_.data() + (m - 1) * width;
+    auto close = [&](int jj, double extra) {
+      if (jj < prev_first || jj > prev_last || last_row[jj] == kInfinity) return;
+      const double total = last_row[jj] + extra;
+      if (total < end_cost) { end_cost = total; end = jj; }
+    };
+    for (int k = jump_begin_[n]; k < jump_begin_[n + 1]; ++k) close(jump_from_[k], 0.0);
+    close(n, kMergePenalty);
+    return end_cost <= bound ? end : -1;
+  }
+
+  // The nodes of the next frame from the assignment ending at `end`: the walk back to the
+  // fixed start (anchor, key 0) meets every row, from the last, and each row's children
+  // in decreasing key position; reversed, it lists them in cycle order.
+  FrameNodes walkBack(const Unrolled& frame, int end) {
+    const std::size_t width = static_cast<std::size_t>(frame.n) + 1;
     path_.clear();
-    for (int r = m - 1, jj = end;;) {
+    for (int r = frame.m - 1, jj = end;;) {
       path_.push_back({r, jj});
       if (r == 0 && jj == 0) break;
       const int from = back_[r * width + jj];
@@ -328,17 +374,10 @@ class Carrier {
     next.parent.reserve(path_.size());
     for (auto it = path_.rbegin(); it != path_.rend(); ++it) {
       next.key.push_back(key_at_[it->jj]);
-      next.parent.push_back(avAt(it->r));
+      next.parent.push_back(frame.animated(it->r));
     }
-    *r_splits += static_cast<int>(path_.size()) - m;
     return next;
   }
-
- private:
-  struct Cell {
-    int r, jj;
-  };
-
   // nearest_[i], nearest_cost_[i]: the key vertex of `to` where animated vertex i is
   // cheapest to place (the lowest index among equals), as a scan of every key vertex
   // finds it. A placement costs at least weight * min(1, tangential_weight) * |d|^2
@@ -473,49 +512,6 @@ class Carrier {
   std::vector<Cell> path_;
 };
 
-// Retires animated vertices that stay on their neighbours' chord on every frame.
-int retireRedundant(AnimatedCycle& cycle, const TutraceComplex& complex, double tolerance) {
-  const int frames = cycle.frame_count;
-  const int count = cycle.vertexCount();
-  if (count <= 3 || tolerance < 0.0) return 0;
-  std::vector<int> prev(count), next(count), version(count, 0);
-  for (int v = 0; v < count; ++v) { prev[v] = (v + count - 1) % count; next[v] = (v + 1) % count; }
-  std::vector<char> alive(count, 1);
-  auto deviation = [&](int v) {
-    double worst = 0.0;
-    for (int f = 0; f < frames && worst <= tolerance; ++f) {
-      const Polygon& kc = complex.key_cycles[f];
-      worst = std::max(worst, pointSegmentDistance(kc[cycle.at(v, f)], kc[cycle.at(prev[v], f)], kc[cycle.at(next[v], f)]));
-    }
-    return worst;
-  };
-  using Entry = std::tuple<double, int, int>;  // deviation, vertex, version
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  for (int v = 0; v < count; ++v)
-    if (const double d = deviation(v); d <= tolerance) heap.emplace(d, v, 0);
-  int alive_count = count, retired = 0;
-  while (!heap.empty() && alive_count > 3) {
-    auto [d, v, ver] = heap.top();
-    heap.pop();
-    if (!alive[v] || ver != version[v]) continue;
-    alive[v] = 0;
-    --alive_count;
-    ++retired;
-    next[prev[v]] = next[v];
-    prev[next[v]] = prev[v];
-    for (int u : {prev[v], next[v]}) {
-      ++version[u];
-      if (const double du = deviation(u); du <= tolerance) heap.emplace(du, u, version[u]);
-    }
-  }
-  std::vector<int> kept;
-  for (int v = 0; v < count; ++v)
-    if (alive[v]) kept.insert(kept.end(), cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v) * frames,
-                              cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v + 1) * frames);
-  cycle.key_index.swap(kept);
-  return retired;
-}
-
 }  // namespace
 
 UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleParams& params,
@@ -546,7 +542,7 @@ UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleP
     }
   }
   result.path_count = count;
-  result.retired = retireRedundant(result.cycle, complex, params.retire_tolerance);
+  result.retired = detail::retireRedundant(result.cycle, complex, params.retire_tolerance);
   progress.report(1.0);
   return result;
 }
