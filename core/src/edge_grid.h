@@ -2,37 +2,31 @@
 // simplicity constraint of paper section 4.2 (no new edge may touch another).
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 #include "tutrace/geometry.h"
+#include "uniform_grid.h"
 
 namespace tutrace::detail {
-
-// Internal linkage: only the decimator includes this, and GCC inlines the grid into its
-// loops better than a linkonce copy (1% fewer instructions in the decimation).
-namespace {
 
 // Uniform grid over the current edges (keyed by their first vertex), each edge listed in
 // every cell its bounding box overlaps. Edges never exceed d_max, so with cells of about
 // d_max an edge touches at most 2 x 2 cells and every lookup stays local. A cell is a
 // doubly linked list of nodes from one pool (no allocation per cell), and the nodes of
 // one edge are chained too, so removing an edge unlinks them without finding its cells
-// or searching them. The queries only ask whether any listed edge passes a test, so the
-// order within a cell is free.
+// or searching them (lists, not CellBuckets: edges come and go with every collapse). The
+// queries only ask whether any listed edge passes a test, so the order within a cell is
+// free.
 class EdgeGrid {
  public:
   EdgeGrid(Vec2 lo, Vec2 hi, double cell, std::size_t keys)
-      : lo_(lo), cell_(cell), first_(keys, kNone) {
-    columns_ = std::max(1, static_cast<int>((hi.x - lo.x) / cell) + 1);
-    rows_ = std::max(1, static_cast<int>((hi.y - lo.y) / cell) + 1);
-    head_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_), kNone);
+      : grid_(lo.x, lo.y, hi.x, hi.y, cell), head_(grid_.cellCount(), kNone), first_(keys, kNone) {
     nodes_.reserve(2 * keys);
   }
   void insert(int key, Vec2 a, Vec2 b) {
     int& first = first_[static_cast<std::size_t>(key)];
-    forCells(a, b, [&](int cell) {
+    grid_.anyCellUnder(a, b, [&](int cell) {
       int& head = head_[static_cast<std::size_t>(cell)];
       int node = free_;
       if (node != kNone) {
@@ -75,7 +69,7 @@ class EdgeGrid {
   // seen more than once); stops and returns true as soon as f does.
   template <class F>
   bool any(Vec2 a, Vec2 b, F f) {
-    return forCells(a, b, [&](int cell) {
+    return grid_.anyCellUnder(a, b, [&](int cell) {
       for (int node = head_[static_cast<std::size_t>(cell)]; node != kNone; node = nodes_[static_cast<std::size_t>(node)].next)
         if (f(nodes_[static_cast<std::size_t>(node)].key)) return true;
       return false;
@@ -90,27 +84,11 @@ class EdgeGrid {
     int prev;      // previous node of the same cell, or -1 - cell for the first
     int same_key;  // next node of the same edge
   };
-  // Truncation instead of floor: they differ only below 0, which clamps to 0 either way.
-  int column(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, columns_ - 1); }
-  int row(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, rows_ - 1); }
-  template <class F>
-  bool forCells(Vec2 a, Vec2 b, F f) {
-    int c0 = column(std::min(a.x, b.x)), c1 = column(std::max(a.x, b.x));
-    int r0 = row(std::min(a.y, b.y)), r1 = row(std::max(a.y, b.y));
-    for (int r = r0; r <= r1; ++r)
-      for (int c = c0; c <= c1; ++c)
-        if (f(r * columns_ + c)) return true;
-    return false;
-  }
-  Vec2 lo_;
-  double cell_;
-  int columns_ = 1, rows_ = 1;
+  GridLayout grid_;
   std::vector<int> head_;   // per cell: its first node
   std::vector<Node> nodes_;
   int free_ = kNone;        // removed nodes, for reuse
   std::vector<int> first_;  // per key: the first of its nodes
 };
-
-}  // namespace
 
 }  // namespace tutrace::detail

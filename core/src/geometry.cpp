@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "simd.h"
+#include "uniform_grid.h"
 
 namespace tutrace {
 
@@ -84,13 +85,11 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   // Each cell's edges ascending, as they are listed. Small grids (the usual case: a
   // few hundred cells for a few hundred edges) by counting sort into dense cells,
   // others by sorting (cell, edge) entries, never a hash map of vectors.
-  auto forEachCell = [&](auto&& add) {
-    for (int i = 0; i < n; ++i) {
-      const Vec2 a = polygon[i], b = polygon[i + 1 < n ? i + 1 : 0];
-      for (std::int64_t cy = cellOf(std::min(a.y, b.y), min_y); cy <= cellOf(std::max(a.y, b.y), min_y); ++cy)
-        for (std::int64_t cx = cellOf(std::min(a.x, b.x), min_x); cx <= cellOf(std::max(a.x, b.x), min_x); ++cx)
-          add(cy * columns + cx, i);
-    }
+  auto edgeCells = [&](int i, auto&& add) {
+    const Vec2 a = polygon[i], b = polygon[i + 1 < n ? i + 1 : 0];
+    for (std::int64_t cy = cellOf(std::min(a.y, b.y), min_y); cy <= cellOf(std::max(a.y, b.y), min_y); ++cy)
+      for (std::int64_t cx = cellOf(std::min(a.x, b.x), min_x); cx <= cellOf(std::max(a.x, b.x), min_x); ++cx)
+        add(cy * columns + cx);
   };
   // Tests the pairs of one cell's edges; true when fn asked to stop.
   auto testCell = [&](std::int64_t key, const int* edges, std::size_t count) {
@@ -109,14 +108,12 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
     return false;
   };
   if (columns * rows <= 8 * static_cast<std::int64_t>(n) + 64) {
-    // CSR: cell c holds edges[start[c], start[c + 1]).
-    std::vector<int> start(static_cast<std::size_t>(columns * rows) + 1, 0);
-    forEachCell([&](std::int64_t key, int) { ++start[key + 1]; });
-    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    std::vector<int> edges(start.back()), cursor(start.begin(), start.end() - 1);
-    forEachCell([&](std::int64_t key, int i) { edges[cursor[key]++] = i; });
+    detail::CellBuckets cells;
+    cells.fill(static_cast<std::size_t>(columns * rows), n, edgeCells);
+    const int* const start = cells.start.data();
     for (std::int64_t key = 0; key < columns * rows; ++key)
-      if (start[key + 1] - start[key] > 1 && testCell(key, edges.data() + start[key], start[key + 1] - start[key])) return;
+      if (start[key + 1] - start[key] > 1 && testCell(key, cells.items.data() + start[key], start[key + 1] - start[key]))
+        return;
     return;
   }
   struct Entry {
@@ -125,7 +122,7 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   };
   std::vector<Entry> entries;
   entries.reserve(2 * static_cast<std::size_t>(n));
-  forEachCell([&](std::int64_t key, int i) { entries.push_back({key, i}); });
+  for (int i = 0; i < n; ++i) edgeCells(i, [&](std::int64_t key) { entries.push_back({key, i}); });
   std::sort(entries.begin(), entries.end(),
             [](const Entry& l, const Entry& r) { return l.key != r.key ? l.key < r.key : l.edge < r.edge; });
   std::vector<int> edges;

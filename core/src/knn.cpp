@@ -36,43 +36,30 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
   const int n = size();
   if (n == 0) return;
   const Box box = boundingBox(points_);
-  x0_ = box.min_x;
-  y0_ = box.min_y;
-  const double w = box.max_x - x0_, h = box.max_y - y0_;
+  const double x0 = box.min_x, y0 = box.min_y;
+  const double w = box.max_x - x0, h = box.max_y - y0;
   // Cells about as wide as the spacing of consecutive points (a contour's sampling
   // step), or of one point per cell over the bounding box if that is finer.
   double spacing = 0.0;
   for (int i = 0; i < n; ++i) spacing += distance(points_[i], points_[(i + 1) % n]);
   spacing /= n;
-  if (w > 0.0 && h > 0.0) cell_ = std::sqrt(w * h / n);
-  else if (w > 0.0 || h > 0.0) cell_ = std::max(w, h) / n;
-  if (spacing > 0.0) cell_ = std::min(cell_, 2.0 * spacing);
-  if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = 1.0;
-  auto cells = [&](double extent) { return static_cast<long long>(std::floor(extent / cell_)) + 1; };
-  while (cells(w) * cells(h) > 16LL * n + 64) cell_ *= 1.5;  // bounded memory
-  nx_ = static_cast<int>(cells(w));
-  ny_ = static_cast<int>(cells(h));
+  double cell = 1.0;
+  if (w > 0.0 && h > 0.0) cell = std::sqrt(w * h / n);
+  else if (w > 0.0 || h > 0.0) cell = std::max(w, h) / n;
+  if (spacing > 0.0) cell = std::min(cell, 2.0 * spacing);
+  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
+  auto cells = [&](double extent) { return static_cast<long long>(std::floor(extent / cell)) + 1; };
+  while (cells(w) * cells(h) > 16LL * n + 64) cell *= 1.5;  // bounded memory
+  grid_ = detail::GridLayout(x0, y0, box.max_x, box.max_y, cell);
   // Far more than the rounding of any coordinate or cell boundary, far below any gap that matters.
-  slack_ = 1e-9 * (cell_ + std::abs(x0_) + std::abs(y0_) + w + h);
+  slack_ = 1e-9 * (cell + std::abs(x0) + std::abs(y0) + w + h);
 
-  // Counting sort by cell; within a cell, by index.
+  // By cell; within a cell, by index.
   std::vector<int> cell_of(n);
-  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (int i = 0; i < n; ++i) {
-    const int cx = std::min(nx_ - 1, static_cast<int>((points_[i].x - x0_) / cell_));
-    const int cy = std::min(ny_ - 1, static_cast<int>((points_[i].y - y0_) / cell_));
-    cell_of[i] = cy * nx_ + cx;
-    ++cell_start_[cell_of[i] + 1];
-  }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  order_.resize(n);
+  for (int i = 0; i < n; ++i) cell_of[i] = grid_.row(points_[i].y) * grid_.columns + grid_.column(points_[i].x);
+  cells_.fill(grid_.cellCount(), n, [&](int i, auto&& add) { add(static_cast<std::size_t>(cell_of[i])); });
   sorted_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const int at = fill[cell_of[i]]++;
-    order_[at] = i;
-    sorted_[at] = points_[i];
-  }
+  for (int k = 0; k < n; ++k) sorted_[k] = points_[cells_.items[k]];
 
   // A query closer to point i than half the distance c_i from i to any other point is
   // nearer to i than to any other (triangle inequality): a hinted query that close to
@@ -83,13 +70,14 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
   solo_.assign(n, 0.0);
   apart_.assign(n, 0.0);
   if (n < 2 || !many_hinted_queries) return;
+  const int nx = grid_.columns, ny = grid_.rows;
   // Every pair of points in the same or adjacent cells but neighbours in index order,
   // each distance computed once for both points (squaredNorm(a - b) is squaredNorm(b - a)
   // bit for bit). Any point beyond the adjacent cells lies farther than a cell side less
   // the rounding allowance (`conclusive`): a nearer one found is the nearest.
   std::vector<double> apart2(n, kInfinity);  // by position in sorted_
   const Vec2* const at = sorted_.data();
-  const int* const index = order_.data();
+  const int* const index = cells_.items.data();
   double* const found = apart2.data();
   auto pairWith = [&](int k, int from, int to) {
     const int i = index[k];
@@ -101,16 +89,16 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
     }
   };
   for (int k = 0; k < n; ++k) {
-    const int cell = cell_of[index[k]], cx = cell % nx_, cy = cell / nx_;
-    pairWith(k, k + 1, cell_start_[cell + 1]);
+    const int cell = cell_of[index[k]], cx = cell % nx, cy = cell / nx;
+    pairWith(k, k + 1, cells_.start[cell + 1]);
     // The cells after this one in row order among its neighbours: each pair once.
-    if (cx + 1 < nx_) pairWith(k, cell_start_[cell + 1], cell_start_[cell + 2]);
-    if (cy + 1 < ny_) {
-      const int below = cell + nx_;
-      pairWith(k, cell_start_[cx > 0 ? below - 1 : below], cell_start_[cx + 1 < nx_ ? below + 2 : below + 1]);
+    if (cx + 1 < nx) pairWith(k, cells_.start[cell + 1], cells_.start[cell + 2]);
+    if (cy + 1 < ny) {
+      const int below = cell + nx;
+      pairWith(k, cells_.start[cx > 0 ? below - 1 : below], cells_.start[cx + 1 < nx ? below + 2 : below + 1]);
     }
   }
-  const double conclusive = cell_ - slack_;
+  const double conclusive = grid_.cell - slack_;
   const double conclusive2 = conclusive > 0.0 ? conclusive * conclusive : 0.0;
   Neighbor two[2];
   for (int k = 0; k < n; ++k) {
@@ -135,23 +123,25 @@ KnnIndex2::KnnIndex2(const std::vector<Vec2>& points, bool many_hinted_queries) 
 
 void KnnIndex2::search(Vec2 query, double radius2, Neighbor* out, int capacity, int* count) const {
   NearestSet set{out, capacity, *count};
+  const double x0 = grid_.min_x, y0 = grid_.min_y, cell = grid_.cell;
+  const int nx = grid_.columns, ny = grid_.rows;
   if (!(radius2 <= kInfinity)) radius2 = kInfinity;  // NaN (a NaN query): no bound
   // Points farther than radius2 cannot be answers: skipped before the sorted insertion.
   auto visit = [&](int cx, int cy) {
-    const int cell = cy * nx_ + cx;
-    for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
-      if (const double d2 = squaredNorm(sorted_[k] - query); d2 <= radius2) set.offer({order_[k], d2});
+    const int cell = cy * nx + cx;
+    for (int k = cells_.start[cell]; k < cells_.start[cell + 1]; ++k)
+      if (const double d2 = squaredNorm(sorted_[k] - query); d2 <= radius2) set.offer({cells_.items[k], d2});
   };
   // Given a radius that holds all the answers (from a hint), read just the cells the
   // disk touches.
   if (radius2 < kInfinity) {
     const double r = std::sqrt(radius2) + slack_;
     auto firstCell = [&](double offset, int cells) {
-      const double t = offset / cell_;
+      const double t = offset / cell;
       return t <= 0.0 ? 0 : t >= cells - 1 ? cells - 1 : static_cast<int>(t);
     };
-    const int xa = firstCell(query.x - r - x0_, nx_), xb = firstCell(query.x + r - x0_, nx_);
-    const int ya = firstCell(query.y - r - y0_, ny_), yb = firstCell(query.y + r - y0_, ny_);
+    const int xa = firstCell(query.x - r - x0, nx), xb = firstCell(query.x + r - x0, nx);
+    const int ya = firstCell(query.y - r - y0, ny), yb = firstCell(query.y + r - y0, ny);
     if (std::isfinite(r) && std::isfinite(query.x) && std::isfinite(query.y)) {
       for (int cy = ya; cy <= yb; ++cy)
         for (int cx = xa; cx <= xb; ++cx) visit(cx, cy);
@@ -161,29 +151,29 @@ void KnnIndex2::search(Vec2 query, double radius2, Neighbor* out, int capacity, 
   }
   // The query's cell, clamped to one ring outside the grid: farther queries still get
   // the exact answer (the ring bound below just never stops them early).
-  double fx = std::floor((query.x - x0_) / cell_), fy = std::floor((query.y - y0_) / cell_);
+  double fx = std::floor((query.x - x0) / cell), fy = std::floor((query.y - y0) / cell);
   if (!(std::isfinite(fx) && std::isfinite(fy))) fx = fy = -1.0;  // NaN query: visit everything
-  const int qx = static_cast<int>(std::clamp(fx, -1.0, static_cast<double>(nx_)));
-  const int qy = static_cast<int>(std::clamp(fy, -1.0, static_cast<double>(ny_)));
+  const int qx = static_cast<int>(std::clamp(fx, -1.0, static_cast<double>(nx)));
+  const int qy = static_cast<int>(std::clamp(fy, -1.0, static_cast<double>(ny)));
   for (int ring = 0;; ++ring) {
     const int xa = qx - ring, xb = qx + ring, ya = qy - ring, yb = qy + ring;
     if (ring > 0) {
       // Cells of this ring and beyond lie outside the block of cells [xa+1, xb-1] x
       // [ya+1, yb-1], whose border is at least `gap` away from the query.
-      const double gap = std::min({query.x - (x0_ + (xa + 1) * cell_), x0_ + xb * cell_ - query.x,
-                                   query.y - (y0_ + (ya + 1) * cell_), y0_ + yb * cell_ - query.y}) -
+      const double gap = std::min({query.x - (x0 + (xa + 1) * cell), x0 + xb * cell - query.x,
+                                   query.y - (y0 + (ya + 1) * cell), y0 + yb * cell - query.y}) -
                          slack_;
       if (gap > 0.0 && gap * gap > set.bound()) break;
     }
-    for (int cy = std::max(ya, 0); cy <= std::min(yb, ny_ - 1); ++cy) {
+    for (int cy = std::max(ya, 0); cy <= std::min(yb, ny - 1); ++cy) {
       if (cy == ya || cy == yb) {
-        for (int cx = std::max(xa, 0); cx <= std::min(xb, nx_ - 1); ++cx) visit(cx, cy);
+        for (int cx = std::max(xa, 0); cx <= std::min(xb, nx - 1); ++cx) visit(cx, cy);
       } else {
         if (xa >= 0) visit(xa, cy);
-        if (xb < nx_) visit(xb, cy);
+        if (xb < nx) visit(xb, cy);
       }
     }
-    if (xa <= 0 && ya <= 0 && xb >= nx_ - 1 && yb >= ny_ - 1) break;  // every cell visited
+    if (xa <= 0 && ya <= 0 && xb >= nx - 1 && yb >= ny - 1) break;  // every cell visited
   }
   *count = set.count;
 }

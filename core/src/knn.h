@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tutrace/geometry.h"
+#include "uniform_grid.h"
 
 namespace tutrace {
 
@@ -98,13 +99,10 @@ class KnnIndex2 {
   Neighbor nearestTwo(Vec2 query, Neighbor hint, NearestMemo& memo) const;
 
   std::vector<Vec2> points_;     // as given
-  double x0_ = 0.0, y0_ = 0.0;   // grid origin (bounding box corner)
-  double cell_ = 1.0;            // cell side
+  detail::GridLayout grid_;      // over the bounding box
   double slack_ = 0.0;           // rounding allowance on ring distances
-  int nx_ = 0, ny_ = 0;          // grid size in cells
-  std::vector<int> cell_start_;  // [nx * ny + 1] CSR into order_ / sorted_
-  std::vector<int> order_;       // point indices, by cell then index
-  std::vector<Vec2> sorted_;     // points_[order_[k]]
+  detail::CellBuckets cells_;    // the point indices of each cell, ascending
+  std::vector<Vec2> sorted_;     // points_[cells_.items[k]]
   std::vector<double> solo_;     // [n] squared radius around point i where i is surely the nearest (or 0)
   std::vector<double> apart_;    // [n] the same, if i is nearer than points i - 1 and i + 1 (or 0)
 };

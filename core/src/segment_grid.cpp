@@ -14,20 +14,17 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
   // A non-finite coordinate gives no grid (every query answers as for no edge) rather
   // than cell counts out of range.
   if (!std::isfinite(max_x - min_x) || !std::isfinite(max_y - min_y)) return;
-  min_x_ = min_x;
-  min_y_ = min_y;
-  cell_ = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;
+  double side = cell > 0.0 ? cell : 2.0 * perimeter(polygon) / n;
   // At most kMaxCellsPerSide + 1 cells a side whatever the spread (CellRange is int16).
-  cell_ = std::max({cell_, (max_x - min_x_) / kMaxCellsPerSide, (max_y - min_y_) / kMaxCellsPerSide, 1e-6});
-  // Not cellX/cellY: they clamp to the grid, whose size is what is computed here.
-  columns_ = static_cast<std::int64_t>(std::floor((max_x - min_x_) / cell_)) + 1;
-  rows_ = static_cast<std::int64_t>(std::floor((max_y - min_y_) / cell_)) + 1;
-  // Each vertex's cell once; an edge's cells span its two ends' (cellX is monotone, so
-  // this is the cell range of the edge's bounding box).
+  side = std::max({side, (max_x - min_x) / kMaxCellsPerSide, (max_y - min_y) / kMaxCellsPerSide, 1e-6});
+  grid_ = GridLayout(min_x, min_y, max_x, max_y, side);
+  const std::int64_t columns = grid_.columns;
+  // Each vertex's cell once; an edge's cells span its two ends' (a coordinate's cell is
+  // monotone, so this is the cell range of the edge's bounding box).
   std::vector<std::int32_t> vertex_cell(2 * static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    vertex_cell[2 * i] = static_cast<std::int32_t>(cellX(polygon[i].x));
-    vertex_cell[2 * i + 1] = static_cast<std::int32_t>(cellY(polygon[i].y));
+    vertex_cell[2 * i] = static_cast<std::int32_t>(grid_.column(polygon[i].x));
+    vertex_cell[2 * i + 1] = static_cast<std::int32_t>(grid_.row(polygon[i].y));
   }
   edge_cells_.resize(n);
   double reach_x = 0.0, reach_y = 0.0;
@@ -42,20 +39,14 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
                       static_cast<std::int16_t>(std::max(vertex_cell[2 * i + 1], vertex_cell[2 * j + 1]))};
   }
   // The margin dwarfs any rounding in cell assignment or in the bound itself.
-  reach_ = {reach_x + 1e-6 * (1.0 + cell_), reach_y + 1e-6 * (1.0 + cell_)};
+  reach_ = {reach_x + 1e-6 * (1.0 + grid_.cell), reach_y + 1e-6 * (1.0 + grid_.cell)};
   auto forCells = [&](int i, auto&& fn) {
     const CellRange& r = edge_cells_[i];
-    if (r.x0 == r.x1 && r.y0 == r.y1) return fn(r.y0 * columns_ + r.x0);  // most edges
+    if (r.x0 == r.x1 && r.y0 == r.y1) return fn(r.y0 * columns + r.x0);  // most edges
     for (std::int64_t cy = r.y0; cy <= r.y1; ++cy)
-      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) fn(cy * columns_ + cx);
+      for (std::int64_t cx = r.x0; cx <= r.x1; ++cx) fn(cy * columns + cx);
   };
-  // Counting sort into CSR. Counts go to each cell's end; filling backwards then moves
-  // every end to its cell's start and keeps each cell's edges ascending.
-  cell_start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
-  for (int i = 0; i < n; ++i) forCells(i, [&](std::int64_t c) { ++cell_start_[c]; });
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_edges_.resize(cell_start_.back());
-  for (int i = n - 1; i >= 0; --i) forCells(i, [&](std::int64_t c) { cell_edges_[--cell_start_[c]] = i; });
+  cells_.fill(grid_.cellCount(), n, forCells);
   computeDistanceBounds(vertex_cell);
 }
 
@@ -67,9 +58,10 @@ SegmentGrid::SegmentGrid(const Polygon& polygon, double cell) : polygon_(&polygo
 // the rows from the three neighbours above (below), with steps rounded up so that float
 // sums never drop below the true bound.
 void SegmentGrid::computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell) {
-  const std::size_t w = bound_columns_ = static_cast<std::size_t>((columns_ + kBoundBlock - 1) / kBoundBlock);
-  const std::size_t h = static_cast<std::size_t>((rows_ + kBoundBlock - 1) / kBoundBlock);
-  const double size = kBoundBlock * cell_;
+  const std::int64_t columns = grid_.columns, rows = grid_.rows;
+  const std::size_t w = bound_columns_ = static_cast<std::size_t>((columns + kBoundBlock - 1) / kBoundBlock);
+  const std::size_t h = static_cast<std::size_t>((rows + kBoundBlock - 1) / kBoundBlock);
+  const double size = kBoundBlock * grid_.cell;
   bound_.assign(w * h, std::numeric_limits<float>::infinity());
   const Polygon& polygon = *polygon_;
   // Every fourth vertex: they are under a pixel apart, so hardly a block the boundary
@@ -77,7 +69,7 @@ void SegmentGrid::computeDistanceBounds(const std::vector<std::int32_t>& vertex_
   for (std::size_t i = 0; i < polygon.size(); i += 4) {
     const std::size_t bx = static_cast<std::size_t>(vertex_cell[2 * i] / kBoundBlock);
     const std::size_t by = static_cast<std::size_t>(vertex_cell[2 * i + 1] / kBoundBlock);
-    const double x0 = min_x_ + static_cast<double>(bx) * size, y0 = min_y_ + static_cast<double>(by) * size;
+    const double x0 = grid_.min_x + static_cast<double>(bx) * size, y0 = grid_.min_y + static_cast<double>(by) * size;
     const double dx = std::max(std::abs(polygon[i].x - x0), std::abs(x0 + size - polygon[i].x));
     const double dy = std::max(std::abs(polygon[i].y - y0), std::abs(y0 + size - polygon[i].y));
     float& slot = bound_[by * w + bx];
@@ -101,19 +93,6 @@ void SegmentGrid::computeDistanceBounds(const std::vector<std::int32_t>& vertex_
   for (std::size_t by = h - 1; by-- > 0;) pass(map + (by + 1) * w, map + by * w);
 }
 
-// floor((x - min) / cell) clamped to the grid. Above zero floor is truncation, and at
-// or below zero the clamp gives 0 either way, so no floor() call is needed.
-std::int64_t SegmentGrid::cellX(double x) const {
-  const double q = (x - min_x_) / cell_;
-  if (!(q > 0.0)) return 0;
-  return q < static_cast<double>(columns_) ? static_cast<std::int64_t>(q) : std::max<std::int64_t>(columns_ - 1, 0);
-}
-std::int64_t SegmentGrid::cellY(double y) const {
-  const double q = (y - min_y_) / cell_;
-  if (!(q > 0.0)) return 0;
-  return q < static_cast<double>(rows_) ? static_cast<std::int64_t>(q) : std::max<std::int64_t>(rows_ - 1, 0);
-}
-
 // Inline: the distance queries' innermost step (a call costs a fifth of it).
 inline double SegmentGrid::squaredDistance(Vec2 p, int e) const {
   const Polygon& polygon = *polygon_;
@@ -135,14 +114,15 @@ bool SegmentGrid::crossesOutside(Vec2 a, Vec2 b, int skip_first, int skip_count)
   const Polygon& polygon = *polygon_;
   const int n = static_cast<int>(polygon.size());
   skip_first = (skip_first % n + n) % n;
+  const std::int64_t columns = grid_.columns;
   // Straight over the box's cells, without de-duplication: an edge met twice gets the
   // same answer twice, which is cheaper than finding out it was seen.
-  const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
-  const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
+  const std::int64_t x0 = grid_.column(std::min(a.x, b.x)), x1 = grid_.column(std::max(a.x, b.x));
+  const std::int64_t y0 = grid_.row(std::min(a.y, b.y)), y1 = grid_.row(std::max(a.y, b.y));
   for (std::int64_t cy = y0; cy <= y1; ++cy)
-    for (std::int64_t c = cy * columns_ + x0, end = cy * columns_ + x1; c <= end; ++c)
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int e = cell_edges_[k];
+    for (std::int64_t c = cy * columns + x0, end = cy * columns + x1; c <= end; ++c)
+      for (int k = cells_.start[c]; k < cells_.start[c + 1]; ++k) {
+        const int e = cells_.items[k];
         int offset = e - skip_first;  // both in [0, n): one wrap at most
         if (offset < 0) offset += n;
         if (offset < skip_count) continue;
@@ -184,12 +164,14 @@ void SegmentGrid::fanCrossesOutside(int u, int max_step, char* r_crosses) const 
     all_min_y = std::min(all_min_y, b.y); all_max_y = std::max(all_max_y, b.y);
   }
   if (open == 0) return;
-  const std::int64_t x0 = cellX(all_min_x), x1 = cellX(all_max_x), y0 = cellY(all_min_y), y1 = cellY(all_max_y);
+  const std::int64_t columns = grid_.columns;
+  const std::int64_t x0 = grid_.column(all_min_x), x1 = grid_.column(all_max_x);
+  const std::int64_t y0 = grid_.row(all_min_y), y1 = grid_.row(all_max_y);
   for (std::int64_t cy = y0; cy <= y1; ++cy)
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      const std::int64_t c = cy * columns_ + cx;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int e = cell_edges_[k];
+      const std::int64_t c = cy * columns + cx;
+      for (int k = cells_.start[c]; k < cells_.start[c + 1]; ++k) {
+        const int e = cells_.items[k];
         const CellRange& r = edge_cells_[e];
         if (std::max<std::int64_t>(r.x0, x0) != cx || std::max<std::int64_t>(r.y0, y0) != cy) continue;  // met before
         int offset = e - u;  // both in [0, n): one wrap at most
@@ -215,7 +197,8 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   double best = std::numeric_limits<double>::infinity();  // squared until the end
   if (edge_cells_.empty()) return best;
   const double floor2 = floor < 0.0 ? -1.0 : floor * floor;
-  const std::int64_t px = cellX(p.x), py = cellY(p.y);
+  const std::int64_t columns = grid_.columns, rows = grid_.rows;
+  const std::int64_t px = grid_.column(p.x), py = grid_.row(p.y);
   // Cells are visited ring by ring in a fixed order, and the search returns at the
   // first edge within the floor, so the answer depends on that order. A cell is skipped
   // only when none of its edges could lower `best` (nor, best being above the floor,
@@ -226,21 +209,21 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
     return d * d;
   };
   auto rowGap = [&](std::int64_t cy) {
-    const double lo = min_y_ + static_cast<double>(cy) * cell_;
-    return gap(lo - reach_.y, lo + cell_ + reach_.y, p.y);
+    const double lo = grid_.min_y + static_cast<double>(cy) * grid_.cell;
+    return gap(lo - reach_.y, lo + grid_.cell + reach_.y, p.y);
   };
   auto columnGap = [&](std::int64_t cx) {
-    const double lo = min_x_ + static_cast<double>(cx) * cell_;
-    return gap(lo - reach_.x, lo + cell_ + reach_.x, p.x);
+    const double lo = grid_.min_x + static_cast<double>(cx) * grid_.cell;
+    return gap(lo - reach_.x, lo + grid_.cell + reach_.x, p.x);
   };
   // Scans cell (cx, cy) whose row gap is dy2; true when the floor ends the search.
   auto visit = [&](std::int64_t cx, std::int64_t cy, double dy2) {
-    const std::int64_t c = cy * columns_ + cx;
-    const int end = cell_start_[c + 1];
-    int k = cell_start_[c];
+    const std::int64_t c = cy * columns + cx;
+    const int end = cells_.start[c + 1];
+    int k = cells_.start[c];
     if (k == end || columnGap(cx) + dy2 > best) return false;
     for (; k < end; ++k) {
-      best = std::min(best, squaredDistance(p, cell_edges_[k]));
+      best = std::min(best, squaredDistance(p, cells_.items[k]));
       if (best <= floor2) return true;
     }
     return false;
@@ -249,52 +232,52 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
   // so it lies beyond the border of their block (within the grid: there are no cells
   // past it) and is at least as far from p as that border; `best` is then final. For p
   // outside the grid (its cell clamped) the ring bound of the loop below holds instead.
-  const bool inside = p.x >= min_x_ && p.x < min_x_ + static_cast<double>(columns_) * cell_ && p.y >= min_y_ &&
-                      p.y < min_y_ + static_cast<double>(rows_) * cell_;
+  const bool inside = p.x >= grid_.min_x && p.x < grid_.min_x + static_cast<double>(columns) * grid_.cell && p.y >= grid_.min_y &&
+                      p.y < grid_.min_y + static_cast<double>(rows) * grid_.cell;
   auto cleared = [&](std::int64_t r) {  // squared, or -1 when p is outside
     if (!inside) return -1.0;
     double d = std::numeric_limits<double>::infinity();
-    if (px - r > 0) d = std::min(d, p.x - (min_x_ + static_cast<double>(px - r) * cell_));
-    if (px + r + 1 < columns_) d = std::min(d, min_x_ + static_cast<double>(px + r + 1) * cell_ - p.x);
-    if (py - r > 0) d = std::min(d, p.y - (min_y_ + static_cast<double>(py - r) * cell_));
-    if (py + r + 1 < rows_) d = std::min(d, min_y_ + static_cast<double>(py + r + 1) * cell_ - p.y);
-    d -= 1e-9 * (1.0 + cell_);  // far above any rounding of the cells or the distances
+    if (px - r > 0) d = std::min(d, p.x - (grid_.min_x + static_cast<double>(px - r) * grid_.cell));
+    if (px + r + 1 < columns) d = std::min(d, grid_.min_x + static_cast<double>(px + r + 1) * grid_.cell - p.x);
+    if (py - r > 0) d = std::min(d, p.y - (grid_.min_y + static_cast<double>(py - r) * grid_.cell));
+    if (py + r + 1 < rows) d = std::min(d, grid_.min_y + static_cast<double>(py + r + 1) * grid_.cell - p.y);
+    d -= 1e-9 * (1.0 + grid_.cell);  // far above any rounding of the cells or the distances
     return d > 0.0 ? d * d : 0.0;
   };
   // Ring 0, p's own cell, is always scanned, so no bound is worth computing for it.
   {
-    const std::int64_t c = py * columns_ + px;
-    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-      best = std::min(best, squaredDistance(p, cell_edges_[k]));
+    const std::int64_t c = py * columns + px;
+    for (int k = cells_.start[c]; k < cells_.start[c + 1]; ++k) {
+      best = std::min(best, squaredDistance(p, cells_.items[k]));
       if (best <= floor2) return std::sqrt(best);
     }
   }
   // Ring 1, its eight cells in the same order as the general loop below.
   if (best <= cleared(0)) return std::sqrt(best);
-  for (std::int64_t cy = std::max<std::int64_t>(py - 1, 0); cy <= std::min(py + 1, rows_ - 1); ++cy) {
-    const std::int64_t base = cy * columns_;
-    const std::int64_t x0 = std::max<std::int64_t>(px - 1, 0), x1 = std::min(px + 1, columns_ - 1);
-    if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) continue;
+  for (std::int64_t cy = std::max<std::int64_t>(py - 1, 0); cy <= std::min(py + 1, rows - 1); ++cy) {
+    const std::int64_t base = cy * columns;
+    const std::int64_t x0 = std::max<std::int64_t>(px - 1, 0), x1 = std::min(px + 1, columns - 1);
+    if (cells_.start[base + x0] == cells_.start[base + x1 + 1]) continue;
     const double dy2 = rowGap(cy);
     if (dy2 > best) continue;
     for (std::int64_t cx = x0; cx <= x1; ++cx)
       if ((cx != px || cy != py) && visit(cx, cy, dy2)) return std::sqrt(best);
   }
-  const std::int64_t rings = std::max(columns_, rows_);
+  const std::int64_t rings = std::max(columns, rows);
   for (std::int64_t r = 2; r <= rings; ++r) {
-    // Outside the grid: cells at Chebyshev ring r hold points at least (r - 1) * cell_
+    // Outside the grid: cells at Chebyshev ring r hold points at least (r - 1) * cell
     // away (clamping only moves p's cell towards every grid cell).
-    const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * cell_);
+    const double ring = std::max(0.0, (static_cast<double>(r) - 1.0) * grid_.cell);
     if (best <= (inside ? cleared(r - 1) : ring * ring)) break;
-    const std::int64_t x0 = std::max<std::int64_t>(px - r, 0), x1 = std::min(px + r, columns_ - 1);
+    const std::int64_t x0 = std::max<std::int64_t>(px - r, 0), x1 = std::min(px + r, columns - 1);
     // A row's emptiness first, in O(1) per stretch of cells (the CSR starts are
     // non-decreasing, so equal starts at both ends of a stretch mean it is empty): far
     // queries cross many empty rings. The sides cell by cell, skipped whole when their
     // column is already farther than `best`. Rows in ascending order: the first, the
     // two sides, the last.
     auto scanRow = [&](std::int64_t cy) {
-      const std::int64_t base = cy * columns_;
-      if (cell_start_[base + x0] == cell_start_[base + x1 + 1]) return false;
+      const std::int64_t base = cy * columns;
+      if (cells_.start[base + x0] == cells_.start[base + x1 + 1]) return false;
       const double dy2 = rowGap(cy);
       if (dy2 > best) return false;  // the whole row is too far
       for (std::int64_t cx = x0; cx <= x1; ++cx)
@@ -302,22 +285,22 @@ double SegmentGrid::distanceTo(Vec2 p, double floor) const {
       return false;
     };
     const std::int64_t left = px - r, right = px + r;
-    const std::int64_t side0 = std::max<std::int64_t>(py - r + 1, 0), side1 = std::min(py + r - 1, rows_ - 1);
+    const std::int64_t side0 = std::max<std::int64_t>(py - r + 1, 0), side1 = std::min(py + r - 1, rows - 1);
     if (py - r >= 0 && scanRow(py - r)) return std::sqrt(best);
     // The sides: a column as far as `best` or beyond holds nothing nearer.
-    const bool left_open = left >= 0 && columnGap(left) <= best, right_open = right < columns_ && columnGap(right) <= best;
+    const bool left_open = left >= 0 && columnGap(left) <= best, right_open = right < columns && columnGap(right) <= best;
     if (left_open || right_open)
       for (std::int64_t cy = side0; cy <= side1; ++cy) {
-        const std::int64_t base = cy * columns_;
-        const bool has_left = left_open && cell_start_[base + left] != cell_start_[base + left + 1];
-        const bool has_right = right_open && cell_start_[base + right] != cell_start_[base + right + 1];
+        const std::int64_t base = cy * columns;
+        const bool has_left = left_open && cells_.start[base + left] != cells_.start[base + left + 1];
+        const bool has_right = right_open && cells_.start[base + right] != cells_.start[base + right + 1];
         if (!has_left && !has_right) continue;
         const double dy2 = rowGap(cy);
         if (dy2 > best) continue;
         if (has_left && visit(left, cy, dy2)) return std::sqrt(best);
         if (has_right && visit(right, cy, dy2)) return std::sqrt(best);
       }
-    if (py + r < rows_ && scanRow(py + r)) return std::sqrt(best);
+    if (py + r < rows && scanRow(py + r)) return std::sqrt(best);
   }
   return std::sqrt(best);
 }

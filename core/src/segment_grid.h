@@ -9,6 +9,7 @@
 
 #include "tutrace/frame_boundaries.h"
 #include "tutrace/geometry.h"
+#include "uniform_grid.h"
 
 namespace tutrace::detail {
 
@@ -54,8 +55,6 @@ class SegmentGrid {
     std::int16_t x0, y0, x1, y1;  // inclusive
   };
   static_assert(kMaxCellsPerSide + 1 <= std::numeric_limits<std::int16_t>::max(), "cell indices must fit CellRange");
-  std::int64_t cellX(double x) const;
-  std::int64_t cellY(double y) const;
   // Squared distance from p to edge e, exactly as pointSegmentDistanceSquared. Computed
   // from the polygon at each query rather than stored: a stored copy would double the
   // memory the pipeline's per-frame boundary indexes take (and page in).
@@ -63,12 +62,9 @@ class SegmentGrid {
   void computeDistanceBounds(const std::vector<std::int32_t>& vertex_cell);
 
   const Polygon* polygon_ = nullptr;
-  double cell_ = 1.0;
-  double min_x_ = 0.0, min_y_ = 0.0;
-  std::int64_t columns_ = 0, rows_ = 0;
+  GridLayout grid_;  // no cells for an empty polygon
   Vec2 reach_{0.0, 0.0};             // longest edge extent in x and in y, plus a rounding margin
-  std::vector<int> cell_start_;      // CSR over cells: cell c holds cell_edges_[cell_start_[c], cell_start_[c + 1])
-  std::vector<int> cell_edges_;      // ascending edge indices within each cell
+  CellBuckets cells_;                // the edges of each cell, ascending
   std::vector<CellRange> edge_cells_;  // [n]: the cells each edge's bounding box covers
   // Row-major over blocks of kBoundBlock x kBoundBlock cells: an upper bound on the
   // distance from any point of each block to the boundary.
@@ -80,8 +76,9 @@ class SegmentGrid {
 // Inline: called once per sample in temporal pruning. Inside the grid the block's bound
 // holds for p up to rounding far below its slack; outside it no block's bound applies.
 inline double SegmentGrid::distanceBound(Vec2 p) const {
-  const double qx = (p.x - min_x_) / cell_, qy = (p.y - min_y_) / cell_;
-  if (!(qx >= 0.0 && qx < static_cast<double>(columns_) && qy >= 0.0 && qy < static_cast<double>(rows_)))
+  const double qx = (p.x - grid_.min_x) / grid_.cell, qy = (p.y - grid_.min_y) / grid_.cell;
+  if (!(qx >= 0.0 && qx < static_cast<double>(grid_.columns) && qy >= 0.0 &&
+        qy < static_cast<double>(grid_.rows)))
     return std::numeric_limits<double>::infinity();  // also for an empty polygon (no cells)
   return bound_[static_cast<std::size_t>(qy) / kBoundBlock * bound_columns_ + static_cast<std::size_t>(qx) / kBoundBlock];
 }
@@ -89,13 +86,14 @@ inline double SegmentGrid::distanceBound(Vec2 p) const {
 template <typename Fn>
 void SegmentGrid::forEachCandidate(Vec2 a, Vec2 b, Fn&& fn) const {
   if (edge_cells_.empty()) return;
-  const std::int64_t x0 = cellX(std::min(a.x, b.x)), x1 = cellX(std::max(a.x, b.x));
-  const std::int64_t y0 = cellY(std::min(a.y, b.y)), y1 = cellY(std::max(a.y, b.y));
+  const std::int64_t x0 = grid_.column(std::min(a.x, b.x)), x1 = grid_.column(std::max(a.x, b.x));
+  const std::int64_t y0 = grid_.row(std::min(a.y, b.y)), y1 = grid_.row(std::max(a.y, b.y));
+  const std::int64_t columns = grid_.columns;
   for (std::int64_t cy = y0; cy <= y1; ++cy)
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      const std::int64_t c = cy * columns_ + cx;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const int e = cell_edges_[k];
+      const std::int64_t c = cy * columns + cx;
+      for (int k = cells_.start[c]; k < cells_.start[c + 1]; ++k) {
+        const int e = cells_.items[k];
         // The top-left cell shared by the edge's cells and the box's.
         if (std::max<std::int64_t>(edge_cells_[e].x0, x0) == cx && std::max<std::int64_t>(edge_cells_[e].y0, y0) == cy)
           if (fn(e)) return;
