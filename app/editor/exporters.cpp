@@ -4,7 +4,6 @@
 #include "editor/exporters.h"
 
 #include "tutrace/export.h"
-#include "tutrace/output_plan.h"
 
 namespace tutrace::app {
 
@@ -22,13 +21,6 @@ const std::vector<Exporter>& exporters() {
     return result;
   }();
   return list;
-}
-
-void refuseOverwritingInputs(const std::string& path, const Project& project) {
-  OutputPlan plan;
-  plan.protectSequence(project.input);
-  if (!project.plate.empty()) plan.protectSequence(project.plate, "plate");
-  plan.addFile(path);
 }
 
 }  // namespace tutrace::app
