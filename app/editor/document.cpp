@@ -2,20 +2,8 @@
 #include "editor/document.h"
 
 #include <algorithm>
-#include <tuple>
 
 namespace tutrace::app {
-
-bool VertexIdSpace::operator==(const VertexIdSpace& o) const {
-  return contour.d_max == o.contour.d_max && contour.err_max == o.contour.err_max &&
-         std::tie(match.n_iter, match.similarity, match.trim_fraction, match.min_normal_dot, match.candidates) ==
-             std::tie(o.match.n_iter, o.match.similarity, o.match.trim_fraction, o.match.min_normal_dot,
-                      o.match.candidates) &&
-         std::tie(untangle.method, untangle.split_penalty, untangle.skip_tolerance, untangle.max_skip,
-                  untangle.retire_tolerance, untangle.path_cap, untangle.memory_budget_bytes) ==
-             std::tie(o.untangle.method, o.untangle.split_penalty, o.untangle.skip_tolerance, o.untangle.max_skip,
-                      o.untangle.retire_tolerance, o.untangle.path_cap, o.untangle.memory_budget_bytes);
-}
 
 VertexIdSpace idSpaceOf(const PipelineParams& params) { return {params.contour, params.match, params.untangle}; }
 

@@ -12,13 +12,13 @@
 
 namespace tutrace::app {
 
-// The upstream parameters under which animated-vertex ids are valid: pins made
-// under other values must be remapped after the untangling re-runs.
+// The parameters of untangling and the stages before it, under which animated-vertex
+// ids are valid: pins made under other values must be remapped after untangling re-runs.
 struct VertexIdSpace {
   ContourParams contour;
   MatchParams match;
   UntangleParams untangle;
-  bool operator==(const VertexIdSpace& o) const;
+  bool operator==(const VertexIdSpace&) const = default;
 };
 VertexIdSpace idSpaceOf(const PipelineParams& params);
 

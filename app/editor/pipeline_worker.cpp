@@ -9,17 +9,6 @@
 
 namespace tutrace::app {
 
-namespace {
-
-bool sameSequence(const SequenceParams& a, const SequenceParams& b) {
-  const bool same_frames = a.frames.has_value() == b.frames.has_value() &&
-                           (!a.frames || (a.frames->first == b.frames->first && a.frames->last == b.frames->last));
-  return a.channel == b.channel && a.threshold == b.threshold && a.on_gap == b.on_gap && a.on_empty == b.on_empty &&
-         same_frames && a.max_frame_pixels == b.max_frame_pixels;
-}
-
-}  // namespace
-
 PipelineWorker::PipelineWorker() : thread_([this] { loop(); }) {}
 
 PipelineWorker::~PipelineWorker() {
@@ -117,7 +106,7 @@ void PipelineWorker::runJob(const PipelineRequest& job) {
     }
     if (wake_) wake_();
   };
-  if (!masks_ || job.input != loaded_input_ || !sameSequence(job.sequence, loaded_sequence_)) {
+  if (!masks_ || job.input != loaded_input_ || job.sequence != loaded_sequence_) {
     masks_.reset();
     pipeline_.reset();
     auto masks = std::make_shared<MaskSequence>(loadMaskSequence(job.input, job.sequence, progress.sub("loading", 0, 1)));

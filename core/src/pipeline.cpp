@@ -4,7 +4,6 @@
 #include <chrono>
 #include <functional>
 #include <optional>
-#include <tuple>
 
 #include "parallel.h"
 #include "tutrace/error.h"
@@ -24,25 +23,17 @@ const char* stageName(Stage stage) {
 
 namespace {
 
-bool sameParams(const ContourParams& a, const ContourParams& b) { return a.d_max == b.d_max && a.err_max == b.err_max; }
-bool sameParams(const MatchParams& a, const MatchParams& b) {
-  return std::tie(a.n_iter, a.similarity, a.trim_fraction, a.min_normal_dot, a.length_factor, a.length_floor,
-                  a.candidates) == std::tie(b.n_iter, b.similarity, b.trim_fraction, b.min_normal_dot,
-                                            b.length_factor, b.length_floor, b.candidates);
-}
-bool sameParams(const UntangleParams& a, const UntangleParams& b) {
-  return std::tie(a.method, a.path_cap, a.memory_budget_bytes, a.split_penalty, a.tangential_weight, a.normal_penalty, a.spare_weight, a.skip_tolerance, a.max_skip,
-                  a.retire_tolerance) == std::tie(b.method, b.path_cap, b.memory_budget_bytes, b.split_penalty,
-                                                  b.tangential_weight, b.normal_penalty, b.spare_weight, b.skip_tolerance, b.max_skip, b.retire_tolerance);
-}
-bool sameParams(const SpatialPruneParams& a, const SpatialPruneParams& b) {
-  return a.l_max == b.l_max && a.w_base == b.w_base && a.forced == b.forced;
-}
-bool sameParams(const RefitParams& a, const RefitParams& b) {
-  return a.enabled == b.enabled && a.max_shift == b.max_shift;
-}
-bool sameParams(const TemporalPruneParams& a, const TemporalPruneParams& b) {
-  return a.theta_kf == b.theta_kf && a.error == b.error && a.forced_keyframes == b.forced_keyframes;
+// Whether stage `stage`'s own parameters are equal (its result also depends on every
+// upstream stage's). Spatial pruning includes the re-placement of the kept vertices.
+bool sameStageParams(Stage stage, const PipelineParams& a, const PipelineParams& b) {
+  switch (stage) {
+    case Stage::Contour: return a.contour == b.contour;
+    case Stage::Match: return a.match == b.match;
+    case Stage::Untangle: return a.untangle == b.untangle;
+    case Stage::PruneSpatial: return a.spatial == b.spatial && a.refit == b.refit;
+    case Stage::PruneTemporal: return a.temporal == b.temporal;
+  }
+  return false;
 }
 
 // The traced boundary of every frame, which re-placement and temporal pruning measure
@@ -127,13 +118,9 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
   const int frames = masks.frameCount();
   if (frames == 0) throw Error(ErrorKind::BadInput, "the sequence has no frame to trace");
   PipelineResult out = cached_;
-  const bool fresh[kStageCount] = {
-      !have_[0] || !sameParams(params.contour, cached_params_.contour),
-      !have_[1] || !sameParams(params.match, cached_params_.match),
-      !have_[2] || !sameParams(params.untangle, cached_params_.untangle),
-      !have_[3] || !sameParams(params.spatial, cached_params_.spatial) || !sameParams(params.refit, cached_params_.refit),
-      !have_[4] || !sameParams(params.temporal, cached_params_.temporal),
-  };
+  bool fresh[kStageCount];
+  for (int s = 0; s < kStageCount; ++s)
+    fresh[s] = !have_[s] || !sameStageParams(static_cast<Stage>(s), params, cached_params_);
   // Progress ranges by typical cost.
   const double range[kStageCount + 1] = {0.0, 0.3, 0.45, 0.75, 0.9, 1.0};
   bool upstream_changed = false;

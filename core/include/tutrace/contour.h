@@ -15,6 +15,7 @@ struct ContourParams {
   double d_max = 20.0;   // px: no edge of the result is longer
   double err_max = 2.0;  // px: no collapse whose new edges stray farther from the traced
                          // boundary points they replace (a distance, not the quadric sum)
+  bool operator==(const ContourParams&) const = default;
 };
 
 struct DenseContour {

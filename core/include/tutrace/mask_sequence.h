@@ -31,6 +31,7 @@ enum class EmptyPolicy { Stop, Hold };  // an all-background frame mid-shot
 struct FrameRange {
   int first = 0;  // inclusive, in the frame numbering above
   int last = 0;   // inclusive
+  bool operator==(const FrameRange&) const = default;
 };
 
 struct SequenceParams {
@@ -40,6 +41,7 @@ struct SequenceParams {
   EmptyPolicy on_empty = EmptyPolicy::Stop;
   std::optional<FrameRange> frames;                    // restrict to these frames
   std::int64_t max_frame_pixels = 16384LL * 16384LL;   // larger frames are refused
+  bool operator==(const SequenceParams&) const = default;
 };
 
 struct SequenceFile {

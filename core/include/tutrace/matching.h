@@ -22,6 +22,7 @@ struct MatchParams {
   double length_factor = 5.0;
   double length_floor = 3.0;
   int candidates = 8;            // nearest vertices examined per match before giving up (-1)
+  bool operator==(const MatchParams&) const = default;
 };
 
 // x' = scale * R(angle) * x + translation. Never a reflection.

@@ -29,6 +29,7 @@ struct PipelineParams {
   SpatialPruneParams spatial;
   RefitParams refit;  // part of the spatial stage: re-places the kept vertices on every frame
   TemporalPruneParams temporal;
+  bool operator==(const PipelineParams&) const = default;
 };
 
 // The paper's parameters (d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5,

@@ -14,6 +14,7 @@ struct SpatialPruneParams {
   int l_max = 5;        // most original edges one shortcut may replace
   double w_base = 0.5;  // weight of every kept edge; a shortcut adds its max error (px) over all frames
   std::vector<int> forced;  // input vertices that must be kept (e.g. pinned by the user), any order
+  bool operator==(const SpatialPruneParams&) const = default;
 };
 
 struct SpatialPruneResult {

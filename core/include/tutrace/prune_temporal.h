@@ -30,6 +30,7 @@ struct TemporalPruneParams {
   double theta_kf = 3.0;  // px
   TemporalError error = TemporalError::Boundary;
   std::vector<int> forced_keyframes;  // frame indices that must stay keys (e.g. pinned edits)
+  bool operator==(const TemporalPruneParams&) const = default;
 };
 
 struct TemporalPruneResult {

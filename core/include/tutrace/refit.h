@@ -17,6 +17,7 @@ namespace tutrace {
 struct RefitParams {
   bool enabled = false;  // not in the paper: productDefaults() turns it on
   double max_shift = 2.0;  // px: farthest a vertex may move from its position on the contour
+  bool operator==(const RefitParams&) const = default;
 };
 
 struct RefitResult {

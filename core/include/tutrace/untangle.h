@@ -42,6 +42,7 @@ struct UntangleParams {
   // Paper method: most paths the paper method may enumerate; 0 = derive from memory_budget_bytes.
   std::int64_t path_cap = 0;
   std::int64_t memory_budget_bytes = 512LL << 20;
+  bool operator==(const UntangleParams&) const = default;
 };
 
 struct UntangleResult {
