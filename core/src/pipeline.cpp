@@ -7,6 +7,7 @@
 
 #include "parallel.h"
 #include "tutrace/error.h"
+#include "tutrace/parameters.h"
 
 namespace tutrace {
 
@@ -76,26 +77,6 @@ double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& 
 
 }  // namespace
 
-PipelineParams paperDefaults() { return PipelineParams{}; }
-
-PipelineParams productDefaults(int width, int height) {
-  // Tuned once on the seven 854x480 DAVIS sequences (README, Evaluation): the paper's
-  // d_max / err_max / l_max / w_base with vertex re-placement, and theta_kf halved
-  // since re-placed keys leave the interpolation as the main error. Lengths grow with
-  // the frame (relative tolerances keep the raster error, a fraction of the image),
-  // but never shrink below their 480p values: finer than that traces pixel noise.
-  PipelineParams p = paperDefaults();
-  const double scale = std::max(1.0, std::min(width, height) / 480.0);
-  p.contour.d_max = 20.0 * scale;
-  p.contour.err_max = 2.0 * scale;
-  p.spatial.w_base = 0.5 * scale;
-  p.temporal.theta_kf = 1.5 * scale;
-  p.untangle.skip_tolerance = 0.5 * scale;
-  p.refit.enabled = true;
-  p.refit.max_shift = 2.0 * p.contour.err_max;
-  return p;
-}
-
 Pipeline::Pipeline(std::shared_ptr<const MaskSequence> masks) : masks_(std::move(masks)) {}
 
 AnimatedShape buildShape(const MaskSequence& masks, const PipelineResult& result, const PipelineParams& params) {
@@ -107,9 +88,8 @@ AnimatedShape buildShape(const MaskSequence& masks, const PipelineResult& result
   shape.last_frame = masks.lastFrame();
   const AnimatedPolygon& polygon = result.fitted->polygon;
   for (int f : result.temporal->keyframes) shape.keyframes.push_back({masks.first_frame + f, polygon.frame(f)});
-  shape.params = {{"d_max", params.contour.d_max},       {"err_max", params.contour.err_max},
-                  {"n_iter", params.match.n_iter},       {"l_max", params.spatial.l_max},
-                  {"w_base", params.spatial.w_base},     {"theta_kf", params.temporal.theta_kf}};
+  for (const Parameter& p : parameterTable())
+    if (p.type == ParameterType::Real || p.type == ParameterType::Integer) shape.params[p.key] = p.field.get(params);
   return shape;
 }
 

@@ -11,15 +11,17 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
 #include "tutrace/metrics.h"
+#include "tutrace/parameters.h"
 #include "tutrace/pipeline.h"
 #include "tutrace/shape_json.h"
 
@@ -34,8 +36,6 @@ struct Options {
   std::string channel = "auto";
   std::string on_gap = "stop";
   std::string on_empty = "stop";
-  std::string temporal_error = "boundary";
-  std::string untangle_method = "sequential";
   double threshold = 0.5;
   long long untangle_cap = 0;
   std::string format;                // format of -o when its extension does not say (.py)
@@ -47,17 +47,19 @@ struct Options {
   std::string overlay_dir;
   bool quiet = false;
   std::string preset = "product";
-  PipelineParams params;  // values typed on the command line (the paper's defaults otherwise)
-  // Parameters the user typed, each with how to copy it over the preset.
-  std::vector<std::pair<CLI::Option*, std::function<void(const PipelineParams&, PipelineParams&)>>> typed;
+  // The pipeline parameters as typed, one per row of parameterTable(); a typed value
+  // overrides the preset.
+  std::vector<std::string> parameter_text = std::vector<std::string>(parameterTable().size());
+  std::vector<CLI::Option*> parameter_option;
 };
 
-// Registers a pipeline parameter bound to `field` of o.params; typed values override the preset.
-template <typename T, typename Copy>
-CLI::Option* addParameter(CLI::App& app, Options& o, const std::string& name, T& field, const std::string& help, Copy copy) {
-  CLI::Option* option = app.add_option(name, field, help);
-  o.typed.emplace_back(option, copy);
-  return option;
+// Refuses a value CLI11 would otherwise convert (NaN and infinities pass its ranges).
+CLI::Validator checkValue(const ValueRange& range) {
+  return CLI::Validator([range](std::string& text) { return parseValue(text, range).problem; }, "", "");
+}
+CLI::Validator checkValue(const Parameter& parameter) {
+  return CLI::Validator([&parameter](std::string& text) { return parseParameterValue(parameter, text).problem; }, "",
+                        "");
 }
 
 std::string exporterNames() {
@@ -72,88 +74,49 @@ void addExportOptions(CLI::App& app, Options& o) {
   app.add_option("--export", o.exports,
                  "Also write FORMAT=PATH (repeatable); FORMAT one of " + exporterNames() + "; svg-frames takes a folder");
   app.add_option("--fps", o.fps, "Frame rate written to every export: 24, 25, 23.976 or 24000/1001")->capture_default_str();
+  // Exported frame numbers are this plus the frame, and Lottie keeps them as doubles.
   app.add_option("--first-frame", o.first_frame_number,
-                 "Frame number of the first input file in the exports (default: the file's own number, e.g. 1001)");
+                 "Frame number of the first input file in the exports, -1e15 to 1e15 (default: the file's own "
+                 "number, e.g. 1001)")
+      ->check(checkValue(ValueRange{-1e15, 1e15, true}));
 }
 
 void addPipelineOptions(CLI::App& app, Options& o) {
   app.add_option("INPUT", o.input, "Mask sequence: a folder of images or a printf pattern (shot.%04d.png)")->required();
   app.add_option("--preset", o.preset,
                  "Defaults for the parameters not typed: product (tuned at 480p, vertex re-placement on, "
-                 "lengths scaled up by min(width, height) / 480 above 480p) or paper (as published, no re-placement)")
+                 "lengths x s = max(1, min(width, height) / 480)) or paper (as published, no re-placement)")
       ->capture_default_str()->check(CLI::IsMember({"product", "paper"}));
-  addParameter(app, o, "--d-max", o.params.contour.d_max,
-               "Dense contour: no edge longer than this (px; paper 4.2 d_max; default 20, x min(W,H)/480 above 480p)",
-               [](const PipelineParams& from, PipelineParams& to) { to.contour.d_max = from.contour.d_max; })
-      ->check(CLI::PositiveNumber);
-  addParameter(app, o, "--err-max", o.params.contour.err_max,
-               "Dense contour: no collapse whose new edge strays farther than this from the traced boundary "
-               "(px; paper err_max; default 2, scaled like d_max)",
-               [](const PipelineParams& from, PipelineParams& to) { to.contour.err_max = from.contour.err_max; })
-      ->check(CLI::PositiveNumber);
-  addParameter(app, o, "--n-iter", o.params.match.n_iter, "Matching: ICP iterations (paper 5 n_iter; default 20)",
-               [](const PipelineParams& from, PipelineParams& to) { to.match.n_iter = from.match.n_iter; })
-      ->check(CLI::Range(1, 10000));
-  app.add_flag("--similarity", o.params.match.similarity, "Matching: let ICP also fit a uniform scale");
-  addParameter(app, o, "--l-max", o.params.spatial.l_max,
-               "Spatial pruning: most original edges one shortcut may replace (count; paper 7.1 l_max; default 5)",
-               [](const PipelineParams& from, PipelineParams& to) { to.spatial.l_max = from.spatial.l_max; })
-      ->check(CLI::Range(1, 1000));
-  addParameter(app, o, "--w-base", o.params.spatial.w_base,
-               "Spatial pruning: weight of each kept edge, traded against the shortcut's error in px "
-               "(paper w_base; default 0.5, scaled like d_max)",
-               [](const PipelineParams& from, PipelineParams& to) { to.spatial.w_base = from.spatial.w_base; })
-      ->check(CLI::NonNegativeNumber);
-  addParameter(app, o, "--theta-kf", o.params.temporal.theta_kf,
-               "Temporal pruning: RDP threshold over keyframes (px; paper 7.2 theta_kf, 3; default 1.5, scaled like d_max)",
-               [](const PipelineParams& from, PipelineParams& to) { to.temporal.theta_kf = from.temporal.theta_kf; })
-      ->check(CLI::NonNegativeNumber);
-  addParameter(app, o, "--refit-shift", o.params.refit.max_shift,
-               "Vertex re-placement: farthest a kept vertex may move onto the fitted edges (px; 0 = off; "
-               "default 2 x err_max, off with --preset paper)",
-               [](const PipelineParams& from, PipelineParams& to) {
-                 to.refit.max_shift = from.refit.max_shift;
-                 to.refit.enabled = from.refit.max_shift > 0.0;
-               })
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--temporal-error", o.temporal_error,
-                 "Temporal pruning deviation: boundary (distance of each interpolated vertex to that frame's traced "
-                 "boundary), position (to the vertex's own position), paper (perpendicular distance in R^2N)")
-      ->capture_default_str()->check(CLI::IsMember({"boundary", "position", "paper"}));
+  for (const Parameter& p : parameterTable()) {
+    const std::string help = parameterCommandLineHelp(p);
+    if (p.type == ParameterType::Switch) {
+      o.parameter_option.push_back(app.add_flag(p.flag, help));
+      continue;
+    }
+    std::string type = p.type == ParameterType::Real ? "FLOAT" : p.type == ParameterType::Integer ? "INT" : "TEXT:{";
+    for (const ParameterChoice& c : p.choices) type += c.name + std::string(&c == &p.choices.back() ? "}" : ",");
+    o.parameter_option.push_back(
+        app.add_option(p.flag, o.parameter_text[o.parameter_option.size()], help)->type_name(type)->check(checkValue(p)));
+  }
   app.add_option("--frames", o.frames, "Inclusive frame range A:B (frame = file number - first file number)");
   app.add_option("--channel", o.channel,
                  "Binarization channel: auto (alpha if any frame has a non-opaque alpha, else any), alpha, luma, any (max of R,G,B)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "alpha", "luma", "any"}));
   app.add_option("--threshold", o.threshold, "Binarization threshold, fraction of full scale")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+      ->capture_default_str()->check(checkValue(ValueRange{0.0, 1.0}));
   app.add_option("--on-gap", o.on_gap, "A missing frame number: stop (error) or hold the previous frame")
       ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
   app.add_option("--on-empty", o.on_empty, "An all-background frame mid-shot: stop (error) or hold the previous frame")
       ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
-  app.add_option("--untangle", o.untangle_method,
-                 "Untangling method: sequential (linear in frames, default) or paper (path enumeration, §6; "
-                 "exponential in frames, refused past --untangle-cap)")
-      ->capture_default_str()->check(CLI::IsMember({"sequential", "paper"}));
-  addParameter(app, o, "--split-penalty", o.params.untangle.split_penalty,
-               "Sequential untangling: cost of a split, in px^2 of placement error (advanced; default 10000)",
-               [](const PipelineParams& from, PipelineParams& to) { to.untangle.split_penalty = from.untangle.split_penalty; })
-      ->check(CLI::NonNegativeNumber);
-  addParameter(app, o, "--tangential-weight", o.params.untangle.tangential_weight,
-               "Sequential untangling: weight of sliding along the contour relative to moving off it (advanced; default 0.25)",
-               [](const PipelineParams& from, PipelineParams& to) {
-                 to.untangle.tangential_weight = from.untangle.tangential_weight;
-               })
-      ->check(CLI::Range(0.0, 1.0));
-  addParameter(app, o, "--skip-tolerance", o.params.untangle.skip_tolerance,
-               "Sequential untangling: px a skipped key vertex may lie from the chord (advanced; default 0.5, scaled like d_max; 1 with --preset paper)",
-               [](const PipelineParams& from, PipelineParams& to) { to.untangle.skip_tolerance = from.untangle.skip_tolerance; })
-      ->check(CLI::NonNegativeNumber);
+  // Path ids are ints, and the paths take cap x frames ints of memory.
   app.add_option("--untangle-cap", o.untangle_cap,
-                 "Most animated vertices the paper untangler may generate (count; 0 = sized for about 512 MiB)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+                 "Most animated vertices the paper untangler may generate (count, up to 1e9; 0 = sized for about 512 MiB)")
+      ->capture_default_str()->check(checkValue(ValueRange{0.0, 1e9, true}));
+  // Pixel counts stay within an int.
   app.add_option("--max-frame-pixels", o.max_frame_pixels,
-                 "Largest frame accepted (width x height, pixels); a larger frame is refused before it is decoded")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+                 "Largest frame accepted (width x height, pixels, up to 2^30); a larger frame is refused before it is "
+                 "decoded")
+      ->capture_default_str()->check(checkValue(ValueRange{1.0, static_cast<double>(1LL << 30), true}));
   app.add_flag("-q,--quiet", o.quiet, "No progress bar and no summary");
   addExportOptions(app, o);
 }
@@ -333,14 +296,14 @@ int runCommand(const Options& o, bool evaluate) {
     if (!out.exporter->writes_folder) refuseOutputOverInput(out.path, *masks);
 
   PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(masks->width, masks->height);
-  params.match.similarity = o.params.match.similarity;
-  for (const auto& [option, copy] : o.typed)
-    if (option->count() > 0) copy(o.params, params);
+  const std::vector<Parameter>& table = parameterTable();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (o.parameter_option[i]->count() == 0) continue;
+    const bool flag = table[i].type == ParameterType::Switch;
+    table[i].field.set(params, flag ? (o.parameter_option[i]->as<bool>() ? 1.0 : 0.0)
+                                    : parseParameterValue(table[i], o.parameter_text[i]).value);
+  }
   params.untangle.path_cap = o.untangle_cap;
-  params.untangle.method = o.untangle_method == "paper" ? UntangleMethod::Paper : UntangleMethod::Sequential;
-  params.temporal.error = o.temporal_error == "position" ? TemporalError::Position
-                          : o.temporal_error == "paper"  ? TemporalError::PaperR2N
-                                                         : TemporalError::Boundary;
   Pipeline pipeline(masks);
   PipelineResult result = pipeline.run(params, progress.sub("pipeline", 0.2, 1.0));
   result.shape.params["threshold"] = o.threshold;
@@ -424,13 +387,33 @@ int runCommand(const Options& o, bool evaluate) {
   return 0;
 }
 
+// `tutrace params`: the parameter table as text, or as the README's option table.
+int paramsCommand(bool markdown, const std::string& readme) {
+  if (!readme.empty()) {
+    std::ifstream in(readme, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw Error(ErrorKind::BadInput, "cannot read " + readme, readme);
+    const std::string updated = withParametersMarkdown(text.str());
+    if (updated != text.str()) writeFileAtomically(readme, updated);
+    std::printf("%s %s\n", updated != text.str() ? "updated" : "up to date:", readme.c_str());
+    return 0;
+  }
+  if (markdown) {
+    std::printf("%s", parametersMarkdown().c_str());
+    return 0;
+  }
+  for (const Parameter& p : parameterTable()) std::printf("%-20s %s\n", p.flag, parameterCommandLineHelp(p).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // `tutrace INPUT ...` is `tutrace run INPUT ...`.
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args[0] != "run" && args[0] != "eval" && args[0] != "--help" && args[0] != "-h" &&
-      args[0] != "--version")
+  if (!args.empty() && args[0] != "run" && args[0] != "eval" && args[0] != "params" && args[0] != "--help" &&
+      args[0] != "-h" && args[0] != "--version")
     args.insert(args.begin(), "run");
 
   CLI::App app{"Tutrace: binary mask sequence -> one editable animated shape (N points keyed at K keyframes)."};
@@ -447,6 +430,13 @@ int main(int argc, char** argv) {
   eval->add_option("-o,--output", eval_options.output, "Also write the shape (format by extension, as in run)");
   eval->add_option("--json", eval_options.report_json, "Write the metrics report as JSON");
   eval->add_option("--overlay", eval_options.overlay_dir, "Write one overlay PNG per frame into this folder");
+  bool markdown = false;
+  std::string readme;
+  CLI::App* params = app.add_subcommand("params", "List the pipeline parameters: flag, meaning, unit, range, defaults");
+  params->add_flag("--markdown", markdown, "Print them as the README's option table");
+  params->add_option("--update-readme", readme,
+                     "Rewrite the option table between the README's <!-- parameters:begin --> and "
+                     "<!-- parameters:end --> lines");
 
   std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector of arguments
   try {
@@ -456,6 +446,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ErrorKind::BadUsage);
   }
   try {
+    if (params->parsed()) return paramsCommand(markdown, readme);
     return run->parsed() ? runCommand(run_options, false) : runCommand(eval_options, true);
   } catch (const Error& e) {
     std::fprintf(stderr, "%stutrace: error: %s\n", g_progress_line_open ? "\n" : "", e.what());

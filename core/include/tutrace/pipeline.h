@@ -32,16 +32,15 @@ struct PipelineParams {
   bool operator==(const PipelineParams&) const = default;
 };
 
-// The paper's parameters (d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5,
-// theta_kf 3): its experiments ran at 1920x1080, so these are 1080p pixels. Vertex
-// re-placement (not in the paper) is off.
+// The presets, from the `paper` and `product` values of parameterTable()
+// (tutrace/parameters.h); the fields outside the table keep their defaults.
+// The paper's parameters as published: its experiments ran at 1920x1080, so these are
+// 1080p pixels. Vertex re-placement (not in the paper) is off.
 PipelineParams paperDefaults();
 
-// Tutrace's defaults for a shot of this size, tuned on the 480p DAVIS sequences:
-// d_max 20, err_max 2, n_iter 20, l_max 5, w_base 0.5, theta_kf 1.5, untangling skip
-// tolerance 0.5, and vertex re-placement within 2 x err_max; pixel lengths scaled by
-// min(width, height) / 480 when that is above 1 (1920x1080 -> d_max 45, theta_kf 3.4),
-// never below.
+// Tutrace's defaults for a shot of this size, tuned on the 480p DAVIS sequences, with
+// vertex re-placement; pixel lengths scaled by min(width, height) / 480 when that is
+// above 1 (1920x1080: x 2.25), never below.
 PipelineParams productDefaults(int width, int height);
 
 enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };

@@ -1,0 +1,306 @@
+// The parameter table (see parameters.h) and what is derived from it: the presets'
+// values, value checks and the help and README texts.
+#include "tutrace/parameters.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <type_traits>
+
+#include "tutrace/error.h"
+
+namespace tutrace {
+
+namespace {
+
+// Accessors of (params.*Group).*Member as a double.
+template <auto Group, auto Member>
+double getMember(const PipelineParams& params) {
+  const auto& value = (params.*Group).*Member;
+  if constexpr (std::is_enum_v<std::decay_t<decltype(value)>>) return static_cast<int>(value);
+  else return static_cast<double>(value);
+}
+template <auto Group, auto Member>
+void setMember(PipelineParams& params, double value) {
+  auto& field = (params.*Group).*Member;
+  using T = std::decay_t<decltype(field)>;
+  if constexpr (std::is_enum_v<T>) field = static_cast<T>(static_cast<int>(value));
+  else if constexpr (std::is_same_v<T, bool>) field = value != 0.0;
+  else field = static_cast<T>(value);
+}
+template <auto Group, auto Member>
+constexpr ParameterField member() {
+  return {&getMember<Group, Member>, &setMember<Group, Member>};
+}
+
+// Re-placement is one number for the user: the largest shift, 0 for off.
+double getRefitShift(const PipelineParams& params) { return params.refit.enabled ? params.refit.max_shift : 0.0; }
+void setRefitShift(PipelineParams& params, double shift) {
+  params.refit.enabled = shift > 0.0;
+  params.refit.max_shift = shift > 0.0 ? shift : RefitParams{}.max_shift;
+}
+
+// Lengths are accepted up to 1e5 px, beyond the side of any frame worth tracing.
+constexpr double kMaxLength = 1e5;
+
+using P = PipelineParams;
+
+std::vector<Parameter> makeTable() {
+  return {
+      {.key = "d_max", .flag = "--d-max", .stage = Stage::Contour, .unit = "px",
+       .help = "Longest edge allowed (paper 4.2 d_max)",
+       .min = 0.5, .max = kMaxLength, .paper = 20.0, .product = 20.0, .scaling = PresetScaling::FrameLength,
+       .slider = {.shown = true, .min = 2.0, .max = 100.0, .format = "%.1f"},
+       .field = member<&P::contour, &ContourParams::d_max>()},
+      {.key = "err_max", .flag = "--err-max", .stage = Stage::Contour, .unit = "px",
+       .help = "Farthest a collapse may stray from the traced boundary (paper err_max)",
+       .min = 0.0, .max = kMaxLength, .paper = 2.0, .product = 2.0, .scaling = PresetScaling::FrameLength,
+       .slider = {.shown = true, .min = 0.1, .max = 10.0},
+       .field = member<&P::contour, &ContourParams::err_max>()},
+      {.key = "n_iter", .flag = "--n-iter", .stage = Stage::Match, .type = ParameterType::Integer,
+       .unit = "iterations", .help = "ICP iterations between consecutive contours (paper 5 n_iter)",
+       .min = 1, .max = 1000, .paper = 20, .product = 20,
+       .slider = {.shown = true, .min = 1, .max = 100, .format = "%d"},
+       .field = member<&P::match, &MatchParams::n_iter>()},
+      {.key = "similarity", .flag = "--similarity", .stage = Stage::Match, .type = ParameterType::Switch,
+       .help = "Let ICP also fit a uniform scale, for objects that change size",
+       .field = member<&P::match, &MatchParams::similarity>()},
+      {.key = "untangle", .flag = "--untangle", .stage = Stage::Untangle, .type = ParameterType::Choice,
+       .help = "Method",
+       .choices = {{"sequential", "linear in frames"},
+                   {"paper", "path enumeration (paper 6), exponential in frames, refused past --untangle-cap"}},
+       .field = member<&P::untangle, &UntangleParams::method>()},
+      {.key = "split_penalty", .flag = "--split-penalty", .stage = Stage::Untangle, .unit = "px^2",
+       .help = "Cost of a split, in squared pixels of placement error (sequential method)",
+       .min = 0.0, .max = 1e9, .paper = 10000.0, .product = 10000.0, .advanced = true,
+       .field = member<&P::untangle, &UntangleParams::split_penalty>()},
+      {.key = "tangential_weight", .flag = "--tangential-weight", .stage = Stage::Untangle,
+       .help = "Weight of sliding along the contour relative to moving off it (sequential method)",
+       .min = 0.0, .max = 1.0, .paper = 0.25, .product = 0.25, .advanced = true,
+       .field = member<&P::untangle, &UntangleParams::tangential_weight>()},
+      {.key = "skip_tolerance", .flag = "--skip-tolerance", .stage = Stage::Untangle, .unit = "px",
+       .help = "Farthest a skipped key vertex may lie from the chord (sequential method)",
+       .min = 0.0, .max = kMaxLength, .paper = 1.0, .product = 0.5, .scaling = PresetScaling::FrameLength,
+       .advanced = true, .field = member<&P::untangle, &UntangleParams::skip_tolerance>()},
+      {.key = "l_max", .flag = "--l-max", .stage = Stage::PruneSpatial, .type = ParameterType::Integer,
+       .unit = "edges", .help = "Most original edges one shortcut may replace (paper 7.1 l_max)",
+       .min = 1, .max = 1000, .paper = 5, .product = 5,
+       .slider = {.shown = true, .min = 1, .max = 20, .format = "%d"},
+       .field = member<&P::spatial, &SpatialPruneParams::l_max>()},
+      {.key = "w_base", .flag = "--w-base", .stage = Stage::PruneSpatial, .unit = "px",
+       .help = "Weight per kept edge, against a shortcut's error: higher = fewer points (paper w_base)",
+       .min = 0.0, .max = kMaxLength, .paper = 0.5, .product = 0.5, .scaling = PresetScaling::FrameLength,
+       .slider = {.shown = true, .min = 0.0, .max = 5.0},
+       .field = member<&P::spatial, &SpatialPruneParams::w_base>()},
+      // Not in the paper. The product preset's 4 is 2 x err_max.
+      {.key = "refit_shift", .flag = "--refit-shift", .stage = Stage::PruneSpatial, .unit = "px",
+       .help = "Farthest a kept vertex may move when re-placed onto the fitted edges (0 = no re-placement)",
+       .min = 0.0, .max = kMaxLength, .paper = 0.0, .product = 4.0, .scaling = PresetScaling::FrameLength,
+       .field = {&getRefitShift, &setRefitShift}},
+      {.key = "theta_kf", .flag = "--theta-kf", .stage = Stage::PruneTemporal, .unit = "px",
+       .help = "RDP threshold over the keyframes: higher = fewer keyframes (paper 7.2 theta_kf)",
+       .min = 0.0, .max = kMaxLength, .paper = 3.0, .product = 1.5, .scaling = PresetScaling::FrameLength,
+       .slider = {.shown = true, .min = 0.1, .max = 20.0},
+       .field = member<&P::temporal, &TemporalPruneParams::theta_kf>()},
+      {.key = "temporal_error", .flag = "--temporal-error", .stage = Stage::PruneTemporal,
+       .type = ParameterType::Choice, .help = "What theta_kf bounds",
+       .choices = {{"boundary", "distance of each interpolated vertex and edge midpoint to that frame's traced boundary"},
+                   {"position", "distance of each interpolated vertex to its own position"},
+                   {"paper", "perpendicular distance in R^2N (the paper's reading)"}},
+       .field = member<&P::temporal, &TemporalPruneParams::error>()},
+  };
+}
+
+bool isNumeric(const Parameter& p) { return p.type == ParameterType::Real || p.type == ParameterType::Integer; }
+
+std::string capitalised(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+// "Longest edge" -> "longest edge", but "ICP iterations" stays.
+std::string lowercaseFirst(std::string text) {
+  if (text.size() > 1 && !std::isupper(static_cast<unsigned char>(text[1])))
+    text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+std::string withUnit(const std::string& number, const char* unit) {
+  return *unit ? number + " " + unit : number;
+}
+
+}  // namespace
+
+const std::vector<Parameter>& parameterTable() {
+  static const std::vector<Parameter> table = makeTable();
+  return table;
+}
+
+const Parameter* findParameter(std::string_view key) {
+  for (const Parameter& p : parameterTable())
+    if (key == p.key) return &p;
+  return nullptr;
+}
+
+PipelineParams paperDefaults() {
+  PipelineParams params;
+  for (const Parameter& p : parameterTable()) p.field.set(params, p.paper);
+  return params;
+}
+
+double presetLengthScale(int width, int height) { return std::max(1.0, std::min(width, height) / 480.0); }
+
+double productDefault(const Parameter& parameter, int width, int height) {
+  return parameter.scaling == PresetScaling::FrameLength ? parameter.product * presetLengthScale(width, height)
+                                                          : parameter.product;
+}
+
+// The product preset was tuned once on the seven 854x480 DAVIS sequences (README,
+// Evaluation): the paper's d_max / err_max / l_max / w_base with vertex re-placement,
+// and theta_kf halved since re-placed keys leave the interpolation as the main error.
+// Lengths grow with the frame (relative tolerances keep the raster error, a fraction
+// of the image), but never shrink below their 480p values: finer than that traces
+// pixel noise.
+PipelineParams productDefaults(int width, int height) {
+  PipelineParams params = paperDefaults();
+  for (const Parameter& p : parameterTable()) p.field.set(params, productDefault(p, width, height));
+  return params;
+}
+
+ValueRange valueRange(const Parameter& parameter) {
+  return {parameter.min, parameter.max, parameter.type == ParameterType::Integer, parameter.unit};
+}
+
+std::string formatNumber(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.15g", value);
+  return text;
+}
+
+std::string describeRange(const ValueRange& range) {
+  return std::string(range.integer ? "an integer" : "a number") + " from " + formatNumber(range.min) + " to " +
+         withUnit(formatNumber(range.max), range.unit);
+}
+
+std::string valueProblem(const ValueRange& range, double value) {
+  const bool fits = std::isfinite(value) && value >= range.min && value <= range.max &&
+                    (!range.integer || value == std::floor(value));
+  return fits ? "" : "must be " + describeRange(range) + " (got " + formatNumber(value) + ")";
+}
+
+ParsedValue parseValue(std::string_view text, const ValueRange& range) {
+  const std::string s(text);
+  const std::string refused = "must be " + describeRange(range) + " (got \"" + s + "\")";
+  // Plain decimal notation only: no spaces, hex, "inf" or "nan".
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return {0.0, refused};
+  char* end = nullptr;
+  errno = 0;
+  double value = 0.0;
+  if (range.integer) {
+    const long long n = std::strtoll(s.c_str(), &end, 10);
+    if (errno == ERANGE) return {0.0, refused};
+    value = static_cast<double>(n);
+  } else {
+    value = std::strtod(s.c_str(), &end);
+  }
+  if (end != s.c_str() + s.size()) return {0.0, refused};
+  if (!valueProblem(range, value).empty()) return {0.0, refused};
+  return {value, ""};
+}
+
+ParsedValue parseParameterValue(const Parameter& parameter, std::string_view text) {
+  switch (parameter.type) {
+    case ParameterType::Real:
+    case ParameterType::Integer: return parseValue(text, valueRange(parameter));
+    case ParameterType::Choice: {
+      std::string names;
+      for (std::size_t i = 0; i < parameter.choices.size(); ++i) {
+        if (text == parameter.choices[i].name) return {static_cast<double>(i), ""};
+        names += (i ? ", " : "") + std::string(parameter.choices[i].name);
+      }
+      return {0.0, "must be one of " + names + " (got \"" + std::string(text) + "\")"};
+    }
+    case ParameterType::Switch:
+      if (text == "on" || text == "true" || text == "1") return {1.0, ""};
+      if (text == "off" || text == "false" || text == "0") return {0.0, ""};
+      return {0.0, "must be on or off (got \"" + std::string(text) + "\")"};
+  }
+  return {0.0, "has an unknown type"};
+}
+
+std::string formatParameterValue(const Parameter& parameter, double value) {
+  switch (parameter.type) {
+    case ParameterType::Real:
+    case ParameterType::Integer: return formatNumber(value);
+    case ParameterType::Choice: {
+      const auto i = static_cast<std::size_t>(value);
+      return value >= 0.0 && i < parameter.choices.size() ? parameter.choices[i].name : "?";
+    }
+    case ParameterType::Switch: return value != 0.0 ? "on" : "off";
+  }
+  return "?";
+}
+
+namespace {
+
+// "20 x s" style: the product preset's value at 480p, marked when it grows with the frame.
+std::string productText(const Parameter& p, const char* times) {
+  return formatParameterValue(p, p.product) + (p.scaling == PresetScaling::FrameLength ? times : "");
+}
+
+// The choices' names, each followed by `between` and its help unless `between` is null.
+std::string choicesText(const Parameter& p, const char* quote, const char* between) {
+  std::string text;
+  for (const ParameterChoice& c : p.choices)
+    text += (text.empty() ? "" : between ? "; " : ", ") + std::string(quote) + c.name + quote +
+            (between ? between + std::string(c.help) : "");
+  return text;
+}
+
+}  // namespace
+
+std::string parameterCommandLineHelp(const Parameter& p) {
+  std::string help = capitalised(stageName(p.stage)) + ": " + lowercaseFirst(p.help);
+  std::string facts;
+  if (isNumeric(p)) facts = withUnit(formatNumber(p.min) + " to " + formatNumber(p.max), p.unit) + "; ";
+  if (p.type == ParameterType::Choice) help += ": " + choicesText(p, "", " = ");
+  const bool same = p.product == p.paper && p.scaling == PresetScaling::None;
+  facts += same ? "default " + formatParameterValue(p, p.paper)
+                : "default " + productText(p, " x s") + ", " + formatParameterValue(p, p.paper) + " with --preset paper";
+  if (p.advanced) facts += "; advanced";
+  return help + " [" + facts + "]";
+}
+
+std::string parametersMarkdown() {
+  std::string md =
+      "<!-- Generated from core/src/parameters.cpp: `tutrace params --update-readme README.md` rewrites it. -->\n\n"
+      "| option | key | product (≤ 480p) | paper | accepted | meaning |\n|---|---|---|---|---|---|\n";
+  for (const Parameter& p : parameterTable()) {
+    std::string accepted, product = productText(p, " × s"), paper = formatParameterValue(p, p.paper);
+    if (isNumeric(p)) accepted = withUnit(formatNumber(p.min) + " to " + formatNumber(p.max), p.unit);
+    else if (p.type == ParameterType::Switch) accepted = "flag";
+    else accepted = choicesText(p, "`", nullptr);
+    if (p.type == ParameterType::Choice) product = "`" + product + "`", paper = "`" + paper + "`";
+    std::string meaning = capitalised(stageName(p.stage)) + ": " + lowercaseFirst(p.help);
+    if (p.type == ParameterType::Choice) meaning += ": " + choicesText(p, "`", ": ");
+    if (p.advanced) meaning += " *(advanced)*";
+    md += "| `" + std::string(p.flag) + "` | `" + p.key + "` | " + product + " | " + paper + " | " + accepted + " | " +
+          meaning + " |\n";
+  }
+  md += "\nWith *s* = max(1, min(W, H) / 480), the product preset's lengths grow with frames above 480p. A value "
+        "outside the accepted range is refused (exit 2), on the command line as in a project file.\n\n";
+  return md;
+}
+
+std::string withParametersMarkdown(const std::string& readme) {
+  static const std::string begin = "<!-- parameters:begin -->\n", end = "<!-- parameters:end -->";
+  const std::size_t from = readme.find(begin);
+  const std::size_t to = from == std::string::npos ? std::string::npos : readme.find(end, from + begin.size());
+  if (to == std::string::npos)
+    throw Error(ErrorKind::BadInput, "no \"<!-- parameters:begin -->\" line followed by \"<!-- parameters:end -->\"");
+  return readme.substr(0, from + begin.size()) + parametersMarkdown() + readme.substr(to);
+}
+
+}  // namespace tutrace
