@@ -20,6 +20,7 @@
 #include "host/offscreen_host.h"
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_opengl3.h"
+#include "tutrace/parameters.h"
 
 namespace {
 
@@ -38,6 +39,17 @@ struct WindowOptions {
   double exit_after = 0.0;  // > 0: quit after this many seconds
   std::string screenshot;   // with exit_after: grab the last frame
 };
+
+// The value of option `name`, or exit 2 with the accepted range (NaN, infinities,
+// trailing text and out-of-range values never reach the editor).
+double checkedValue(const std::string& name, const std::string& text, const tutrace::ValueRange& range) {
+  const tutrace::ParsedValue parsed = tutrace::parseValue(text, range);
+  if (!parsed.problem.empty()) {
+    std::fprintf(stderr, "tutrace-gui: %s %s\n%s", name.c_str(), parsed.problem.c_str(), kUsage);
+    std::exit(2);
+  }
+  return parsed.value;
+}
 
 void onDrop(GLFWwindow*, int count, const char** paths) {
   if (g_editor) g_editor->onDrop(count, paths);
@@ -159,13 +171,17 @@ int main(int argc, char** argv) {
       is_headless = true;
     } else if (a == "--size") {
       const std::string v = value();
-      if (std::sscanf(v.c_str(), "%dx%d", &headless.width, &headless.height) != 2 || headless.width < 320 ||
-          headless.height < 240 || headless.width > 8192 || headless.height > 8192) {
+      const std::size_t x = v.find('x');
+      const tutrace::ValueRange width{.min = 320, .max = 8192, .integer = true, .unit = "px"};
+      const tutrace::ValueRange height{.min = 240, .max = 8192, .integer = true, .unit = "px"};
+      if (x == std::string::npos) {
         std::fprintf(stderr, "tutrace-gui: --size wants WIDTHxHEIGHT (320x240 to 8192x8192), got %s\n", v.c_str());
         return 2;
       }
+      headless.width = static_cast<int>(checkedValue("--size width", v.substr(0, x), width));
+      headless.height = static_cast<int>(checkedValue("--size height", v.substr(x + 1), height));
     } else if (a == "--frame") {
-      headless.frame = std::atoi(value().c_str());
+      headless.frame = static_cast<int>(checkedValue(a, value(), {.min = 0, .max = 1e9, .integer = true}));
     } else if (a == "--layers") {
       const std::string v = value();
       std::size_t start = 0;
@@ -179,13 +195,14 @@ int main(int argc, char** argv) {
     } else if (a == "--screenshot") {
       headless.screenshot = value();
     } else if (a == "--zoom") {
-      headless.zoom = std::atof(value().c_str());
+      // The viewport's own zoom range (mouse wheel).
+      headless.zoom = checkedValue(a, value(), {.min = 0.05, .max = 64});
     } else if (a == "--exit-after") {
-      window.exit_after = std::atof(value().c_str());
+      window.exit_after = checkedValue(a, value(), {.min = 0, .max = 86400, .unit = "s"});
     } else if (a == "--plate") {
       headless.plate = value();
     } else if (a == "--bench") {
-      headless.bench_frames = std::atoi(value().c_str());
+      headless.bench_frames = static_cast<int>(checkedValue(a, value(), {.min = 0, .max = 100000, .integer = true}));
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "tutrace-gui: unknown option %s\n%s", a.c_str(), kUsage);
       return 2;

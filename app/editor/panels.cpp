@@ -1,39 +1,53 @@
 // Side panels: parameters, layers with legend, diagnostics, complex debugger.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "editor/edit_model.h"
 #include "editor/editor.h"
 #include "editor/theme.h"
+#include "tutrace/parameters.h"
 
 namespace tutrace::app {
 
 namespace {
 
-enum class Rerun { Live, OnRelease };
-
-// One parameter row: label with unit, slider (Ctrl+click types a value), tooltip.
-// Pruning parameters re-run live while dragging; upstream ones on release. Each
-// drag or typed edit is one undo entry.
-template <typename T>
-void parameterRow(Editor& editor, const char* label, const char* unit, const char* tip, T* value, T lo, T hi,
-                  const char* format, Rerun rerun) {
-  ImGui::PushID(label);
+// One parameter row of the table: label with unit, slider (Ctrl+click types a value
+// anywhere in the accepted range; NaN and infinities are ignored), tooltip. Pruning
+// parameters re-run live while dragging; upstream ones on release. Each drag or typed
+// edit is one undo entry.
+void parameterRow(Editor& editor, PipelineParams& params, const Parameter& row, float unit_width) {
+  ImGui::PushID(row.key);
   ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(label);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+  ImGui::TextUnformatted(row.key);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.help);
   ImGui::SameLine(96);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 46);
-  constexpr ImGuiDataType type = std::is_same_v<T, int> ? ImGuiDataType_S32 : ImGuiDataType_Double;
-  const bool changed = ImGui::SliderScalar("##v", type, value, &lo, &hi, format, ImGuiSliderFlags_AlwaysClamp);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nCtrl+click to type a value", tip);
-  if (changed) {
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - unit_width);
+  const bool narrower = row.slider.min != 0.0 || row.slider.max != 0.0;
+  const double lo = narrower ? row.slider.min : row.min, hi = narrower ? row.slider.max : row.max;
+  const double before = row.field.get(params);
+  double value = before;
+  bool changed = false;
+  if (row.type == ParameterType::Integer) {
+    int v = static_cast<int>(before);
+    const int v_lo = static_cast<int>(lo), v_hi = static_cast<int>(hi);
+    changed = ImGui::SliderScalar("##v", ImGuiDataType_S32, &v, &v_lo, &v_hi, row.slider.format);
+    value = v;
+  } else {
+    changed = ImGui::SliderScalar("##v", ImGuiDataType_Double, &value, &lo, &hi, row.slider.format);
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s\nCtrl+click to type a value: %s", row.help, describeRange(valueRange(row)).c_str());
+  if (changed && std::isfinite(value)) {
+    row.field.set(params, std::clamp(value, row.min, row.max));
     editor.touch();
-    if (rerun == Rerun::Live) editor.requestRun();
+    if (row.stage >= Stage::PruneSpatial) editor.requestRun();
+  } else if (changed) {
+    row.field.set(params, before);
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) editor.commit();
   ImGui::SameLine();
-  ImGui::TextColored(theme::kTextDim, "%s", unit);
+  ImGui::TextColored(theme::kTextDim, "%s", row.unit);
   ImGui::PopID();
 }
 
@@ -75,23 +89,33 @@ void ParameterPanel::draw(Editor& editor) {
     }
     ImGui::Separator();
   };
-  header("DENSE CONTOUR", Stage::Contour);
-  parameterRow(editor, "d_max", "px", "Longest edge the dense contour may have (paper 4.2)", &p.contour.d_max, 2.0,
-               100.0, "%.1f", Rerun::OnRelease);
-  parameterRow(editor, "err_max", "px", "Farthest a collapse may stray from the traced boundary", &p.contour.err_max,
-               0.1, 10.0, "%.2f", Rerun::OnRelease);
-  ImGui::Spacing();
-  header("MATCHING", Stage::Match);
-  parameterRow(editor, "n_iter", "it", "ICP iterations between consecutive contours (paper 5)", &p.match.n_iter, 1, 100,
-               "%d", Rerun::OnRelease);
-  ImGui::Spacing();
-  header("PRUNING", Stage::PruneTemporal);
-  parameterRow(editor, "l_max", "edges", "Most original edges one spatial shortcut may replace (paper 7.1)",
-               &p.spatial.l_max, 1, 20, "%d", Rerun::Live);
-  parameterRow(editor, "w_base", "px", "Weight per kept edge, against a shortcut's error: higher = fewer points",
-               &p.spatial.w_base, 0.0, 5.0, "%.2f", Rerun::Live);
-  parameterRow(editor, "theta_kf", "px", "\xce\xb8_kf: temporal RDP threshold, higher = fewer keyframes (paper 7.2)",
-               &p.temporal.theta_kf, 0.1, 20.0, "%.2f", Rerun::Live);
+  // The table's rows with a slider, by stage; a section without any is not drawn.
+  struct Section {
+    const char* title;
+    Stage badge;  // the stage whose state the title shows
+    Stage first, last;
+  };
+  static constexpr Section kSections[] = {{"DENSE CONTOUR", Stage::Contour, Stage::Contour, Stage::Contour},
+                                          {"MATCHING", Stage::Match, Stage::Match, Stage::Match},
+                                          {"UNTANGLING", Stage::Untangle, Stage::Untangle, Stage::Untangle},
+                                          {"PRUNING", Stage::PruneTemporal, Stage::PruneSpatial, Stage::PruneTemporal}};
+  float unit_width = 46.0f;
+  for (const Parameter& row : parameterTable())
+    if (row.slider.shown) unit_width = std::max(unit_width, ImGui::CalcTextSize(row.unit).x + 12.0f);
+  bool first = true;
+  for (const Section& section : kSections) {
+    bool started = false;
+    for (const Parameter& row : parameterTable()) {
+      if (!row.slider.shown || row.stage < section.first || row.stage > section.last) continue;
+      if (!started) {
+        if (!first) ImGui::Spacing();
+        header(section.title, section.badge);
+        started = true;
+        first = false;
+      }
+      parameterRow(editor, p, row, unit_width);
+    }
+  }
   if (snap) {
     ImGui::Spacing();
     const AnimatedShape& s = editor.shape();

@@ -2,13 +2,13 @@
 // type and range before use so any byte string gives a project or an Error.
 #include "tutrace/project_file.h"
 
-#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tutrace/atomic_file.h"
 #include "tutrace/error.h"
+#include "tutrace/parameters.h"
 
 namespace tutrace {
 
@@ -25,14 +25,6 @@ const char* channelKey(ChannelMode mode) {
   }
   return "auto";
 }
-const char* temporalKey(TemporalError e) {
-  switch (e) {
-    case TemporalError::Boundary: return "boundary";
-    case TemporalError::Position: return "position";
-    case TemporalError::PaperR2N: return "paper";
-  }
-  return "boundary";
-}
 
 // Field readers: each throws a message naming the field path.
 struct Reader {
@@ -45,24 +37,39 @@ struct Reader {
     if (it == object.end()) fail(path + key, "is missing");
     return *it;
   }
-  double number(const json& v, const std::string& field, double lo, double hi) const {
+  double number(const json& v, const std::string& field, const ValueRange& range) const {
     if (!v.is_number()) fail(field, "is not a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) fail(field, "is out of range");
-    return x;
+    const std::string problem = valueProblem(range, v.get<double>());
+    if (!problem.empty()) fail(field, problem);
+    return v.get<double>();
   }
-  int integer(const json& v, const std::string& field, long long lo, long long hi) const {
+  double number(const json& v, const std::string& field, double lo, double hi) const {
+    return number(v, field, ValueRange{.min = lo, .max = hi});
+  }
+  int integer(const json& v, const std::string& field, long long lo, long long hi, const char* unit = "") const {
     if (!v.is_number_integer()) fail(field, "is not an integer");
-    long long x = 0;
-    if (v.is_number_unsigned()) {
-      const auto u = v.get<unsigned long long>();
-      if (u > static_cast<unsigned long long>(hi)) fail(field, "is out of range");
-      x = static_cast<long long>(u);
-    } else {
-      x = v.get<long long>();
+    // As a double only to describe it: the range is checked on the integer itself.
+    const double shown = v.get<double>();
+    const ValueRange range{.min = static_cast<double>(lo), .max = static_cast<double>(hi), .integer = true, .unit = unit};
+    const bool fits = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                                             : v.get<long long>() >= lo && v.get<long long>() <= hi;
+    if (!fits) fail(field, "must be " + describeRange(range) + " (got " + formatNumber(shown) + ")");
+    return static_cast<int>(v.get<long long>());
+  }
+  // A parameter's value as its row of the parameter table stores it (see parameterTable()).
+  double parameter(const json& v, const std::string& field, const Parameter& p) const {
+    switch (p.type) {
+      case ParameterType::Real: return number(v, field, valueRange(p));
+      case ParameterType::Integer:
+        return integer(v, field, static_cast<long long>(p.min), static_cast<long long>(p.max), p.unit);
+      case ParameterType::Switch: return boolean(v, field) ? 1.0 : 0.0;
+      case ParameterType::Choice: {
+        const ParsedValue choice = parseParameterValue(p, string(v, field));
+        if (!choice.problem.empty()) fail(field, choice.problem);
+        return choice.value;
+      }
     }
-    if (x < lo || x > hi) fail(field, "is out of range");
-    return static_cast<int>(x);
+    fail(field, "has an unknown type");
   }
   std::string string(const json& v, const std::string& field) const {
     if (!v.is_string()) fail(field, "is not a string");
@@ -98,17 +105,17 @@ std::string projectToJson(const Project& p) {
                    {"threshold", p.sequence.threshold},
                    {"on_gap", p.sequence.on_gap == GapPolicy::Hold ? "hold" : "stop"},
                    {"on_empty", p.sequence.on_empty == EmptyPolicy::Hold ? "hold" : "stop"}};
-  j["params"] = {{"d_max", p.params.contour.d_max},
-                 {"err_max", p.params.contour.err_max},
-                 {"n_iter", p.params.match.n_iter},
-                 {"similarity", p.params.match.similarity},
-                 {"untangle", p.params.untangle.method == UntangleMethod::Paper ? "paper" : "sequential"},
-                 {"l_max", p.params.spatial.l_max},
-                 {"w_base", p.params.spatial.w_base},
-                 {"theta_kf", p.params.temporal.theta_kf},
-                 {"refit_shift", p.params.refit.enabled ? p.params.refit.max_shift : 0.0},
-                 {"skip_tolerance", p.params.untangle.skip_tolerance},
-                 {"temporal_error", temporalKey(p.params.temporal.error)}};
+  json params = json::object();
+  for (const Parameter& row : parameterTable()) {
+    const double value = row.field.get(p.params);
+    switch (row.type) {
+      case ParameterType::Real: params[row.key] = value; break;
+      case ParameterType::Integer: params[row.key] = static_cast<long long>(value); break;
+      case ParameterType::Switch: params[row.key] = value != 0.0; break;
+      case ParameterType::Choice: params[row.key] = formatParameterValue(row, value); break;
+    }
+  }
+  j["params"] = std::move(params);
   json pins = json::array();
   for (const Pin& pin : p.pins)
     pins.push_back({{"vertex", pin.vertex},
@@ -157,27 +164,11 @@ Project projectFromJson(const std::string& text, const std::string& source_name)
 
   const json& params = r.member(j, "params", "");
   if (!params.is_object()) r.fail("params", "is not an object");
-  auto param = [&](const char* key) -> const json& { return r.member(params, key, "params."); };
-  const std::string pp = "params.";
-  p.params.contour.d_max = r.number(param("d_max"), pp + "d_max", 1e-3, 1e6);
-  p.params.contour.err_max = r.number(param("err_max"), pp + "err_max", 0.0, 1e6);
-  p.params.match.n_iter = r.integer(param("n_iter"), pp + "n_iter", 0, 100000);
-  p.params.match.similarity = r.boolean(param("similarity"), pp + "similarity");
-  const std::string method = r.string(param("untangle"), pp + "untangle");
-  if (method != "sequential" && method != "paper") r.fail(pp + "untangle", "is not sequential or paper");
-  p.params.untangle.method = method == "paper" ? UntangleMethod::Paper : UntangleMethod::Sequential;
-  p.params.spatial.l_max = r.integer(param("l_max"), pp + "l_max", 1, 100000);
-  p.params.spatial.w_base = r.number(param("w_base"), pp + "w_base", 0.0, 1e6);
-  p.params.temporal.theta_kf = r.number(param("theta_kf"), pp + "theta_kf", 0.0, 1e6);
-  const double refit_shift = r.number(param("refit_shift"), pp + "refit_shift", 0.0, 1e6);
-  p.params.refit.enabled = refit_shift > 0.0;
-  p.params.refit.max_shift = refit_shift > 0.0 ? refit_shift : p.params.refit.max_shift;
-  p.params.untangle.skip_tolerance = r.number(param("skip_tolerance"), pp + "skip_tolerance", 0.0, 1e6);
-  const std::string terr = r.string(param("temporal_error"), pp + "temporal_error");
-  if (terr == "boundary") p.params.temporal.error = TemporalError::Boundary;
-  else if (terr == "position") p.params.temporal.error = TemporalError::Position;
-  else if (terr == "paper") p.params.temporal.error = TemporalError::PaperR2N;
-  else r.fail(pp + "temporal_error", "is not boundary, position or paper");
+  // A key missing from the file keeps the paper preset's value (the struct default):
+  // files written before a parameter existed still open.
+  for (const Parameter& row : parameterTable())
+    if (auto it = params.find(row.key); it != params.end())
+      row.field.set(p.params, r.parameter(*it, std::string("params.") + row.key, row));
 
   const json& pins = r.member(j, "pins", "");
   if (!pins.is_array()) r.fail("pins", "is not an array");

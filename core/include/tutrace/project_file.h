@@ -42,7 +42,9 @@ constexpr int kProjectMaxKeyframeEdits = 1 << 20;
 std::string projectToJson(const Project& project);
 
 // Throws Error(BadInput) naming `source_name` and the offending field for any
-// syntax error, missing or mistyped field, or out-of-range value. Never crashes.
+// syntax error, missing or mistyped field, or out-of-range value (the message says
+// the accepted range). Never crashes. The `params` keys are those of parameterTable()
+// (tutrace/parameters.h), each optional: a missing one keeps the paper preset's value.
 Project projectFromJson(const std::string& text, const std::string& source_name = "<project>");
 
 // Atomic write; throws Error(OutputFailed) naming the file.
