@@ -51,8 +51,9 @@ struct Reader {
     // As a double only to describe it: the range is checked on the integer itself.
     const double shown = v.get<double>();
     const ValueRange range{.min = static_cast<double>(lo), .max = static_cast<double>(hi), .integer = true, .unit = unit};
-    const bool fits = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
-                                             : v.get<long long>() >= lo && v.get<long long>() <= hi;
+    // Non-negative JSON integers arrive unsigned, and may be past LLONG_MAX (hi >= 0 here).
+    const bool too_big = v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi);
+    const bool fits = !too_big && v.get<long long>() >= lo && v.get<long long>() <= hi;
     if (!fits) fail(field, "must be " + describeRange(range) + " (got " + formatNumber(shown) + ")");
     return static_cast<int>(v.get<long long>());
   }

@@ -37,7 +37,9 @@ inline CommandResult runCommand(const std::string& command) {
   return r;
 }
 
+#ifdef TUTRACE_CLI_PATH
 // The tutrace CLI with `args` (shell text).
 inline CliResult runCli(const std::string& args) { return runCommand(shellQuote(TUTRACE_CLI_PATH) + " " + args); }
+#endif
 
 }  // namespace tutrace::testing

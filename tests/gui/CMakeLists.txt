@@ -3,10 +3,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(tutrace_gui_tests test_screenshots.cpp test_interaction.cpp test_worker.cpp test_project_file.cpp test_files.cpp
-  gui_test_support.cpp)
+  test_editor_parameters.cpp gui_test_support.cpp)
 target_link_libraries(tutrace_gui_tests PRIVATE tutrace_editor tutrace_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(tutrace_gui_tests PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  TUTRACE_GUI_ARTIFACTS="${CMAKE_CURRENT_BINARY_DIR}/artifacts")
+  TUTRACE_GUI_ARTIFACTS="${CMAKE_CURRENT_BINARY_DIR}/artifacts" TUTRACE_GUI_PATH="$<TARGET_FILE:tutrace-gui>")
+add_dependencies(tutrace_gui_tests tutrace-gui)
 gtest_discover_tests(tutrace_gui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 LABELS gui ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1")
 

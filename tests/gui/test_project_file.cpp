@@ -3,8 +3,10 @@
 
 #include <filesystem>
 
+#include "../core/parameter_test_support.h"
 #include "gui_test_support.h"
 #include "tutrace/error.h"
+#include "tutrace/parameters.h"
 #include "tutrace/project_file.h"
 
 namespace tutrace::test {
@@ -83,6 +85,70 @@ TEST(ProjectFile, MalformedInputsAreErrorsNamingTheField) {
       EXPECT_EQ(e.kind(), ErrorKind::BadInput);
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("case.tutrace"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The project's text with params.<key> set to `value` (JSON text).
+std::string withParam(const std::string& project, const std::string& key, const std::string& value) {
+  const std::string at = "\"" + key + "\": ";
+  const auto from = project.find(at);
+  EXPECT_NE(from, std::string::npos) << key;
+  const auto to = project.find_first_of(",\n}", from + at.size());
+  std::string s = project;
+  return s.replace(from + at.size(), to - from - at.size(), value);
+}
+
+TEST(ProjectFile, EveryParameterOfTheTableRoundTrips) {
+  for (const Parameter& p : parameterTable()) {
+    Project project = sampleProject();
+    p.field.set(project.params, testing::otherValue(p, p.field.get(project.params)));
+    const Project back = projectFromJson(projectToJson(project));
+    EXPECT_TRUE(back.params == project.params) << p.key;
+    EXPECT_NE(projectToJson(project).find(std::string("\"") + p.key + "\""), std::string::npos) << p.key;
+  }
+}
+
+TEST(ProjectFile, AMissingParameterKeepsThePaperValue) {
+  const Project project = sampleProject();
+  std::string text = projectToJson(project);
+  const auto at = text.find("  \"split_penalty\"");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, text.find('\n', at) + 1 - at);
+  Project expected = project;
+  expected.params.untangle.split_penalty = paperDefaults().untangle.split_penalty;
+  EXPECT_TRUE(projectFromJson(text).params == expected.params);
+}
+
+TEST(ProjectFile, RefusedParameterValuesNameTheFieldAndTheRange) {
+  const std::string good = projectToJson(sampleProject());
+  for (const Parameter& p : parameterTable()) {
+    std::vector<std::pair<std::string, std::string>> cases;  // JSON value, what the message says
+    switch (p.type) {
+      case ParameterType::Real:
+      case ParameterType::Integer: {
+        const std::string range = formatNumber(p.min) + " to " + formatNumber(p.max);
+        // JSON has no NaN or infinity (1e999 is a syntax error): the largest finite values stand in.
+        const char* kind = p.type == ParameterType::Integer ? "integer" : "number";
+        cases = {{formatNumber(p.max * 2 + 1), range}, {formatNumber(p.min - 1), range}, {"1.7e308", kind},
+                 {"-1.7e308", kind}, {"\"3\"", kind}, {"true", kind}, {"null", kind}};
+        if (p.type == ParameterType::Integer) cases.push_back({formatNumber(p.min + 0.5), "integer"});
+        break;
+      }
+      case ParameterType::Choice: cases = {{"\"nonsense\"", p.choices.front().name}, {"3", "string"}}; break;
+      case ParameterType::Switch: cases = {{"\"yes\"", "boolean"}, {"1", "boolean"}}; break;
+    }
+    for (const auto& [value, says] : cases) {
+      try {
+        projectFromJson(withParam(good, p.key, value), "case.tutrace");
+        ADD_FAILURE() << p.key << " accepted " << value;
+      } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+        EXPECT_NE(message.find(std::string("params.") + p.key), std::string::npos) << message;
+        EXPECT_NE(message.find(says), std::string::npos) << message;
+        EXPECT_LT(message.size(), 300u) << message;
+      }
     }
   }
 }
