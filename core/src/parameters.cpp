@@ -157,8 +157,8 @@ double productDefault(const Parameter& parameter, int width, int height) {
                                                           : parameter.product;
 }
 
-// The product preset was tuned once on the seven 854x480 DAVIS sequences (README,
-// Evaluation): the paper's d_max / err_max / l_max / w_base with vertex re-placement,
+// The product preset was tuned once on the seven 854x480 DAVIS sequences
+// (docs/pipeline.md, Presets): the paper's d_max / err_max / l_max / w_base with vertex re-placement,
 // and theta_kf halved since re-placed keys leave the interpolation as the main error.
 // Lengths grow with the frame (relative tolerances keep the raster error, a fraction
 // of the image), but never shrink below their 480p values: finer than that traces
@@ -192,7 +192,8 @@ std::string valueProblem(const ValueRange& range, double value) {
 
 ParsedValue parseValue(std::string_view text, const ValueRange& range) {
   const std::string s(text);
-  const std::string refused = "must be " + describeRange(range) + " (got \"" + s + "\")";
+  const std::string shown = s.size() > 40 ? s.substr(0, 40) + "..." : s;
+  const std::string refused = "must be " + describeRange(range) + " (got \"" + shown + "\")";
   // Plain decimal notation only: no spaces, hex, "inf" or "nan".
   if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return {0.0, refused};
   char* end = nullptr;

@@ -78,7 +78,7 @@ void addExportOptions(CLI::App& app, Options& o) {
   app.add_option("--first-frame", o.first_frame_number,
                  "Frame number of the first input file in the exports, -1e15 to 1e15 (default: the file's own "
                  "number, e.g. 1001)")
-      ->check(checkValue(ValueRange{-1e15, 1e15, true}));
+      ->check(checkValue(ValueRange{.min = -1e15, .max = 1e15, .integer = true}));
 }
 
 void addPipelineOptions(CLI::App& app, Options& o) {
@@ -103,7 +103,7 @@ void addPipelineOptions(CLI::App& app, Options& o) {
                  "Binarization channel: auto (alpha if any frame has a non-opaque alpha, else any), alpha, luma, any (max of R,G,B)")
       ->capture_default_str()->check(CLI::IsMember({"auto", "alpha", "luma", "any"}));
   app.add_option("--threshold", o.threshold, "Binarization threshold, fraction of full scale")
-      ->capture_default_str()->check(checkValue(ValueRange{0.0, 1.0}));
+      ->capture_default_str()->check(checkValue(ValueRange{.min = 0.0, .max = 1.0}));
   app.add_option("--on-gap", o.on_gap, "A missing frame number: stop (error) or hold the previous frame")
       ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
   app.add_option("--on-empty", o.on_empty, "An all-background frame mid-shot: stop (error) or hold the previous frame")
@@ -111,12 +111,13 @@ void addPipelineOptions(CLI::App& app, Options& o) {
   // Path ids are ints, and the paths take cap x frames ints of memory.
   app.add_option("--untangle-cap", o.untangle_cap,
                  "Most animated vertices the paper untangler may generate (count, up to 1e9; 0 = sized for about 512 MiB)")
-      ->capture_default_str()->check(checkValue(ValueRange{0.0, 1e9, true}));
+      ->capture_default_str()->check(checkValue(ValueRange{.min = 0.0, .max = 1e9, .integer = true}));
   // Pixel counts stay within an int.
   app.add_option("--max-frame-pixels", o.max_frame_pixels,
                  "Largest frame accepted (width x height, pixels, up to 2^30); a larger frame is refused before it is "
                  "decoded")
-      ->capture_default_str()->check(checkValue(ValueRange{1.0, static_cast<double>(1LL << 30), true}));
+      ->capture_default_str()
+      ->check(checkValue(ValueRange{.min = 1.0, .max = static_cast<double>(1LL << 30), .integer = true}));
   app.add_flag("-q,--quiet", o.quiet, "No progress bar and no summary");
   addExportOptions(app, o);
 }
