@@ -1,7 +1,11 @@
-# tutrace_core: the plain C++ library (no GL, no UI). One stage per file pair.
-file(GLOB TUTRACE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# tutrace_core: the plain C++ library (no GL, no UI). One stage per file pair, in a folder
+# per pipeline stage (src/input, contour, match, untangle, prune, shape, export) beside
+# src/support (geometry, grids, worker pool, files); private headers are included by
+# their path below src/.
+file(GLOB_RECURSE TUTRACE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tutrace_core STATIC ${TUTRACE_CORE_SOURCES})
-target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
   PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG nlohmann_json::nlohmann_json)

@@ -5,7 +5,7 @@ set(TUTRACE_FUZZ_TARGETS fuzz_mask_decode fuzz_sequence_names fuzz_shape_json fu
 foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE tutrace_core tutrace_warnings)
-  # The mask loader target drives the private decoder (core/src/mask_decode.h).
+  # The mask loader target drives the private decoder (core/src/input/mask_decode.h).
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

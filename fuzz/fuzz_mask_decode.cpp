@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fuzz_check.h"
-#include "mask_decode.h"
+#include "input/mask_decode.h"
 #include "tutrace/error.h"
 #include "tutrace/mask_cleaning.h"
 

@@ -21,7 +21,7 @@ target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
 add_dependencies(tutrace_tests tutrace)
 gtest_discover_tests(tutrace_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-# White-box tests of private core helpers (e.g. core/src/knn.h).
+# White-box tests of private core helpers (e.g. core/src/match/knn.h).
 target_include_directories(tutrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # Exporter round trips render with Debian's librlottie (a real Lottie reader).
 find_package(PkgConfig REQUIRED)

@@ -5,7 +5,7 @@
 #include <functional>
 #include <optional>
 
-#include "parallel.h"
+#include "support/parallel.h"
 #include "tutrace/error.h"
 #include "tutrace/parameters.h"
 

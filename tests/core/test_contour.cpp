@@ -9,8 +9,8 @@
 #include <iostream>
 
 #include "contour_test_util.h"
-#include "qem_decimation.h"
-#include "straight_runs.h"
+#include "contour/qem_decimation.h"
+#include "contour/straight_runs.h"
 #include "tutrace/raster.h"
 
 namespace tutrace {

@@ -1,5 +1,5 @@
 // KnnIndex2 (private grid index): exact k nearest, ties broken by index.
-#include "knn.h"
+#include "match/knn.h"
 
 #include <gtest/gtest.h>
 

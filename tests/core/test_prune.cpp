@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "prune_spatial_circuit.h"
+#include "prune/prune_spatial_circuit.h"
 #include "tutrace/prune_spatial.h"
 #include "tutrace/prune_temporal.h"
 

@@ -1,6 +1,6 @@
 // The private uniform grid behind crossing checks and boundary distances: exact
 // answers against brute force, including points outside the grid and with a floor.
-#include "segment_grid.h"
+#include "support/segment_grid.h"
 
 #include <gtest/gtest.h>
 

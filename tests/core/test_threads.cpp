@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mask_test_support.h"
-#include "parallel.h"
+#include "support/parallel.h"
 
 #include "tutrace/pipeline.h"
 

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "tutrace/error.h"
-#include "untangle_repair.h"
+#include "untangle/untangle_repair.h"
 
 namespace tutrace {
 namespace {

@@ -34,7 +34,7 @@ class FrameBoundaries {
   int frameCount() const { return static_cast<int>(polygons_.size()); }
   const Polygon& operator[](int f) const { return *polygons_[static_cast<std::size_t>(f)]; }
 
-  struct Index;  // defined in core/src/segment_grid.h
+  struct Index;  // defined in core/src/support/segment_grid.h
   const Index& index() const { return *index_; }
 
  private:

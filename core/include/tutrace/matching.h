@@ -68,7 +68,7 @@ struct FrameMatch {
 // Zero-length edges are skipped; a vertex with no usable edge gets (0, 0).
 std::vector<Vec2> vertexNormals(const Polygon& polygon);
 
-class KnnIndex2;  // private (core/src/knn.h)
+class KnnIndex2;  // private (core/src/match/knn.h)
 
 // What matching derives from one contour alone: its normals and nearest-neighbour
 // index. A frame is matched with both of its neighbours, so the pipeline prepares

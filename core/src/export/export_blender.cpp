@@ -1,0 +1,159 @@
+// Blender: a Python script that builds an animated Mask (one layer, one cyclic
+// spline, VECTOR handles, LINEAR F-curves with constant extrapolation), run from the
+// Text Editor or `blender -b --factory-startup --python shape.py -- [--blend F]
+// [--render DIR]`. Reference: Blender 3.4 Python API (bpy.types.Mask,
+// MaskSplinePoint) and docs/formats.md section 3.
+//
+// Traps handled: new keys are Bezier-eased (set LINEAR); keys go through the Mask ID
+// with the full data path (a point cannot key itself); the mask's anti-aliased edge
+// follows the winding, and only counter-clockwise on screen lands on the edges, so
+// the C++ side reverses the vertex order once when the first key is clockwise;
+// `render(animation=True)` draws frame f - 1 at f, so --render sets each frame and
+// renders a still. Blender fills a mask through its scanline filler, which returns
+// no triangles (only the anti-aliased outline is drawn) when consecutive points
+// coincide, as Tutrace's zero-length edges do: such points are moved 0.05 px apart
+// along the following edge, which keeps every key's outline. Mask space: 0..1, origin bottom-left, y up, the shorter side
+// squeezed around 0.5 by the aspect ratio.
+#include <algorithm>
+
+#include "export/export_text.h"
+#include "tutrace/export.h"
+
+namespace tutrace {
+
+namespace {
+
+// Runs of coincident consecutive points spread along the edge that follows them,
+// 0.05 px apart (at most half that edge): each key keeps its exact outline, the
+// in-betweens move by at most 0.05 px per repeated point.
+Polygon separateCoincidentPoints(Polygon points) {
+  constexpr double kStepPx = 0.05;
+  const std::size_t n = points.size();
+  std::size_t start = 0;  // a point that differs from its predecessor, so no run wraps
+  while (start < n && points[start] == points[(start + n - 1) % n]) ++start;
+  if (start == n) return points;  // all points equal: nothing to separate along
+  const Polygon original = points;
+  for (std::size_t k = 0; k < n;) {
+    const std::size_t i = (start + k) % n;
+    std::size_t run = 1;
+    while (run < n && original[(i + run) % n] == original[i]) ++run;
+    const Vec2 from = original[i], to = original[(i + run) % n];
+    const double length = distance(from, to);
+    for (std::size_t r = 1; r < run; ++r)
+      points[(i + r) % n] = lerp(from, to, std::min(kStepPx * r / length, 0.5 * r / run));
+    k += run;
+  }
+  return points;
+}
+
+constexpr const char* kBlenderScriptBody = R"PY(
+
+def to_mask(x, y):
+    u, v = x / WIDTH, 1.0 - y / HEIGHT
+    if WIDTH > HEIGHT:
+        v = (v - 0.5) * HEIGHT / WIDTH + 0.5
+    elif HEIGHT > WIDTH:
+        u = (u - 0.5) * WIDTH / HEIGHT + 0.5
+    return (u, v)
+
+
+def build(scene):
+    render = scene.render
+    render.resolution_x, render.resolution_y, render.resolution_percentage = WIDTH, HEIGHT, 100
+    render.pixel_aspect_x, render.pixel_aspect_y = max(PIXEL_ASPECT, 1.0), max(1.0 / PIXEL_ASPECT, 1.0)
+    render.fps, render.fps_base = FPS, FPS_BASE
+    scene.frame_start, scene.frame_end = FIRST_FRAME, LAST_FRAME
+    mask = bpy.data.masks.new("Tutrace")
+    layer = mask.layers.new(name="Tutrace")
+    spline = layer.splines.new()  # holds one point already
+    spline.use_cyclic = CLOSED
+    spline.use_fill = True
+    spline.points.add(len(KEYS[0][1]) - 1)
+    for frame, points in KEYS:
+        for index, point in enumerate(spline.points):
+            point.handle_left_type = point.handle_right_type = "VECTOR"  # straight edges
+            point.co = to_mask(*points[index])
+            mask.keyframe_insert('layers["%s"].splines[0].points[%d].co' % (layer.name, index), frame=frame)
+    for curve in mask.animation_data.action.fcurves:
+        curve.extrapolation = "CONSTANT"  # hold before the first key and after the last
+        for key in curve.keyframe_points:
+            key.interpolation = "LINEAR"
+    return mask
+
+
+def render_frames(scene, mask, folder):
+    scene.render.engine = "BLENDER_WORKBENCH"
+    scene.use_nodes = True
+    tree = scene.node_tree
+    for node in list(tree.nodes):
+        tree.nodes.remove(node)
+    mask_node = tree.nodes.new("CompositorNodeMask")
+    mask_node.mask, mask_node.use_feather, mask_node.size_source = mask, False, "SCENE"
+    mask_node.use_motion_blur = False
+    composite = tree.nodes.new("CompositorNodeComposite")
+    tree.links.new(mask_node.outputs[0], composite.inputs[0])
+    scene.view_settings.view_transform = "Raw"  # the default maps 1.0 to about 0.8
+    settings = scene.render.image_settings
+    settings.file_format, settings.color_mode, settings.color_depth = "PNG", "BW", "8"
+    for frame in range(FIRST_FRAME, LAST_FRAME + 1):
+        scene.frame_set(frame)
+        scene.render.filepath = os.path.join(folder, "frame.%04d.png" % frame)
+        bpy.ops.render.render(write_still=True)
+
+
+def main():
+    args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    scene = bpy.context.scene
+    mask = build(scene)
+    print("Tutrace: mask %s built, %d points keyed at %d frames" % (mask.name, len(KEYS[0][1]), len(KEYS)))
+    if "--render" in args:
+        render_frames(scene, mask, os.path.abspath(args[args.index("--render") + 1]))
+    if "--blend" in args:
+        bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(args[args.index("--blend") + 1]))
+
+
+main()
+)PY";
+
+}  // namespace
+
+std::string exportBlenderScript(const AnimatedShape& shape, const ExportSettings& settings) {
+  using export_text::number;
+  // Blender keeps an integer rate and a divisor: 24000/1001 is fps 24, base 1.001.
+  const long long blender_fps = std::max(1LL, static_cast<long long>(settings.fps.value() + 0.5));
+  const double fps_base = static_cast<double>(blender_fps) / settings.fps.value();
+  const bool clockwise_on_screen = !shape.keyframes.empty() && signedArea(shape.keyframes.front().points) > 0.0;
+
+  std::string s =
+      "# Tutrace -> Blender: builds an animated Mask, one cyclic spline of " + std::to_string(shape.vertexCount()) +
+      " points keyed at " + std::to_string(shape.keyframeCount()) +
+      " frames, linear in between.\n"
+      "# Text Editor: Open this file, Run Script (the mask appears in the Mask editor); headless:\n"
+      "#   blender -b --factory-startup --python this.py -- [--blend out.blend] [--render FOLDER]\n"
+      "# Reference: Blender 3.4 Python API, bpy.types.Mask. Generated by tutrace; the data is below.\n"
+      "import os\nimport sys\n\nimport bpy\n\n";
+  s += "WIDTH = " + std::to_string(shape.width) + "\nHEIGHT = " + std::to_string(shape.height) +
+       "\nPIXEL_ASPECT = " + number(shape.pixel_aspect) + "\nFPS = " + std::to_string(blender_fps) +
+       "\nFPS_BASE = " + number(fps_base) + "  # " + std::to_string(settings.fps.numerator) + "/" +
+       std::to_string(settings.fps.denominator) + " fps" +
+       "\nFIRST_FRAME = " + std::to_string(settings.targetFrame(shape.first_frame)) +
+       "\nLAST_FRAME = " + std::to_string(settings.targetFrame(shape.last_frame)) +
+       "\nCLOSED = " + (shape.closed ? "True" : "False") +
+       "\n# (frame, [(x, y), ...]): Tutrace pixels, origin top-left, y down; counter-clockwise on screen" +
+       (clockwise_on_screen ? " (order reversed)" : "") + ";\n# coincident consecutive points spread 0.05 px along the next edge (Blender cannot fill them).\nKEYS = [\n";
+  for (const Keyframe& key : shape.keyframes) {
+    s += "    (" + std::to_string(settings.targetFrame(key.frame)) + ", [";
+    Polygon points = key.points;
+    if (clockwise_on_screen) std::reverse(points.begin(), points.end());
+    points = separateCoincidentPoints(std::move(points));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2& p = points[i];
+      s += (i ? ", (" : "(") + number(p.x) + ", " + number(p.y) + ")";
+    }
+    s += "]),\n";
+  }
+  s += "]\n";
+  return s + kBlenderScriptBody;
+}
+
+}  // namespace tutrace

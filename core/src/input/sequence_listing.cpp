@@ -1,0 +1,293 @@
+// Mask sequence listing: which files of a folder or printf pattern make up the
+// sequence, their numbers and frames, the gaps, and a printable pattern.
+//
+// Decisions (see also sequence_listing.h):
+// - Folder input lists regular files with a png/jpg/jpeg/bmp/tga/pgm/ppm extension
+//   (case-insensitive); names starting with '.' are skipped (editor and macOS
+//   "._" side files would otherwise break the numbering).
+// - The number of a file is the LAST run of digits in its stem (pattern input: the
+//   digits matched by the pattern's %d field). A run longer than 18 digits counts as
+//   no number. If any file has no number, ALL files are numbered by their position
+//   (0, 1, ...) in natural name order (digit runs compared as numbers), with
+//   has_number false; nothing else is reported for that case.
+// - Two files with the same number (shot.1.png, shot.01.png) are an error naming both.
+#include "tutrace/sequence_listing.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <optional>
+
+#include "input/sequence_listing_detail.h"
+#include "tutrace/error.h"
+
+namespace tutrace {
+namespace detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void badInput(const std::string& message, const std::string& path = {}, int frame = -1) {
+  throw Error(ErrorKind::BadInput, message, path, frame);
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool isImageExtension(const fs::path& p) {
+  static const char* const kExtensions[] = {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".pgm", ".ppm"};
+  const std::string ext = lower(p.extension().string());
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
+}
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// Natural order: digit runs compare as numbers, so "a9" < "a10"; ties fall back to
+// plain comparison so the order is total.
+bool naturalLess(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (isDigit(a[i]) && isDigit(b[j])) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && isDigit(a[ie])) ++ie;
+      while (je < b.size() && isDigit(b[je])) ++je;
+      std::size_t is = i, js = j;
+      while (is + 1 < ie && a[is] == '0') ++is;
+      while (js + 1 < je && b[js] == '0') ++js;
+      if (ie - is != je - js) return ie - is < je - js;
+      int c = a.compare(is, ie - is, b, js, je - js);
+      if (c != 0) return c < 0;
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  if ((i < a.size()) != (j < b.size())) return j < b.size();
+  return a < b;
+}
+
+// One listed file plus where its number sits in the file name (to name missing files).
+struct Entry {
+  SequenceFile file;
+  std::string name;           // file name without folder
+  std::size_t digit_pos = 0;  // in `name`
+  std::size_t digit_len = 0;  // 0: no number
+};
+
+std::optional<long long> parseNumber(const std::string& digits) {
+  if (digits.empty() || digits.size() > 18) return std::nullopt;
+  return std::stoll(digits);
+}
+
+// Last digit run of the stem of `name`.
+void findNumber(Entry& e) {
+  const std::string stem = fs::path(e.name).stem().string();
+  std::size_t end = stem.size();
+  while (end > 0 && !isDigit(stem[end - 1])) --end;
+  std::size_t begin = end;
+  while (begin > 0 && isDigit(stem[begin - 1])) --begin;
+  if (auto n = parseNumber(stem.substr(begin, end - begin))) {
+    e.file.number = *n;
+    e.file.has_number = true;
+    e.digit_pos = begin;
+    e.digit_len = end - begin;
+  }
+}
+
+struct Pattern {
+  std::string prefix, suffix;
+  std::size_t width = 1;
+};
+
+// Parses the file-name part of a printf pattern: exactly one %d, %Nd or %0Nd; "%%" is a
+// literal percent sign.
+Pattern parsePattern(const std::string& name, const std::string& input) {
+  Pattern p;
+  std::string* out = &p.prefix;
+  bool seen = false;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (name[i] != '%') {
+      *out += name[i];
+      continue;
+    }
+    if (i + 1 < name.size() && name[i + 1] == '%') {
+      *out += '%';
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < name.size() && isDigit(name[j])) ++j;
+    if (j >= name.size() || name[j] != 'd' || seen)
+      badInput("invalid sequence pattern " + input + ": expected exactly one %d, %Nd or %0Nd field", input);
+    std::string digits = name.substr(i + 1, j - i - 1);
+    p.width = digits.empty() ? 1 : std::max<std::size_t>(1, std::stoul(digits.substr(0, 6)));
+    seen = true;
+    out = &p.suffix;
+    i = j;
+  }
+  if (!seen) badInput("invalid sequence pattern " + input + ": no %d field", input);
+  return p;
+}
+
+std::string formatNumber(long long number, std::size_t width) {
+  std::string s = std::to_string(number);
+  if (s.size() < width) s.insert(0, width - s.size(), '0');
+  return s;
+}
+
+// Everything listSequence does after reading the folder: filter, number, order, find
+// the gaps. `names` are the regular files of `dir`, in any order. No disk access, so
+// the sequence scanner fuzz target drives it directly (via listSequenceNames).
+DetailedListing orderNames(const std::string& input, const fs::path& dir, const std::optional<Pattern>& pattern,
+                           const std::vector<std::string>& names) {
+  DetailedListing listing;
+  listing.dir = dir;
+  std::vector<Entry> entries;
+  for (const std::string& name : names) {
+    Entry e;
+    e.name = name;
+    if (e.name.empty() || e.name[0] == '.') continue;
+    e.file.path = (listing.dir / e.name).string();
+    if (pattern) {
+      const Pattern& p = *pattern;
+      if (e.name.size() < p.prefix.size() + p.suffix.size() + p.width) continue;
+      if (e.name.compare(0, p.prefix.size(), p.prefix) != 0) continue;
+      if (e.name.compare(e.name.size() - p.suffix.size(), p.suffix.size(), p.suffix) != 0) continue;
+      std::string digits = e.name.substr(p.prefix.size(), e.name.size() - p.prefix.size() - p.suffix.size());
+      if (!std::all_of(digits.begin(), digits.end(), isDigit)) continue;
+      auto n = parseNumber(digits);
+      if (!n) continue;
+      e.file.number = *n;
+      e.file.has_number = true;
+      e.digit_pos = p.prefix.size();
+      e.digit_len = digits.size();
+    } else {
+      if (!isImageExtension(fs::path(e.name))) continue;
+      findNumber(e);
+    }
+    entries.push_back(std::move(e));
+  }
+  if (entries.empty()) {
+    if (pattern) badInput("no file matches the sequence pattern " + input, input);
+    badInput("no image (png, jpg, jpeg, bmp, tga, pgm, ppm) in folder " + input, input);
+  }
+
+  const bool all_numbered = std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.file.has_number; });
+  if (all_numbered) {
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      return a.file.number != b.file.number ? a.file.number < b.file.number : a.name < b.name;
+    });
+    for (std::size_t i = 1; i < entries.size(); ++i)
+      if (entries[i].file.number == entries[i - 1].file.number)
+        badInput("two files have the same frame number " + std::to_string(entries[i].file.number) + ": " +
+                     entries[i - 1].file.path + " and " + entries[i].file.path,
+                 entries[i].file.path);
+    // Frames are ints and per-frame tables are allocated over the span, so a span
+    // over a million frames (11 hours at 24 fps) is refused rather than allocated.
+    if (entries.back().file.number - entries.front().file.number > 1000000LL)
+      badInput("frame numbers span too wide a range (" + entries.front().file.path + " to " + entries.back().file.path + ")",
+               entries.back().file.path);
+  } else {
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return naturalLess(a.name, b.name); });
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      entries[i].file.number = static_cast<long long>(i);
+      entries[i].file.has_number = false;
+      entries[i].digit_len = 0;
+    }
+  }
+  const long long first = entries.front().file.number;
+  listing.pub.source_first_frame = first;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    entries[i].file.frame = static_cast<int>(entries[i].file.number - first);
+    if (i > 0)
+      for (int f = entries[i - 1].file.frame + 1; f < entries[i].file.frame; ++f) listing.pub.missing_frames.push_back(f);
+    listing.pub.files.push_back(entries[i].file);
+    listing.names.push_back({entries[i].name, entries[i].digit_pos, entries[i].digit_len});
+  }
+
+  if (pattern) {
+    listing.pub.pattern = input;
+  } else {
+    // Describe the folder as a pattern when every file shares the text around its number.
+    const Entry& e0 = entries.front();
+    bool uniform = all_numbered;
+    bool same_width = true;
+    for (const Entry& e : entries) {
+      if (!uniform) break;
+      uniform = e.name.compare(0, e.digit_pos, e0.name, 0, e0.digit_pos) == 0 &&
+                e.name.substr(e.digit_pos + e.digit_len) == e0.name.substr(e0.digit_pos + e0.digit_len);
+      same_width = same_width && e.digit_len == e0.digit_len;
+    }
+    if (uniform) {
+      std::string field = same_width && e0.digit_len > 1 ? "%0" + std::to_string(e0.digit_len) + "d" : "%d";
+      listing.pub.pattern = (listing.dir / (e0.name.substr(0, e0.digit_pos) + field + e0.name.substr(e0.digit_pos + e0.digit_len))).string();
+    } else {
+      listing.pub.pattern = (listing.dir / "*").string() + " (" + std::to_string(entries.size()) + " images)";
+    }
+  }
+  return listing;
+}
+
+}  // namespace
+
+DetailedListing listSequenceDetailed(const std::string& input) {
+  std::error_code ec;
+  const fs::path in(input);
+  const bool is_dir = fs::is_directory(in, ec);
+  fs::path dir;
+  std::optional<Pattern> pattern;
+  if (is_dir) {
+    dir = in;
+  } else if (in.filename().string().find('%') != std::string::npos) {
+    dir = in.has_parent_path() ? in.parent_path() : fs::path(".");
+    pattern = parsePattern(in.filename().string(), input);
+    if (!fs::is_directory(dir, ec))
+      badInput("input folder not found: " + dir.string() + " (from pattern " + input + ")", input);
+  } else if (fs::exists(in, ec)) {
+    badInput("input " + input + " is a file; give its folder or a pattern such as dir/shot.%04d.png", input);
+  } else {
+    badInput("input folder not found: " + input, input);
+  }
+
+  fs::directory_iterator it(dir, ec);
+  if (ec) badInput("cannot list folder " + dir.string() + ": " + ec.message(), dir.string());
+  std::vector<std::string> names;
+  for (const fs::directory_entry& de : it) {
+    std::error_code fec;
+    if (de.is_regular_file(fec)) names.push_back(de.path().filename().string());
+  }
+  return orderNames(input, dir, pattern, names);
+}
+
+std::string expectedPath(const DetailedListing& listing, int frame) {
+  std::size_t model = 0;
+  for (std::size_t i = 0; i < listing.pub.files.size(); ++i)
+    if (listing.pub.files[i].frame < frame) model = i;
+  const ListedName& name = listing.names[model];
+  const long long number = listing.pub.source_first_frame + frame;
+  std::string path = name.name;
+  path.replace(name.digit_pos, name.digit_len, formatNumber(number, name.digit_len));
+  return (listing.dir / path).string();
+}
+
+}  // namespace detail
+
+SequenceListing listSequence(const std::string& input) { return detail::listSequenceDetailed(input).pub; }
+
+SequenceListing listSequenceNames(const std::string& input, const std::vector<std::string>& names) {
+  const std::filesystem::path in(input);
+  std::optional<detail::Pattern> pattern;
+  std::filesystem::path dir = in;
+  if (in.filename().string().find('%') != std::string::npos) {
+    dir = in.has_parent_path() ? in.parent_path() : std::filesystem::path(".");
+    pattern = detail::parsePattern(in.filename().string(), input);
+  }
+  return detail::orderNames(input, dir, pattern, names).pub;
+}
+
+}  // namespace tutrace
