@@ -23,7 +23,7 @@ endif()
 set(TUTRACE_REAL_DATA "${TUTRACE_REAL_DATA_DEFAULT}" CACHE PATH
   "Folder of the real mask sequences (one sub-folder each) for the tests and benchmarks")
 
-# Reliability builds (README "Reliability"). One clang tree can have both: the test
+# Reliability builds (docs/reliability.md). One clang tree can have both: the test
 # suite then runs under ASan+UBSan and the fuzz targets are built beside it.
 option(TUTRACE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer; any report aborts" OFF)
 option(TUTRACE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
@@ -58,7 +58,7 @@ add_subdirectory(core)
 if(TUTRACE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  # Benchmarks (README "Evaluation", "Reliability"): built with the tests (they share
+  # Benchmarks (docs/evaluation.md, docs/reliability.md): built with the tests (they share
   # the generated shots), run by hand only, never by ctest or CI.
   add_subdirectory(bench)
 endif()

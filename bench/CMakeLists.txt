@@ -11,12 +11,12 @@ target_link_libraries(tutrace-bench-untangle PRIVATE tutrace_synthetic tutrace_w
 add_executable(tutrace-bench-e2e end_to_end.cpp $<TARGET_OBJECTS:tutrace_alloc_tracker>)
 target_link_libraries(tutrace-bench-e2e PRIVATE tutrace_synthetic tutrace_real_data tutrace_warnings)
 
-# Memory bench for big shots (README "Reliability"). Built with everything, never run
+# Memory bench for big shots (docs/evaluation.md). Built with everything, never run
 # by ctest or CI: it writes about 100 8K PNGs and takes minutes.
 add_executable(tutrace-bench-8k bench_8k.cpp)
 target_link_libraries(tutrace-bench-8k PRIVATE tutrace_core tutrace_warnings tutrace_stb)
 
-# Quality and speed evaluation against frame-by-frame tracers (issue 3): libpotrace
+# Quality and speed evaluation against frame-by-frame tracers: libpotrace
 # in-process (Debian libpotrace-dev, no pkg-config file), VTracer through Node
 # (bench/vtracer/trace_polygons.mjs). The library is also linked by the tests.
 find_path(POTRACE_INCLUDE_DIR potracelib.h REQUIRED)

@@ -130,7 +130,7 @@ std::string pruningRerun(int repeats) {
 
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-// Paths under the source tree are printed relative to it (the report goes into the README).
+// Paths under the source tree are printed relative to it (the report goes into docs/evaluation.md).
 std::string displayPath(const fs::path& path) {
   const fs::path rel = fs::weakly_canonical(path).lexically_relative(fs::weakly_canonical(TUTRACE_SOURCE_DIR));
   return rel.empty() || *rel.begin() == ".." ? path.string() : rel.string();

@@ -9,7 +9,7 @@ TUTRACE_PACKAGES=(build-essential cmake pkg-config zlib1g-dev libstb-dev libjpeg
 # Real readers for the export round trips (tests fail without them): librlottie-dev
 # (Lottie), blender (Mask editor, about 170 packages), chromium (SVG), python3 (Nuke stand-in).
 TUTRACE_PACKAGES+=(librlottie-dev blender chromium python3)
-# The evaluation bench (tutrace-bench-compare, issue 3): libpotrace in-process (linked by the
+# The evaluation bench (tutrace-bench-compare): libpotrace in-process (linked by the
 # bench library and the tests), the potrace CLI for its wall-time row.
 TUTRACE_PACKAGES+=(libpotrace-dev potrace)
 

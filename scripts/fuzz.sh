@@ -19,7 +19,7 @@ for t in "${targets[@]}"; do
   scratch="$(mktemp -d)"
   start=$(date +%s)
   echo "--- fuzz $t for ${seconds}s"
-  # -print_final_stats gives the execution count reported in the README.
+  # -print_final_stats gives the execution count reported in docs/reliability.md.
   if ! "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$artifacts/$t-" "$scratch" "$root/fuzz/corpus/$t" 2>"$scratch.log"; then
     tail -n 60 "$scratch.log"

@@ -1,4 +1,4 @@
-// The bad-input battery (issue 7): every case once through the library and once
+// The bad-input battery: every case once through the library and once
 // through the `tutrace` executable, with the exit codes of the README. Exit 1 names
 // the file and the frame; exit 0 cases load, trace, and report their warning; exit 4
 // leaves the input untouched. No case may end the process by a signal.

@@ -1,6 +1,6 @@
 // Paper untangling (section 6): path enumeration + Algorithm 1.
 //
-// Choices the paper leaves open, fixed here (and in the README):
+// Choices the paper leaves open, fixed here (and in docs/pipeline.md):
 // - av_ref: the path with the most one-to-one temporal edges (the edge's source has
 //   out-degree 1 and its target in-degree 1); ties -> lowest path id. Path ids follow
 //   a depth-first enumeration from frame 0's key vertices in index order, successors in
