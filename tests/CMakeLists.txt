@@ -29,3 +29,7 @@ pkg_check_modules(RLOTTIE REQUIRED IMPORTED_TARGET rlottie)
 target_link_libraries(tutrace_tests PRIVATE PkgConfig::RLOTTIE)
 # The evaluation instrument (bench/): Potrace baseline, VTracer SVG reader, table generator.
 target_link_libraries(tutrace_tests PRIVATE tutrace_baselines)
+
+# The source tree's standing rules (file length, no path outside the repository).
+add_test(NAME SourceTree.NoFileOver600LinesAndNoPathOutsideTheRepository
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_layout.cmake)
