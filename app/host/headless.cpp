@@ -10,8 +10,6 @@
 
 namespace tutrace::app {
 
-
-
 int runHeadless(const HeadlessOptions& o) {
   EditorConfig config;
   config.screenshot_mode = true;
@@ -24,7 +22,9 @@ int runHeadless(const HeadlessOptions& o) {
   Editor& editor = host.editor();
   if (std::filesystem::path(o.input).extension() == ".tutrace") {
     if (!editor.openProject(o.input)) {
-      std::fprintf(stderr, "tutrace-gui: cannot open the project %s\n", o.input.c_str());
+      const Notice* why = editor.latestNotice();  // openProject's error names the file and field
+      std::fprintf(stderr, "tutrace-gui: cannot open the project %s: %s\n", o.input.c_str(),
+                   why ? why->text.c_str() : "unknown reason");
       return 1;
     }
   } else {

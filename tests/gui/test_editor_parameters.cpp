@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "../core/cli_test_support.h"
+#include "../core/mask_test_support.h"
 #include "../core/parameter_test_support.h"
 #include "editor/document.h"
 #include "tutrace/parameters.h"
+#include "tutrace/project_file.h"
 
 namespace tutrace::test {
 namespace {
@@ -74,6 +76,27 @@ TEST(GuiCommandLine, BadOptionValuesExitTwoWithTheAcceptedRange) {
     EXPECT_FALSE(r.signalled) << option;
     EXPECT_NE(r.output.find(says), std::string::npos) << option << ": " << r.output;
   }
+}
+
+TEST(GuiCommandLine, AProjectThatCannotBeOpenedSaysWhyNamingTheField) {
+  testing::TempDir dir;
+  const std::string project = dir.file("bad.tutrace");
+  Project p;
+  p.input = std::string(TUTRACE_SOURCE_DIR) + "/assets/sample";
+  std::string text = projectToJson(p);
+  const std::string key = "\"l_max\": ";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at + key.size(), text.find_first_of(",\n}", at) - at - key.size(), "0");
+  testing::writeFile(project, text);
+  const testing::CommandResult r = testing::runCommand("DISPLAY= WAYLAND_DISPLAY= " + gui() +
+                                                       " --headless --screenshot " +
+                                                       testing::shellQuote(dir.file("out.png")) + " " +
+                                                       testing::shellQuote(project));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot open the project"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("params.l_max"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 to 1000"), std::string::npos) << r.output;
 }
 
 }  // namespace
