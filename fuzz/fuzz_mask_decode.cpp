@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "fuzz_check.h"
-#include "image_header.h"
-#include "mask_decode.h"
+#include "input/image_header.h"
+#include "input/mask_decode.h"
 #include "tutrace/error.h"
 #include "tutrace/mask_cleaning.h"
 

@@ -23,7 +23,7 @@ target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
 add_dependencies(tutrace_tests tutrace)
 gtest_discover_tests(tutrace_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-# White-box tests of private core helpers (e.g. core/src/knn.h).
+# White-box tests of private core helpers (e.g. core/src/match/knn.h).
 target_include_directories(tutrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # Exporter round trips render with Debian's librlottie (a real Lottie reader).
 find_package(PkgConfig REQUIRED)
@@ -31,3 +31,7 @@ pkg_check_modules(RLOTTIE REQUIRED IMPORTED_TARGET rlottie)
 target_link_libraries(tutrace_tests PRIVATE PkgConfig::RLOTTIE)
 # The evaluation instrument (bench/): Potrace baseline, VTracer SVG reader, table generator.
 target_link_libraries(tutrace_tests PRIVATE tutrace_baselines)
+
+# The source tree's standing rules (file length, no path outside the repository).
+add_test(NAME SourceTree.NoFileOver600LinesAndNoPathOutsideTheRepository
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_layout.cmake)

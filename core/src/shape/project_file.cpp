@@ -1,0 +1,206 @@
+// Project file reader and writer (see project_file.h). The reader checks every field's
+// type and range before use so any byte string gives a project or an Error.
+#include "tutrace/project_file.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tutrace/atomic_file.h"
+#include "tutrace/error.h"
+#include "tutrace/parameters.h"
+
+namespace tutrace {
+
+using nlohmann::json;
+
+namespace {
+
+const char* channelKey(ChannelMode mode) {
+  switch (mode) {
+    case ChannelMode::Auto: return "auto";
+    case ChannelMode::Alpha: return "alpha";
+    case ChannelMode::Luma: return "luma";
+    case ChannelMode::Any: return "any";
+  }
+  return "auto";
+}
+
+// Field readers: each throws a message naming the field path.
+struct Reader {
+  const std::string& source;
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw Error(ErrorKind::BadInput, source + ": not a valid tutrace-project: " + field + " " + what, source);
+  }
+  const json& member(const json& object, const char* key, const std::string& path) const {
+    auto it = object.find(key);
+    if (it == object.end()) fail(path + key, "is missing");
+    return *it;
+  }
+  double number(const json& v, const std::string& field, const ValueRange& range) const {
+    if (!v.is_number()) fail(field, "is not a number");
+    const std::string problem = valueProblem(range, v.get<double>());
+    if (!problem.empty()) fail(field, problem);
+    return v.get<double>();
+  }
+  double number(const json& v, const std::string& field, double lo, double hi) const {
+    return number(v, field, ValueRange{.min = lo, .max = hi});
+  }
+  int integer(const json& v, const std::string& field, long long lo, long long hi, const char* unit = "") const {
+    if (!v.is_number_integer()) fail(field, "is not an integer");
+    // As a double only to describe it: the range is checked on the integer itself.
+    const double shown = v.get<double>();
+    const ValueRange range{.min = static_cast<double>(lo), .max = static_cast<double>(hi), .integer = true, .unit = unit};
+    // Non-negative JSON integers arrive unsigned, and may be past LLONG_MAX (hi >= 0 here).
+    const bool too_big = v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi);
+    const bool fits = !too_big && v.get<long long>() >= lo && v.get<long long>() <= hi;
+    if (!fits) fail(field, "must be " + describeRange(range) + " (got " + formatNumber(shown) + ")");
+    return static_cast<int>(v.get<long long>());
+  }
+  // A parameter's value as its row of the parameter table stores it (see parameterTable()).
+  double parameter(const json& v, const std::string& field, const Parameter& p) const {
+    switch (p.type) {
+      case ParameterType::Real: return number(v, field, valueRange(p));
+      case ParameterType::Integer:
+        return integer(v, field, static_cast<long long>(p.min), static_cast<long long>(p.max), p.unit);
+      case ParameterType::Switch: return boolean(v, field) ? 1.0 : 0.0;
+      case ParameterType::Choice: {
+        const ParsedValue choice = parseParameterValue(p, string(v, field));
+        if (!choice.problem.empty()) fail(field, choice.problem);
+        return choice.value;
+      }
+    }
+    fail(field, "has an unknown type");
+  }
+  std::string string(const json& v, const std::string& field) const {
+    if (!v.is_string()) fail(field, "is not a string");
+    return v.get<std::string>();
+  }
+  bool boolean(const json& v, const std::string& field) const {
+    if (!v.is_boolean()) fail(field, "is not a boolean");
+    return v.get<bool>();
+  }
+  Vec2 point(const json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 2) fail(field, "is not an [x, y] pair");
+    return {number(v[0], field + "[0]", -1e9, 1e9), number(v[1], field + "[1]", -1e9, 1e9)};
+  }
+  std::vector<int> frames(const json& v, const std::string& field) const {
+    if (!v.is_array()) fail(field, "is not an array");
+    if (v.size() > static_cast<std::size_t>(kProjectMaxKeyframeEdits)) fail(field, "is too long");
+    std::vector<int> out;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out.push_back(integer(v[i], field + "[" + std::to_string(i) + "]", -(1LL << 30), 1LL << 30));
+    return out;
+  }
+};
+
+}  // namespace
+
+std::string projectToJson(const Project& p) {
+  json j;
+  j["format"] = "tutrace-project";
+  j["version"] = 1;
+  j["input"] = p.input;
+  j["plate"] = p.plate;
+  j["sequence"] = {{"channel", channelKey(p.sequence.channel)},
+                   {"threshold", p.sequence.threshold},
+                   {"on_gap", p.sequence.on_gap == GapPolicy::Hold ? "hold" : "stop"},
+                   {"on_empty", p.sequence.on_empty == EmptyPolicy::Hold ? "hold" : "stop"}};
+  json params = json::object();
+  for (const Parameter& row : parameterTable()) {
+    const double value = row.field.get(p.params);
+    switch (row.type) {
+      case ParameterType::Real: params[row.key] = value; break;
+      case ParameterType::Integer: params[row.key] = static_cast<long long>(value); break;
+      case ParameterType::Switch: params[row.key] = value != 0.0; break;
+      case ParameterType::Choice: params[row.key] = formatParameterValue(row, value); break;
+    }
+  }
+  j["params"] = std::move(params);
+  json pins = json::array();
+  for (const Pin& pin : p.pins)
+    pins.push_back({{"vertex", pin.vertex},
+                    {"frame", pin.frame},
+                    {"position", {pin.position.x, pin.position.y}},
+                    {"anchor", {pin.anchor.x, pin.anchor.y}},
+                    {"orphaned", pin.orphaned}});
+  j["pins"] = std::move(pins);
+  j["added_keyframes"] = p.added_keyframes;
+  j["deleted_keyframes"] = p.deleted_keyframes;
+  j["current_frame"] = p.current_frame;
+  return j.dump(1) + "\n";
+}
+
+Project projectFromJson(const std::string& text, const std::string& source_name) {
+  const Reader r{source_name};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    r.fail("file", std::string("has a JSON syntax error: ") + e.what());
+  }
+  if (!j.is_object()) r.fail("file", "is not a JSON object");
+  if (r.string(r.member(j, "format", ""), "format") != "tutrace-project") r.fail("format", "is not \"tutrace-project\"");
+  if (r.integer(r.member(j, "version", ""), "version", 0, 1 << 30) != 1) r.fail("version", "is not 1");
+  Project p;
+  p.input = r.string(r.member(j, "input", ""), "input");
+  if (auto it = j.find("plate"); it != j.end()) p.plate = r.string(*it, "plate");
+
+  const json& seq = r.member(j, "sequence", "");
+  if (!seq.is_object()) r.fail("sequence", "is not an object");
+  const std::string channel = r.string(r.member(seq, "channel", "sequence."), "sequence.channel");
+  if (channel == "auto") p.sequence.channel = ChannelMode::Auto;
+  else if (channel == "alpha") p.sequence.channel = ChannelMode::Alpha;
+  else if (channel == "luma") p.sequence.channel = ChannelMode::Luma;
+  else if (channel == "any") p.sequence.channel = ChannelMode::Any;
+  else r.fail("sequence.channel", "is not auto, alpha, luma or any");
+  p.sequence.threshold = r.number(r.member(seq, "threshold", "sequence."), "sequence.threshold", 0.0, 1.0);
+  auto policy = [&](const char* key) {
+    const std::string v = r.string(r.member(seq, key, "sequence."), std::string("sequence.") + key);
+    if (v != "stop" && v != "hold") r.fail(std::string("sequence.") + key, "is not stop or hold");
+    return v == "hold";
+  };
+  p.sequence.on_gap = policy("on_gap") ? GapPolicy::Hold : GapPolicy::Stop;
+  p.sequence.on_empty = policy("on_empty") ? EmptyPolicy::Hold : EmptyPolicy::Stop;
+
+  const json& params = r.member(j, "params", "");
+  if (!params.is_object()) r.fail("params", "is not an object");
+  // A key missing from the file keeps the paper preset's value (the struct default):
+  // files written before a parameter existed still open.
+  for (const Parameter& row : parameterTable())
+    if (auto it = params.find(row.key); it != params.end())
+      row.field.set(p.params, r.parameter(*it, std::string("params.") + row.key, row));
+
+  const json& pins = r.member(j, "pins", "");
+  if (!pins.is_array()) r.fail("pins", "is not an array");
+  if (pins.size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail("pins", "is too long");
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    const std::string at = "pins[" + std::to_string(i) + "].";
+    const json& e = pins[i];
+    if (!e.is_object()) r.fail(at.substr(0, at.size() - 1), "is not an object");
+    Pin pin;
+    pin.vertex = r.integer(r.member(e, "vertex", at), at + "vertex", 0, 1 << 30);
+    pin.frame = r.integer(r.member(e, "frame", at), at + "frame", -(1LL << 30), 1LL << 30);
+    pin.position = r.point(r.member(e, "position", at), at + "position");
+    pin.anchor = r.point(r.member(e, "anchor", at), at + "anchor");
+    pin.orphaned = r.boolean(r.member(e, "orphaned", at), at + "orphaned");
+    p.pins.push_back(pin);
+  }
+  p.added_keyframes = r.frames(r.member(j, "added_keyframes", ""), "added_keyframes");
+  p.deleted_keyframes = r.frames(r.member(j, "deleted_keyframes", ""), "deleted_keyframes");
+  p.current_frame = r.integer(r.member(j, "current_frame", ""), "current_frame", -(1LL << 30), 1LL << 30);
+  return p;
+}
+
+void saveProject(const std::string& path, const Project& project) { writeFileAtomically(path, projectToJson(project)); }
+
+Project loadProject(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorKind::BadInput, path + ": cannot open the project file", path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(ErrorKind::BadInput, path + ": cannot read the project file", path);
+  return projectFromJson(text.str(), path);
+}
+
+}  // namespace tutrace
