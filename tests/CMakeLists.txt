@@ -16,8 +16,8 @@ file(GLOB TUTRACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cor
 add_executable(tutrace_tests ${TUTRACE_TEST_SOURCES})
 target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_synthetic tutrace_real_data tutrace_warnings
   tutrace_stb nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-# The hostile-input tests write a CMYK JPEG and a PNG whose data inflates to 1 GiB.
-target_link_libraries(tutrace_tests PRIVATE JPEG::JPEG ZLIB::ZLIB)
+# The hostile-input tests write PNGs with zlib (one whose data inflates to 1 GiB).
+target_link_libraries(tutrace_tests PRIVATE ZLIB::ZLIB)
 target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")

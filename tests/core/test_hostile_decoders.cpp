@@ -5,19 +5,12 @@
 // ones exit 1 naming the file and the frame, write nothing, end by no signal, and
 // peak at most 64 MiB above the idle process.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
-#include <csignal>
-#include <cstddef>
 #include <cstdio>
-#include <cstdlib>
-#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
-
-// After <cstdio>: libjpeg's header uses size_t and FILE without including them.
-#include <jpeglib.h>
-#include <zlib.h>
 
 #include "hostile_test_support.h"
 #include "tutrace/mask_sequence.h"
@@ -80,6 +73,24 @@ void expectRefused(const TempDir& dir, const std::string& file, const std::strin
 }
 
 std::string cut(std::string bytes, std::size_t drop) { return bytes.substr(0, bytes.size() - drop); }
+
+// One refused frame: its bytes become m.0001.<ext> between two valid frames.
+struct RefusedFrame {
+  const char* name;
+  const char* ext;
+  std::string bytes;
+  const char* message;
+  std::int64_t max_pixels = 0;  // 0: the default limit
+};
+
+void expectAllRefused(const std::vector<RefusedFrame>& cases) {
+  for (const RefusedFrame& c : cases) {
+    SCOPED_TRACE(c.name);
+    TempDir dir;
+    writeSequenceAround(dir, c.ext, c.bytes);
+    expectRefused(dir, std::string("m.0001.") + c.ext, c.message, c.max_pixels);
+  }
+}
 
 // --- Every format reads the same mask ----------------------------------------------
 
@@ -144,8 +155,7 @@ TEST(HostileDecoders, SmallInterlacedPngsDecodeLikeTheirPlainForm) {
 
 TEST(HostileDecoders, TruncatedFramesExitOne) {
   const Image img = frameMask(1);
-  struct Truncated { const char* name; const char* ext; std::string bytes; const char* message; };
-  const std::vector<Truncated> cases = {
+  expectAllRefused({
       {"BMP missing its last rows", "bmp", cut(testing::bmpFile(img), 500), "truncated BMP"},
       {"BMP missing one byte", "bmp", cut(testing::bmpFile(img), 1), "truncated BMP"},
       {"TGA", "tga", cut(testing::tgaFile(img, false), 700), "truncated TGA"},
@@ -153,13 +163,7 @@ TEST(HostileDecoders, TruncatedFramesExitOne) {
       {"PGM", "pgm", cut(testing::pnmFile(img, 255), 64), "truncated PGM"},
       {"PPM 16-bit", "ppm", cut(testing::pnmFile(img, 65535, 3), 1), "truncated PPM"},
       {"BMP header cut short", "bmp", testing::bmpFile(img).substr(0, 30), "truncated BMP"},
-  };
-  for (const Truncated& c : cases) {
-    SCOPED_TRACE(c.name);
-    TempDir dir;
-    writeSequenceAround(dir, c.ext, c.bytes);
-    expectRefused(dir, std::string("m.0001.") + c.ext, c.message);
-  }
+  });
 }
 
 // --- Declared sizes checked against the limit and the file, before any allocation ---
@@ -172,8 +176,7 @@ std::string pngDeclaring(std::uint32_t w, std::uint32_t h) {
 }
 
 TEST(HostileDecoders, DeclaredSizeIsCheckedBeforeAnyAllocation) {
-  struct Declared { const char* name; const char* ext; std::string bytes; const char* message; std::int64_t max_pixels; };
-  const std::vector<Declared> cases = {
+  expectAllRefused({
       {"BMP 16000x16000 in 300 bytes", "bmp", testing::bmpHeader(16000, 16000, 300), "truncated BMP", 0},
       {"8-bit BMP 16000x16000 in 300 bytes", "bmp", testing::bmpHeader(16000, 16000, 300, 0, 8), "truncated BMP", 0},
       {"top-down BMP 16000x16000", "bmp", testing::bmpHeader(16000, -16000, 300), "truncated BMP", 0},
@@ -190,13 +193,7 @@ TEST(HostileDecoders, DeclaredSizeIsCheckedBeforeAnyAllocation) {
       {"TGA RLE 16000x16000 in a few packets", "tga", std::string("\0\0\x0b", 3) + std::string(9, '\0') + testing::le16(16000) +
                                                         testing::le16(16000) + "\x08\x20" + std::string(100, '\xff'),
        "truncated TGA (the RLE data ends after 6400 of", 0},
-  };
-  for (const Declared& c : cases) {
-    SCOPED_TRACE(c.name);
-    TempDir dir;
-    writeSequenceAround(dir, c.ext, c.bytes);
-    expectRefused(dir, std::string("m.0001.") + c.ext, c.message, c.max_pixels);
-  }
+  });
 }
 
 // A 64x64 grey PNG whose deflate stream inflates to 1 GiB of zeros (about 1 MB of
@@ -253,32 +250,8 @@ TEST(HostileDecoders, AHugeFileIsNotReadWhole) {
 
 // --- Variants refused with the reason -----------------------------------------------
 
-// A CMYK JPEG written by libjpeg itself.
-std::string cmykJpeg() {
-  jpeg_compress_struct info;
-  jpeg_error_mgr err;
-  info.err = jpeg_std_error(&err);
-  jpeg_create_compress(&info);
-  unsigned char* buffer = nullptr;
-  unsigned long size = 0;
-  jpeg_mem_dest(&info, &buffer, &size);
-  info.image_width = kW;
-  info.image_height = kH;
-  info.input_components = 4;
-  info.in_color_space = JCS_CMYK;
-  jpeg_set_defaults(&info);
-  jpeg_start_compress(&info, TRUE);
-  std::vector<unsigned char> row(kW * 4, 0x80);
-  while (info.next_scanline < info.image_height) {
-    JSAMPROW rows[1] = {row.data()};
-    jpeg_write_scanlines(&info, rows, 1);
-  }
-  jpeg_finish_compress(&info);
-  std::string bytes(reinterpret_cast<char*>(buffer), size);
-  jpeg_destroy_compress(&info);
-  std::free(buffer);
-  return bytes;
-}
+// A CMYK JPEG written by libjpeg (the seed fuzz/make_seeds.cpp writes, without its mode byte).
+std::string cmykJpeg() { return testing::readFile(std::string(TUTRACE_SOURCE_DIR) + "/tests/data/cmyk.jpg"); }
 
 // A palette PNG of one row of 8-bit indices, with a PLTE of `palette` entries.
 std::string palettePng(const std::string& indices, int palette) {
@@ -303,8 +276,7 @@ TEST(HostileDecoders, PaletteIndicesPastThePaletteAreCorrupt) {
     testing::writeFile(dir.file("m.0001." + ext), bytes);
     EXPECT_NO_THROW(loadMaskSequence(dir.str(), {}));
   }
-  struct Corrupt { const char* name; const char* ext; std::string bytes; const char* message; };
-  const std::vector<Corrupt> cases = {
+  expectAllRefused({
       {"PNG index 5 of 2", "png", palettePng(std::string("\x00\x05\x01", 3), 2), "corrupt PNG (a palette index of 5, the palette has 2 colours)"},
       {"TGA index 7 of 2", "tga", testing::tgaIndexed(std::string("\x00\x07\x01", 3), 2), "corrupt TGA (a palette index of 7"},
       {"BMP index 64 of 2", "bmp", testing::bmpHeader(3, 1, 4, 0, 8, 2), "corrupt BMP (a palette index of 64"},
@@ -313,20 +285,13 @@ TEST(HostileDecoders, PaletteIndicesPastThePaletteAreCorrupt) {
        "BM" + testing::le32(40) + testing::le32(0) + testing::le32(32) + testing::le32(12) + testing::le16(3) + testing::le16(1) +
            testing::le16(1) + testing::le16(1) + std::string("\0\0\0\xff\xff\xff", 6) + testing::le32(0x40),
        "OS/2 BMP with a colour palette is not supported"},
-  };
-  for (const Corrupt& c : cases) {
-    SCOPED_TRACE(c.name);
-    TempDir dir;
-    writeSequenceAround(dir, c.ext, c.bytes);
-    expectRefused(dir, std::string("m.0001.") + c.ext, c.message);
-  }
+  });
 }
 
 TEST(HostileDecoders, UnsupportedVariantsSayWhy) {
-  struct Unsupported { const char* name; const char* ext; std::string bytes; const char* message; };
   std::string over_maxval = testing::pnmFile(frameMask(1), 1);
   over_maxval[over_maxval.size() - 100] = 2;
-  const std::vector<Unsupported> cases = {
+  expectAllRefused({
       {"RLE8 BMP", "bmp", testing::bmpHeader(kW, kH, 3000, 1, 8), "RLE-compressed BMP is not supported"},
       {"ASCII PGM", "pgm", "P2\n2 2\n255\n0 255 255 0\n", "ASCII PGM (P2) is not supported"},
       {"ASCII PPM", "ppm", "P3\n1 1\n255\n0 255 0\n", "ASCII PPM (P3) is not supported"},
@@ -334,13 +299,7 @@ TEST(HostileDecoders, UnsupportedVariantsSayWhy) {
       {"PGM sample over maxval", "pgm", over_maxval, "is over maxval 1"},
       {"CMYK JPEG", "jpg", cmykJpeg(), "CMYK JPEG is not supported as a mask"},
       {"JPEG cut before its frame header", "jpg", cmykJpeg().substr(0, 10), "truncated JPEG"},
-  };
-  for (const Unsupported& c : cases) {
-    SCOPED_TRACE(c.name);
-    TempDir dir;
-    writeSequenceAround(dir, c.ext, c.bytes);
-    expectRefused(dir, std::string("m.0001.") + c.ext, c.message);
-  }
+  });
 }
 
 // The size probe (the editor's first look at a sequence) reads headers only and sees
