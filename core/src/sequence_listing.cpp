@@ -6,11 +6,20 @@
 //   (case-insensitive); names starting with '.' are skipped (editor and macOS
 //   "._" side files would otherwise break the numbering).
 // - The number of a file is the LAST run of digits in its stem (pattern input: the
-//   digits matched by the pattern's %d field). A run longer than 18 digits counts as
-//   no number. If any file has no number, ALL files are numbered by their position
-//   (0, 1, ...) in natural name order (digit runs compared as numbers), with
-//   has_number false; nothing else is reported for that case.
+//   text matched by the pattern's %d field, printf's output: an optional '-' and
+//   digits). In a folder a '-' right before that run is a minus sign when it starts
+//   the stem or follows '.' or '_' (shot.-002, shot_-1: printf's %04d of -2 and -1);
+//   after anything else it separates words (shot-0001 is 1). If any file has no
+//   number, ALL files are numbered by their position (0, 1, ...) in natural name
+//   order (digit runs compared as numbers), with has_number false; nothing else is
+//   reported for that case.
+// - A number of more than 15 digits (kMaxFileNumber) is an error; a listing spanning
+//   more than kMaxSequenceFrames frames is refused before anything is allocated over
+//   the span.
 // - Two files with the same number (shot.1.png, shot.01.png) are an error naming both.
+// - A candidate frame file (image extension, or matching the pattern) that is not a
+//   readable regular file, such as a dangling symlink, a symlink loop or a folder, is
+//   an error naming it: leaving it out would shorten the shot or open a gap silently.
 #include "tutrace/sequence_listing.h"
 
 #include <algorithm>
@@ -75,28 +84,47 @@ bool naturalLess(const std::string& a, const std::string& b) {
 struct Entry {
   SequenceFile file;
   std::string name;           // file name without folder
-  std::size_t digit_pos = 0;  // in `name`
+  std::size_t digit_pos = 0;  // in `name`, the sign included
   std::size_t digit_len = 0;  // 0: no number
+  std::string problem;        // why it is not a readable regular file; empty if it is
 };
 
-std::optional<long long> parseNumber(const std::string& digits) {
-  if (digits.empty() || digits.size() > 18) return std::nullopt;
-  return std::stoll(digits);
+// A folder entry that is not a regular file, and why (e.g. "dangling symlink ...").
+struct UnreadableName {
+  std::string name;
+  std::string problem;
+};
+
+constexpr std::size_t kMaxNumberDigits = 15;  // the digits of kMaxFileNumber
+
+// Sets the number of `e` from its field name[pos, pos + len): an optional '-' and digits.
+void setNumber(Entry& e, std::size_t pos, std::size_t len) {
+  const std::string field = e.name.substr(pos, len);
+  const bool negative = field[0] == '-';
+  const std::string digits = field.substr(negative ? 1 : 0);
+  if (digits.size() > kMaxNumberDigits)
+    badInput(e.file.path + ": file number " + field + " has more than " + std::to_string(kMaxNumberDigits) +
+                 " digits, too long for a frame number",
+             e.file.path);
+  const long long magnitude = std::stoll(digits);
+  e.file.number = negative ? -magnitude : magnitude;
+  e.file.has_number = true;
+  e.digit_pos = pos;
+  e.digit_len = len;
 }
 
-// Last digit run of the stem of `name`.
+// Last digit run of the stem of `name`, with its minus sign: a '-' right before the run
+// that starts the stem or follows '.' or '_' (shot.-002, shot_-1); after a word or a
+// digit a '-' is a separator (shot-0001 is 1).
 void findNumber(Entry& e) {
   const std::string stem = fs::path(e.name).stem().string();
   std::size_t end = stem.size();
   while (end > 0 && !isDigit(stem[end - 1])) --end;
   std::size_t begin = end;
   while (begin > 0 && isDigit(stem[begin - 1])) --begin;
-  if (auto n = parseNumber(stem.substr(begin, end - begin))) {
-    e.file.number = *n;
-    e.file.has_number = true;
-    e.digit_pos = begin;
-    e.digit_len = end - begin;
-  }
+  if (begin == end) return;
+  if (begin > 0 && stem[begin - 1] == '-' && (begin == 1 || stem[begin - 2] == '.' || stem[begin - 2] == '_')) --begin;
+  setNumber(e, begin, end - begin);
 }
 
 struct Pattern {
@@ -134,44 +162,83 @@ Pattern parsePattern(const std::string& name, const std::string& input) {
   return p;
 }
 
-std::string formatNumber(long long number, std::size_t width) {
-  std::string s = std::to_string(number);
-  if (s.size() < width) s.insert(0, width - s.size(), '0');
-  return s;
+// `number` written like the number field `model` of a listed file ("0042", "-007",
+// "12"): zero-padded to the field's width, the sign included (printf's %0Nd), when
+// the field starts with a padding zero; else as is.
+std::string formatNumberLike(long long number, const std::string& model) {
+  const std::size_t sign = !model.empty() && model[0] == '-' ? 1 : 0;
+  const bool padded = model.size() > sign + 1 && model[sign] == '0';
+  std::string digits = std::to_string(number < 0 ? -number : number);  // |number| < 10^15
+  const std::size_t width = padded ? model.size() - (number < 0 ? 1 : 0) : 1;
+  if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+  return number < 0 ? "-" + digits : digits;
+}
+
+// "a.png (frame 3)".
+std::string describeFile(const SequenceFile& file) { return file.path + " (frame " + std::to_string(file.frame) + ")"; }
+
+// Refuses a listing over kMaxSequenceFrames frames before any table over its frames.
+void checkSpan(const std::vector<Entry>& entries, bool numbered) {
+  const SequenceFile& first = entries.front().file;
+  const SequenceFile& last = entries.back().file;
+  const long long span = last.number - first.number + 1;  // |number| < 10^15: no overflow
+  if (span <= kMaxSequenceFrames) return;
+  const std::string numbers =
+      numbered ? ", file numbers " + std::to_string(first.number) + " to " + std::to_string(last.number) : "";
+  badInput("the sequence spans " + std::to_string(span) + " frames (frames 0.." + std::to_string(span - 1) + numbers +
+               ": " + first.path + " to " + last.path + "); the limit is " + std::to_string(kMaxSequenceFrames) +
+               " frames per sequence",
+           last.path);
+}
+
+// Refuses the lowest-numbered candidate frame file that cannot be read as a file.
+void checkReadable(const std::vector<Entry>& entries) {
+  for (const Entry& e : entries)
+    if (!e.problem.empty())
+      badInput(describeFile(e.file) + ": " + e.problem + "; every frame of a sequence must be a readable image file",
+               e.file.path, e.file.frame);
 }
 
 // Everything listSequence does after reading the folder: filter, number, order, find
 // the gaps. `names` are the regular files of `dir`, in any order. No disk access, so
 // the sequence scanner fuzz target drives it directly (via listSequenceNames).
+// The entry for the folder entry `name` when it is a candidate frame file (an image
+// extension, or matching `pattern`), numbered; nullopt otherwise.
+std::optional<Entry> candidate(const std::string& name, const fs::path& dir, const std::optional<Pattern>& pattern) {
+  Entry e;
+  e.name = name;
+  if (e.name.empty() || e.name[0] == '.') return std::nullopt;
+  e.file.path = (dir / e.name).string();
+  if (pattern) {
+    const Pattern& p = *pattern;
+    if (e.name.size() < p.prefix.size() + p.suffix.size() + p.width) return std::nullopt;
+    if (e.name.compare(0, p.prefix.size(), p.prefix) != 0) return std::nullopt;
+    if (e.name.compare(e.name.size() - p.suffix.size(), p.suffix.size(), p.suffix) != 0) return std::nullopt;
+    // The field is what printf writes: an optional '-' and digits, the width counting the sign.
+    const std::string field = e.name.substr(p.prefix.size(), e.name.size() - p.prefix.size() - p.suffix.size());
+    const std::size_t sign = field[0] == '-' ? 1 : 0;
+    if (field.size() == sign || !std::all_of(field.begin() + static_cast<std::ptrdiff_t>(sign), field.end(), isDigit))
+      return std::nullopt;
+    setNumber(e, p.prefix.size(), field.size());
+  } else {
+    if (!isImageExtension(fs::path(e.name))) return std::nullopt;
+    findNumber(e);
+  }
+  return e;
+}
+
 DetailedListing orderNames(const std::string& input, const fs::path& dir, const std::optional<Pattern>& pattern,
-                           const std::vector<std::string>& names) {
+                           const std::vector<std::string>& names, const std::vector<UnreadableName>& unreadable) {
   DetailedListing listing;
   listing.dir = dir;
   std::vector<Entry> entries;
-  for (const std::string& name : names) {
-    Entry e;
-    e.name = name;
-    if (e.name.empty() || e.name[0] == '.') continue;
-    e.file.path = (listing.dir / e.name).string();
-    if (pattern) {
-      const Pattern& p = *pattern;
-      if (e.name.size() < p.prefix.size() + p.suffix.size() + p.width) continue;
-      if (e.name.compare(0, p.prefix.size(), p.prefix) != 0) continue;
-      if (e.name.compare(e.name.size() - p.suffix.size(), p.suffix.size(), p.suffix) != 0) continue;
-      std::string digits = e.name.substr(p.prefix.size(), e.name.size() - p.prefix.size() - p.suffix.size());
-      if (!std::all_of(digits.begin(), digits.end(), isDigit)) continue;
-      auto n = parseNumber(digits);
-      if (!n) continue;
-      e.file.number = *n;
-      e.file.has_number = true;
-      e.digit_pos = p.prefix.size();
-      e.digit_len = digits.size();
-    } else {
-      if (!isImageExtension(fs::path(e.name))) continue;
-      findNumber(e);
+  for (const std::string& name : names)
+    if (std::optional<Entry> e = candidate(name, dir, pattern)) entries.push_back(std::move(*e));
+  for (const UnreadableName& u : unreadable)
+    if (std::optional<Entry> e = candidate(u.name, dir, pattern)) {
+      e->problem = u.problem;
+      entries.push_back(std::move(*e));
     }
-    entries.push_back(std::move(e));
-  }
   if (entries.empty()) {
     if (pattern) badInput("no file matches the sequence pattern " + input, input);
     badInput("no image (png, jpg, jpeg, bmp, tga, pgm, ppm) in folder " + input, input);
@@ -182,16 +249,6 @@ DetailedListing orderNames(const std::string& input, const fs::path& dir, const 
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
       return a.file.number != b.file.number ? a.file.number < b.file.number : a.name < b.name;
     });
-    for (std::size_t i = 1; i < entries.size(); ++i)
-      if (entries[i].file.number == entries[i - 1].file.number)
-        badInput("two files have the same frame number " + std::to_string(entries[i].file.number) + ": " +
-                     entries[i - 1].file.path + " and " + entries[i].file.path,
-                 entries[i].file.path);
-    // Frames are ints and per-frame tables are allocated over the span, so a span
-    // over a million frames (11 hours at 24 fps) is refused rather than allocated.
-    if (entries.back().file.number - entries.front().file.number > 1000000LL)
-      badInput("frame numbers span too wide a range (" + entries.front().file.path + " to " + entries.back().file.path + ")",
-               entries.back().file.path);
   } else {
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return naturalLess(a.name, b.name); });
     for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -200,10 +257,17 @@ DetailedListing orderNames(const std::string& input, const fs::path& dir, const 
       entries[i].digit_len = 0;
     }
   }
+  checkSpan(entries, all_numbered);
   const long long first = entries.front().file.number;
+  for (Entry& e : entries) e.file.frame = static_cast<int>(e.file.number - first);  // < kMaxSequenceFrames
+  checkReadable(entries);
+  for (std::size_t i = 1; i < entries.size(); ++i)
+    if (entries[i].file.number == entries[i - 1].file.number)
+      badInput("two files have the same frame number " + std::to_string(entries[i].file.number) + ": " +
+                   entries[i - 1].file.path + " and " + entries[i].file.path,
+               entries[i].file.path);
   listing.pub.source_first_frame = first;
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    entries[i].file.frame = static_cast<int>(entries[i].file.number - first);
     if (i > 0)
       for (int f = entries[i - 1].file.frame + 1; f < entries[i].file.frame; ++f) listing.pub.missing_frames.push_back(f);
     listing.pub.files.push_back(entries[i].file);
@@ -233,6 +297,22 @@ DetailedListing orderNames(const std::string& input, const fs::path& dir, const 
   return listing;
 }
 
+// Why the folder entry `path`, not a regular file once symlinks are followed, cannot
+// be a frame file.
+std::string whyNotAFile(const fs::path& path) {
+  std::error_code ec;
+  const bool is_link = fs::is_symlink(fs::symlink_status(path, ec));
+  const fs::file_status target = fs::status(path, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels) return "symlink loop (following it never reaches a file)";
+  if (is_link && target.type() == fs::file_type::not_found) {
+    std::error_code link_ec;
+    return "dangling symlink (its target " + fs::read_symlink(path, link_ec).string() + " does not exist)";
+  }
+  if (ec) return "cannot be read (" + ec.message() + ")";
+  if (fs::is_directory(target)) return is_link ? "is a symlink to a folder" : "is a folder";
+  return is_link ? "is a symlink to something that is not a regular file" : "is not a regular file";
+}
+
 }  // namespace
 
 DetailedListing listSequenceDetailed(const std::string& input) {
@@ -255,13 +335,18 @@ DetailedListing listSequenceDetailed(const std::string& input) {
   }
 
   fs::directory_iterator it(dir, ec);
-  if (ec) badInput("cannot list folder " + dir.string() + ": " + ec.message(), dir.string());
   std::vector<std::string> names;
-  for (const fs::directory_entry& de : it) {
+  std::vector<UnreadableName> unreadable;
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
     std::error_code fec;
-    if (de.is_regular_file(fec)) names.push_back(de.path().filename().string());
+    const std::string name = it->path().filename().string();
+    if (it->is_regular_file(fec))
+      names.push_back(name);
+    else
+      unreadable.push_back({name, whyNotAFile(it->path())});
   }
-  return orderNames(input, dir, pattern, names);
+  if (ec) badInput("cannot list folder " + dir.string() + ": " + ec.message(), dir.string());
+  return orderNames(input, dir, pattern, names, unreadable);
 }
 
 std::string expectedPath(const DetailedListing& listing, int frame) {
@@ -271,7 +356,7 @@ std::string expectedPath(const DetailedListing& listing, int frame) {
   const ListedName& name = listing.names[model];
   const long long number = listing.pub.source_first_frame + frame;
   std::string path = name.name;
-  path.replace(name.digit_pos, name.digit_len, formatNumber(number, name.digit_len));
+  path.replace(name.digit_pos, name.digit_len, formatNumberLike(number, name.name.substr(name.digit_pos, name.digit_len)));
   return (listing.dir / path).string();
 }
 
@@ -287,7 +372,7 @@ SequenceListing listSequenceNames(const std::string& input, const std::vector<st
     dir = in.has_parent_path() ? in.parent_path() : std::filesystem::path(".");
     pattern = detail::parsePattern(in.filename().string(), input);
   }
-  return detail::orderNames(input, dir, pattern, names).pub;
+  return detail::orderNames(input, dir, pattern, names, {}).pub;
 }
 
 }  // namespace tutrace
