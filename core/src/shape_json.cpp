@@ -13,6 +13,10 @@ namespace tutrace {
 
 using nlohmann::json;
 
+// Exports write source_first_frame + frame, and Lottie keeps frame numbers as doubles:
+// past 2^53 they would stop being exact (and near the long long limit overflow).
+constexpr long long kLargestExactDouble = 1LL << 53;
+
 std::string shapeToJson(const AnimatedShape& shape) {
   json j;
   j["format"] = "tutrace-shape";
@@ -82,7 +86,7 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
     shape.pixel_aspect = j.at("pixel_aspect").get<double>();
     shape.fps = j.at("fps").get<double>();
     shape.source_first_frame =
-        integer(j, "source_first_frame", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+        integer(j, "source_first_frame", -kLargestExactDouble, kLargestExactDouble);
     shape.first_frame = static_cast<int>(integer(j, "first_frame"));
     shape.last_frame = static_cast<int>(integer(j, "last_frame"));
     shape.closed = j.at("closed").get<bool>();

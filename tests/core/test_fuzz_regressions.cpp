@@ -42,6 +42,9 @@ TEST(FuzzRegression, ShapeJsonIntegerFieldsOutOfRangeAreBadInput) {
       }
     }
   EXPECT_THROW(shapeFromJson(shapeWith("source_first_frame", "1e19")), Error);
+  // Exports write first number + frame: past 2^53 no longer exact, near 2^63 overflowing.
+  EXPECT_THROW(shapeFromJson(shapeWith("source_first_frame", "9223372036854775807")), Error);
+  EXPECT_THROW(shapeFromJson(shapeWith("source_first_frame", "9007199254740993")), Error);
   EXPECT_EQ(shapeFromJson(shapeWith("source_first_frame", "-9007199254740992")).source_first_frame, -9007199254740992LL);
   // An integral float, as another writer may produce, still reads.
   EXPECT_EQ(shapeFromJson(shapeWith("width", "854.0")).width, 854);

@@ -13,7 +13,9 @@ namespace tutrace {
 
 std::string shapeToJson(const AnimatedShape& shape);
 
-// Throws Error(BadInput) naming `source_name` and the problem for any schema violation.
+// Throws Error(BadInput) naming `source_name` and the problem for any schema violation
+// (e.g. a source_first_frame beyond 2^53 either way, where exported frame numbers
+// would stop being exact).
 AnimatedShape shapeFromJson(const std::string& text, const std::string& source_name = "<json>");
 
 // Atomic write; throws Error(OutputFailed) naming the file.
