@@ -76,6 +76,9 @@ void nameSeeds(const fs::path& dir) {
   put(dir / "nine_ten", "d\nshot_v2_9.png\nshot_v2_10.png\nshot_v2_11.bmp\n");
   put(dir / "duplicate", "d\ns.1.png\ns.01.png\n");
   put(dir / "percent", "d/%%x%d.png\n%x1.png\n%x3.png\n");
+  put(dir / "signed", "d\nshot.-003.png\nshot.-001.png\nshot.0001.png\nshot-0002.png\n");
+  put(dir / "signed_pattern", "d/shot.%04d.png\nshot.-002.png\nshot.0000.png\nshot.-02.png\nshot--001.png\n");
+  put(dir / "long_number", "d\n0.png\n99999999999999999999.png\n");
 }
 
 void jsonSeeds(const fs::path& dir) {

@@ -103,7 +103,7 @@ void setNumber(Entry& e, std::size_t pos, std::size_t len) {
   const bool negative = field[0] == '-';
   const std::string digits = field.substr(negative ? 1 : 0);
   if (digits.size() > kMaxNumberDigits)
-    badInput(e.file.path + ": file number " + field + " has more than " + std::to_string(kMaxNumberDigits) +
+    badInput("file number " + field + " of " + e.file.path + " has more than " + std::to_string(kMaxNumberDigits) +
                  " digits, too long for a frame number",
              e.file.path);
   const long long magnitude = std::stoll(digits);
@@ -117,7 +117,8 @@ void setNumber(Entry& e, std::size_t pos, std::size_t len) {
 // that starts the stem or follows '.' or '_' (shot.-002, shot_-1); after a word or a
 // digit a '-' is a separator (shot-0001 is 1).
 void findNumber(Entry& e) {
-  const std::string stem = fs::path(e.name).stem().string();
+  // The name without its extension, so that positions in it are positions in the name.
+  const std::string stem = e.name.substr(0, e.name.size() - fs::path(e.name).extension().string().size());
   std::size_t end = stem.size();
   while (end > 0 && !isDigit(stem[end - 1])) --end;
   std::size_t begin = end;

@@ -222,6 +222,16 @@ TEST(HostileListing, LargestFileNumbersReachTheExportsExactly) {
   EXPECT_EQ(lottie["op"].get<long long>(), 1000000000000000LL);  // exclusive
 }
 
+// fuzz_sequence_names: a name holding a '/' put the number's position in its last
+// component while the name was read from its start (std::invalid_argument from
+// stoll), and an error message starting with a path that starts with NUL was empty.
+TEST(HostileListing, FuzzFoundNamesGiveBadInputWithAMessage) {
+  EXPECT_EQ(numbersOf(listSequenceNames("dir", {"beta.pd/shot.%04d.png", "shot.-001.pn"})),
+            (std::vector<long long>{4}));
+  expectBadInput([] { listSequenceNames(std::string("\0d", 2), {"s0npt..8888888888888888888a.png"}); },
+                 {"file number 8888888888888888888 of"});
+}
+
 // --- Memory of a refused input ------------------------------------------------------
 
 // Peak resident memory of the CLI in KiB through /usr/bin/time, or -1 without it.
