@@ -9,6 +9,7 @@
 #include "tutrace/atomic_file.h"
 #include "tutrace/error.h"
 #include "tutrace/mask_sequence.h"
+#include "tutrace/output_plan.h"
 
 namespace fs = std::filesystem;
 
@@ -65,7 +66,15 @@ void DocumentFiles::opened(const std::string& project_path, const Project& proje
   recovery_path_ = path;
 }
 
+void refuseOverwritingInputs(const std::string& path, const Project& project) {
+  OutputPlan plan;
+  plan.protectSequence(project.input);
+  if (!project.plate.empty()) plan.protectSequence(project.plate, "plate");
+  plan.addFile(path);
+}
+
 void DocumentFiles::save(const std::string& path, const Project& project) {
+  refuseOverwritingInputs(path, project);
   tutrace::saveProject(path, project);
   std::error_code ec;
   fs::remove(autosavePath(project.input), ec);  // the unsaved (or previous project's) autosave

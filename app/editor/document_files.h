@@ -17,6 +17,11 @@ namespace tutrace::app {
 // sequence reports that).
 Project projectForSequence(const std::string& input);
 
+// Throws Error(OutputFailed) when `path` is one of the files of the project's mask or
+// plate sequence, or would join one (a save or an export there would destroy or break
+// the input), or when the checked writer would refuse it (atomic_file.h).
+void refuseOverwritingInputs(const std::string& path, const Project& project);
+
 class DocumentFiles {
  public:
   // `state_directory` holds recent files and the autosaves of unsaved projects ("" = XDG
@@ -34,7 +39,8 @@ class DocumentFiles {
   // it starts clean, and an autosave of it that differs and is not older is offered.
   void opened(const std::string& project_path, const Project& project);
   // Writes `project` to `path`, which becomes the project path; the autosaves under the
-  // old and the new name go. Errors: throws tutrace::Error, and nothing changes.
+  // old and the new name go. Errors (refuseOverwritingInputs included): throws
+  // tutrace::Error, and nothing changes.
   void save(const std::string& path, const Project& project);
   // Where the autosave of this document goes (`input`: its mask sequence).
   std::string autosavePath(const std::string& input) const;

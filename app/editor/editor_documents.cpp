@@ -80,6 +80,7 @@ bool Editor::exportShape(const std::string& path, int exporter) {
     return false;
   }
   try {
+    refuseOverwritingInputs(path, doc_.project);
     list[exporter].write(path, shape());
     notify("Exported " + path);
     return true;

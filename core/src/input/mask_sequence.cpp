@@ -19,8 +19,6 @@
 #include <optional>
 #include <thread>
 
-#include <stb_image.h>
-
 #include "input/mask_decode.h"
 #include "support/parallel.h"
 #include "input/sequence_listing_detail.h"
@@ -393,13 +391,7 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
 FrameSize probeFrameSize(const std::string& input) {
   const SequenceListing listing = listSequence(input);
   const SequenceFile& first = listing.files.front();
-  FrameSize size;
-  int channels = 0;
-  if (!stbi_info(first.path.c_str(), &size.width, &size.height, &channels))
-    throw Error(ErrorKind::BadInput, first.path + " (frame " + std::to_string(first.frame) +
-                                         "): not a readable image (" + stbi_failure_reason() + ")",
-                first.path, first.frame);
-  return size;
+  return detail::readFrameSize(first.path, first.frame);
 }
 
 }  // namespace tutrace
