@@ -22,6 +22,8 @@
 
 namespace tutrace::testing {
 
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
 inline std::string le16(std::uint32_t v) { return {static_cast<char>(v & 0xff), static_cast<char>((v >> 8) & 0xff)}; }
 inline std::string le32(std::uint32_t v) { return le16(v & 0xffff) + le16(v >> 16); }
 

@@ -19,6 +19,7 @@ namespace tutrace {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::contains;
 using testing::Image;
 using testing::MeasuredRun;
 using testing::runCli;
@@ -30,8 +31,6 @@ constexpr int kW = 64, kH = 48;
 constexpr double kMemoryAllowanceMiB = 64.0;
 
 Image frameMask(int n) { return testing::squareMask(kW, kH, 10 + n, 10, 40 + n, 36); }
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // Valid PNG frames 0 and 2 around frame 1, `bytes` named m.0001.<ext>.
 void writeSequenceAround(const TempDir& dir, const std::string& ext, const std::string& bytes) {

@@ -28,11 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CliResult;
+using testing::contains;
 using testing::runCli;
 using testing::shellQuote;
 using testing::TempDir;
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // root/in: four frames named `prefix`0000.png ...; root/out: an empty folder.
 struct Workspace {
