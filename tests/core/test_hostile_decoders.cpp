@@ -174,6 +174,25 @@ std::string pngDeclaring(std::uint32_t w, std::uint32_t h) {
   return testing::pngFile(w, h, 8, 0, z);
 }
 
+// A PNG whose image data is a valid stream holding only half the rows: small enough that
+// the decoder's own inflate is bounded (no counting pass), and still refused.
+std::string pngWithHalfItsRows(const Image& img) {
+  std::string raw;
+  for (int y = 0; y < img.height / 2; ++y) {
+    raw += '\0';
+    for (int x = 0; x < img.width; ++x) raw += static_cast<char>(img.data[static_cast<std::size_t>(y * img.width + x)]);
+  }
+  std::string z(compressBound(static_cast<uLong>(raw.size())), '\0');
+  uLongf size = static_cast<uLongf>(z.size());
+  compress2(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()), 6);
+  z.resize(size);
+  return testing::pngFile(static_cast<std::uint32_t>(img.width), static_cast<std::uint32_t>(img.height), 8, 0, z);
+}
+
+TEST(HostileDecoders, PngDataShortOfItsRowsIsRefused) {
+  expectAllRefused({{"PNG with half its rows", "png", pngWithHalfItsRows(frameMask(1)), "not enough pixels", 0}});
+}
+
 TEST(HostileDecoders, DeclaredSizeIsCheckedBeforeAnyAllocation) {
   expectAllRefused({
       {"BMP 16000x16000 in 300 bytes", "bmp", testing::bmpHeader(16000, 16000, 300), "truncated BMP", 0},

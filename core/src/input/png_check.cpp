@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -188,7 +189,44 @@ std::int64_t pngImageDataBytes(const ImageHeader& h) {
   return total;
 }
 
+namespace {
+
+// Sum of the IDAT chunks' lengths (a walk over the chunk headers only; the checked walk
+// in checkPng reports any malformed chunk).
+std::int64_t compressedImageDataBytes(const ByteSource& source) {
+  std::int64_t total = 0;
+  for (std::int64_t pos = 8; pos + 8 <= source.size();) {
+    unsigned char head[8];
+    source.read(pos, head, 8);
+    const std::uint32_t length = be32(head);
+    if (length > 0x7fffffffu) break;
+    if (std::memcmp(head + 4, "IDAT", 4) == 0) total += length;
+    if (std::memcmp(head + 4, "IEND", 4) == 0) break;
+    pos += 12 + std::int64_t{length};
+  }
+  return total;
+}
+
+// Deflate inflates at most 1032 bytes per input byte. When even that cannot take the
+// decoder more than this far past the image's own size, its inflate is bounded without
+// a counting pass of ours (which costs as much as the decode): stb_image itself refuses
+// a stream that inflates to fewer bytes than the image holds, and ignores bytes past its
+// last row, as libpng does.
+constexpr std::int64_t kMaxDeflateRatio = 1032;
+constexpr std::int64_t kUncountedInflateSlack = 16LL << 20;
+
+bool inflateNeedsCounting(const ImageHeader& header, const ByteSource& source) {
+  if (header.png_interlaced || header.png_color_type == 3) return true;  // palette indices are checked as rows inflate
+  // Too little data to hold the image even at the best ratio: counted, so it is refused
+  // as truncated before the decoder allocates the image.
+  const std::int64_t most = compressedImageDataBytes(source) * kMaxDeflateRatio, expected = pngImageDataBytes(header);
+  return most < expected || most > expected + kUncountedInflateSlack;
+}
+
+}  // namespace
+
 void checkPng(const ImageHeader& header, const ByteSource& source) {
+  const bool count_inflated = inflateNeedsCounting(header, source);
   ImageDataCounter image_data(header, source);
   std::vector<unsigned char> piece(kPieceBytes);
   int palette_entries = 0;
@@ -212,14 +250,14 @@ void checkPng(const ImageHeader& header, const ByteSource& source) {
     for (std::int64_t done = 0; done < length;) {
       const std::size_t n = source.read(pos + 8 + done, piece.data(), std::min<std::size_t>(piece.size(), length - done));
       crc = static_cast<std::uint32_t>(::crc32(crc, piece.data(), static_cast<uInt>(n)));
-      if (is_data) image_data.feed(piece.data(), n);
+      if (is_data && count_inflated) image_data.feed(piece.data(), n);
       done += static_cast<std::int64_t>(n);
     }
     unsigned char stored[4];
     source.read(pos + 8 + length, stored, 4);
     if (crc != be32(stored)) source.fail("corrupt PNG (bad CRC in chunk " + type + ")");
     if (type == "IEND") {
-      image_data.finish();
+      if (count_inflated) image_data.finish();
       return;
     }
     pos += 12 + std::int64_t{length};
