@@ -45,5 +45,11 @@ set_source_files_properties(editor/theme.cpp PROPERTIES OBJECT_DEPENDS "${TUTRAC
 target_link_libraries(tutrace_editor PUBLIC tutrace_core tutrace_imgui_gl3 tutrace_stb Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE tutrace_warnings)
 
+# The command line's parsing, free of GL, GLFW and ImGui so fuzz/fuzz_gui_command_line.cpp
+# links it alone.
+add_library(tutrace_command_line STATIC host/command_line.cpp)
+target_include_directories(tutrace_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tutrace_command_line PUBLIC tutrace_core PRIVATE tutrace_warnings)
+
 add_executable(tutrace-gui main.cpp)
-target_link_libraries(tutrace-gui PRIVATE tutrace_editor PkgConfig::GLFW3 tutrace_warnings)
+target_link_libraries(tutrace-gui PRIVATE tutrace_command_line tutrace_editor PkgConfig::GLFW3 tutrace_warnings)

@@ -1,7 +1,12 @@
 # libFuzzer targets (TUTRACE_FUZZ=ON, clang). Seed corpora: fuzz/corpus/<target>/.
 # scripts/fuzz.sh runs each for a fixed time; any crash, leak, sanitizer report or
 # timeout makes it fail.
-set(TUTRACE_FUZZ_TARGETS fuzz_mask_decode fuzz_sequence_names fuzz_shape_json fuzz_project_file fuzz_contour)
+set(TUTRACE_FUZZ_TARGETS fuzz_mask_decode fuzz_sequence_names fuzz_shape_json fuzz_project_file fuzz_contour
+    fuzz_cli_options)
+# The editor's command line needs the GUI tree (its parser lives in app/host/).
+if(TARGET tutrace_command_line)
+  list(APPEND TUTRACE_FUZZ_TARGETS fuzz_gui_command_line)
+endif()
 foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE tutrace_core tutrace_warnings)
@@ -11,6 +16,10 @@ foreach(target IN LISTS TUTRACE_FUZZ_TARGETS)
 endforeach()
 # Repairs PNG CRCs before decoding, so mutations reach the inflate and stb_image.
 target_link_libraries(fuzz_mask_decode PRIVATE ZLIB::ZLIB)
+target_link_libraries(fuzz_cli_options PRIVATE tutrace_cli_options)
+if(TARGET tutrace_command_line)
+  target_link_libraries(fuzz_gui_command_line PRIVATE tutrace_command_line)
+endif()
 
 # Writes the committed seed corpora (plain executable, not a fuzzer).
 add_executable(tutrace-fuzz-seeds make_seeds.cpp)

@@ -6,7 +6,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -14,10 +13,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <sstream>
 #include <string>
 
+#include "cli_options.h"
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
 #include "tutrace/metrics.h"
@@ -30,124 +29,7 @@ namespace {
 
 using namespace tutrace;
 
-struct Options {
-  std::string input;
-  std::string output;
-  std::string frames;
-  std::string channel = "auto";
-  std::string on_gap = "stop";
-  std::string on_empty = "stop";
-  double threshold = 0.5;
-  long long untangle_cap = 0;
-  std::string format;                // format of -o when its extension does not say (.py)
-  std::vector<std::string> exports;  // FORMAT=PATH
-  std::string fps = "24";
-  std::optional<long long> first_frame_number;
-  long long max_frame_pixels = SequenceParams{}.max_frame_pixels;
-  std::string report_json;
-  std::string overlay_dir;
-  bool quiet = false;
-  std::string preset = "product";
-  // The pipeline parameters as typed, one per row of parameterTable(); a typed value
-  // overrides the preset.
-  std::vector<std::string> parameter_text = std::vector<std::string>(parameterTable().size());
-  std::vector<CLI::Option*> parameter_option;
-};
-
-// Refuses a value CLI11 would otherwise convert (NaN and infinities pass its ranges).
-CLI::Validator checkValue(const ValueRange& range) {
-  return CLI::Validator([range](std::string& text) { return parseValue(text, range).problem; }, "", "");
-}
-CLI::Validator checkValue(const Parameter& parameter) {
-  return CLI::Validator([&parameter](std::string& text) { return parseParameterValue(parameter, text).problem; }, "",
-                        "");
-}
-
-std::string exporterNames() {
-  std::string names;
-  for (const Exporter& e : exporters()) names += (names.empty() ? "" : ", ") + std::string(e.name);
-  return names + " (silhouette = fxs)";
-}
-
-void addExportOptions(CLI::App& app, Options& o) {
-  app.add_option("--format", o.format,
-                 "Format of -o when its extension does not decide it (.py: nuke or blender); one of " + exporterNames());
-  app.add_option("--export", o.exports,
-                 "Also write FORMAT=PATH (repeatable); FORMAT one of " + exporterNames() + "; svg-frames takes a folder");
-  app.add_option("--fps", o.fps, "Frame rate written to every export: 24, 25, 23.976 or 24000/1001")->capture_default_str();
-  // Exported frame numbers are this plus the frame, and Lottie keeps them as doubles.
-  app.add_option("--first-frame", o.first_frame_number,
-                 "Frame number of the first input file in the exports, -1e15 to 1e15 (default: the file's own "
-                 "number, e.g. 1001)")
-      ->check(checkValue(ValueRange{.min = -1e15, .max = 1e15, .integer = true}));
-}
-
-void addPipelineOptions(CLI::App& app, Options& o) {
-  app.add_option("INPUT", o.input, "Mask sequence: a folder of images or a printf pattern (shot.%04d.png)")->required();
-  app.add_option("--preset", o.preset,
-                 "Defaults for the parameters not typed: product (tuned at 480p, vertex re-placement on, "
-                 "lengths x s = max(1, min(width, height) / 480)) or paper (as published, no re-placement)")
-      ->capture_default_str()->check(CLI::IsMember({"product", "paper"}));
-  for (const Parameter& p : parameterTable()) {
-    const std::string help = parameterCommandLineHelp(p);
-    if (p.type == ParameterType::Switch) {
-      o.parameter_option.push_back(app.add_flag(p.flag, help));
-      continue;
-    }
-    std::string type = p.type == ParameterType::Real ? "FLOAT" : p.type == ParameterType::Integer ? "INT" : "TEXT:{";
-    for (const ParameterChoice& c : p.choices) type += c.name + std::string(&c == &p.choices.back() ? "}" : ",");
-    o.parameter_option.push_back(
-        app.add_option(p.flag, o.parameter_text[o.parameter_option.size()], help)->type_name(type)->check(checkValue(p)));
-  }
-  app.add_option("--frames", o.frames, "Inclusive frame range A:B (frame = file number - first file number)");
-  app.add_option("--channel", o.channel,
-                 "Binarization channel: auto (alpha if any frame has a non-opaque alpha, else any), alpha, luma, any (max of R,G,B)")
-      ->capture_default_str()->check(CLI::IsMember({"auto", "alpha", "luma", "any"}));
-  app.add_option("--threshold", o.threshold, "Binarization threshold, fraction of full scale")
-      ->capture_default_str()->check(checkValue(ValueRange{.min = 0.0, .max = 1.0}));
-  app.add_option("--on-gap", o.on_gap, "A missing frame number: stop (error) or hold the previous frame")
-      ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
-  app.add_option("--on-empty", o.on_empty, "An all-background frame mid-shot: stop (error) or hold the previous frame")
-      ->capture_default_str()->check(CLI::IsMember({"stop", "hold"}));
-  // Path ids are ints, and the paths take cap x frames ints of memory.
-  app.add_option("--untangle-cap", o.untangle_cap,
-                 "Most animated vertices the paper untangler may generate (count, up to 1e9; 0 = sized for about 512 MiB)")
-      ->capture_default_str()->check(checkValue(ValueRange{.min = 0.0, .max = 1e9, .integer = true}));
-  // Pixel counts stay within an int.
-  app.add_option("--max-frame-pixels", o.max_frame_pixels,
-                 "Largest frame accepted (width x height, pixels, up to 2^30); a larger frame is refused before it is "
-                 "decoded")
-      ->capture_default_str()
-      ->check(checkValue(ValueRange{.min = 1.0, .max = static_cast<double>(1LL << 30), .integer = true}));
-  app.add_flag("-q,--quiet", o.quiet, "No progress bar and no summary");
-  addExportOptions(app, o);
-}
-
-SequenceParams sequenceParams(const Options& o) {
-  SequenceParams p;
-  p.channel = o.channel == "alpha" ? ChannelMode::Alpha
-              : o.channel == "luma" ? ChannelMode::Luma
-              : o.channel == "any"  ? ChannelMode::Any
-                                    : ChannelMode::Auto;
-  p.threshold = o.threshold;
-  p.on_gap = o.on_gap == "hold" ? GapPolicy::Hold : GapPolicy::Stop;
-  p.on_empty = o.on_empty == "hold" ? EmptyPolicy::Hold : EmptyPolicy::Stop;
-  p.max_frame_pixels = o.max_frame_pixels;
-  if (!o.frames.empty()) {
-    const auto colon = o.frames.find(':');
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      std::size_t used_a = 0, used_b = 0;
-      const std::string a = o.frames.substr(0, colon), b = o.frames.substr(colon + 1);
-      FrameRange range{std::stoi(a, &used_a), std::stoi(b, &used_b)};
-      if (used_a != a.size() || used_b != b.size() || range.last < range.first) throw std::invalid_argument("order");
-      p.frames = range;
-    } catch (const std::exception&) {
-      throw Error(ErrorKind::BadUsage, "--frames expects A:B with A <= B, e.g. 0:9 (got \"" + o.frames + "\")");
-    }
-  }
-  return p;
-}
+using cli::Options;
 
 struct PlannedOutput {
   const Exporter* exporter = nullptr;
@@ -164,7 +46,7 @@ std::vector<PlannedOutput> planOutputs(const Options& o, OutputPlan& files) {
     if (!o.format.empty()) {
       chosen = findExporter(o.format);
       if (!chosen || chosen->writes_folder)
-        throw Error(ErrorKind::BadUsage, "--format expects a file format of " + exporterNames() + " (got \"" + o.format + "\")");
+        throw Error(ErrorKind::BadUsage, "--format expects a file format of " + cli::exporterNames() + " (got \"" + o.format + "\")");
     } else {
       const std::vector<const Exporter*> candidates = exportersForPath(o.output);
       if (candidates.size() == 1) {
@@ -183,7 +65,7 @@ std::vector<PlannedOutput> planOutputs(const Options& o, OutputPlan& files) {
     const auto equals = spec.find('=');
     const Exporter* exporter = equals == std::string::npos ? nullptr : findExporter(spec.substr(0, equals));
     if (!exporter || equals + 1 >= spec.size())
-      throw Error(ErrorKind::BadUsage, "--export expects FORMAT=PATH with FORMAT one of " + exporterNames() +
+      throw Error(ErrorKind::BadUsage, "--export expects FORMAT=PATH with FORMAT one of " + cli::exporterNames() +
                                            " (got \"" + spec + "\")");
     plan.push_back({exporter, spec.substr(equals + 1)});
   }
@@ -279,19 +161,15 @@ int runCommand(const Options& o, bool evaluate) {
   const std::vector<PlannedOutput> outputs = planOutputs(o, output_files);
   if (!evaluate && outputs.empty()) throw Error(ErrorKind::BadUsage, "run needs -o PATH or --export FORMAT=PATH");
   const FrameRate fps = parseFrameRate(o.fps);
-  auto masks = std::make_shared<MaskSequence>(loadMaskSequence(o.input, sequenceParams(o), progress.sub("loading", 0.0, 0.2)));
+  auto masks = std::make_shared<MaskSequence>(loadMaskSequence(o.input, cli::sequenceParams(o), progress.sub("loading", 0.0, 0.2)));
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) printReport(*masks);
   planFolderFiles(o, outputs, *masks, {fps, o.first_frame_number.value_or(masks->source_first_frame)}, output_files);
 
   PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(masks->width, masks->height);
   const std::vector<Parameter>& table = parameterTable();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (o.parameter_option[i]->count() == 0) continue;
-    const bool flag = table[i].type == ParameterType::Switch;
-    table[i].field.set(params, flag ? (o.parameter_option[i]->as<bool>() ? 1.0 : 0.0)
-                                    : parseParameterValue(table[i], o.parameter_text[i]).value);
-  }
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (o.parameter_values[i]) table[i].field.set(params, *o.parameter_values[i]);
   params.untangle.path_cap = o.untangle_cap;
   Pipeline pipeline(masks);
   PipelineResult result = pipeline.run(params, progress.sub("pipeline", 0.2, 1.0));
@@ -402,44 +280,15 @@ int main(int argc, char** argv) {
   // Past the file size limit (ulimit -f) a write fails with EFBIG, reported as exit 4
   // with the temporary file removed, instead of SIGXFSZ ending the process.
   std::signal(SIGXFSZ, SIG_IGN);
-  // `tutrace INPUT ...` is `tutrace run INPUT ...`.
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args[0] != "run" && args[0] != "eval" && args[0] != "params" && args[0] != "--help" &&
-      args[0] != "-h" && args[0] != "--version")
-    args.insert(args.begin(), "run");
-
-  CLI::App app{"Tutrace: binary mask sequence -> one editable animated shape (N points keyed at K keyframes)."};
-  app.set_version_flag("--version", "tutrace 0.1.0");
-  app.require_subcommand(1);
-  Options run_options, eval_options;
-  CLI::App* run = app.add_subcommand("run", "Trace a mask sequence and write the shape JSON and/or exports");
-  addPipelineOptions(*run, run_options);
-  run->add_option("-o,--output", run_options.output,
-                  "Output, format by extension (longest wins): .json shape, .lottie.json Lottie, .fxs Silhouette, "
-                  ".svg animated SVG, .py with --format nuke|blender, anything else the shape JSON (atomic)");
-  CLI::App* eval = app.add_subcommand("eval", "Run the pipeline and print metrics (error x1e4, N, K, crossings, time, memory)");
-  addPipelineOptions(*eval, eval_options);
-  eval->add_option("-o,--output", eval_options.output, "Also write the shape (format by extension, as in run)");
-  eval->add_option("--json", eval_options.report_json, "Write the metrics report as JSON");
-  eval->add_option("--overlay", eval_options.overlay_dir, "Write one overlay PNG per frame into this folder");
-  bool markdown = false;
-  std::string readme;
-  CLI::App* params = app.add_subcommand("params", "List the pipeline parameters: flag, meaning, unit, range, defaults");
-  params->add_flag("--markdown", markdown, "Print them as the README's option table");
-  params->add_option("--update-readme", readme,
-                     "Rewrite the option table between the README's <!-- parameters:begin --> and "
-                     "<!-- parameters:end --> lines");
-
-  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector of arguments
-  try {
-    app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : static_cast<int>(ErrorKind::BadUsage);
+  const cli::ParsedCommand command = cli::parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+  if (command.command == cli::Command::Exit) {
+    std::cout << command.standard_output << std::flush;
+    std::cerr << command.standard_error << std::flush;
+    return command.exit_code;
   }
   try {
-    if (params->parsed()) return paramsCommand(markdown, readme);
-    return run->parsed() ? runCommand(run_options, false) : runCommand(eval_options, true);
+    if (command.command == cli::Command::Params) return paramsCommand(command.markdown, command.readme);
+    return runCommand(command.options, command.command == cli::Command::Eval);
   } catch (const Error& e) {
     std::fprintf(stderr, "%stutrace: error: %s\n", g_progress_line_open ? "\n" : "", e.what());
     return static_cast<int>(e.kind());
