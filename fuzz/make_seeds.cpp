@@ -306,6 +306,51 @@ void projectSeeds(const fs::path& dir) {
   put(dir / "pinned.tutrace", tutrace::projectToJson(project));
 }
 
+// One command line per file, a word per line (the fuzz targets also split on NUL).
+void putArgs(const fs::path& path, const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : "\n") + w;
+  put(path, text);
+}
+
+void cliSeeds(const fs::path& dir) {
+  fs::create_directories(dir);
+  putArgs(dir / "run", {"run", "shots/a.%04d.png", "-o", "out.json", "-q"});
+  putArgs(dir / "implicit_run", {"shots/a", "--export", "lottie=a.lottie.json", "--export", "svg-frames=frames"});
+  putArgs(dir / "eval", {"eval", "shots/a", "--json", "r.json", "--overlay", "qc", "--preset", "paper"});
+  putArgs(dir / "parameters", {"run", "a", "-o", "a.fxs", "--d-max", "2.5", "--err-max", "0.5", "--n-iter", "8",
+                               "--similarity", "--untangle", "sequential", "--theta-kf", "1.5"});
+  putArgs(dir / "loader", {"run", "a", "-o", "a.json", "--frames", "0:9", "--channel", "luma", "--threshold", "0.25",
+                           "--on-gap", "hold", "--on-empty", "hold", "--max-frame-pixels", "1073741824"});
+  putArgs(dir / "exports", {"run", "a", "-o", "a.py", "--format", "nuke", "--fps", "24000/1001", "--first-frame",
+                            "-1001", "--untangle-cap", "1e9"});
+  putArgs(dir / "params", {"params", "--markdown"});
+  putArgs(dir / "help", {"eval", "--help"});
+  putArgs(dir / "version", {"--version"});
+  putArgs(dir / "huge_first_frame", {"run", "a", "-o", "a.json", "--first-frame", "9223372036854775807"});
+  putArgs(dir / "not_finite", {"eval", "a", "--threshold", "nan", "--d-max", "inf", "--w-base", "1e308"});
+  putArgs(dir / "huge_numbers", {"run", "a", "-o", "a.json", "--frames", "-2147483649:99999999999", "--fps", "1e308",
+                                 "--untangle-cap", "18446744073709551616", "--max-frame-pixels", "-0"});
+}
+
+void guiSeeds(const fs::path& dir) {
+  fs::create_directories(dir);
+  putArgs(dir / "window", {"shots/a.%04d.png"});
+  putArgs(dir / "project", {"shot.tutrace"});
+  putArgs(dir / "headless", {"--headless", "--size", "1280x800", "--frame", "3", "--layers", "shape,complex,qc",
+                             "--screenshot", "out.png", "shots/a"});
+  putArgs(dir / "plate", {"--headless", "--plate", "plates/p.%04d.exr", "--zoom", "4", "--bench", "20",
+                          "--screenshot", "o.png", "a"});
+  putArgs(dir / "smoke", {"--exit-after", "2.5", "--screenshot", "w.png", "a"});
+  putArgs(dir / "help", {"--headless", "-h"});
+  putArgs(dir / "zoom_inf", {"--headless", "--zoom", "inf", "--screenshot", "o.png", "a"});
+  putArgs(dir / "not_finite", {"--headless", "--frame", "nan", "--exit-after", "-inf", "a"});
+  putArgs(dir / "huge_frame", {"--headless", "--frame", "9223372036854775807", "--bench", "1e308", "a"});
+  putArgs(dir / "huge_size", {"--headless", "--size", "99999999999x1e308", "a"});
+  putArgs(dir / "layers", {"--headless", "--layers", ",,mask,,onion,", "--screenshot", "o.png", "a"});
+  putArgs(dir / "missing_value", {"--headless", "a", "--plate"});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -319,5 +364,7 @@ int main(int argc, char** argv) {
   jsonSeeds(root / "fuzz_shape_json");
   contourSeeds(root / "fuzz_contour");
   projectSeeds(root / "fuzz_project_file");
+  cliSeeds(root / "fuzz_cli_options");
+  guiSeeds(root / "fuzz_gui_command_line");
   return 0;
 }
