@@ -274,12 +274,22 @@ int paramsCommand(bool markdown, const std::string& readme) {
   return 0;
 }
 
+// Removes the temporary files of the writes in progress, then ends the process by the
+// same signal (its exit status says so, as the default action would).
+void endOnSignal(int sig) {
+  removeTemporaryFilesInProgress();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // Past the file size limit (ulimit -f) a write fails with EFBIG, reported as exit 4
   // with the temporary file removed, instead of SIGXFSZ ending the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  // Interrupted or terminated mid-write: no temporary file is left beside an output.
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, endOnSignal);
   const cli::ParsedCommand command = cli::parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
   if (command.command == cli::Command::Exit) {
     std::cout << command.standard_output << std::flush;

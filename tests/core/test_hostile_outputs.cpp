@@ -7,15 +7,19 @@
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hostile_test_support.h"
@@ -249,6 +253,44 @@ TEST(HostileOutputs, TheFileSizeLimitFailsCleanlyWithExitFour) {
       EXPECT_TRUE(fs::is_directory(path)) << "changed: " << path;  // only the (empty) output folder appears
   }
   EXPECT_EQ(testing::readFile(w.outFile("shape.json")), "previous\n");
+}
+
+// --- A signal mid-write: the handler removes the temporary file ----------------------
+
+void removeTemporariesAndEnd(int sig) {
+  removeTemporaryFilesInProgress();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+TEST(HostileOutputs, ASignalMidWriteLeavesNoTemporaryFile) {
+  Workspace w;
+  const std::string out = w.outFile("big.json");
+  testing::writeFile(out, "previous\n");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // writes long enough (256 MiB, then fsync) to be caught mid-write
+    std::signal(SIGTERM, removeTemporariesAndEnd);
+    try {
+      writeFileAtomically(out, std::string(256u << 20, 'x'));
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  bool seen = false;  // the temporary file exists: the write is under way
+  for (int i = 0; i < 20000 && !seen; ++i) {
+    seen = testing::anyTemporaryFile(w.root.str());
+    if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(seen) << "the write never started";
+  if (WIFSIGNALED(status)) {
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(testing::readFile(out), "previous\n");
+  }  // else the write finished before the signal: then the output is whole
+  EXPECT_FALSE(testing::anyTemporaryFile(w.root.str())) << "a temporary file was left";
 }
 
 }  // namespace

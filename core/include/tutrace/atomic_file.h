@@ -20,7 +20,9 @@
 //   place would give up atomicity (a failure midway would damage every name); the
 //   message says to remove the other links or write elsewhere.
 //
-// Every refusal and failure throws Error(OutputFailed) naming the path as given.
+// Every refusal and failure throws Error(OutputFailed) naming the path as given. A
+// program ended by a signal mid-write removes the temporary files of the writes in
+// progress from its handler (removeTemporaryFilesInProgress).
 #pragma once
 
 #include <sys/types.h>
@@ -49,5 +51,10 @@ OutputTarget checkOutputTarget(const std::string& path);
 
 // Checks `path` as checkOutputTarget does, then writes `data` atomically.
 void writeFileAtomically(const std::string& path, std::string_view data);
+
+// Unlinks the temporary file of every write in progress, on any thread. Async-signal-
+// safe: for a SIGINT/SIGTERM/SIGHUP handler that then ends the process (the writes
+// themselves are not resumed).
+void removeTemporaryFilesInProgress() noexcept;
 
 }  // namespace tutrace

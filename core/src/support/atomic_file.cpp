@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -72,6 +73,24 @@ std::string errorText(int error) {
   return std::strerror(error);
 }
 
+// The names of the temporary files being written, for a signal handler to unlink:
+// slots of plain pointers, claimed and released with atomics, so the handler reads
+// them without locks or allocation. A write with no free slot goes unregistered.
+constexpr int kInProgressSlots = 64;
+std::atomic<const char*> g_in_progress[kInProgressSlots];
+
+int registerInProgress(const char* name) {
+  for (int i = 0; i < kInProgressSlots; ++i) {
+    const char* empty = nullptr;
+    if (g_in_progress[i].compare_exchange_strong(empty, name)) return i;
+  }
+  return -1;
+}
+
+void releaseInProgress(int slot) {
+  if (slot >= 0) g_in_progress[slot].store(nullptr);
+}
+
 // The temporary file, removed unless committed.
 class Temporary {
  public:
@@ -92,8 +111,10 @@ class Temporary {
       name_.clear();
       cannot(path, "cannot create a temporary file in the folder " + folderOf(file) + ": " + std::strerror(error));
     }
+    slot_ = registerInProgress(name_.c_str());
   }
   ~Temporary() {
+    releaseInProgress(slot_);
     if (fd_ >= 0) ::close(fd_);
     if (!name_.empty()) ::unlink(name_.c_str());
   }
@@ -108,12 +129,18 @@ class Temporary {
     fd_ = -1;
     if (::close(fd) != 0) fail(errno);
   }
-  void committed() { name_.clear(); }
+  // Called after the rename, so a signal before it still finds the name to unlink.
+  void committed() {
+    releaseInProgress(slot_);
+    slot_ = -1;
+    name_.clear();
+  }
 
  private:
   std::string path_;
   std::string name_;
   int fd_ = -1;
+  int slot_ = -1;  // in g_in_progress
 };
 
 }  // namespace
@@ -188,6 +215,11 @@ void writeFileAtomically(const std::string& path, std::string_view data) {
     refuse(path, target.file + " was replaced by another kind of file while it was being written");
   if (std::rename(temp.name().c_str(), target.file.c_str()) != 0) temp.fail(errno);
   temp.committed();
+}
+
+void removeTemporaryFilesInProgress() noexcept {
+  for (std::atomic<const char*>& slot : g_in_progress)
+    if (const char* name = slot.load()) ::unlink(name);
 }
 
 }  // namespace tutrace
