@@ -41,21 +41,74 @@ TEST(ShapeJson, RoundTripIsExact) {
 TEST(ShapeJson, HasTheRequiredSchema) {
   const nlohmann::json j = nlohmann::json::parse(shapeToJson(sampleShape()));
   for (const char* field : {"format", "version", "width", "height", "pixel_aspect", "fps", "source_first_frame",
-                            "first_frame", "last_frame", "closed", "vertex_count", "keyframes", "params"})
+                            "first_frame", "last_frame", "params", "shapes"})
     EXPECT_TRUE(j.contains(field)) << field;
   EXPECT_EQ(j["format"], "tutrace-shape");
-  EXPECT_EQ(j["version"], 1);
-  EXPECT_EQ(j["vertex_count"], 3);
-  EXPECT_EQ(j["keyframes"][0]["points"][1][0], 100.125);
+  EXPECT_EQ(j["version"], 2);
+  ASSERT_EQ(j["shapes"].size(), 1u);
+  const nlohmann::json& shape = j["shapes"][0];
+  for (const char* field : {"name", "label", "role", "parent", "first_frame", "last_frame", "curve", "closed",
+                            "vertex_count", "keyframes"})
+    EXPECT_TRUE(shape.contains(field)) << field;
+  EXPECT_EQ(shape["role"], "fill");
+  EXPECT_EQ(shape["curve"], "polygon");
+  EXPECT_EQ(shape["vertex_count"], 3);
+  EXPECT_FALSE(shape.contains("transform"));  // identity: absent
+  EXPECT_EQ(shape["keyframes"][0]["points"][1][0], 100.125);
   for (const char* p : {"d_max", "err_max", "n_iter", "l_max", "w_base", "theta_kf"}) EXPECT_TRUE(j["params"].contains(p));
+}
+
+TEST(ShapeJson, ReadsVersionOne) {
+  const AnimatedShape s = sampleShape();
+  nlohmann::json one = nlohmann::json::parse(shapeToJson(s));
+  nlohmann::json v1 = one["shapes"][0];
+  for (const char* field : {"format", "width", "height", "pixel_aspect", "fps", "source_first_frame", "first_frame",
+                            "last_frame", "params"})
+    v1[field] = one[field];
+  v1["version"] = 1;
+  const AnimatedShape back = shapeFromJson(v1.dump(), "v1.json");
+  ASSERT_EQ(back.keyframeCount(), s.keyframeCount());
+  EXPECT_EQ(back.keyframes[1].points[2], s.keyframes[1].points[2]);
+  EXPECT_TRUE(back.transform.isIdentity());
+}
+
+TEST(ShapeJson, TransformTrackRoundTripsAndMovesThePoints) {
+  AnimatedShape s = sampleShape();
+  s.transform.kind = TransformKind::Similarity;
+  s.transform.center = {50.0, 60.0};
+  s.transform.keyframes = {{2, {0.0, 0.0}, 0.0, 1.0, {}}, {40, {10.0, -4.0}, 90.0, 2.0, {}}};
+  const AnimatedShape back = shapeFromJson(shapeToJson(s), "t.json");
+  ASSERT_EQ(back.transform.kind, TransformKind::Similarity);
+  ASSERT_EQ(back.transform.keyframes.size(), 2u);
+  EXPECT_EQ(back.transform.keyframes[1].rotate, 90.0);
+  // Frame 40: 90 degrees clockwise on screen and twice the size about the centre, then translated.
+  const Vec2 p = s.keyframes[1].points[0];
+  const Vec2 expected{50.0 - 2.0 * (p.y - 60.0) + 10.0, 60.0 + 2.0 * (p.x - 50.0) - 4.0};
+  const Polygon at40 = back.evaluate(40);
+  EXPECT_NEAR(at40[0].x, expected.x, 1e-9);
+  EXPECT_NEAR(at40[0].y, expected.y, 1e-9);
+  // The local points are unchanged, and the inverse map brings the image point back.
+  EXPECT_EQ(back.evaluateLocal(40)[0], p);
+  const Vec2 local = back.transform.at(40).applyInverse(at40[0], back.transform.center);
+  EXPECT_NEAR(local.x, p.x, 1e-9);
+  EXPECT_NEAR(local.y, p.y, 1e-9);
+  // Affine: the matrix wins.
+  s.transform.kind = TransformKind::Affine;
+  s.transform.keyframes[1].linear = {1.0, 0.5, 0.0, 1.0, {}};
+  const AnimatedShape affine = shapeFromJson(shapeToJson(s), "a.json");
+  const Polygon sheared = affine.evaluate(40);
+  EXPECT_NEAR(sheared[0].y, 60.0 + 0.5 * (p.x - 50.0) + (p.y - 60.0) - 4.0, 1e-9);
 }
 
 TEST(ShapeJson, RejectsInconsistentFiles) {
   nlohmann::json j = nlohmann::json::parse(shapeToJson(sampleShape()));
-  j["keyframes"][1]["points"].erase(0);
+  j["shapes"][0]["keyframes"][1]["points"].erase(0);
   EXPECT_THROW(shapeFromJson(j.dump(), "x.json"), Error);
   j = nlohmann::json::parse(shapeToJson(sampleShape()));
-  std::swap(j["keyframes"][0], j["keyframes"][1]);
+  std::swap(j["shapes"][0]["keyframes"][0], j["shapes"][0]["keyframes"][1]);
+  EXPECT_THROW(shapeFromJson(j.dump(), "x.json"), Error);
+  j = nlohmann::json::parse(shapeToJson(sampleShape()));
+  j["shapes"][0]["transform"] = {{"kind", "perspective"}, {"center", {0, 0}}, {"keyframes", nlohmann::json::array()}};
   EXPECT_THROW(shapeFromJson(j.dump(), "x.json"), Error);
   try {
     shapeFromJson("{not json", "broken.json");

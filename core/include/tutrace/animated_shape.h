@@ -16,6 +16,48 @@ struct Keyframe {
   std::vector<Vec2> points;   // [vertex_count]
 };
 
+// How a shape's points map to the image: none (identity), similarity (translate,
+// rotate, uniform scale about `center`) or a full 2x3 affine.
+enum class TransformKind { None, Similarity, Affine };
+const char* transformKindName(TransformKind kind);  // "none", "similarity", "affine"
+
+// The linear part and offset of a transform about a centre:
+// image = linear * (p - center) + center + translate, linear = [a c; b d], i.e.
+// (x, y) -> (a x + c y, b x + d y) as in SVG's matrix(a, b, c, d, e, f).
+struct Affine2 {
+  double a = 1.0, b = 0.0, c = 0.0, d = 1.0;
+  Vec2 translate;
+  Vec2 apply(Vec2 p, Vec2 center) const {
+    const Vec2 q = p - center;
+    return Vec2{a * q.x + c * q.y, b * q.x + d * q.y} + center + translate;
+  }
+  // The inverse map (image -> shape coordinates); the identity when singular.
+  Vec2 applyInverse(Vec2 image, Vec2 center) const;
+  double determinant() const { return a * d - b * c; }
+};
+
+// One key of a transform track. Similarity keys interpolate translate, rotate
+// (degrees, positive clockwise on screen, unwrapped) and scale; affine keys
+// interpolate `linear`'s entries and translate.
+struct TransformKey {
+  int frame = 0;
+  Vec2 translate;
+  double rotate = 0.0;  // degrees
+  double scale = 1.0;
+  Affine2 linear;       // affine only (for similarity it is derived, see matrix())
+  Affine2 similarityMatrix() const;  // translate, rotate and scale as one map
+};
+
+struct TransformTrack {
+  TransformKind kind = TransformKind::None;
+  Vec2 center;
+  std::vector<TransformKey> keyframes;  // sorted by frame; empty = identity
+
+  bool isIdentity() const { return kind == TransformKind::None || keyframes.empty(); }
+  // The map at any (possibly fractional) frame, interpolated as above, held outside the keys.
+  Affine2 at(double frame) const;
+};
+
 struct AnimatedShape {
   int width = 0;
   int height = 0;
@@ -25,15 +67,21 @@ struct AnimatedShape {
   int first_frame = 0;               // lifetime, inclusive, in the frame numbering
   int last_frame = 0;
   bool closed = true;
+  // Points in the shape's own coordinates; the image position is transform.at(f)
+  // applied to them (the identity when the track is empty).
   std::vector<Keyframe> keyframes;             // sorted by frame, each with vertexCount() points
+  TransformTrack transform;
   std::map<std::string, double> params;        // the parameters that made it
 
   int vertexCount() const { return keyframes.empty() ? 0 : static_cast<int>(keyframes.front().points.size()); }
   int keyframeCount() const { return static_cast<int>(keyframes.size()); }
 
-  // The polygon at any (possibly fractional) frame: linear between the bracketing
-  // keys, held before the first and after the last.
+  // The polygon in image coordinates at any (possibly fractional) frame: the points
+  // linear between the bracketing keys, held before the first and after the last,
+  // then the transform at that frame.
   Polygon evaluate(double frame) const;
+  // The same in the shape's own coordinates (before the transform).
+  Polygon evaluateLocal(double frame) const;
 };
 
 }  // namespace tutrace

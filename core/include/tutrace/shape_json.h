@@ -1,8 +1,11 @@
-// The shape JSON ("tutrace-shape", version 1): the interchange file every exporter
-// and the editor read. Required fields:
-//   format, version, width, height, pixel_aspect, fps, source_first_frame,
-//   first_frame, last_frame, closed, vertex_count, keyframes[{frame, points[[x,y]...]}], params{...}
-// Points in pixels, origin top-left, y down. Keyframes sorted by frame, N points each.
+// The shape JSON ("tutrace-shape"): the interchange file every exporter and the
+// editor read. Writes version 2 (docs/formats.md): the plate's fields at the top
+// (format, version, width, height, pixel_aspect, fps, source_first_frame,
+// first_frame, last_frame, params) and `shapes`, each with name, label, role, parent,
+// its lifetime, curve, closed, vertex_count, an optional transform track
+// {kind, center, keyframes[{frame, translate, rotate, scale, matrix}]} and
+// keyframes[{frame, points[[x,y]...]}]. Reads version 1 (one polygon at the top level)
+// and version 2. Points in pixels, origin top-left, y down; keys sorted by frame.
 #pragma once
 
 #include <string>

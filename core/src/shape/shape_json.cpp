@@ -17,10 +17,33 @@ using nlohmann::json;
 // past 2^53 they would stop being exact (and near the long long limit overflow).
 constexpr long long kLargestExactDouble = 1LL << 53;
 
+namespace {
+
+json pointArray(const std::vector<Vec2>& points) {
+  json array = json::array();
+  for (Vec2 p : points) array.push_back({p.x, p.y});
+  return array;
+}
+
+json transformToJson(const TransformTrack& track) {
+  json keys = json::array();
+  for (const TransformKey& k : track.keyframes) {
+    const Affine2 m = track.kind == TransformKind::Affine ? k.linear : k.similarityMatrix();
+    keys.push_back({{"frame", k.frame},
+                    {"translate", {k.translate.x, k.translate.y}},
+                    {"rotate", k.rotate},
+                    {"scale", k.scale},
+                    {"matrix", {m.a, m.b, m.c, m.d, k.translate.x, k.translate.y}}});
+  }
+  return {{"kind", transformKindName(track.kind)}, {"center", {track.center.x, track.center.y}}, {"keyframes", keys}};
+}
+
+}  // namespace
+
 std::string shapeToJson(const AnimatedShape& shape) {
   json j;
   j["format"] = "tutrace-shape";
-  j["version"] = 1;
+  j["version"] = 2;
   j["width"] = shape.width;
   j["height"] = shape.height;
   j["pixel_aspect"] = shape.pixel_aspect;
@@ -28,18 +51,24 @@ std::string shapeToJson(const AnimatedShape& shape) {
   j["source_first_frame"] = shape.source_first_frame;
   j["first_frame"] = shape.first_frame;
   j["last_frame"] = shape.last_frame;
-  j["closed"] = shape.closed;
-  j["vertex_count"] = shape.vertexCount();
-  json keys = json::array();
-  for (const Keyframe& k : shape.keyframes) {
-    json points = json::array();
-    for (Vec2 p : k.points) points.push_back({p.x, p.y});
-    keys.push_back({{"frame", k.frame}, {"points", std::move(points)}});
-  }
-  j["keyframes"] = std::move(keys);
   json params = json::object();
   for (const auto& [name, value] : shape.params) params[name] = value;
   j["params"] = std::move(params);
+  json one;
+  one["name"] = "object 1";
+  one["label"] = nullptr;
+  one["role"] = "fill";
+  one["parent"] = nullptr;
+  one["first_frame"] = shape.first_frame;
+  one["last_frame"] = shape.last_frame;
+  one["curve"] = "polygon";
+  one["closed"] = shape.closed;
+  one["vertex_count"] = shape.vertexCount();
+  if (!shape.transform.isIdentity()) one["transform"] = transformToJson(shape.transform);
+  json keys = json::array();
+  for (const Keyframe& k : shape.keyframes) keys.push_back({{"frame", k.frame}, {"points", pointArray(k.points)}});
+  one["keyframes"] = std::move(keys);
+  j["shapes"] = json::array({std::move(one)});
   return j.dump(1) + "\n";
 }
 
@@ -71,6 +100,15 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
            "], got " + v.dump());
     return value;
   };
+  auto finite = [&](const json& v, const std::string& what) {
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(what + " is not a finite number");
+    return d;
+  };
+  auto pair = [&](const json& p, const std::string& what) -> Vec2 {
+    if (!p.is_array() || p.size() != 2) fail(what + " is not an [x, y] pair");
+    return {finite(p[0], what), finite(p[1], what)};
+  };
   json j;
   try {
     j = json::parse(text);
@@ -79,7 +117,8 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
   }
   try {
     if (!j.is_object() || j.value("format", "") != "tutrace-shape") return fail("\"format\" is not \"tutrace-shape\"");
-    if (integer(j, "version") != 1) return fail("unsupported version " + j.at("version").dump());
+    const long long version = integer(j, "version");
+    if (version != 1 && version != 2) return fail("unsupported version " + j.at("version").dump());
     AnimatedShape shape;
     shape.width = static_cast<int>(integer(j, "width"));
     shape.height = static_cast<int>(integer(j, "height"));
@@ -89,13 +128,24 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
         integer(j, "source_first_frame", -kLargestExactDouble, kLargestExactDouble);
     shape.first_frame = static_cast<int>(integer(j, "first_frame"));
     shape.last_frame = static_cast<int>(integer(j, "last_frame"));
-    shape.closed = j.at("closed").get<bool>();
-    const int n = static_cast<int>(integer(j, "vertex_count"));
     if (shape.width <= 0 || shape.height <= 0) return fail("width and height must be positive");
     if (!(shape.pixel_aspect > 0) || !(shape.fps > 0)) return fail("pixel_aspect and fps must be positive");
     if (shape.last_frame < shape.first_frame) return fail("last_frame is before first_frame");
+    // Version 1 holds one polygon at the top level; version 2 a list of shapes.
+    const json* body = &j;
+    if (version == 2) {
+      const json& shapes = j.at("shapes");
+      if (!shapes.is_array() || shapes.empty()) return fail("\"shapes\" must be a non-empty array");
+      if (shapes.size() > 1) return fail("holds " + std::to_string(shapes.size()) + " shapes; this build reads one");
+      body = &shapes[0];
+      if (body->value("curve", "polygon") != "polygon") return fail("curve " + body->at("curve").dump() + " is not supported");
+      if (body->value("role", "fill") != "fill") return fail("role " + body->at("role").dump() + " is not supported");
+    }
+    const json& s = *body;
+    shape.closed = s.at("closed").get<bool>();
+    const int n = static_cast<int>(integer(s, "vertex_count"));
     if (n < 0) return fail("negative vertex_count");
-    const json& keys = j.at("keyframes");
+    const json& keys = s.at("keyframes");
     if (!keys.is_array() || keys.empty()) return fail("\"keyframes\" must be a non-empty array");
     for (const json& k : keys) {
       Keyframe key;
@@ -106,11 +156,35 @@ AnimatedShape shapeFromJson(const std::string& text, const std::string& source_n
       if (!points.is_array() || static_cast<int>(points.size()) != n)
         return fail("keyframe " + std::to_string(key.frame) + " has " + std::to_string(points.size()) +
                     " points, vertex_count is " + std::to_string(n));
-      for (const json& p : points) {
-        if (!p.is_array() || p.size() != 2) return fail("a point is not an [x, y] pair");
-        key.points.push_back({p[0].get<double>(), p[1].get<double>()});
-      }
+      for (const json& p : points) key.points.push_back(pair(p, "a point"));
       shape.keyframes.push_back(std::move(key));
+    }
+    if (s.contains("transform") && !s["transform"].is_null()) {
+      const json& t = s["transform"];
+      const std::string kind = t.at("kind").get<std::string>();
+      if (kind == "none") shape.transform.kind = TransformKind::None;
+      else if (kind == "similarity") shape.transform.kind = TransformKind::Similarity;
+      else if (kind == "affine") shape.transform.kind = TransformKind::Affine;
+      else return fail("transform kind \"" + kind + "\" is not none, similarity or affine");
+      shape.transform.center = pair(t.at("center"), "the transform centre");
+      for (const json& k : t.at("keyframes")) {
+        TransformKey key;
+        key.frame = static_cast<int>(integer(k, "frame"));
+        if (!shape.transform.keyframes.empty() && key.frame <= shape.transform.keyframes.back().frame)
+          return fail("transform keyframes are not sorted by frame (frame " + std::to_string(key.frame) + ")");
+        const std::string at = "transform key " + std::to_string(key.frame);
+        if (k.contains("translate")) key.translate = pair(k["translate"], at + " translate");
+        if (k.contains("rotate")) key.rotate = finite(k["rotate"], at + " rotate");
+        if (k.contains("scale")) key.scale = finite(k["scale"], at + " scale");
+        if (shape.transform.kind == TransformKind::Affine) {
+          const json& m = k.at("matrix");  // wins over the other fields
+          if (!m.is_array() || m.size() != 6) return fail(at + " matrix is not [a, b, c, d, tx, ty]");
+          key.linear = {finite(m[0], at + " matrix"), finite(m[1], at + " matrix"), finite(m[2], at + " matrix"),
+                        finite(m[3], at + " matrix"), {}};
+          key.translate = {finite(m[4], at + " matrix"), finite(m[5], at + " matrix")};
+        }
+        shape.transform.keyframes.push_back(key);
+      }
     }
     if (j.contains("params") && j["params"].is_object())
       for (const auto& [name, value] : j["params"].items())
