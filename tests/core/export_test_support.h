@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,63 @@ inline AnimatedShape smallShot() {
                  {5, {{140, 80}, {200, 80}, {200, 140}, {140, 140}}},
                  {8, {{220.5, 50.25}, {280, 50}, {280, 110}, {220, 110}}}};
   return s;
+}
+
+// A rigidly moving shot, 320 x 240, lifetime 0..39, first file 1001: a concave
+// 7-point outline keyed at three frames (a slight deformation) under a transform
+// track about (160, 120) keyed every 5 frames: the translate orbits, the shape turns
+// 2.5 degrees a frame and breathes in scale. `kind` Affine multiplies each key by a
+// stretch and a shear (matrix keys, which no host interpolates as they are).
+inline AnimatedShape movingShot(TransformKind kind) {
+  AnimatedShape s;
+  s.width = 320;
+  s.height = 240;
+  s.source_first_frame = 1001;
+  s.first_frame = 0;
+  s.last_frame = 39;
+  const auto outline = [](double radius, double dent) {
+    Polygon points;
+    for (int i = 0; i < 7; ++i) {
+      const double angle = 2.0 * std::numbers::pi * i / 7.0, r = i == 3 ? radius * dent : radius;
+      points.push_back({160.0 + r * std::cos(angle), 120.0 + r * std::sin(angle)});
+    }
+    return points;
+  };
+  s.keyframes = {{0, outline(32, 0.5)}, {18, outline(36, 0.4)}, {39, outline(30, 0.55)}};
+  s.transform.kind = kind;
+  s.transform.center = {160, 120};
+  for (int f = 0; f <= 39; f = f == 35 ? 39 : f + 5) {
+    const double phase = 2.0 * std::numbers::pi * f / 40.0;
+    TransformKey key;
+    key.frame = f;
+    key.translate = {50.0 * std::cos(phase) - 50.0, 40.0 * std::sin(phase)};
+    key.rotate = 2.5 * f;
+    key.scale = 1.0 + 0.06 * std::sin(phase);
+    const Affine2 m = key.similarityMatrix();
+    const double stretch = 1.0 + 0.15 * std::cos(phase), shear = 0.25 * std::sin(phase);
+    // m * [stretch, shear; 0, 1 / stretch]
+    key.linear = Affine2{m.a * stretch, m.b * stretch, m.a * shear + m.c / stretch, m.b * shear + m.d / stretch, {}};
+    s.transform.keyframes.push_back(key);
+  }
+  return s;
+}
+
+// A reader's polygons, one per frame of the lifetime, against shape.evaluate: the
+// worst distance of any point on any frame (returned for the report), and no proper
+// crossing on any frame.
+inline double worstPointDistance(const std::vector<Polygon>& frames, const AnimatedShape& shape,
+                                 const std::string& reader) {
+  EXPECT_EQ(static_cast<int>(frames.size()), shape.last_frame - shape.first_frame + 1) << reader;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Polygon expected = shape.evaluate(shape.first_frame + static_cast<int>(k));
+    EXPECT_EQ(frames[k].size(), expected.size()) << reader << " frame " << k;
+    if (frames[k].size() != expected.size()) return 1e9;
+    for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, distance(frames[k][i], expected[i]));
+    EXPECT_TRUE(findProperCrossings(frames[k]).empty()) << reader << " frame " << k;
+  }
+  std::printf("%s: %zu frames, worst point %.6f px from shape.evaluate\n", reader.c_str(), frames.size(), worst);
+  return worst;
 }
 
 // A reader's picture thresholded at half coverage: `value(x, y)` in 0..255.

@@ -13,10 +13,12 @@
 // no triangles (only the anti-aliased outline is drawn) when consecutive points
 // coincide, as Tutrace's zero-length edges do: such points are moved 0.05 px apart
 // along the following edge, which keeps every key's outline. Mask space: 0..1, origin bottom-left, y up, the shorter side
-// squeezed around 0.5 by the aspect ratio.
+// squeezed around 0.5 by the aspect ratio. A transform track is baked into the point
+// keys (export_transform.h), at the frames that keep every point within 0.05 px.
 #include <algorithm>
 
 #include "export/export_text.h"
+#include "export/export_transform.h"
 #include "tutrace/export.h"
 
 namespace tutrace {
@@ -118,6 +120,8 @@ main()
 }  // namespace
 
 std::string exportBlenderScript(const AnimatedShape& shape, const ExportSettings& settings) {
+  // A mask spline has no transform of its own: the track goes into the point keys.
+  if (!shape.transform.isIdentity()) return exportBlenderScript(export_transform::bakeTransform(shape), settings);
   using export_text::number;
   // Blender keeps an integer rate and a divisor: 24000/1001 is fps 24, base 1.001.
   const long long blender_fps = std::max(1LL, static_cast<long long>(settings.fps.value() + 0.5));

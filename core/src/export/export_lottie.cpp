@@ -7,10 +7,14 @@
 // past the last; keys at the target frame of each keyframe. Easing handles on the
 // diagonal make the timing exactly linear; Lottie holds before the first key and
 // after the last. Points are composition pixels, origin top-left, y down (unchanged);
-// a non-square pixel aspect becomes the layer's x scale.
+// a non-square pixel aspect becomes the layer's x scale. A similarity transform track
+// is the group transform (see export_transform.h for why its keys stay as they are).
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
+#include "export/export_transform.h"
 #include "tutrace/export.h"
 
 namespace tutrace {
@@ -30,9 +34,47 @@ Json pathValue(const Polygon& points, bool closed) {
   return Json{{"c", closed}, {"v", std::move(vertices)}, {"i", zero_tangents}, {"o", zero_tangents}};
 }
 
-}  // namespace
+// An animated property from (frame, "s" value) keys. Linear timing: both handles of
+// the timing curve on the diagonal; the last key starts no segment, so it carries no
+// easing. Lottie holds before the first key and after the last.
+Json linearKeys(std::vector<std::pair<long long, Json>> keys) {
+  Json entries = Json::array();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    Json entry{{"t", keys[k].first}, {"s", std::move(keys[k].second)}};
+    if (k + 1 < keys.size()) {
+      entry["o"] = {{"x", {0}}, {"y", {0}}};
+      entry["i"] = {{"x", {1}}, {"y", {1}}};
+    }
+    entries.push_back(std::move(entry));
+  }
+  return Json{{"a", 1}, {"k", std::move(entries)}};
+}
 
-std::string exportLottie(const AnimatedShape& shape, const ExportSettings& settings) {
+// The group transform of a similarity track: anchor at the centre, position = centre
+// + translate, rotation (degrees, clockwise on screen as in Tutrace) and scale in
+// percent, keyed as the track is (the channels interpolate as Tutrace's do).
+Json similarityTransform(const TransformTrack& track, const ExportSettings& settings) {
+  std::vector<std::pair<long long, Json>> position, rotation, scale;
+  for (const TransformKey& key : track.keyframes) {
+    const long long frame = settings.targetFrame(key.frame);
+    const Vec2 p = track.center + key.translate;
+    position.push_back({frame, Json::array({p.x, p.y})});
+    rotation.push_back({frame, Json::array({key.rotate})});
+    scale.push_back({frame, Json::array({100.0 * key.scale, 100.0 * key.scale})});
+  }
+  const auto channel = [&](std::vector<std::pair<long long, Json>> keys) {
+    return keys.size() == 1 ? staticValue(keys.front().second.size() == 1 ? keys.front().second[0] : keys.front().second)
+                            : linearKeys(std::move(keys));
+  };
+  return Json{{"ty", "tr"},
+              {"p", channel(std::move(position))},
+              {"a", staticValue({track.center.x, track.center.y})},
+              {"s", channel(std::move(scale))},
+              {"r", channel(std::move(rotation))},
+              {"o", staticValue(100)}};
+}
+
+std::string lottieDocument(const AnimatedShape& shape, const ExportSettings& settings) {
   const long long in_point = settings.targetFrame(shape.first_frame);
   const long long out_point = settings.targetFrame(shape.last_frame) + 1;  // op is exclusive
 
@@ -40,27 +82,20 @@ std::string exportLottie(const AnimatedShape& shape, const ExportSettings& setti
   if (shape.keyframes.size() == 1) {
     path = staticValue(pathValue(shape.keyframes.front().points, shape.closed));
   } else {
-    Json keys = Json::array();
-    for (std::size_t k = 0; k < shape.keyframes.size(); ++k) {
-      const Keyframe& key = shape.keyframes[k];
-      Json entry{{"t", settings.targetFrame(key.frame)}, {"s", Json::array({pathValue(key.points, shape.closed)})}};
-      // Linear timing: both handles of the timing curve on the diagonal. The last key
-      // starts no segment, so it carries no easing.
-      if (k + 1 < shape.keyframes.size()) {
-        entry["o"] = {{"x", {0}}, {"y", {0}}};
-        entry["i"] = {{"x", {1}}, {"y", {1}}};
-      }
-      keys.push_back(std::move(entry));
-    }
-    path = Json{{"a", 1}, {"k", std::move(keys)}};
+    std::vector<std::pair<long long, Json>> keys;
+    for (const Keyframe& key : shape.keyframes)
+      keys.push_back({settings.targetFrame(key.frame), Json::array({pathValue(key.points, shape.closed)})});
+    path = linearKeys(std::move(keys));
   }
 
-  const Json group_transform{{"ty", "tr"},
-                             {"p", staticValue({0, 0})},
-                             {"a", staticValue({0, 0})},
-                             {"s", staticValue({100, 100})},
-                             {"r", staticValue(0)},
-                             {"o", staticValue(100)}};
+  const Json group_transform = shape.transform.isIdentity()
+                                   ? Json{{"ty", "tr"},
+                                          {"p", staticValue({0, 0})},
+                                          {"a", staticValue({0, 0})},
+                                          {"s", staticValue({100, 100})},
+                                          {"r", staticValue(0)},
+                                          {"o", staticValue(100)}}
+                                   : similarityTransform(shape.transform, settings);
   const Json group{{"ty", "gr"},
                    {"nm", "Tutrace"},
                    {"it", Json::array({Json{{"ty", "sh"}, {"nm", "TutracePath"}, {"ks", std::move(path)}},
@@ -97,6 +132,15 @@ std::string exportLottie(const AnimatedShape& shape, const ExportSettings& setti
                       {"assets", Json::array()},
                       {"layers", Json::array({layer})}};
   return document.dump() + "\n";
+}
+
+}  // namespace
+
+// An affine track goes into the points: Lottie's transforms have no skew that every
+// player draws (librlottie ignores sk / sa), and a similarity keeps its channels.
+std::string exportLottie(const AnimatedShape& shape, const ExportSettings& settings) {
+  if (shape.transform.kind == TransformKind::Affine) return lottieDocument(export_transform::bakeTransform(shape), settings);
+  return lottieDocument(shape, settings);
 }
 
 }  // namespace tutrace

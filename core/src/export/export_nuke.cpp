@@ -9,13 +9,18 @@
 // interpolationType to the value measured to be linear (the curvelib enum + 1), then
 // checks the curves at 25 % and 70 % of every key span and, if they are not linear,
 // keys every frame instead. Points are Nuke format pixels: origin bottom-left, y up.
+// A similarity transform track is the shape's own transform (translate, rotate,
+// scale about its pivot), keyed and checked the same way; the channels interpolate as
+// Tutrace's do (export_transform.h), so its keys are written as they are.
 #include "export/export_text.h"
+#include "export/export_transform.h"
 #include "tutrace/export.h"
 
 namespace tutrace {
 
 namespace {
 
+// The script body, cut where a shape with a transform track keys it.
 constexpr const char* kNukeScriptBody = R"PY(
 TOLERANCE_PX = 0.01
 # The key's interpolation field is the curvelib enum shifted by one: 2 is linear
@@ -81,7 +86,9 @@ def build():
     if not CLOSED:
         shape.setFlag(rp.FlagType.eOpenFlag, True)
     knob.rootLayer.append(shape)
-    key_shape(shape, KEYS)
+)PY";
+
+constexpr const char* kNukeScriptBodyEnd = R"PY(    key_shape(shape, KEYS)
     error = worst_error(shape, probe_frames())
     if error > TOLERANCE_PX:
         frames = range(KEYS[0][0], KEYS[-1][0] + 1)
@@ -101,9 +108,55 @@ if not nuke.GUI and len(sys.argv) > 1 and sys.argv[1].endswith(".nk"):
     nuke.scriptSaveAs(sys.argv[1], overwrite=1)
 )PY";
 
+// Keys the shape's own transform (translate, rotate about z, scale, pivot = the
+// centre), linear like the points and, should the keys not interpolate linearly,
+// at every frame instead.
+constexpr const char* kNukeTransformFunctions = R"PY(
+
+def transform_values(frame):
+    """The curves' values at `frame` (tx, ty, rotate, scale x, scale y): linear between keys, held outside."""
+    if frame <= TRANSFORM[0][0]:
+        values = TRANSFORM[0][1]
+    elif frame >= TRANSFORM[-1][0]:
+        values = TRANSFORM[-1][1]
+    else:
+        (f0, v0), (f1, v1) = [(a, b) for a, b in zip(TRANSFORM, TRANSFORM[1:]) if a[0] <= frame < b[0]][0]
+        t = (frame - f0) / float(f1 - f0)
+        values = tuple(a + t * (b - a) for a, b in zip(v0, v1))
+    return values + (values[3],)
+
+
+def key_transform(shape):
+    transform = shape.getTransform()
+    for dimension in (0, 1):
+        transform.getPivotPointAnimCurve(dimension).addKey(TRANSFORM[0][0], CENTER[dimension])
+    curves = [transform.getTranslationAnimCurve(0), transform.getTranslationAnimCurve(1),
+              transform.getRotationAnimCurve(2), transform.getScaleAnimCurve(0), transform.getScaleAnimCurve(1)]
+
+    def key(frames):
+        for frame in frames:
+            for curve, value in zip(curves, transform_values(frame)):
+                curve.addKey(frame, value)
+        for curve in curves:
+            for k in range(curve.getNumberOfKeys()):
+                curve.getKey(k).interpolationType = LINEAR
+
+    key([frame for frame, _ in TRANSFORM])
+    probes = [f0 + share * (f1 - f0) for (f0, _), (f1, _) in zip(TRANSFORM, TRANSFORM[1:]) for share in (0.25, 0.7)]
+    worst = max([0.0] + [abs(curve.evaluate(frame) - value) for frame in probes
+                         for curve, value in zip(curves, transform_values(frame))])
+    if worst > TOLERANCE_PX:
+        key(range(TRANSFORM[0][0], TRANSFORM[-1][0] + 1))
+        print("Tutrace: transform keys did not interpolate linearly; keyed every frame instead")
+)PY";
+
 }  // namespace
 
 std::string exportNukeScript(const AnimatedShape& shape, const ExportSettings& settings) {
+  // Roto's skew (its unit and place in the transform order) is not established from
+  // any source here, so an affine track goes into the point keys.
+  if (shape.transform.kind == TransformKind::Affine)
+    return exportNukeScript(export_transform::bakeTransform(shape), settings);
   using export_text::number;
   std::string s =
       "# Tutrace -> Nuke: builds a Roto node holding one closed shape of " + std::to_string(shape.vertexCount()) +
@@ -126,7 +179,18 @@ std::string exportNukeScript(const AnimatedShape& shape, const ExportSettings& s
     s += "]),\n";
   }
   s += "]\n";
-  return s + kNukeScriptBody;
+  if (shape.transform.isIdentity()) return s + kNukeScriptBody + kNukeScriptBodyEnd;
+  // Nuke's y is up: the centre and translate flip in y and a clockwise-on-screen
+  // angle is a negative Nuke rotation (R(-r) = flip R(r) flip).
+  const Vec2 center = shape.transform.center;
+  s += "# The shape's transform: image = CENTER + translate + rotate(scale * (p - CENTER)), Nuke pixels;\n"
+       "# rotation in degrees counter-clockwise (Tutrace's clockwise angle negated).\n"
+       "CENTER = (" + number(center.x) + ", " + number(shape.height - center.y) +
+       ")\n# (frame, (translate x, translate y, rotate, scale))\nTRANSFORM = [\n";
+  for (const TransformKey& key : shape.transform.keyframes)
+    s += "    (" + std::to_string(settings.targetFrame(key.frame)) + ", (" + number(key.translate.x) + ", " +
+         number(-key.translate.y) + ", " + number(-key.rotate) + ", " + number(key.scale) + ")),\n";
+  return s + "]\n" + kNukeTransformFunctions + kNukeScriptBody + "    key_transform(shape)\n" + kNukeScriptBodyEnd;
 }
 
 }  // namespace tutrace

@@ -8,10 +8,13 @@
 // lifetime ends are always values, evaluated from the shape, which gives the holds
 // when the first key comes after the first frame or the last before the last.
 // User units are pixels through the viewBox; a non-square pixel aspect stretches
-// the displayed width.
+// the displayed width. A transform track animates the path's transform, one
+// animateTransform per channel (export_transform.h); "d" is then in shape coordinates.
 #include <filesystem>
+#include <vector>
 
 #include "export/export_text.h"
+#include "export/export_transform.h"
 #include "tutrace/atomic_file.h"
 #include "tutrace/error.h"
 #include "tutrace/export.h"
@@ -38,33 +41,97 @@ std::string svgOpening(const AnimatedShape& shape) {
          "  <rect x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h + "\" fill=\"#000\"/>\n";
 }
 
+std::string keyTime(int frame, int first, int last) {
+  return number(static_cast<double>(frame - first) / (last - first));
+}
+
+// The channels of one host key as SVG values: translate to the centre + translate,
+// rotate, skewX, scale, and back from the centre.
+struct ChannelValues {
+  std::string translate, rotate, skew, scale;
+};
+
+ChannelValues channelValues(const export_transform::HostKey& key, Vec2 center) {
+  const Vec2 position = center + key.translate;
+  return {number(position.x) + " " + number(position.y), number(key.rotate), number(key.skew),
+          number(key.scale_x) + " " + number(key.scale_y)};
+}
+
+std::string fromCenter(Vec2 center) { return number(-center.x) + " " + number(-center.y); }
+
+// The static transform attribute of a one-frame lifetime.
+std::string transformList(const std::vector<export_transform::HostKey>& keys, int frame, Vec2 center) {
+  const ChannelValues v = channelValues(export_transform::interpolate(keys, frame), center);
+  return "translate(" + v.translate + ") rotate(" + v.rotate + ") skewX(" + v.skew + ") scale(" + v.scale +
+         ") translate(" + fromCenter(center) + ")";
+}
+
+// The transform track as one animateTransform per channel, summed in order
+// (SVG post-multiplies each additive="sum" value): translate(center + t) rotate(r)
+// skewX(k) scale(sx, sy) translate(-center). Values at both lifetime ends give the
+// holds; skewX only for an affine track.
+std::string transformAnimations(const AnimatedShape& shape, const std::string& timing) {
+  const int first = shape.first_frame, last = shape.last_frame;
+  const std::vector<export_transform::HostKey> keys = export_transform::hostKeys(shape);
+  const Vec2 center = shape.transform.center;
+  std::string key_times = "0";
+  std::vector<ChannelValues> values{channelValues(export_transform::interpolate(keys, first), center)};
+  for (const export_transform::HostKey& key : keys) {
+    if (key.frame <= first || key.frame >= last) continue;
+    key_times += ";" + keyTime(key.frame, first, last);
+    values.push_back(channelValues(key, center));
+  }
+  key_times += ";1";
+  values.push_back(channelValues(export_transform::interpolate(keys, last), center));
+  const auto animation = [&](const char* type, std::string ChannelValues::*channel) {
+    std::string list;
+    for (const ChannelValues& v : values) list += (list.empty() ? "" : ";") + v.*channel;
+    return "    <animateTransform attributeName=\"transform\" type=\"" + std::string(type) + "\" additive=\"sum\" " +
+           timing + "\n      keyTimes=\"" + key_times + "\"\n      values=\"" + list + "\"/>\n";
+  };
+  std::string svg = animation("translate", &ChannelValues::translate) + animation("rotate", &ChannelValues::rotate);
+  if (shape.transform.kind == TransformKind::Affine) svg += animation("skewX", &ChannelValues::skew);
+  return svg + animation("scale", &ChannelValues::scale) +
+         "    <animateTransform attributeName=\"transform\" type=\"translate\" additive=\"sum\" " + timing +
+         "\n      values=\"" + fromCenter(center) + "\"/>\n";
+}
+
 }  // namespace
 
 std::string exportSvg(const AnimatedShape& shape, const ExportSettings& settings) {
   const int first = shape.first_frame, last = shape.last_frame;
+  const bool transformed = !shape.transform.isIdentity();
   std::string svg = svgOpening(shape);
   svg += "  <!-- Tutrace: frames " + std::to_string(settings.targetFrame(first)) + ".." +
          std::to_string(settings.targetFrame(last)) + " at " + std::to_string(settings.fps.numerator) + "/" +
          std::to_string(settings.fps.denominator) + " fps; frame f is at t = (f - " +
          std::to_string(settings.targetFrame(first)) + ") / fps -->\n";
-  const std::string opening = pathData(shape.evaluate(first), shape.closed);
+  const std::string opening = pathData(shape.evaluateLocal(first), shape.closed);
   svg += "  <path fill=\"#fff\" fill-rule=\"evenodd\" d=\"" + opening + "\"";
-  if (last <= first || shape.keyframes.size() < 2) return svg + "/>\n</svg>\n";
-
-  std::string key_times = "0", values = opening;
-  for (const Keyframe& key : shape.keyframes) {
-    if (key.frame <= first || key.frame >= last) continue;
-    key_times += ";" + number(static_cast<double>(key.frame - first) / (last - first));
-    values += ";\n      " + pathData(key.points, shape.closed);
+  if (last <= first) {
+    if (transformed) svg += " transform=\"" + transformList(export_transform::hostKeys(shape), first, shape.transform.center) + "\"";
+    return svg + "/>\n</svg>\n";
   }
-  key_times += ";1";
-  values += ";\n      " + pathData(shape.evaluate(last), shape.closed);
+  if (shape.keyframes.size() < 2 && !transformed) return svg + "/>\n</svg>\n";
+
   const double duration_seconds =
       static_cast<double>(last - first) * settings.fps.denominator / static_cast<double>(settings.fps.numerator);
-  svg += ">\n    <animate attributeName=\"d\" begin=\"0s\" dur=\"" + number(duration_seconds) +
-         "s\" fill=\"freeze\" calcMode=\"linear\"\n      keyTimes=\"" + key_times + "\"\n      values=\"" + values +
-         "\"/>\n  </path>\n</svg>\n";
-  return svg;
+  const std::string timing = "begin=\"0s\" dur=\"" + number(duration_seconds) + "s\" fill=\"freeze\" calcMode=\"linear\"";
+  svg += ">\n";
+  if (shape.keyframes.size() >= 2) {
+    std::string key_times = "0", values = opening;
+    for (const Keyframe& key : shape.keyframes) {
+      if (key.frame <= first || key.frame >= last) continue;
+      key_times += ";" + keyTime(key.frame, first, last);
+      values += ";\n      " + pathData(key.points, shape.closed);
+    }
+    key_times += ";1";
+    values += ";\n      " + pathData(shape.evaluateLocal(last), shape.closed);
+    svg += "    <animate attributeName=\"d\" " + timing + "\n      keyTimes=\"" + key_times + "\"\n      values=\"" + values +
+           "\"/>\n";
+  }
+  if (transformed) svg += transformAnimations(shape, timing);
+  return svg + "  </path>\n</svg>\n";
 }
 
 std::string exportSvgFrame(const AnimatedShape& shape, int frame) {
