@@ -7,6 +7,9 @@
 #include <stb_image.h>
 
 #include <filesystem>
+#include <sstream>
+
+#include "export/export_transform.h"
 
 #include "export_test_support.h"
 #include "tutrace/atomic_file.h"
@@ -86,6 +89,56 @@ void blenderRoundTrip(const std::string& script, const AnimatedShape& shape, lon
       std::to_string(first_number + shape.first_frame) + " " + std::to_string(first_number + shape.last_frame);
   EXPECT_NE(reopened.output.find(expected), std::string::npos) << expected << "\n" << reopened.output;
 }
+
+// The moving shot built by Blender, its transform baked into the point keys, and
+// evaluated by Blender on every frame: each spline point's animated co, back in pixels.
+void transformRoundTrip(TransformKind kind) {
+  ASSERT_TRUE(testing::haveProgram("blender")) << "blender is missing: run scripts/deps.sh";
+  TempDir out;
+  const AnimatedShape shape = testing::movingShot(kind);
+  const std::string script = exportBlenderScript(shape, defaultExportSettings(shape));
+  writeFileAtomically(out.file("moving_blender.py"), script);
+  writeFileAtomically(out.file("evaluate.py"), R"PY(import bpy
+scene = bpy.context.scene
+spline = bpy.data.masks["Tutrace"].layers[0].splines[0]
+W, H = scene.render.resolution_x, scene.render.resolution_y
+for frame in range(scene.frame_start, scene.frame_end + 1):
+    scene.frame_set(frame)
+    values = []
+    for point in spline.points:
+        u, v = point.co
+        if W > H:
+            v = (v - 0.5) * W / H + 0.5
+        elif H > W:
+            u = (u - 0.5) * H / W + 0.5
+        values += [u * W, (1.0 - v) * H]
+    print("TUTRACE_FRAME", " ".join(repr(x) for x in values))
+)PY");
+  const testing::CommandResult run = testing::runCommand(
+      "blender -b --factory-startup --python-exit-code 9 --python " + shellQuote(out.file("moving_blender.py")) +
+      " --python " + shellQuote(out.file("evaluate.py")));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const bool reversed = script.find("(order reversed)") != std::string::npos;
+  std::vector<Polygon> frames;
+  std::stringstream lines(run.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("TUTRACE_FRAME ", 0) != 0) continue;
+    std::stringstream numbers(line.substr(14));
+    Polygon points;
+    for (double x = 0, y = 0; numbers >> x >> y;) points.push_back({x, y});
+    if (reversed) std::reverse(points.begin(), points.end());
+    frames.push_back(points);
+  }
+  const int keys = export_transform::bakeTransform(shape).keyframeCount();
+  EXPECT_LT(keys, shape.last_frame - shape.first_frame + 1);
+  EXPECT_NE(script.find("keyed at " + std::to_string(keys) + " frames"), std::string::npos);
+  // The bake's bound, and Blender's float32 mask coordinates (a few 1e-5 px here).
+  EXPECT_LE(testing::worstPointDistance(frames, shape, std::string("blender ") + transformKindName(kind)), 0.05 + 1e-3);
+}
+
+TEST(ExportBlender, SimilarityTrackIsBakedWithinTheBoundOnEveryFrame) { transformRoundTrip(TransformKind::Similarity); }
+
+TEST(ExportBlender, AffineTrackIsBakedWithinTheBoundOnEveryFrame) { transformRoundTrip(TransformKind::Affine); }
 
 TEST(ExportBlender, SampleRendersLikeTheRasterizerOnEveryFrame) {
   TempDir out;

@@ -65,6 +65,64 @@ long long roundTrip(const std::string& lottie_path, const AnimatedShape& shape, 
   return worst;
 }
 
+// rlottie's own geometry of frame k: the vertex ending each segment of the path it
+// draws, after every transform it applies (floats). A closed path returns to its
+// first vertex, which is dropped.
+Polygon lottieFramePolygon(Lottie_Animation* animation, std::size_t k, int width, int height) {
+  const LOTLayerNode* root = lottie_animation_render_tree(animation, k, width, height);
+  const LOTNode* node = nullptr;
+  const auto find = [&](const auto& self, const LOTLayerNode* layer) -> void {
+    for (std::size_t i = 0; i < layer->mNodeList.size && !node; ++i)
+      if (layer->mNodeList.ptr[i]->mPath.elmCount > 0) node = layer->mNodeList.ptr[i];
+    for (std::size_t i = 0; i < layer->mLayerList.size && !node; ++i) self(self, layer->mLayerList.ptr[i]);
+  };
+  find(find, root);
+  Polygon points;
+  if (!node) return points;
+  const float* pt = node->mPath.ptPtr;
+  for (std::size_t e = 0; e < node->mPath.elmCount; ++e) {
+    const int element = node->mPath.elmPtr[e];  // MoveTo, LineTo, CubicTo, Close
+    if (element == 2) pt += 4;                   // the two control points
+    if (element <= 2) {
+      points.push_back({pt[0], pt[1]});
+      pt += 2;
+    }
+  }
+  if (points.size() > 1 && distance(points.front(), points.back()) < 1e-3) points.pop_back();
+  return points;
+}
+
+// The moving shot written with its transform and read back by rlottie on every frame:
+// its points against shape.evaluate (float precision; the bake bound for an affine
+// track) and its pictures against the rasterizer.
+void transformRoundTrip(TransformKind kind) {
+  TempDir out;
+  const AnimatedShape shape = testing::movingShot(kind);
+  const std::string file = out.file(std::string("moving_") + transformKindName(kind) + ".lottie.json");
+  writeFileAtomically(file, exportLottie(shape, defaultExportSettings(shape)));
+  const nlohmann::json doc = nlohmann::json::parse(testing::readFile(file));
+  const nlohmann::json& group = doc["layers"][0]["shapes"][0]["it"];
+  if (kind == TransformKind::Similarity) {
+    EXPECT_EQ(group[2]["p"]["k"].size(), shape.transform.keyframes.size()) << "the track's own keys";
+    EXPECT_EQ(group[0]["ks"]["k"].size(), shape.keyframes.size());
+  } else {
+    EXPECT_EQ(group[2]["r"]["k"], 0) << "an affine track is baked into the path";
+  }
+  const LottiePtr animation(lottie_animation_from_file(file.c_str()));
+  ASSERT_TRUE(animation);
+  std::vector<Polygon> frames;
+  for (int f = shape.first_frame; f <= shape.last_frame; ++f)
+    frames.push_back(lottieFramePolygon(animation.get(), static_cast<std::size_t>(f - shape.first_frame), shape.width,
+                                        shape.height));
+  const double bound = kind == TransformKind::Affine ? 0.05 + 1e-3 : 1e-3;
+  EXPECT_LE(testing::worstPointDistance(frames, shape, std::string("rlottie ") + transformKindName(kind)), bound);
+  roundTrip(file, shape, 1001);
+}
+
+TEST(ExportLottie, SimilarityTrackIsTheGroupTransformOnEveryFrame) { transformRoundTrip(TransformKind::Similarity); }
+
+TEST(ExportLottie, AffineTrackIsBakedWithinTheBoundOnEveryFrame) { transformRoundTrip(TransformKind::Affine); }
+
 TEST(ExportLottie, SampleRendersLikeTheRasterizerOnEveryFrame) {
   TempDir out;
   const AnimatedShape shape = testing::exportEveryFormat(testing::sampleInput(), out);

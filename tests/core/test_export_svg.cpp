@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 
 #include "export_test_support.h"
@@ -76,6 +77,62 @@ void expectParsesBack(const std::string& svg, const AnimatedShape& shape) {
   }
   EXPECT_EQ(v + 1, times.size());
 }
+
+// Chromium's own geometry of every frame of an animated SVG: frame k is seeked to
+// t = k / fps, and the path's animated "d" (as Chromium serialises it, 6 significant
+// digits) is mapped through its current transform (getCTM, doubles).
+std::vector<Polygon> chromiumFramePolygons(const std::string& svg, int frames, double fps, const TempDir& out) {
+  const std::string html =
+      "<!DOCTYPE html><html><body>" + svg.substr(svg.find("<svg")) +
+      "<pre id=\"out\"></pre><script>window.addEventListener('load', async () => {"
+      "const svg = document.querySelector('svg'), path = document.querySelector('path'), lines = [];"
+      "svg.pauseAnimations();"
+      "for (let k = 0; k < " + std::to_string(frames) + "; ++k) {"
+      "  svg.setCurrentTime(k / " + std::to_string(fps) + "); await new Promise(r => setTimeout(r, 0));"
+      "  const m = path.getCTM();"
+      "  lines.push([m.a, m.b, m.c, m.d, m.e, m.f].join(' ') + '|' + getComputedStyle(path).d); }"
+      "document.getElementById('out').textContent = lines.join('\\n'); });</script></body></html>";
+  writeFileAtomically(out.file("geometry.html"), html);
+  const testing::CommandResult run = testing::runCommand(
+      "chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=60000 --dump-dom " +
+      testing::shellQuote("file://" + out.file("geometry.html")) + " 2>/dev/null");
+  const auto begin = run.output.find("<pre id=\"out\">"), end = run.output.find("</pre>");
+  std::vector<Polygon> polygons;
+  if (begin == std::string::npos || end == std::string::npos) {
+    ADD_FAILURE() << "no geometry from chromium:\n" << run.output.substr(0, 2000);
+    return polygons;
+  }
+  const std::regex number("-?[0-9]+(\\.[0-9]+)?(e-?[0-9]+)?");
+  for (const std::string& line : split(run.output.substr(begin + 14, end - begin - 14), '\n')) {
+    std::vector<double> values;
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), number); it != std::sregex_iterator(); ++it)
+      values.push_back(std::stod(it->str()));
+    const Affine2 map{values[0], values[1], values[2], values[3], {values[4], values[5]}};
+    Polygon points;
+    for (std::size_t i = 6; i + 1 < values.size(); i += 2) points.push_back(map.apply({values[i], values[i + 1]}, {}));
+    polygons.push_back(points);
+  }
+  return polygons;
+}
+
+// The moving shot read back by Chromium on every frame: the transform as
+// animateTransform channels, the path in shape coordinates.
+void transformRoundTrip(TransformKind kind) {
+  ASSERT_TRUE(testing::haveProgram("chromium")) << "chromium is missing: run scripts/deps.sh";
+  TempDir out;
+  const AnimatedShape shape = testing::movingShot(kind);
+  const std::string svg = exportSvg(shape, defaultExportSettings(shape));
+  EXPECT_EQ(svg.find("skewX") != std::string::npos, kind == TransformKind::Affine);
+  const std::vector<Polygon> frames =
+      chromiumFramePolygons(svg, shape.last_frame - shape.first_frame + 1, shape.fps, out);
+  // The host keys' bound, and Chromium's 6 significant digits of "d" (0.0005 px here).
+  EXPECT_LE(testing::worstPointDistance(frames, shape, std::string("chromium svg ") + transformKindName(kind)),
+            0.05 + 1e-3);
+}
+
+TEST(ExportSvg, SimilarityTrackAnimatesTheTransformOnEveryFrame) { transformRoundTrip(TransformKind::Similarity); }
+
+TEST(ExportSvg, AffineTrackAnimatesDecomposedChannelsOnEveryFrame) { transformRoundTrip(TransformKind::Affine); }
 
 TEST(ExportSvg, AnimatedSvgParsesBackAtEveryKeyWithHolds) {
   const AnimatedShape shape = testing::smallShot();
