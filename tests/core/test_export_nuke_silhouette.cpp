@@ -6,7 +6,10 @@
 // linear interpolation, and the fall-back to keying every frame).
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <regex>
+
+#include "export/export_transform.h"
 
 #include "export_test_support.h"
 #include "tutrace/atomic_file.h"
@@ -97,6 +100,17 @@ NukeRun runNukeScript(const std::string& script, const TempDir& out, const std::
   return run;
 }
 
+// A stand-in curve ([time, value, interpolation] keys, linear) at `frame`, held outside its keys.
+double curveValue(const nlohmann::json& keys, double frame) {
+  if (frame <= keys.front()[0].get<double>()) return keys.front()[1];
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+    if (frame >= keys[k][0].get<double>() && frame <= keys[k + 1][0].get<double>()) {
+      const double t = (frame - keys[k][0].get<double>()) / (keys[k + 1][0].get<double>() - keys[k][0].get<double>());
+      return keys[k][1].get<double>() + t * (keys[k + 1][1].get<double>() - keys[k][1].get<double>());
+    }
+  return keys.back()[1];
+}
+
 // The stand-in's curves, evaluated the way the stand-in interpolates, against the
 // shape in Nuke's convention (x, H - y) at every integer frame, holds included.
 void expectNukeShape(const nlohmann::json& state, const AnimatedShape& shape, long long first_number, bool every_frame) {
@@ -121,16 +135,9 @@ void expectNukeShape(const nlohmann::json& state, const AnimatedShape& shape, lo
       for (const nlohmann::json& key : keys) EXPECT_EQ(key[2], 2) << "key interpolation is the linear code";
       for (int f = shape.first_frame; f <= shape.last_frame; ++f) {
         const double frame = static_cast<double>(first_number + f);
-        double value = keys.back()[1];
-        if (frame <= keys.front()[0].get<double>()) value = keys.front()[1];
-        for (std::size_t k = 0; k + 1 < keys.size(); ++k)
-          if (frame >= keys[k][0].get<double>() && frame <= keys[k + 1][0].get<double>()) {
-            const double t = (frame - keys[k][0].get<double>()) / (keys[k + 1][0].get<double>() - keys[k][0].get<double>());
-            value = keys[k][1].get<double>() + t * (keys[k + 1][1].get<double>() - keys[k][1].get<double>());
-            break;
-          }
-        const Vec2 p = shape.evaluate(f)[i];
-        EXPECT_NEAR(value, dimension == 0 ? p.x : shape.height - p.y, 1e-9) << "point " << i << " frame " << frame;
+        const Vec2 p = shape.evaluateLocal(f)[i];
+        EXPECT_NEAR(curveValue(keys, frame), dimension == 0 ? p.x : shape.height - p.y, 1e-9)
+            << "point " << i << " frame " << frame;
       }
     }
   }
@@ -156,6 +163,141 @@ TEST(ExportNuke, FallsBackToEveryFrameWhenKeysAreNotLinear) {
   const nlohmann::json& keys = run.state["nodes"][0]["shapes"][0]["points"][0][0];
   EXPECT_EQ(keys.size(), 6u);  // frames 1004..1009, the key span
 }
+
+// The moving shot's script run against the stand-in: the shape's own transform
+// curves (pivot, translation, rotation about z, scale) read back and composed with
+// the point curves as Nuke's roto transform does in its y-up pixels
+// (image = pivot + translate + R(rotate) S (p - pivot), rotate counter-clockwise),
+// against shape.evaluate on every frame. An affine track comes baked into the points.
+void nukeTransformRoundTrip(TransformKind kind) {
+  TempDir out;
+  const AnimatedShape shape = testing::movingShot(kind);
+  writeFileAtomically(out.file("moving_nuke.py"), exportNukeScript(shape, defaultExportSettings(shape)));
+  const NukeRun run = runNukeScript(out.file("moving_nuke.py"), out);
+  ASSERT_EQ(run.state["nodes"].size(), 1u);
+  const AnimatedShape written = kind == TransformKind::Affine ? export_transform::bakeTransform(shape) : shape;
+  expectNukeShape(run.state, written, 1001, false);
+  const nlohmann::json& saved = run.state["nodes"][0]["shapes"][0];
+  const nlohmann::json& transform = saved["transform"];
+  const bool keyed = !transform["translation"][0].empty();
+  EXPECT_EQ(keyed, kind == TransformKind::Similarity);
+  if (keyed) {
+    EXPECT_EQ(transform["rotation"][2].size(), shape.transform.keyframes.size()) << "the track's own keys";
+    for (const auto& [name, curves] : transform.items())
+      for (const nlohmann::json& curve : curves)
+        for (const nlohmann::json& key : curve) EXPECT_EQ(key[2], 2) << name << " keys are linear";
+  }
+  std::vector<Polygon> frames;
+  for (int f = shape.first_frame; f <= shape.last_frame; ++f) {
+    const double frame = 1001.0 + f;
+    const auto value = [&](const char* name, int index, double otherwise) {
+      const nlohmann::json& keys = transform[name][index];
+      return keys.empty() ? otherwise : curveValue(keys, frame);
+    };
+    const Vec2 pivot{value("pivotPoint", 0, 0.0), value("pivotPoint", 1, 0.0)};
+    const Vec2 translate{value("translation", 0, 0.0), value("translation", 1, 0.0)};
+    const double radians = value("rotation", 2, 0.0) * std::numbers::pi / 180.0;
+    const double sx = value("scale", 0, 1.0), sy = value("scale", 1, 1.0);
+    Polygon points;
+    for (const nlohmann::json& point : saved["points"]) {
+      const Vec2 q = Vec2{curveValue(point[0], frame), curveValue(point[1], frame)} - pivot;
+      const Vec2 nuke = pivot + translate +
+                        Vec2{std::cos(radians) * sx * q.x - std::sin(radians) * sy * q.y,
+                             std::sin(radians) * sx * q.x + std::cos(radians) * sy * q.y};
+      points.push_back({nuke.x, shape.height - nuke.y});
+    }
+    frames.push_back(points);
+  }
+  const double bound = kind == TransformKind::Affine ? 0.05 + 1e-9 : 1e-9;
+  EXPECT_LE(testing::worstPointDistance(frames, shape, std::string("nuke stand-in ") + transformKindName(kind)), bound);
+}
+
+TEST(ExportNuke, SimilarityTrackIsTheShapesOwnTransform) { nukeTransformRoundTrip(TransformKind::Similarity); }
+
+TEST(ExportNuke, AffineTrackIsBakedIntoThePoints) { nukeTransformRoundTrip(TransformKind::Affine); }
+
+TEST(ExportNuke, TransformFallsBackToEveryFrameWhenKeysAreNotLinear) {
+  TempDir out;
+  const AnimatedShape shape = testing::movingShot(TransformKind::Similarity);
+  writeFileAtomically(out.file("moving_nuke.py"), exportNukeScript(shape, defaultExportSettings(shape)));
+  const NukeRun run = runNukeScript(out.file("moving_nuke.py"), out, "TUTRACE_STUB_LINEAR_CODE=99");
+  EXPECT_NE(run.result.output.find("transform keys did not interpolate linearly"), std::string::npos) << run.result.output;
+  ASSERT_EQ(run.state["nodes"].size(), 1u);
+  EXPECT_EQ(run.state["nodes"][0]["shapes"][0]["transform"]["rotation"][2].size(), 40u);  // frames 1001..1040
+}
+
+// A Silhouette track ("<Key frame interp>value</Key>" in file units) at a shape frame:
+// linear between keys, held outside them.
+std::vector<double> fxsTrackValue(const std::vector<std::pair<int, std::vector<double>>>& keys, int frame) {
+  if (frame <= keys.front().first) return keys.front().second;
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+    if (frame <= keys[k + 1].first) {
+      const double t = static_cast<double>(frame - keys[k].first) / (keys[k + 1].first - keys[k].first);
+      std::vector<double> value = keys[k].second;
+      for (std::size_t i = 0; i < value.size(); ++i) value[i] += t * (keys[k + 1].second[i] - value[i]);
+      return value;
+    }
+  return keys.back().second;
+}
+
+std::vector<std::pair<int, std::vector<double>>> fxsKeys(const std::string& text) {
+  static const std::regex key_pattern("<Key frame=\"(-?\\d+)\" interp=\"linear\">([\\s\\S]*?)</Key>");
+  static const std::regex number("-?[0-9]+(\\.[0-9]+)?");
+  std::vector<std::pair<int, std::vector<double>>> keys;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), key_pattern); it != std::sregex_iterator(); ++it) {
+    const std::string body = (*it)[2];
+    std::vector<double> values;
+    for (auto n = std::sregex_iterator(body.begin(), body.end(), number); n != std::sregex_iterator(); ++n)
+      values.push_back(std::stod(n->str()));
+    keys.push_back({std::stoi((*it)[1]), values});
+  }
+  return keys;
+}
+
+// The moving shot's .fxs parsed back: the layer's transform.position / rotate / scale
+// keys and the path keys (vertex, then the two handles, per point), interpolated as
+// Silhouette's linear keys are and composed as its layer does with the anchor at 0
+// (image = position + R(rotate) * scale * point, file units, rotate clockwise on
+// screen), back in pixels, against shape.evaluate on every frame.
+void silhouetteTransformRoundTrip(TransformKind kind) {
+  const AnimatedShape shape = testing::movingShot(kind);
+  const std::string fxs = exportSilhouette(shape, defaultExportSettings(shape));
+  const auto property = [&](const std::string& id) {
+    const auto at = fxs.find("<Property id=\"" + id + "\">");
+    return at == std::string::npos ? std::string() : fxs.substr(at, fxs.find("</Property>", at) - at);
+  };
+  const auto position = fxsKeys(property("transform.position")), rotate = fxsKeys(property("transform.rotate")),
+             scale = fxsKeys(property("transform.scale")), path = fxsKeys(property("path"));
+  EXPECT_EQ(!position.empty(), kind == TransformKind::Similarity);
+  if (!position.empty()) {
+    EXPECT_EQ(position.size(), shape.transform.keyframes.size()) << "the track's own keys";
+    EXPECT_EQ(rotate.size(), position.size());
+    EXPECT_EQ(scale.size(), position.size());
+  }
+  const double h = shape.height, w = shape.width;
+  std::vector<Polygon> frames;
+  for (int f = shape.first_frame; f <= shape.last_frame; ++f) {
+    const std::vector<double> points = fxsTrackValue(path, f);
+    const std::vector<double> at = position.empty() ? std::vector<double>{0, 0} : fxsTrackValue(position, f);
+    const double radians = rotate.empty() ? 0.0 : fxsTrackValue(rotate, f)[0] * std::numbers::pi / 180.0;
+    const double s = scale.empty() ? 1.0 : fxsTrackValue(scale, f)[0];
+    Polygon polygon;
+    for (std::size_t i = 0; i + 5 < points.size(); i += 6) {  // the vertex; its handles coincide
+      const Vec2 q{points[i], points[i + 1]};
+      const Vec2 file{at[0] + s * (std::cos(radians) * q.x - std::sin(radians) * q.y),
+                      at[1] + s * (std::sin(radians) * q.x + std::cos(radians) * q.y)};
+      polygon.push_back({file.x * h / shape.pixel_aspect + w / 2.0, file.y * h + h / 2.0});
+    }
+    frames.push_back(polygon);
+  }
+  // 6 decimals of the image height (0.0001 px here), and the bake's bound when affine.
+  const double bound = kind == TransformKind::Affine ? 0.05 + 1e-3 : 1e-3;
+  EXPECT_LE(testing::worstPointDistance(frames, shape, std::string("fxs parsed back ") + transformKindName(kind)), bound);
+}
+
+TEST(ExportSilhouette, SimilarityTrackIsTheLayerTransform) { silhouetteTransformRoundTrip(TransformKind::Similarity); }
+
+TEST(ExportSilhouette, AffineTrackIsBakedIntoThePath) { silhouetteTransformRoundTrip(TransformKind::Affine); }
 
 TEST(ExportCli, OutputExtensionPicksTheFormat) {
   EXPECT_EQ(exportersForPath("a/shot.lottie.json").size(), 1u);

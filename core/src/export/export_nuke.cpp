@@ -129,7 +129,9 @@ def transform_values(frame):
 def key_transform(shape):
     transform = shape.getTransform()
     for dimension in (0, 1):
-        transform.getPivotPointAnimCurve(dimension).addKey(TRANSFORM[0][0], CENTER[dimension])
+        pivot = transform.getPivotPointAnimCurve(dimension)
+        pivot.addKey(TRANSFORM[0][0], CENTER[dimension])
+        pivot.getKey(0).interpolationType = LINEAR
     curves = [transform.getTranslationAnimCurve(0), transform.getTranslationAnimCurve(1),
               transform.getRotationAnimCurve(2), transform.getScaleAnimCurve(0), transform.getScaleAnimCurve(1)]
 

@@ -75,7 +75,9 @@ def scriptSaveAs(path, overwrite=0):
             for point in shape:
                 points.append([[[k.time, k.value, k.interpolationType] for k in point.center.curves[d].keys]
                                for d in (0, 1)])
-            shapes.append({"name": shape.name, "open": shape.open, "points": points})
+            transform = {name: [[[k.time, k.value, k.interpolationType] for k in curve.keys] for curve in curves]
+                         for name, curves in shape.transform.curves.items()}
+            shapes.append({"name": shape.name, "open": shape.open, "points": points, "transform": transform})
         state["nodes"].append({"class": node.cls, "name": node.name(), "format": fmt(node["format"].value()),
                                "changed": node["curves"].changed_count, "shapes": shapes})
     with open(path, "w") as out:

@@ -77,6 +77,25 @@ class AnimCTransform(object):
         return CVec3(self.curves[0].evaluate(time), self.curves[1].evaluate(time), 1.0)
 
 
+class ShapeTransform(object):
+    """A shape's transform: translation, rotation, scale and pivot point, three curves each."""
+    def __init__(self):
+        self.curves = {name: [AnimCurve(), AnimCurve(), AnimCurve()]
+                       for name in ("translation", "rotation", "scale", "pivotPoint")}
+
+    def getTranslationAnimCurve(self, index):
+        return self.curves["translation"][index]
+
+    def getRotationAnimCurve(self, index):
+        return self.curves["rotation"][index]
+
+    def getScaleAnimCurve(self, index):
+        return self.curves["scale"][index]
+
+    def getPivotPointAnimCurve(self, index):
+        return self.curves["pivotPoint"][index]
+
+
 class ShapeControlPoint(object):
     def __init__(self, x=0.0, y=0.0):
         self.center = AnimCTransform(x, y)
@@ -85,6 +104,10 @@ class ShapeControlPoint(object):
 class Shape(object):
     def __init__(self, knob):
         self.knob, self.points, self.name, self.open = knob, [], "Shape1", False
+        self.transform = ShapeTransform()
+
+    def getTransform(self):
+        return self.transform
 
     def append(self, point):
         self.points.append(point)
