@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "tutrace/complex.h"
 
@@ -23,12 +24,21 @@ Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, 
 
 namespace {
 
+// Image positions (pins, the pipeline's fitted polygon) in the shape's own
+// coordinates on `frame`: the inverse of its transform there.
+Vec2 toLocal(const AnimatedShape& shape, int frame, Vec2 image) {
+  if (shape.transform.isIdentity()) return image;
+  return shape.transform.at(frame).applyInverse(image, shape.transform.center);
+}
+
 Keyframe& keyAt(AnimatedShape& shape, const PipelineResult& result, int first_frame, int frame) {
   auto it = std::lower_bound(shape.keyframes.begin(), shape.keyframes.end(), frame,
                              [](const Keyframe& k, int f) { return k.frame < f; });
   if (it != shape.keyframes.end() && it->frame == frame) return *it;
   const int f = std::clamp(frame - first_frame, 0, result.fitted->polygon.frame_count - 1);
-  return *shape.keyframes.insert(it, Keyframe{frame, result.fitted->polygon.frame(f)});
+  Polygon points = result.fitted->polygon.frame(f);
+  for (Vec2& p : points) p = toLocal(shape, frame, p);
+  return *shape.keyframes.insert(it, Keyframe{frame, std::move(points)});
 }
 
 }  // namespace
@@ -45,7 +55,7 @@ AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& mas
     if (pin.orphaned || pin.frame < first || pin.frame > last) continue;
     const int point = controlPointOf(result, pin.vertex);
     if (point < 0) continue;
-    keyAt(shape, result, first, pin.frame).points[point] = pin.position;
+    keyAt(shape, result, first, pin.frame).points[point] = toLocal(shape, pin.frame, pin.position);
     pinned_frames.push_back(pin.frame);
   }
   for (int frame : project.deleted_keyframes) {

@@ -22,6 +22,8 @@ Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, 
 // unpinned ones at the pipeline's exact positions there), each pin overrides its
 // point, added frames become keys, deleted keys go (unless pinned; one key is
 // always left). Pins whose vertex is not kept (a result older than the pin) wait.
+// Pins and the pipeline's positions are image positions: on a shape with a transform
+// track they become key points through the inverse of the transform on their frame.
 AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& masks, const Project& project);
 
 // After the untangling re-ran: each pin moves to the nearest animated vertex of the

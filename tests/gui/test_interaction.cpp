@@ -1,6 +1,7 @@
 // Interaction tests with synthetic ImGui input: a drag pins a vertex and keys its
 // frame, undo restores exactly, re-pruning keeps the pin, and a parameter change
-// re-runs only the stages it affects (Pipeline::runCount through the snapshot).
+// re-runs only the stages it affects (Pipeline::runCount through the snapshot), and
+// edits land in image positions on a shape with a transform track.
 #include <gtest/gtest.h>
 
 #include "editor/edit_model.h"
@@ -157,6 +158,45 @@ TEST_F(Interaction, UpstreamRerunRemapsPinsOrMarksThemOrphaned) {
   EXPECT_EQ(editor().document().project.params.contour.d_max, 20.0);
   ASSERT_EQ(editor().document().project.pins.size(), 1u);
   EXPECT_FALSE(editor().document().project.pins.front().orphaned);
+}
+
+// A drag is in image positions; on a shape with a transform track the composed keys
+// hold shape coordinates, and the shape on screen (evaluate) puts the dragged point
+// where it was dropped and the unpinned points, and those of an added key, at the
+// pipeline's image positions.
+TEST_F(Interaction, DragLandsWhereDroppedOnAShapeWithATransform) {
+  drag(3, 24.0f, -16.0f);
+  fx.host().settle(2);
+  const app::PipelineSnapshot& snapshot = *editor().snapshot();
+  PipelineResult result = snapshot.result;
+  TransformTrack& track = result.shape.transform;
+  track.kind = TransformKind::Similarity;
+  track.center = {snapshot.masks->width / 2.0, snapshot.masks->height / 2.0};
+  track.keyframes = {{editor().firstFrame(), {}, 0.0, 1.0, {}}, {editor().lastFrame(), {15.0, -10.0}, 30.0, 1.2, {}}};
+  // As a pipeline with the track would give it: the same image, keys in shape coordinates.
+  for (Keyframe& key : result.shape.keyframes)
+    for (Vec2& p : key.points) p = track.at(key.frame).applyInverse(p, track.center);
+  Project project = editor().document().project;
+  ASSERT_EQ(project.pins.size(), 1u);
+  const Pin pin = project.pins.front();
+  int added = -1;
+  for (int f = editor().firstFrame() + 1; f < frame_ && added < 0; ++f)
+    if (!frameIsKey(original, f)) added = f;
+  ASSERT_GE(added, 0);
+  project.added_keyframes.push_back(added);
+  const AnimatedShape composed = app::composeShape(result, *snapshot.masks, project);
+  const auto expectAt = [](Vec2 shown, Vec2 expected, const char* what) {
+    EXPECT_NEAR(shown.x, expected.x, 1e-9) << what;
+    EXPECT_NEAR(shown.y, expected.y, 1e-9) << what;
+  };
+  expectAt(composed.evaluate(frame_)[3], pin.position, "the dragged point");
+  expectAt(composed.evaluate(frame_)[0], app::pipelinePosition(result, editor().firstFrame(), 0, frame_), "an unpinned point");
+  for (int i = 0; i < composed.vertexCount(); ++i)
+    expectAt(composed.evaluate(added)[i], app::pipelinePosition(result, editor().firstFrame(), i, added), "an added key");
+  const auto key = std::find_if(composed.keyframes.begin(), composed.keyframes.end(),
+                                [&](const Keyframe& k) { return k.frame == frame_; });
+  ASSERT_NE(key, composed.keyframes.end());
+  EXPECT_GT(distance(key->points[3], pin.position), 1.0) << "the key holds shape coordinates";
 }
 
 TEST_F(Interaction, KeyboardStepsFramesAndTogglesLayers) {
