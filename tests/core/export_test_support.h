@@ -46,15 +46,21 @@ inline AnimatedShape exportEveryFormat(const std::string& input, const TempDir& 
   return loadShape(out.file("shape.json"));
 }
 
+// An empty shot of the given size, lifetime 0..last_frame, first file number 1001.
+inline AnimatedShape plate(int width, int height, int last_frame) {
+  AnimatedShape s;
+  s.width = width;
+  s.height = height;
+  s.source_first_frame = 1001;
+  s.first_frame = 0;
+  s.last_frame = last_frame;
+  return s;
+}
+
 // A 4-point square at 320 x 180 moving right, keyed at shape frames 3, 5 and 8 of the
 // lifetime 0..11 (so frames 0-2 and 9-11 are holds), first file number 1001.
 inline AnimatedShape smallShot() {
-  AnimatedShape s;
-  s.width = 320;
-  s.height = 180;
-  s.source_first_frame = 1001;
-  s.first_frame = 0;
-  s.last_frame = 11;
+  AnimatedShape s = plate(320, 180, 11);
   s.keyframes = {{3, {{40, 50}, {100, 50}, {100, 110}, {40, 110}}},
                  {5, {{140, 80}, {200, 80}, {200, 140}, {140, 140}}},
                  {8, {{220.5, 50.25}, {280, 50}, {280, 110}, {220, 110}}}};
@@ -67,12 +73,7 @@ inline AnimatedShape smallShot() {
 // 2.5 degrees a frame and breathes in scale. `kind` Affine multiplies each key by a
 // stretch and a shear (matrix keys, which no host interpolates as they are).
 inline AnimatedShape movingShot(TransformKind kind) {
-  AnimatedShape s;
-  s.width = 320;
-  s.height = 240;
-  s.source_first_frame = 1001;
-  s.first_frame = 0;
-  s.last_frame = 39;
+  AnimatedShape s = plate(320, 240, 39);
   const auto outline = [](double radius, double dent) {
     Polygon points;
     for (int i = 0; i < 7; ++i) {
@@ -98,6 +99,12 @@ inline AnimatedShape movingShot(TransformKind kind) {
     s.transform.keyframes.push_back(key);
   }
   return s;
+}
+
+// R(degrees) * diag(sx, sy) * q, R as written in y-down or in y-up coordinates alike.
+inline Vec2 rotateScale(Vec2 q, double degrees, double sx, double sy) {
+  const double radians = degrees * std::numbers::pi / 180.0, cs = std::cos(radians), sn = std::sin(radians);
+  return {cs * sx * q.x - sn * sy * q.y, sn * sx * q.x + cs * sy * q.y};
 }
 
 // A reader's polygons, one per frame of the lifetime, against shape.evaluate: the

@@ -6,7 +6,6 @@
 // linear interpolation, and the fall-back to keying every frame).
 #include <cstdlib>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <regex>
 
 #include "export/export_transform.h"
@@ -196,20 +195,18 @@ void nukeTransformRoundTrip(TransformKind kind) {
     };
     const Vec2 pivot{value("pivotPoint", 0, 0.0), value("pivotPoint", 1, 0.0)};
     const Vec2 translate{value("translation", 0, 0.0), value("translation", 1, 0.0)};
-    const double radians = value("rotation", 2, 0.0) * std::numbers::pi / 180.0;
-    const double sx = value("scale", 0, 1.0), sy = value("scale", 1, 1.0);
+    const double rotate = value("rotation", 2, 0.0), sx = value("scale", 0, 1.0), sy = value("scale", 1, 1.0);
     Polygon points;
     for (const nlohmann::json& point : saved["points"]) {
       const Vec2 q = Vec2{curveValue(point[0], frame), curveValue(point[1], frame)} - pivot;
-      const Vec2 nuke = pivot + translate +
-                        Vec2{std::cos(radians) * sx * q.x - std::sin(radians) * sy * q.y,
-                             std::sin(radians) * sx * q.x + std::cos(radians) * sy * q.y};
+      const Vec2 nuke = pivot + translate + testing::rotateScale(q, rotate, sx, sy);
       points.push_back({nuke.x, shape.height - nuke.y});
     }
     frames.push_back(points);
   }
-  const double bound = kind == TransformKind::Affine ? 0.05 + 1e-9 : 1e-9;
-  EXPECT_LE(testing::worstPointDistance(frames, shape, std::string("nuke stand-in ") + transformKindName(kind)), bound);
+  // Exact in doubles; the bake's bound when affine.
+  const double worst = testing::worstPointDistance(frames, shape, std::string("nuke stand-in ") + transformKindName(kind));
+  EXPECT_LE(worst, kind == TransformKind::Affine ? 0.05 + 1e-9 : 1e-9);
 }
 
 TEST(ExportNuke, SimilarityTrackIsTheShapesOwnTransform) { nukeTransformRoundTrip(TransformKind::Similarity); }
@@ -279,13 +276,11 @@ void silhouetteTransformRoundTrip(TransformKind kind) {
   for (int f = shape.first_frame; f <= shape.last_frame; ++f) {
     const std::vector<double> points = fxsTrackValue(path, f);
     const std::vector<double> at = position.empty() ? std::vector<double>{0, 0} : fxsTrackValue(position, f);
-    const double radians = rotate.empty() ? 0.0 : fxsTrackValue(rotate, f)[0] * std::numbers::pi / 180.0;
+    const double degrees = rotate.empty() ? 0.0 : fxsTrackValue(rotate, f)[0];
     const double s = scale.empty() ? 1.0 : fxsTrackValue(scale, f)[0];
     Polygon polygon;
     for (std::size_t i = 0; i + 5 < points.size(); i += 6) {  // the vertex; its handles coincide
-      const Vec2 q{points[i], points[i + 1]};
-      const Vec2 file{at[0] + s * (std::cos(radians) * q.x - std::sin(radians) * q.y),
-                      at[1] + s * (std::sin(radians) * q.x + std::cos(radians) * q.y)};
+      const Vec2 file = Vec2{at[0], at[1]} + testing::rotateScale({points[i], points[i + 1]}, degrees, s, s);
       polygon.push_back({file.x * h / shape.pixel_aspect + w / 2.0, file.y * h + h / 2.0});
     }
     frames.push_back(polygon);
