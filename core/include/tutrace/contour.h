@@ -35,6 +35,11 @@ Polygon crackMidpoints(const Polygon& corners);
 // crackMidpoints(traceBoundaryCorners(mask)) in one walk, without the corners.
 Polygon traceBoundaryMidpoints(const BitMask& mask);
 
+// The crack midpoints of every boundary of the mask: each 8-connected component's
+// outer boundary (positive signedArea) and each hole's (negative), one closed polygon
+// each, in raster order of their top-left-most crack. Empty mask -> none.
+std::vector<Polygon> traceAllBoundaryMidpoints(const BitMask& mask);
+
 // Full stage 1 for one frame. Deterministic. Never returns a self-crossing polygon.
 DenseContour extractDenseContour(const BitMask& cleaned, const ContourParams& params);
 

@@ -92,6 +92,32 @@ class PaddedBits {
   std::unique_ptr<std::uint64_t[]> words_;
 };
 
+// Walks the closed boundary that runs along the top side of foreground pixel
+// (start_x, start_y) going +x (the pixel above it is background), calling emit(corner,
+// dir) for every crack (from that corner, going dir) in order.
+template <class Emit>
+void walkLoop(const PaddedBits& bits, int start_x, int start_y, long long max_steps, Emit emit) {
+  // The corner twice: as exact doubles for emit, and as its bit in `bits`.
+  const std::size_t row_bits = bits.rowBits();
+  const std::size_t step_bits[4] = {1, row_bits, ~std::size_t{0}, ~row_bits + 1};  // +-1, +-row (mod 2^64)
+  Vec2 corner{static_cast<double>(start_x), static_cast<double>(start_y)};
+  const std::size_t start = bits.cornerBit(start_x, start_y);
+  std::size_t at = start;
+  int dir = 0;
+  for (long long step = 0; step < max_steps; ++step) {
+    emit(corner, dir);
+    corner = corner + kStep[dir];
+    at += step_bits[dir];
+    dir = kTurn[dir][bits.code(at)];
+    // A saddle corner is visited twice with different directions, so the stop test is
+    // on the (corner, direction) pair, not on the point alone.
+    if (at == start && dir == 0) break;
+  }
+}
+
+// More steps than any boundary of the mask has cracks.
+long long maxLoopSteps(const BitMask& mask) { return 4LL * (mask.width() + 1LL) * (mask.height() + 1LL) + 4; }
+
 // Walks the outer boundary of the mask's foreground on pixel corners, calling
 // emit(corner, dir) for every crack (from that corner, going dir) in order.
 template <class Emit>
@@ -114,26 +140,12 @@ void walkBoundary(const BitMask& mask, Emit emit) {
       break;
     }
   if (start_y < 0 || !mask.get(start_x, start_y)) return;
-
-  const PaddedBits bits(mask);
-  // The corner twice: as exact doubles for emit, and as its bit in `bits`.
-  const std::size_t row_bits = bits.rowBits();
-  const std::size_t step_bits[4] = {1, row_bits, ~std::size_t{0}, ~row_bits + 1};  // +-1, +-row (mod 2^64)
-  Vec2 corner{static_cast<double>(start_x), static_cast<double>(start_y)};
-  const std::size_t start = bits.cornerBit(start_x, start_y);
-  std::size_t at = start;
-  int dir = 0;
-  const long long max_steps = 4LL * (mask.width() + 1LL) * (mask.height() + 1LL) + 4;
-  for (long long step = 0; step < max_steps; ++step) {
-    emit(corner, dir);
-    corner = corner + kStep[dir];
-    at += step_bits[dir];
-    dir = kTurn[dir][bits.code(at)];
-    // A saddle corner is visited twice with different directions, so the stop test is
-    // on the (corner, direction) pair, not on the point alone.
-    if (at == start && dir == 0) break;
-  }
+  walkLoop(PaddedBits(mask), start_x, start_y, maxLoopSteps(mask), emit);
 }
+
+// Half a crack per direction: x + 0.5 dx is exact, the same value crackMidpoints
+// computes from the two corners.
+constexpr Vec2 kHalfStep[4] = {{0.5, 0.0}, {0.0, 0.5}, {-0.5, 0.0}, {0.0, -0.5}};
 
 }  // namespace
 
@@ -152,9 +164,6 @@ Polygon crackMidpoints(const Polygon& corners) {
 }
 
 Polygon traceBoundaryMidpoints(const BitMask& mask) {
-  // Half a crack per direction: x + 0.5 dx is exact, the same value crackMidpoints
-  // computes from the two corners.
-  static constexpr Vec2 kHalfStep[4] = {{0.5, 0.0}, {0.0, 0.5}, {-0.5, 0.0}, {0.0, -0.5}};
   // The length is unknown until the walk ends: collect into a per-thread buffer that
   // keeps its size from frame to frame (written through a pointer, grown by doubling),
   // then copy once at the exact size.
@@ -171,6 +180,34 @@ Polygon traceBoundaryMidpoints(const BitMask& mask) {
     *out++ = corner + kHalfStep[dir];
   });
   return Polygon(buffer.data(), out);
+}
+
+std::vector<Polygon> traceAllBoundaryMidpoints(const BitMask& mask) {
+  std::vector<Polygon> loops;
+  if (mask.empty()) return loops;
+  const PaddedBits bits(mask);
+  const long long max_steps = maxLoopSteps(mask);
+  // Every closed boundary has a crack with foreground below and background above,
+  // walked going +x: a loop starts at each such crack no loop has walked yet.
+  BitMask walked(mask.width(), mask.height());  // pixels whose top crack a loop walked
+  for (int y = 0; y < mask.height(); ++y) {
+    const std::uint64_t* row = mask.row(y);
+    const std::uint64_t* above = y > 0 ? mask.row(y - 1) : nullptr;
+    for (int w = 0; w < mask.wordsPerRow(); ++w) {
+      std::uint64_t tops = row[w] & ~(above ? above[w] : 0);
+      for (; tops != 0; tops &= tops - 1) {
+        const int bit = std::countr_zero(tops);
+        if ((walked.row(y)[w] >> bit) & 1) continue;
+        Polygon loop;
+        walkLoop(bits, 64 * w + bit, y, max_steps, [&](Vec2 corner, int dir) {
+          if (dir == 0) walked.set(static_cast<int>(corner.x), static_cast<int>(corner.y));
+          loop.push_back(corner + kHalfStep[dir]);
+        });
+        loops.push_back(std::move(loop));
+      }
+    }
+  }
+  return loops;
 }
 
 DenseContour extractDenseContour(const BitMask& cleaned, const ContourParams& params) {
