@@ -18,6 +18,7 @@
 
 #include <unistd.h>
 
+#include "artist_figures.h"
 #include "baselines/process.h"
 #include "compare_table.h"
 #include "real_data.h"
@@ -152,8 +153,8 @@ int main(int argc, char** argv) {
   std::string sample = (fs::path(TUTRACE_SOURCE_DIR) / "assets" / "sample").string();
   std::string plots = (fs::path(TUTRACE_BINARY_DIR) / "bench-plots").string();
   std::string cache = (fs::path(TUTRACE_BINARY_DIR) / "vtracer-node").string();
-  std::string only, out_file;
-  bool no_vtracer = false, no_sweep = false, no_timing = false;
+  std::string only, out_file, reference_cli;
+  bool no_vtracer = false, no_sweep = false, no_timing = false, no_truth = false;
   int repeats = 3;
   app.add_option("--data", data, "Folder of real sequences, one sub-folder each")->capture_default_str();
   app.add_option("--sample", sample, "The bundled sample (\"\" to leave it out)")->capture_default_str();
@@ -165,6 +166,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-vtracer", no_vtracer, "Skip VTracer");
   app.add_flag("--no-sweep", no_sweep, "Skip the fidelity-vs-simplicity sweep and plots");
   app.add_flag("--no-timing", no_timing, "Skip the wall-time and pruning re-run rows");
+  app.add_flag("--no-truth", no_truth, "Skip the generated shots with known material points (swim vs truth)");
+  app.add_option("--reference-cli", reference_cli,
+                 "Another tutrace CLI build: its shapes (`PATH run SEQ -o shape.json`, product defaults) measured "
+                 "beside ours with the same metrics, and both CLIs timed");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<std::pair<std::string, std::string>> inputs;  // (name, folder)
@@ -195,6 +200,9 @@ int main(int argc, char** argv) {
   const fs::path tmp = fs::temp_directory_path() / ("tutrace_compare_" + std::to_string(::getpid()));
   options.vtracer = {(fs::path(TUTRACE_SOURCE_DIR) / "bench" / "vtracer" / "trace_polygons.mjs").string(), cache,
                      (tmp / "vtracer").string()};
+  options.our_cli = TUTRACE_CLI_PATH;
+  options.reference_cli = reference_cli;
+  options.work_dir = (tmp / "cli").string();
   if (!no_sweep) {
     options.sweep_theta_kf = {0.75, 1.0, 1.5, 2.0, 3.0, 4.0};
     options.sweep_l_max = {3, 5, 8};
@@ -207,11 +215,17 @@ int main(int argc, char** argv) {
   for (const auto& [name, folder] : inputs) {
     std::cerr << "tutrace-bench-compare: " << name << "\n";
     auto masks = std::make_shared<const MaskSequence>(loadMaskSequence(folder, {}));
-    bench::Evaluation eval = bench::evaluateSequence(name, masks, options);
+    bench::Evaluation eval = bench::evaluateSequence(name, folder, masks, options);
     results.push_back(eval.result);
     sweeps.push_back(std::move(eval.sweep));
     loaded.push_back(masks);
   }
+  std::vector<bench::SequenceResult> truth_results;
+  if (!no_truth)
+    for (const synthetic::TruthShot& shot : synthetic::truthShots()) {
+      std::cerr << "tutrace-bench-compare: generated " << shot.name << "\n";
+      truth_results.push_back(bench::evaluateTruthShot(shot, options));
+    }
 
   std::ostringstream report;
   report << "### Quality: every method on the same cleaned masks\n\n" << bench::markdownTable(results) << "\n";
@@ -244,6 +258,26 @@ int main(int argc, char** argv) {
       wins += *r.win() ? 1 : 0;
     }
   report << "Wins with the product defaults on the real sequences: " << wins << " of " << judged << ".\n\n";
+
+  std::vector<bench::SequenceResult> artist = results;
+  artist.insert(artist.end(), truth_results.begin(), truth_results.end());
+  report << "### What an artist sees\n\n" << bench::artistTable(artist) << "\n"
+         << "- Every figure through the shape's evaluate() (transform track included), against the cleaned masks; "
+            "the rigid motions are the product run's ICP motions for every row (motion_metrics.h, docs/evaluation.md).\n"
+         << "- Edge: distances from each crack midpoint of the masks' boundaries to the outline and from the outline "
+            "(every <= 0.5 px) to the boundaries, pooled over the shot. K/F: point keys per frame; T: transform keys.\n"
+         << "- Slide / swim: the vertices' motion after the frame's rigid motion, along the outline / in all; swim vs "
+            "truth (generated shots: " << (no_truth ? std::string("not run") : std::string("rigid_orbit, noisy_rigid_orbit, "
+            "swimming_worm, breathing_blob, walking_legs")) << "): distance from where a vertex goes to where its point "
+            "of the object goes, and that as a % of the object's own mean motion.\n"
+         << "- Jumps: (vertex, frame pair)s moving past 2 p99 + 3 px of the boundary's own motion. Half frames: t + 0.5 "
+            "crossing itself / straying past 1 px + half the two boundaries' mean distance.\n\n";
+  if (!reference_cli.empty())
+    report << "### Against the reference build\n\n`" << reference_cli << " run SEQ -o shape.json -q` (its product "
+           << "defaults), its shape measured with the same metrics on the same masks; cells are ours / reference "
+              "(ratio). CLI times: min of " << options.timing_repeats << " runs of each CLI on the same files (wall, "
+              "and the child's user + system CPU from getrusage(RUSAGE_CHILDREN)).\n\n"
+           << bench::referenceTable(artist) << "\n";
 
   if (!no_sweep) {
     fs::create_directories(plots);

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "artist_figures.h"
 #include "tutrace/metrics.h"
 
 namespace tutrace::bench {
@@ -50,27 +51,42 @@ PipelineResult timedRun(Pipeline& pipeline, const PipelineParams& params, Method
   return result;
 }
 
-MethodResult runTutrace(const std::string& label, Pipeline& pipeline, const PipelineParams& params,
-                        const MaskSequence& masks) {
+}  // namespace
+
+MethodResult measureShapeRow(const std::string& label, const AnimatedShape& shape, const MaskSequence& masks,
+                             const MaskBoundaries& boundaries, const MotionOptions& motion) {
   MethodResult row;
   row.method = label;
   row.is_tutrace = true;
-  const PipelineResult result = timedRun(pipeline, params, row);
-  const ShapeMetrics metrics = measureShape(result.shape, masks);
+  const ShapeMetrics metrics = measureShape(shape, masks);
   row.error_cleaned_e4 = metrics.error_cleaned_e4;
   row.error_raw_e4 = metrics.error_raw_e4;
   row.n = metrics.vertex_count;
   row.k = metrics.keyframe_count;
   row.mean_vertices = row.n;
   row.control_points = metrics.complexity;
-  row.slide_px = result.mean_slide_px;
+  row.motion = measureMotion(shape, boundaries, motion);
+  row.ran = true;
+  return row;
+}
+
+MethodResult runTutrace(const std::string& label, Pipeline& pipeline, const PipelineParams& params,
+                        const MaskSequence& masks, const MaskBoundaries& boundaries, MotionOptions& motion) {
+  MethodResult timing;
+  const PipelineResult result = timedRun(pipeline, params, timing);
+  if (motion.rigid.empty()) motion.rigid = rigidMotions(*result.matches);
+  MethodResult row = measureShapeRow(label, result.shape, masks, boundaries, motion);
+  row.seconds = timing.seconds;
+  row.cpu_seconds = timing.cpu_seconds;
+  std::copy(std::begin(timing.stage_seconds), std::end(timing.stage_seconds), std::begin(row.stage_seconds));
   std::vector<Polygon> dense;
   dense.reserve(result.contours->size());
   for (const DenseContour& c : *result.contours) dense.push_back(c.vertices);
   row.dense_e4 = polygonSequenceErrorE4(dense, masks);
-  row.ran = true;
   return row;
 }
+
+namespace {
 
 MethodResult frameByFrameRow(const std::string& label, const std::vector<baselines::PathSet>& frames,
                              const MaskSequence& masks, double seconds) {
@@ -104,8 +120,8 @@ std::optional<bool> SequenceResult::win() const {
          product.control_points < vtracer.control_points;
 }
 
-Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const MaskSequence>& masks,
-                            const CompareOptions& options) {
+Evaluation evaluateSequence(const std::string& name, const std::string& input,
+                            const std::shared_ptr<const MaskSequence>& masks, const CompareOptions& options) {
   Evaluation eval;
   SequenceResult& r = eval.result;
   r.name = name;
@@ -118,10 +134,13 @@ Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const
   r.cleaning_floor_e4 = perPixelE4(floor, *masks);
 
   const PipelineParams product = productDefaults(masks->width, masks->height);
+  const MaskBoundaries boundaries(*masks);
+  MotionOptions motion;  // the product run's rigid motions, for every row
   Pipeline product_pipeline(masks);
-  r.product = runTutrace("Tutrace (product defaults)", product_pipeline, product, *masks);
+  r.product = runTutrace("Tutrace (product defaults)", product_pipeline, product, *masks, boundaries, motion);
   Pipeline paper_pipeline(masks);
-  r.paper = runTutrace("Tutrace (paper defaults)", paper_pipeline, paperDefaults(), *masks);
+  r.paper = runTutrace("Tutrace (paper defaults)", paper_pipeline, paperDefaults(), *masks, boundaries, motion);
+  if (!options.reference_cli.empty()) addReference(r, input, *masks, boundaries, motion, options);
 
   const auto tracePotraceFrames = [&](std::vector<baselines::PathSet>& frames) {
     frames.clear();
@@ -196,7 +215,7 @@ std::string markdownTable(const std::vector<SequenceResult>& results) {
           << format("%.2f", r.cleaning_floor_e4) << " | " << format("%.1f", m->mean_vertices) << " | "
           << m->control_points << " | " << format("%.3f", m->seconds) << " | ";
       if (m->is_tutrace)
-        out << m->n << " | " << m->k << " | " << format("%.2f", m->slide_px) << " | " << format("%.2f", m->dense_e4) << " | ";
+        out << m->n << " | " << m->k << " | " << format("%.2f", m->motion.motion.slide_px) << " | " << format("%.2f", m->dense_e4) << " | ";
       else
         out << " |  |  |  | ";
       if (m == &r.product) {

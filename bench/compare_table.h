@@ -12,6 +12,7 @@
 #include "baselines/potrace_baseline.h"
 #include "baselines/vtracer_baseline.h"
 #include "tutrace/mask_sequence.h"
+#include "tutrace/motion_metrics.h"
 #include "tutrace/pipeline.h"
 
 namespace tutrace::bench {
@@ -29,10 +30,16 @@ struct MethodResult {
   bool is_tutrace = false;
   int n = 0;
   int k = 0;
-  double slide_px = 0.0;          // PipelineResult::mean_slide_px
   double dense_e4 = 0.0;          // dense contours vs cleaned, at the same d_max / err_max
   double cpu_seconds = 0.0;       // process CPU time of the run (its per-frame stages use 2 threads)
   double stage_seconds[kStageCount] = {};  // per stage, min over the timing repeats
+  // Tutrace rows and the reference CLI's: what an artist sees (motion_metrics.h), the
+  // rigid motions from the product run's matches, the truth flow on generated shots.
+  MotionMetrics motion;
+  // The product row and the reference CLI's, with a reference CLI: `CLI run INPUT -o
+  // shape.json -q`, min wall and child CPU time over the timing repeats.
+  double cli_wall_seconds = 0.0;
+  double cli_cpu_seconds = 0.0;
 };
 
 struct SequenceResult {
@@ -42,6 +49,7 @@ struct SequenceResult {
   int height = 0;
   double cleaning_floor_e4 = 0.0;  // raw vs cleaned: what one component without holes costs
   MethodResult product, paper, potrace, vtracer;
+  MethodResult reference;              // the reference CLI's shape (CompareOptions::reference_cli)
   std::string vtracer_info;            // package and Node versions, to_svg options (when it ran)
   double vtracer_wall_seconds = 0.0;   // the whole Node process, PNG decode and SVG writing included
   // Product error below VTracer's and N x K below both baselines' totals; empty when
@@ -67,6 +75,11 @@ struct CompareOptions {
   // Timing row (a): the product run and the libpotrace pass are each repeated this many
   // times, alternating, and the minimum kept (the machine is shared and noisy).
   int timing_repeats = 3;
+  // With a reference CLI (another tutrace build), its shape is measured beside ours and
+  // both CLIs are timed on the sequence's files; work_dir holds their outputs.
+  std::string our_cli;
+  std::string reference_cli;
+  std::string work_dir;
 };
 
 struct Evaluation {
@@ -74,10 +87,18 @@ struct Evaluation {
   std::vector<SweepPoint> sweep;
 };
 
-// Runs every method on `masks`. The sweep re-uses the product run's Pipeline cache, so
-// only the pruning stages re-run.
-Evaluation evaluateSequence(const std::string& name, const std::shared_ptr<const MaskSequence>& masks,
-                            const CompareOptions& options);
+// A Tutrace shape measured: errors, N, K, N x K and the motion metrics against `boundaries`.
+MethodResult measureShapeRow(const std::string& label, const AnimatedShape& shape, const MaskSequence& masks,
+                             const MaskBoundaries& boundaries, const MotionOptions& motion);
+// One pipeline run timed and measured (measureShapeRow, the dense contours' error); an
+// empty motion.rigid becomes this run's matches' motions.
+MethodResult runTutrace(const std::string& label, Pipeline& pipeline, const PipelineParams& params,
+                        const MaskSequence& masks, const MaskBoundaries& boundaries, MotionOptions& motion);
+
+// Runs every method on `masks` (read from the files at `input`, which the CLIs are run
+// on). The sweep re-uses the product run's Pipeline cache, so only the pruning stages re-run.
+Evaluation evaluateSequence(const std::string& name, const std::string& input,
+                            const std::shared_ptr<const MaskSequence>& masks, const CompareOptions& options);
 
 // One row per sequence and method, then a notes line per sequence for a method that
 // did not run.

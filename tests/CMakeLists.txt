@@ -7,9 +7,11 @@ target_include_directories(tutrace_real_data INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(tutrace_real_data INTERFACE TUTRACE_REAL_DATA_DIR="${TUTRACE_REAL_DATA}")
 
 # Generated shots with known motion, shared by the tests and the benchmarks.
-add_library(tutrace_synthetic STATIC support/synthetic_shots.cpp)
+add_library(tutrace_synthetic STATIC support/synthetic_shots.cpp support/truth_shots.cpp)
 target_include_directories(tutrace_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(tutrace_synthetic PUBLIC tutrace_core PRIVATE tutrace_warnings tutrace_stb)
+# The truth shots index their outlines with core's private segment grid.
+target_include_directories(tutrace_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 
 include(GoogleTest)
 file(GLOB TUTRACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)

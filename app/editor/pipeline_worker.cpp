@@ -109,6 +109,7 @@ void PipelineWorker::runJob(const PipelineRequest& job) {
   if (!masks_ || job.input != loaded_input_ || job.sequence != loaded_sequence_) {
     masks_.reset();
     pipeline_.reset();
+    boundaries_.reset();
     auto masks = std::make_shared<MaskSequence>(loadMaskSequence(job.input, job.sequence, progress.sub("loading", 0, 1)));
     if (progress.cancelled()) throw Cancelled{};
     masks_ = std::move(masks);
@@ -141,6 +142,9 @@ void PipelineWorker::runJob(const PipelineRequest& job) {
   snapshot->shape.fps = 24.0;
   if (progress.cancelled()) throw Cancelled{};
   snapshot->metrics = measureShape(snapshot->shape, *masks_);
+  if (progress.cancelled()) throw Cancelled{};
+  if (!boundaries_) boundaries_ = std::make_unique<const MaskBoundaries>(*masks_);
+  snapshot->motion = measureMotion(snapshot->shape, *boundaries_, {rigidMotions(*snapshot->result.matches), {}});
   for (int s = 0; s < kStageCount; ++s) snapshot->run_count[s] = pipeline_->runCount(static_cast<Stage>(s));
   snapshot->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::lock_guard lock(mutex_);

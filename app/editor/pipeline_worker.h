@@ -18,6 +18,7 @@
 
 #include "editor/document.h"
 #include "tutrace/metrics.h"
+#include "tutrace/motion_metrics.h"
 #include "tutrace/pipeline.h"
 
 namespace tutrace::app {
@@ -41,6 +42,7 @@ struct PipelineSnapshot {
   VertexIdSpace pin_space;
   AnimatedShape shape;         // result + pins + keyframe edits
   ShapeMetrics metrics;        // of `shape` against the masks
+  MotionMetrics motion;        // of `shape`: edge distance, keys, slide, swim, jumps, half frames
   int run_count[kStageCount] = {};  // Pipeline::runCount after this run
   double seconds = 0.0;        // wall time of the run
 };
@@ -101,6 +103,7 @@ class PipelineWorker {
   SequenceParams loaded_sequence_;
   std::shared_ptr<const MaskSequence> masks_;
   std::unique_ptr<Pipeline> pipeline_;
+  std::unique_ptr<const MaskBoundaries> boundaries_;  // of masks_, built on the first measure
 
   std::thread thread_;  // last: starts after every member is constructed
 };

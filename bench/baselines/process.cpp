@@ -3,10 +3,12 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 
 extern char** environ;
 
@@ -44,6 +46,27 @@ ProcessResult runProcess(const std::vector<std::string>& argv, bool capture_stdo
   }
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   return result;
+}
+
+namespace {
+
+double childrenCpuSeconds() {
+  struct rusage usage {};
+  ::getrusage(RUSAGE_CHILDREN, &usage);
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+}  // namespace
+
+TimedProcess runTimedProcess(const std::vector<std::string>& argv, bool capture_stdout, bool quiet_stderr) {
+  TimedProcess timed;
+  const double cpu_before = childrenCpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  timed.result = runProcess(argv, capture_stdout, quiet_stderr);
+  timed.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timed.cpu_seconds = childrenCpuSeconds() - cpu_before;
+  return timed;
 }
 
 bool programAvailable(const std::string& program) {

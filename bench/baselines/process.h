@@ -17,6 +17,15 @@ struct ProcessResult {
 // quiet_stderr.
 ProcessResult runProcess(const std::vector<std::string>& argv, bool capture_stdout, bool quiet_stderr = false);
 
+// runProcess, timed: its wall time and the child's CPU time (user + system), from
+// getrusage(RUSAGE_CHILDREN) before and after (so one child at a time).
+struct TimedProcess {
+  ProcessResult result;
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;
+};
+TimedProcess runTimedProcess(const std::vector<std::string>& argv, bool capture_stdout, bool quiet_stderr = false);
+
 // True when `program` runs from PATH and exits 0 with `--version`.
 bool programAvailable(const std::string& program);
 

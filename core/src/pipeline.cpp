@@ -57,24 +57,6 @@ bool needsBoundaries(const PipelineParams& params) {
   return params.refit.enabled || params.temporal.error == TemporalError::Boundary;
 }
 
-double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {
-  const int n = polygon.vertex_count;
-  double sum = 0.0;
-  long long samples = 0;
-  for (int f = 0; f + 1 < polygon.frame_count; ++f) {
-    const PreparedTransform motion(matches[f].transform);  // sin and cos once per frame
-    for (int v = 0; v < n; ++v) {
-      const Vec2 moved = polygon.at(v, f + 1) - motion.apply(polygon.at(v, f));
-      const Vec2 tangent = polygon.at((v + 1) % n, f + 1) - polygon.at((v + n - 1) % n, f + 1);
-      const double length = norm(tangent);
-      if (length <= 0.0) continue;
-      sum += std::abs(dot(moved, tangent)) / length;
-      ++samples;
-    }
-  }
-  return samples ? sum / static_cast<double>(samples) : 0.0;
-}
-
 }  // namespace
 
 Pipeline::Pipeline(std::shared_ptr<const MaskSequence> masks) : masks_(std::move(masks)) {}
@@ -183,7 +165,6 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       case Stage::PruneSpatial: {
         const AnimatedPolygon positions = cyclePositions(out.untangled->cycle, *out.complex);
         out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub.sub(stageName(stage), 0.0, 0.8)));
-        out.mean_slide_px = meanSlide(out.spatial->polygon, *out.matches);
         out.fitted = std::make_shared<RefitResult>(
             params.refit.enabled ? refitToBoundary(out.spatial->polygon, frameBoundaries(out), params.refit,
                                                    sub.sub(stageName(stage), 0.8, 1.0))

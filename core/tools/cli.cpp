@@ -20,6 +20,7 @@
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
 #include "tutrace/metrics.h"
+#include "tutrace/motion_metrics.h"
 #include "tutrace/output_plan.h"
 #include "tutrace/parameters.h"
 #include "tutrace/pipeline.h"
@@ -144,11 +145,52 @@ void printSummary(const MaskSequence& masks, const PipelineResult& r, const Pipe
   std::printf(u.repaired ? ", %d inserted to undo crossings\n" : "\n", u.repaired);
   std::printf("shape       N = %d vertices, K = %d keyframes, N x K = %lld control points\n", r.shape.vertexCount(),
               r.shape.keyframeCount(), static_cast<long long>(r.shape.vertexCount()) * r.shape.keyframeCount());
-  std::printf("slide       %.2f px/frame mean tangential motion of the vertices after rigid motion\n", r.mean_slide_px);
+  const VertexMotion motion = measureVertexMotion(r.shape, rigidMotions(*r.matches), masks.first_frame);
+  std::printf("motion      slide %.2f px/frame, swim %.2f px/frame (the vertices' motion after the frame's rigid motion: "
+              "along the outline, in all)\n", motion.slide_px, motion.swim_px);
   if (!r.temporal->added_for_crossing.empty())
     std::printf("keys        %zu keyframes added to avoid crossings in between\n", r.temporal->added_for_crossing.size());
   std::printf("time       ");
   for (int s = 0; s < kStageCount; ++s) std::printf(" %s %.3fs%s", stageName(static_cast<Stage>(s)), r.stage_seconds[s], s + 1 < kStageCount ? "," : "\n");
+}
+
+// The lines of `tutrace eval` about what an artist sees (motion_metrics.h); the vertex
+// motion is printed with the summary.
+void printMotionMetrics(const MotionMetrics& m) {
+  const DistanceStats& e = m.edge.shot;
+  std::printf("edge        mean %.2f px, p95 %.2f, p99 %.2f, max %.2f (outline to the cleaned masks' boundaries, both ways)",
+              e.mean, e.p95, e.p99, e.max);
+  if (m.edge.frames_without_shape > 0) std::printf(", %d frames with foreground and no shape", m.edge.frames_without_shape);
+  if (m.edge.frames_without_mask > 0) std::printf(", %d frames with a shape and no foreground", m.edge.frames_without_mask);
+  std::printf("\n");
+  std::printf("keys        K/F %.2f (%d of %d frames), transform keys %d, N x K + 4 T = %lld\n", m.keys.keys_per_frame,
+              m.keys.point_keys, m.keys.frames, m.keys.transform_keys, m.keys.complexity);
+  std::printf("jumps       %lld vertex moves past 2 p99 + 3 px of the boundary's own motion, in %zu frame pairs; "
+              "largest %.2f of that\n", m.jumps.count, m.jumps.frames.size(), m.jumps.worst_ratio);
+  std::printf("half frames %zu of %d cross, %zu stray past 1 px + half the boundaries' motion (worst by %.2f px)\n",
+              m.half_frames.crossing_frames.size(), m.half_frames.measured, m.half_frames.astray_frames.size(),
+              m.half_frames.worst_excess_px);
+}
+
+nlohmann::json distanceJson(const DistanceStats& d) {
+  return {{"mean", d.mean}, {"p95", d.p95}, {"p99", d.p99}, {"max", d.max}, {"samples", d.samples}};
+}
+
+void addMotionMetrics(const MotionMetrics& m, nlohmann::json& report) {
+  nlohmann::json edge = distanceJson(m.edge.shot);
+  edge["frames_without_shape"] = m.edge.frames_without_shape;
+  edge["frames_without_mask"] = m.edge.frames_without_mask;
+  report["edge_distance_px"] = std::move(edge);
+  report["keys_per_frame"] = m.keys.keys_per_frame;
+  report["transform_keys"] = m.keys.transform_keys;
+  report["complexity_with_transform"] = m.keys.complexity;
+  report["mean_slide_px"] = m.motion.slide_px;
+  report["mean_swim_px"] = m.motion.swim_px;
+  report["jumps"] = {{"count", m.jumps.count}, {"frame_pairs", m.jumps.frames}, {"worst_ratio", m.jumps.worst_ratio}};
+  report["half_frames"] = {{"measured", m.half_frames.measured},
+                           {"crossing_frames", m.half_frames.crossing_frames},
+                           {"astray_frames", m.half_frames.astray_frames},
+                           {"worst_excess_px", m.half_frames.worst_excess_px}};
 }
 
 int runCommand(const Options& o, bool evaluate) {
@@ -203,6 +245,7 @@ int runCommand(const Options& o, bool evaluate) {
           differing += static_cast<long long>(masks->raw[f].countDifferent(masks->cleaned[f]));
         return 1e4 * static_cast<double>(differing) / (static_cast<double>(masks->width) * masks->height * masks->frameCount());
       }();
+  const MotionMetrics motion = measureMotion(result.shape, MaskBoundaries(*masks), {rigidMotions(*result.matches), {}});
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("error       %.3f x1e-4 vs cleaned masks, %.3f vs raw masks (cleaning alone %.3f); dense contours %.3f\n",
               metrics.error_cleaned_e4, metrics.error_raw_e4, cleaning_floor, dense_error);
@@ -210,6 +253,7 @@ int runCommand(const Options& o, bool evaluate) {
               static_cast<double>(dense_total) / masks->frameCount(),
               static_cast<double>(metrics.vertex_count) / static_cast<double>(std::max<std::size_t>(dense_max, 1)));
   std::printf("crossings   %d frames with a proper crossing\n", metrics.crossing_frames);
+  printMotionMetrics(motion);
   std::printf("total       %.3fs, peak memory %.1f MiB\n", total_seconds, peakMemoryMiB());
 
   if (!o.report_json.empty()) {
@@ -230,16 +274,20 @@ int runCommand(const Options& o, bool evaluate) {
     report["dense_vertices_mean"] = static_cast<double>(dense_total) / masks->frameCount();
     report["untangled_vertices"] = result.untangled->cycle.vertexCount();
     report["crossing_frames"] = metrics.crossing_frames;
-    report["mean_slide_px"] = result.mean_slide_px;
+    addMotionMetrics(motion, report);
     report["paths_generated"] = result.untangled->path_count;
     report["load_seconds"] = load_seconds;
     for (int s = 0; s < kStageCount; ++s) report["stage_seconds"][stageName(static_cast<Stage>(s))] = result.stage_seconds[s];
     report["total_seconds"] = total_seconds;
     report["peak_memory_mib"] = peakMemoryMiB();
     nlohmann::json per_frame = nlohmann::json::array();
-    for (const FrameMetrics& f : metrics.frames)
+    auto edge = motion.edge.frames.begin();
+    for (const FrameMetrics& f : metrics.frames) {
       per_frame.push_back({{"frame", f.frame}, {"error_pixels_cleaned", f.error_pixels_cleaned},
                            {"error_pixels_raw", f.error_pixels_raw}, {"crossings", f.crossings}});
+      for (; edge != motion.edge.frames.end() && edge->frame <= f.frame; ++edge)
+        if (edge->frame == f.frame) per_frame.back()["edge_distance_px"] = distanceJson(edge->distance);
+    }
     report["per_frame"] = std::move(per_frame);
     report["warnings"] = nlohmann::json::array();
     for (const Diagnostic& d : masks->report)

@@ -9,8 +9,10 @@
 #include <stdexcept>
 
 #include "baselines/potrace_baseline.h"
+#include "artist_figures.h"
 #include "baselines/vtracer_baseline.h"
 #include "compare_table.h"
+#include "mask_test_support.h"
 #include "synthetic_shots.h"
 
 namespace tutrace {
@@ -110,7 +112,7 @@ TEST(CompareTable, OneRowPerMethodOnATinyGeneratedShot) {
   options.run_vtracer = false;  // no Node needed: the VTracer row says why it is empty
   options.sweep_theta_kf = {1.0, 2.0};
   options.sweep_l_max = {5};
-  const bench::Evaluation eval = bench::evaluateSequence("tiny", masks, options);
+  const bench::Evaluation eval = bench::evaluateSequence("tiny", "", masks, options);
   const bench::SequenceResult& r = eval.result;
 
   EXPECT_TRUE(r.product.ran && r.paper.ran && r.potrace.ran);
@@ -136,15 +138,73 @@ TEST(CompareTable, OneRowPerMethodOnATinyGeneratedShot) {
   EXPECT_NE(bench::markdownTable({r}).find("tiny: VTracer not run"), std::string::npos);
 }
 
+bench::MethodResult handMadeRow(const char* method, double error, double vertices, long long points, double seconds) {
+  bench::MethodResult m;
+  m.method = method;
+  m.ran = true;
+  m.error_cleaned_e4 = m.error_raw_e4 = error;
+  m.mean_vertices = vertices;
+  m.control_points = points;
+  m.seconds = seconds;
+  return m;
+}
+
 bench::SequenceResult handMade(double tutrace_error, long long tutrace_points) {
   bench::SequenceResult r;
   r.name = "hand";
   r.frames = 10;
-  r.product = {"Tutrace (product defaults)", true, "", tutrace_error, tutrace_error, 20, tutrace_points, 0.1, true, 20, 5};
+  r.product = handMadeRow("Tutrace (product defaults)", tutrace_error, 20, tutrace_points, 0.1);
+  r.product.is_tutrace = true;
+  r.product.n = 20;
+  r.product.k = 5;
   r.paper = r.product;
-  r.potrace = {"Potrace (polygon)", true, "", 1.0, 1.0, 50, 500, 0.01};
-  r.vtracer = {"VTracer (polygon)", true, "", 5.0, 5.0, 60, 600, 0.02};
+  r.potrace = handMadeRow("Potrace (polygon)", 1.0, 50, 500, 0.01);
+  r.vtracer = handMadeRow("VTracer (polygon)", 5.0, 60, 600, 0.02);
   return r;
+}
+
+// The reference CLI mechanics with this build's own CLI as the reference: the same
+// shape, so the same figures, and both CLIs timed.
+TEST(CompareTable, AReferenceCliIsMeasuredBesideOurs) {
+  testing::TempDir frames, work;
+  auto masks = std::make_shared<const MaskSequence>(synthetic::noseProfile(6, 160, 120));
+  synthetic::writePngSequence(*masks, frames.str());
+  bench::CompareOptions options;
+  options.run_vtracer = false;
+  options.timing_repeats = 1;
+  options.our_cli = options.reference_cli = TUTRACE_CLI_PATH;
+  options.work_dir = work.str();
+  const bench::SequenceResult r = bench::evaluateSequence("tiny", frames.str(), masks, options).result;
+  ASSERT_TRUE(r.reference.ran) << r.reference.note;
+  EXPECT_EQ(r.reference.motion.edge.shot.mean, r.product.motion.edge.shot.mean);
+  EXPECT_EQ(r.reference.motion.keys.complexity, r.product.motion.keys.complexity);
+  EXPECT_EQ(r.reference.motion.motion.slide_px, r.product.motion.motion.slide_px);
+  EXPECT_GT(r.product.cli_wall_seconds, 0.0);
+  EXPECT_GT(r.reference.cli_wall_seconds, 0.0);
+  EXPECT_EQ(r.product.motion.edge.frames.size(), 6u);
+
+  const std::vector<std::string> artist = lines(bench::artistTable({r}));
+  ASSERT_EQ(artist.size(), 5u);  // header, rule, product, paper, reference
+  for (const std::string& row : artist) EXPECT_EQ(cells(row), 13) << row;
+  const std::vector<std::string> side = lines(bench::referenceTable({r}));
+  ASSERT_EQ(side.size(), 3u);
+  EXPECT_EQ(cells(side[2]), 13) << side[2];
+  EXPECT_NE(side[2].find("(1.00x)"), std::string::npos) << side[2];
+
+  bench::CompareOptions broken = options;
+  broken.reference_cli = "/nonexistent/tutrace";
+  const bench::SequenceResult failed = bench::evaluateSequence("tiny", frames.str(), masks, broken).result;
+  EXPECT_FALSE(failed.reference.ran);
+  EXPECT_NE(bench::referenceTable({failed}).find("tiny: /nonexistent/tutrace run"), std::string::npos);
+}
+
+TEST(CompareTable, GeneratedShotsAreMeasuredAgainstTheirTruth) {
+  const bench::SequenceResult r = bench::evaluateTruthShot(synthetic::rigidOrbit(12), {});
+  ASSERT_TRUE(r.product.ran);
+  EXPECT_TRUE(r.product.motion.has_truth);
+  EXPECT_GT(r.product.motion.truth.object_motion_px, 10.0);
+  EXPECT_FALSE(r.reference.ran);
+  EXPECT_NE(bench::artistTable({r}).find("| rigid_orbit | Tutrace (product defaults) |"), std::string::npos);
 }
 
 TEST(CompareTable, WinNeedsLowerErrorThanVtracerAndFewerPointsThanBoth) {

@@ -80,6 +80,23 @@ TEST(Worker, CancelMidRunLeavesThePreviousResult) {
   EXPECT_GT(first->shape.keyframeCount(), 0);
 }
 
+TEST(Worker, SnapshotsCarryTheMotionMetricsOfTheirShape) {
+  app::PipelineWorker worker;
+  worker.request(request(1, 3.0));
+  worker.waitIdle();
+  auto snap = worker.takeSnapshot();
+  ASSERT_TRUE(snap);
+  const MotionMetrics& m = snap->motion;
+  EXPECT_EQ(m.edge.frames.size(), static_cast<std::size_t>(snap->masks->frameCount()));
+  EXPECT_GT(m.edge.shot.samples, 0);
+  EXPECT_LT(m.edge.shot.mean, 2.0);
+  EXPECT_EQ(m.keys.point_keys, snap->shape.keyframeCount());
+  EXPECT_EQ(m.half_frames.measured, snap->masks->frameCount() - 1);
+  // Measured as the snapshot's own shape, with the run's rigid motions.
+  EXPECT_EQ(m.motion.slide_px,
+            measureVertexMotion(snap->shape, rigidMotions(*snap->result.matches), snap->masks->first_frame).slide_px);
+}
+
 TEST(Worker, NewRequestSupersedesTheRunningOne) {
   app::PipelineWorker worker;
   Gate gate;

@@ -32,7 +32,20 @@ BitMask renderAll(int width, int height, const std::function<bool(double, double
   return render(width, height, 0, 0, width, height, inside);
 }
 
-MaskSequence assemble(std::vector<BitMask> frames) {
+// Distance from p to a polyline given by samples, and the index of the nearest segment.
+double polylineDistance(double px, double py, const std::vector<double>& xs, const std::vector<double>& ys, int* r_segment) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+    const Vec2 p{px, py}, a{xs[i], ys[i]}, b{xs[i + 1], ys[i + 1]};
+    const double d = pointSegmentDistance(p, a, b);
+    if (d < best) { best = d; *r_segment = static_cast<int>(i); }
+  }
+  return best;
+}
+
+}  // namespace
+
+MaskSequence assembleShot(std::vector<BitMask> frames) {
   MaskSequence s;
   if (frames.empty()) return s;
   s.width = frames[0].width();
@@ -49,18 +62,19 @@ MaskSequence assemble(std::vector<BitMask> frames) {
   return s;
 }
 
-// Distance from p to a polyline given by samples, and the index of the nearest segment.
-double polylineDistance(double px, double py, const std::vector<double>& xs, const std::vector<double>& ys, int* r_segment) {
-  double best = 1e300;
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    const Vec2 p{px, py}, a{xs[i], ys[i]}, b{xs[i + 1], ys[i + 1]};
-    const double d = pointSegmentDistance(p, a, b);
-    if (d < best) { best = d; *r_segment = static_cast<int>(i); }
-  }
-  return best;
+BitMask withBoundaryNoise(const BitMask& clean, std::mt19937& rng) {
+  std::bernoulli_distribution flip(0.3);
+  BitMask noisy = clean;
+  const int width = clean.width(), height = clean.height();
+  for (int y = 1; y + 1 < height; ++y)
+    for (int x = 1; x + 1 < width; ++x) {
+      const bool v = clean.get(x, y);
+      const bool edge = clean.get(x - 1, y) != v || clean.get(x + 1, y) != v || clean.get(x, y - 1) != v ||
+                        clean.get(x, y + 1) != v;
+      if (edge && flip(rng)) noisy.set(x, y, !v);
+    }
+  return noisy;
 }
-
-}  // namespace
 
 MaskSequence bendingBump(int frames, int width, int height) {
   std::vector<BitMask> out;
@@ -90,7 +104,7 @@ MaskSequence bendingBump(int frames, int width, int height) {
       return false;
     }));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 MaskSequence closingSlot(int frames, int width, int height) {
@@ -111,7 +125,7 @@ MaskSequence closingSlot(int frames, int width, int height) {
       return !(std::abs(u) < slot_half && v < slot_bottom);
     }));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 MaskSequence noseProfile(int frames, int width, int height) {
@@ -130,7 +144,7 @@ MaskSequence noseProfile(int frames, int width, int height) {
       return x >= base && x <= base + nose * (1.0 - std::abs(y - nose_y) / nose_half);
     }));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 MaskSequence crawlingWorm(int frames, int width, int height) {
@@ -155,7 +169,7 @@ MaskSequence crawlingWorm(int frames, int width, int height) {
       return d <= radius[segment];
     }));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 MaskSequence fastMover(int frames, int width, int height) {
@@ -173,7 +187,7 @@ MaskSequence fastMover(int frames, int width, int height) {
       return !(u > a * 0.45 && std::abs(v) < 18);  // a notch cut into one end
     }));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 MaskSequence outOfFrame(int frames, int width, int height) {
@@ -188,13 +202,12 @@ MaskSequence outOfFrame(int frames, int width, int height) {
       return std::hypot(x - cx, y - cy) <= r;
     }));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 MaskSequence noisyBoundary(int frames, int width, int height, unsigned seed) {
   std::vector<BitMask> out;
   std::mt19937 rng(seed);
-  std::bernoulli_distribution flip(0.3);
   for (int f = 0; f < frames; ++f) {
     const double t = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
     const double k = height / 240.0;
@@ -203,18 +216,9 @@ MaskSequence noisyBoundary(int frames, int width, int height, unsigned seed) {
       const double a = std::atan2(y - cy, x - cx);
       return std::hypot(x - cx, y - cy) <= k * (70 + 12 * std::sin(2 * a + kPi * t) + 5 * std::sin(5 * a - 2 * kPi * t));
     });
-    // Flip pixels on either side of the boundary: 1 px of noise, new every frame.
-    BitMask noisy = clean;
-    for (int y = 1; y + 1 < height; ++y)
-      for (int x = 1; x + 1 < width; ++x) {
-        const bool v = clean.get(x, y);
-        const bool edge = clean.get(x - 1, y) != v || clean.get(x + 1, y) != v || clean.get(x, y - 1) != v ||
-                          clean.get(x, y + 1) != v;
-        if (edge && flip(rng)) noisy.set(x, y, !v);
-      }
-    out.push_back(std::move(noisy));
+    out.push_back(withBoundaryNoise(clean, rng));
   }
-  return assemble(std::move(out));
+  return assembleShot(std::move(out));
 }
 
 void writePngSequence(const MaskSequence& masks, const std::string& dir) {

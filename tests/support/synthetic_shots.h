@@ -3,7 +3,9 @@
 // by sampling an analytic shape at pixel centres, then cleaned like real input.
 #pragma once
 
+#include <random>
 #include <string>
+#include <vector>
 
 #include "tutrace/mask_sequence.h"
 
@@ -31,6 +33,14 @@ MaskSequence outOfFrame(int frames = 40, int width = 854, int height = 480);
 
 // A slowly deforming blob whose boundary pixels flip at random (1 px noise) every frame.
 MaskSequence noisyBoundary(int frames = 40, int width = 854, int height = 480, unsigned seed = 7);
+
+// The frames as raw masks, each cleaned like real input (with the previous cleaned
+// frame as the loader does).
+MaskSequence assembleShot(std::vector<BitMask> raw);
+
+// 1 px of noise: each pixel on either side of the boundary (4-neighbours differ)
+// flipped with probability 0.3.
+BitMask withBoundaryNoise(const BitMask& clean, std::mt19937& rng);
 
 // Writes the raw masks as 8-bit PNGs dir/NNNN.png (created if needed).
 void writePngSequence(const MaskSequence& masks, const std::string& dir);

@@ -62,9 +62,6 @@ struct PipelineResult {
   AnimatedShape shape;
   double stage_seconds[kStageCount] = {};  // time spent in this run (0 when cached)
   bool stage_cached[kStageCount] = {};
-  // Mean tangential motion (px per frame) of the final vertices along the contour,
-  // after removing the frame's rigid motion: what makes a per-vertex criterion key every frame.
-  double mean_slide_px = 0.0;
 };
 
 class Pipeline {
