@@ -5,11 +5,14 @@
 #include <string>
 
 #include "synthetic_shots.h"
+#include "truth_shots.h"
 
 int main(int argc, char** argv) {
   using namespace tutrace::synthetic;
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s closing_slot|bump|nose|worm|fast|out_of_frame|noisy DIR [FRAMES [WxH]]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s closing_slot|bump|nose|worm|fast|out_of_frame|noisy|rigid_orbit|noisy_rigid_orbit|"
+                 "swimming_worm|breathing_blob|walking_legs DIR [FRAMES [WxH]]\n", argv[0]);
     return 2;
   }
   const std::string name = argv[1];
@@ -29,6 +32,11 @@ int main(int argc, char** argv) {
   else if (name == "fast") shot = fastMover(pick(30), sized ? width : 1920, sized ? height : 1080);
   else if (name == "out_of_frame") shot = outOfFrame(pick(40), sized ? width : 854, sized ? height : 480);
   else if (name == "noisy") shot = noisyBoundary(pick(40), sized ? width : 854, sized ? height : 480);
+  else if (name == "rigid_orbit") shot = rigidOrbit(pick(60), sized ? width : 854, sized ? height : 480).masks;
+  else if (name == "noisy_rigid_orbit") shot = noisyRigidOrbit(pick(60), sized ? width : 854, sized ? height : 480).masks;
+  else if (name == "swimming_worm") shot = swimmingWorm(pick(60), sized ? width : 854, sized ? height : 480).masks;
+  else if (name == "breathing_blob") shot = breathingBlob(pick(60), sized ? width : 854, sized ? height : 480).masks;
+  else if (name == "walking_legs") shot = walkingLegs(pick(60), sized ? width : 854, sized ? height : 480).masks;
   else {
     std::fprintf(stderr, "unknown shot %s\n", name.c_str());
     return 2;

@@ -129,6 +129,11 @@ void printReport(const MaskSequence& masks) {
   }
 }
 
+void printVertexMotion(const VertexMotion& motion) {
+  std::printf("motion      slide %.2f px/frame, swim %.2f px/frame (the vertices' motion after the frame's rigid motion: "
+              "along the outline, in all)\n", motion.slide_px, motion.swim_px);
+}
+
 void printSummary(const MaskSequence& masks, const PipelineResult& r, const PipelineParams& p) {
   std::printf("frames      %d (%d..%d, source first frame %lld), %dx%d, channel %s\n", masks.frameCount(),
               masks.first_frame, masks.lastFrame(), masks.source_first_frame, masks.width, masks.height,
@@ -145,17 +150,13 @@ void printSummary(const MaskSequence& masks, const PipelineResult& r, const Pipe
   std::printf(u.repaired ? ", %d inserted to undo crossings\n" : "\n", u.repaired);
   std::printf("shape       N = %d vertices, K = %d keyframes, N x K = %lld control points\n", r.shape.vertexCount(),
               r.shape.keyframeCount(), static_cast<long long>(r.shape.vertexCount()) * r.shape.keyframeCount());
-  const VertexMotion motion = measureVertexMotion(r.shape, rigidMotions(*r.matches), masks.first_frame);
-  std::printf("motion      slide %.2f px/frame, swim %.2f px/frame (the vertices' motion after the frame's rigid motion: "
-              "along the outline, in all)\n", motion.slide_px, motion.swim_px);
   if (!r.temporal->added_for_crossing.empty())
     std::printf("keys        %zu keyframes added to avoid crossings in between\n", r.temporal->added_for_crossing.size());
   std::printf("time       ");
   for (int s = 0; s < kStageCount; ++s) std::printf(" %s %.3fs%s", stageName(static_cast<Stage>(s)), r.stage_seconds[s], s + 1 < kStageCount ? "," : "\n");
 }
 
-// The lines of `tutrace eval` about what an artist sees (motion_metrics.h); the vertex
-// motion is printed with the summary.
+// The lines of `tutrace eval` about what an artist sees (motion_metrics.h).
 void printMotionMetrics(const MotionMetrics& m) {
   const DistanceStats& e = m.edge.shot;
   std::printf("edge        mean %.2f px, p95 %.2f, p99 %.2f, max %.2f (outline to the cleaned masks' boundaries, both ways)",
@@ -165,6 +166,7 @@ void printMotionMetrics(const MotionMetrics& m) {
   std::printf("\n");
   std::printf("keys        K/F %.2f (%d of %d frames), transform keys %d, N x K + 4 T = %lld\n", m.keys.keys_per_frame,
               m.keys.point_keys, m.keys.frames, m.keys.transform_keys, m.keys.complexity);
+  printVertexMotion(m.motion);
   std::printf("jumps       %lld vertex moves past 2 p99 + 3 px of the boundary's own motion, in %zu frame pairs; "
               "largest %.2f of that\n", m.jumps.count, m.jumps.frames.size(), m.jumps.worst_ratio);
   std::printf("half frames %zu of %d cross, %zu stray past 1 px + half the boundaries' motion (worst by %.2f px)\n",
@@ -224,6 +226,8 @@ int runCommand(const Options& o, bool evaluate) {
   if (!o.quiet) {
     std::printf("loading     %.3fs\n", load_seconds);
     printSummary(*masks, result, params);
+    // eval prints it with the other figures of what an artist sees
+    if (!evaluate) printVertexMotion(measureVertexMotion(result.shape, rigidMotions(*result.matches), masks->first_frame));
     for (const PlannedOutput& out : outputs)
       std::printf("wrote       %s (%s)\n", out.path.c_str(), std::string(out.exporter->name).c_str());
   }

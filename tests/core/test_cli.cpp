@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_test_support.h"
@@ -55,6 +56,15 @@ TEST(Cli, RunIsTheDefaultCommandAndEvalPrintsMetrics) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("x1e-4"), std::string::npos);
   EXPECT_NE(r.output.find("peak memory"), std::string::npos);
+  for (const char* line : {"\nedge        mean ", "\nkeys        K/F ", "\nmotion      slide ", "\njumps       ",
+                           "\nhalf frames "})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << " in\n" << r.output;
+  const nlohmann::json report = nlohmann::json::parse(testing::readFile(out.file("report.json")));
+  for (const char* key : {"edge_distance_px", "keys_per_frame", "transform_keys", "complexity_with_transform",
+                          "mean_slide_px", "mean_swim_px", "jumps", "half_frames"})
+    EXPECT_TRUE(report.contains(key)) << key;
+  EXPECT_EQ(report["half_frames"]["measured"], 5);
+  EXPECT_TRUE(report["per_frame"][0].contains("edge_distance_px"));
   EXPECT_TRUE(std::filesystem::exists(out.file("overlay/frame_0005.png")));
   EXPECT_EQ(loadShape(out.file("a.json")).source_first_frame, 1001);
 }
