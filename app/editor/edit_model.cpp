@@ -16,7 +16,7 @@ int controlPointOf(const PipelineResult& result, int vertex) {
 }
 
 Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame) {
-  const AnimatedPolygon& polygon = result.fitted->polygon;
+  const AnimatedPolygon& polygon = result.localPoints();
   const int f = std::clamp(frame - first_frame, 0, polygon.frame_count - 1);
   return polygon.at(point, f);
 }
@@ -27,8 +27,8 @@ Keyframe& keyAt(AnimatedShape& shape, const PipelineResult& result, int first_fr
   auto it = std::lower_bound(shape.keyframes.begin(), shape.keyframes.end(), frame,
                              [](const Keyframe& k, int f) { return k.frame < f; });
   if (it != shape.keyframes.end() && it->frame == frame) return *it;
-  const int f = std::clamp(frame - first_frame, 0, result.fitted->polygon.frame_count - 1);
-  return *shape.keyframes.insert(it, Keyframe{frame, result.fitted->polygon.frame(f)});
+  const int f = std::clamp(frame - first_frame, 0, result.localPoints().frame_count - 1);
+  return *shape.keyframes.insert(it, Keyframe{frame, result.localPoints().frame(f)});
 }
 
 }  // namespace

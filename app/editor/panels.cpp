@@ -240,11 +240,11 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
                     r.spatial->forbidden_for_crossing);
       line(Severity::Info, text, {});
     }
-    if (r.temporal) {
+    if (r.temporal || r.fitted_keys) {
       std::vector<int> added;
-      for (int f : r.temporal->added_for_crossing) added.push_back(f + snap->masks->first_frame);
+      for (int f : r.keysAddedForCrossing()) added.push_back(f + snap->masks->first_frame);
       std::snprintf(text, sizeof text, "Temporal pruning: %zu keys, max deviation %.2f px, %zu added against crossings",
-                    r.temporal->keyframes.size(), r.temporal->max_deviation, added.size());
+                    r.keyframeIndices().size(), r.maxKeyDeviation(), added.size());
       line(added.empty() ? Severity::Info : Severity::Warning, text, added);
     }
     std::vector<int> crossing;

@@ -145,8 +145,8 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
       dl->AddCircle(p, 7.0f, IM_COL32(250, 160, 50, 255), 16, 2.0f);
     }
   }
-  if (layers.trajectories && result.fitted) {
-    const AnimatedPolygon& poly = result.fitted->polygon;
+  if (layers.trajectories && (result.fitted || result.tracked)) {
+    const AnimatedPolygon& poly = result.imagePoints();
     std::vector<ImVec2> track(static_cast<std::size_t>(poly.frame_count));
     for (int v = 0; v < poly.vertex_count; ++v) {
       for (int g = 0; g < poly.frame_count; ++g) track[g] = view.toScreen(poly.at(v, g));

@@ -17,6 +17,7 @@ const char* stageName(Stage stage) {
     case Stage::Match: return "matching";
     case Stage::Untangle: return "untangling";
     case Stage::PruneSpatial: return "spatial pruning";
+    case Stage::Track: return "tracking";
     case Stage::PruneTemporal: return "temporal pruning";
   }
   return "?";
@@ -32,6 +33,7 @@ bool sameStageParams(Stage stage, const PipelineParams& a, const PipelineParams&
     case Stage::Match: return a.match == b.match;
     case Stage::Untangle: return a.untangle == b.untangle;
     case Stage::PruneSpatial: return a.spatial == b.spatial && a.refit == b.refit;
+    case Stage::Track: return a.track == b.track;
     case Stage::PruneTemporal: return a.temporal == b.temporal;
   }
   return false;
@@ -53,8 +55,12 @@ const FrameBoundaries& frameBoundaries(PipelineResult& out) {
   return *out.boundaries;
 }
 
+bool tracking(const PipelineParams& params) {
+  return params.track.follow_material || params.track.transform != TransformKind::None;
+}
+
 bool needsBoundaries(const PipelineParams& params) {
-  return params.refit.enabled || params.temporal.error == TemporalError::Boundary;
+  return params.refit.enabled || params.temporal.error == TemporalError::Boundary || tracking(params);
 }
 
 double meanSlide(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches) {
@@ -86,8 +92,16 @@ AnimatedShape buildShape(const MaskSequence& masks, const PipelineResult& result
   shape.source_first_frame = masks.source_first_frame;
   shape.first_frame = masks.first_frame;
   shape.last_frame = masks.lastFrame();
-  const AnimatedPolygon& polygon = result.fitted->polygon;
-  for (int f : result.temporal->keyframes) shape.keyframes.push_back({masks.first_frame + f, polygon.frame(f)});
+  if (result.fitted_keys) {
+    const FittedKeyResult& keys = *result.fitted_keys;
+    for (std::size_t k = 0; k < keys.keyframes.size(); ++k)
+      shape.keyframes.push_back({masks.first_frame + keys.keyframes[k], keys.key_points[k]});
+    shape.transform = result.tracked->transform;
+    for (TransformKey& key : shape.transform.keyframes) key.frame += masks.first_frame;
+  } else {
+    const AnimatedPolygon& polygon = result.fitted->polygon;
+    for (int f : result.temporal->keyframes) shape.keyframes.push_back({masks.first_frame + f, polygon.frame(f)});
+  }
   for (const Parameter& p : parameterTable())
     if (p.type == ParameterType::Real || p.type == ParameterType::Integer) shape.params[p.key] = p.field.get(params);
   return shape;
@@ -102,7 +116,7 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
   for (int s = 0; s < kStageCount; ++s)
     fresh[s] = !have_[s] || !sameStageParams(static_cast<Stage>(s), params, cached_params_);
   // Progress ranges by typical cost.
-  const double range[kStageCount + 1] = {0.0, 0.3, 0.45, 0.75, 0.9, 1.0};
+  const double range[kStageCount + 1] = {0.0, 0.3, 0.45, 0.75, 0.85, 0.92, 1.0};
   bool upstream_changed = false;
   for (int s = 0; s < kStageCount; ++s) {
     upstream_changed = upstream_changed || fresh[s];
@@ -184,16 +198,35 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         const AnimatedPolygon positions = cyclePositions(out.untangled->cycle, *out.complex);
         out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub.sub(stageName(stage), 0.0, 0.8)));
         out.mean_slide_px = meanSlide(out.spatial->polygon, *out.matches);
-        out.fitted = std::make_shared<RefitResult>(
-            params.refit.enabled ? refitToBoundary(out.spatial->polygon, frameBoundaries(out), params.refit,
-                                                   sub.sub(stageName(stage), 0.8, 1.0))
-                                 : RefitResult{out.spatial->polygon, 0});
+        out.fitted.reset();
+        // With tracking the re-placement runs on the carried vertices instead.
+        if (!tracking(params))
+          out.fitted = std::make_shared<RefitResult>(
+              params.refit.enabled ? refitToBoundary(out.spatial->polygon, frameBoundaries(out), params.refit,
+                                                     sub.sub(stageName(stage), 0.8, 1.0))
+                                   : RefitResult{out.spatial->polygon, 0});
+        break;
+      }
+      case Stage::Track: {
+        out.tracked.reset();
+        if (tracking(params)) {
+          out.tracked = std::make_shared<TrackResult>(
+              trackShape(out.spatial->polygon, *out.matches, frameBoundaries(out), params.track, params.refit, sub));
+          out.mean_slide_px = meanSlide(out.tracked->image, *out.matches);
+        }
         break;
       }
       case Stage::PruneTemporal: {
-        const bool boundary_error = params.temporal.error == TemporalError::Boundary;
-        out.temporal = std::make_shared<TemporalPruneResult>(
-            pruneTemporal(out.fitted->polygon, boundary_error ? &frameBoundaries(out) : nullptr, params.temporal, sub));
+        out.temporal.reset();
+        out.fitted_keys.reset();
+        if (out.tracked) {
+          out.fitted_keys = std::make_shared<FittedKeyResult>(
+              pruneTemporalFitted(*out.tracked, frameBoundaries(out), params.temporal, sub));
+        } else {
+          const bool boundary_error = params.temporal.error == TemporalError::Boundary;
+          out.temporal = std::make_shared<TemporalPruneResult>(pruneTemporal(
+              out.fitted->polygon, boundary_error ? &frameBoundaries(out) : nullptr, params.temporal, sub));
+        }
         break;
       }
     }
@@ -209,6 +242,7 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         cached_params_.spatial = params.spatial;
         cached_params_.refit = params.refit;
         break;
+      case Stage::Track: cached_params_.track = params.track; break;
       case Stage::PruneTemporal: cached_params_.temporal = params.temporal; break;
     }
     have_[s] = true;

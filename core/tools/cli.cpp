@@ -145,8 +145,8 @@ void printSummary(const MaskSequence& masks, const PipelineResult& r, const Pipe
   std::printf("shape       N = %d vertices, K = %d keyframes, N x K = %lld control points\n", r.shape.vertexCount(),
               r.shape.keyframeCount(), static_cast<long long>(r.shape.vertexCount()) * r.shape.keyframeCount());
   std::printf("slide       %.2f px/frame mean tangential motion of the vertices after rigid motion\n", r.mean_slide_px);
-  if (!r.temporal->added_for_crossing.empty())
-    std::printf("keys        %zu keyframes added to avoid crossings in between\n", r.temporal->added_for_crossing.size());
+  if (!r.keysAddedForCrossing().empty())
+    std::printf("keys        %zu keyframes added to avoid crossings in between\n", r.keysAddedForCrossing().size());
   std::printf("time       ");
   for (int s = 0; s < kStageCount; ++s) std::printf(" %s %.3fs%s", stageName(static_cast<Stage>(s)), r.stage_seconds[s], s + 1 < kStageCount ? "," : "\n");
 }

@@ -17,6 +17,7 @@
 #include "tutrace/prune_spatial.h"
 #include "tutrace/prune_temporal.h"
 #include "tutrace/refit.h"
+#include "tutrace/track.h"
 #include "tutrace/untangle.h"
 
 namespace tutrace {
@@ -27,7 +28,8 @@ struct PipelineParams {
   MatchParams match;
   UntangleParams untangle;
   SpatialPruneParams spatial;
-  RefitParams refit;  // part of the spatial stage: re-places the kept vertices on every frame
+  RefitParams refit;  // re-places the kept vertices on every frame (in the tracking stage when it runs)
+  TrackParams track;
   TemporalPruneParams temporal;
   bool operator==(const PipelineParams&) const = default;
 };
@@ -43,8 +45,8 @@ PipelineParams paperDefaults();
 // above 1 (1920x1080: x 2.25), never below.
 PipelineParams productDefaults(int width, int height);
 
-enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, PruneTemporal };
-constexpr int kStageCount = 5;
+enum class Stage { Contour = 0, Match, Untangle, PruneSpatial, Track, PruneTemporal };
+constexpr int kStageCount = 6;
 const char* stageName(Stage stage);
 
 struct PipelineResult {
@@ -57,9 +59,23 @@ struct PipelineResult {
   std::shared_ptr<const TutraceComplex> complex;
   std::shared_ptr<const UntangleResult> untangled;
   std::shared_ptr<const SpatialPruneResult> spatial;
-  std::shared_ptr<const RefitResult> fitted;  // spatial->polygon re-placed on the boundary
+  std::shared_ptr<const RefitResult> fitted;  // spatial->polygon re-placed on the boundary (no tracking)
+  // With tracking (TrackParams: a transform or material-following vertices), the
+  // carried vertices and the transform track, keyed by pruneTemporalFitted; without,
+  // `fitted` keyed by pruneTemporal. The other of each pair is null.
+  std::shared_ptr<const TrackResult> tracked;
+  std::shared_ptr<const FittedKeyResult> fitted_keys;
   std::shared_ptr<const TemporalPruneResult> temporal;
   AnimatedShape shape;
+  // Whichever pair ran: the vertices on every frame before keying, in image and in the
+  // shape's own coordinates (the same without a transform), and the keying's outcome.
+  const AnimatedPolygon& imagePoints() const { return tracked ? tracked->image : fitted->polygon; }
+  const AnimatedPolygon& localPoints() const { return tracked ? tracked->local : fitted->polygon; }
+  const std::vector<int>& keyframeIndices() const { return fitted_keys ? fitted_keys->keyframes : temporal->keyframes; }
+  const std::vector<int>& keysAddedForCrossing() const {
+    return fitted_keys ? fitted_keys->added_for_crossing : temporal->added_for_crossing;
+  }
+  double maxKeyDeviation() const { return fitted_keys ? fitted_keys->max_deviation : temporal->max_deviation; }
   double stage_seconds[kStageCount] = {};  // time spent in this run (0 when cached)
   bool stage_cached[kStageCount] = {};
   // Mean tangential motion (px per frame) of the final vertices along the contour,

@@ -49,4 +49,19 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBou
 TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const std::vector<Polygon>& boundaries,
                                   const TemporalPruneParams& params, const Progress& progress = {});
 
+// Keys of a tracked shape (tutrace/track.h), fitted: the fewest keys found such that,
+// with each key's points the least-squares fit of the frames around it (shape
+// coordinates, under the frame's transform), every frame's in-between stays within
+// theta_kf of its traced boundary (the boundary error, beyond the tracked vertices'
+// own distance). Only theta_kf and forced_keyframes are used.
+struct FittedKeyResult {
+  std::vector<int> keyframes;         // frame indices, sorted, first and last included
+  std::vector<Polygon> key_points;    // [keyframes.size()] shape coordinates
+  std::vector<int> added_for_crossing;
+  double max_deviation = 0.0;         // px, over every in-between frame
+};
+struct TrackResult;
+FittedKeyResult pruneTemporalFitted(const TrackResult& track, const FrameBoundaries& boundaries,
+                                    const TemporalPruneParams& params, const Progress& progress = {});
+
 }  // namespace tutrace

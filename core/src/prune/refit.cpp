@@ -5,31 +5,12 @@
 #include <stdexcept>
 
 #include "support/parallel.h"
+#include "support/boundary_path.h"
 #include "support/segment_grid.h"
 
 namespace tutrace {
 
 namespace {
-
-// Index of the boundary point nearest to p (brute force over a window is not enough:
-// vertices may sit anywhere along the boundary, so use the grid's nearest edge).
-int nearestBoundaryIndex(const detail::SegmentGrid& grid, const Polygon& boundary, Vec2 p) {
-  // SegmentGrid answers distances; find the index by scanning the candidates of a
-  // small box that surely holds the nearest edge. Ties go to the lower index, so the
-  // order of the candidates does not matter.
-  const double d = grid.distanceTo(p);
-  int best = 0;
-  double best_d = 1e300;
-  const int n = static_cast<int>(boundary.size());
-  grid.forEachCandidate(p - Vec2{d + 1e-9, d + 1e-9}, p + Vec2{d + 1e-9, d + 1e-9}, [&](int e) {
-    for (int k : {e, e + 1 < n ? e + 1 : 0}) {
-      const double dk = squaredNorm(boundary[k] - p);
-      if (dk < best_d || (dk == best_d && k < best)) { best_d = dk; best = k; }
-    }
-    return false;
-  });
-  return best;
-}
 
 struct Line {
   Vec2 point;      // a point on the line (the span's centroid)
@@ -88,7 +69,7 @@ Polygon refitFrame(const Polygon& shape, const Polygon& boundary, const detail::
   const int runs = static_cast<int>(run_start.size());
   if (runs < 3) return shape;
   std::vector<int> anchor(runs);
-  for (int r = 0; r < runs; ++r) anchor[r] = nearestBoundaryIndex(grid, boundary, shape[run_start[r]]);
+  for (int r = 0; r < runs; ++r) anchor[r] = detail::nearestBoundaryIndex(grid, boundary, shape[run_start[r]]);
   // Edge r joins run r to run r+1 and stands for the boundary between their anchors.
   std::vector<Line> lines(runs);
   for (int r = 0; r < runs; ++r) lines[r] = fitSpan(boundary, anchor[r], anchor[(r + 1) % runs]);

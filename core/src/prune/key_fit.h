@@ -1,0 +1,62 @@
+// Private to temporal pruning: keys fitted, not copied. Given which frames are keys,
+// each vertex's key positions (in the shape's own coordinates) are the least-squares
+// fit of its whole trajectory: every frame's linear in-between, mapped by that frame's
+// transform, against the frame's tracked image position, with the error across the
+// outline (along the normal) weighted fully and the slide along it by
+// `kTangentialWeight` (sliding costs no fidelity). One block-tridiagonal solve per
+// vertex, over the keys that are free.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "tutrace/animated_shape.h"
+#include "tutrace/complex.h"
+#include "tutrace/progress.h"
+#include "tutrace/prune_temporal.h"
+
+namespace tutrace::detail {
+
+struct KeyFitProblem {
+  AnimatedPolygon local;               // [N x F] tracked positions in shape coordinates
+  std::vector<Affine2> frame_transform;  // [F] shape -> image (identity when empty)
+  Vec2 center;                           // the transforms' centre
+  // [F * N] the 2x2 weight of each vertex's error in shape coordinates (A^T W A),
+  // stored as (xx, xy, yy).
+  std::vector<double> weight;
+
+  // Weights from the image positions' normals (each vertex's neighbours) and the transforms.
+  static KeyFitProblem make(const AnimatedPolygon& local, const AnimatedPolygon& image,
+                            const std::vector<Affine2>& frame_transform);
+  int frames() const { return local.frame_count; }
+  int vertices() const { return local.vertex_count; }
+};
+
+constexpr double kTangentialWeight = 0.05;
+
+// Key values [keys.size() x N] for the given keys (sorted frame indices, first 0 and
+// last F - 1). Keys outside [first_free, last_free] keep the values in `values`
+// (which must then be sized); values is resized and filled for the free ones.
+void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int first_free, int last_free,
+             std::vector<Vec2>& values);
+
+// The interpolated local polygon at frame f between keys j and j + 1.
+void interpolate(const std::vector<int>& keys, const std::vector<Vec2>& values, int n, int j, int f, Vec2* out);
+
+// How far the in-between `image_shape` (image coordinates) at frame f strays; safe to
+// call from several threads at once.
+using FrameDeviation = std::function<double(int f, const Polygon& image_shape)>;
+
+// The fewest keys found such that, with the keys fitted, every frame's deviation is
+// at most theta: the worst frame becomes a key (its neighbours refitted) until all are
+// within, then each key is dropped where its neighbours, refitted, still keep every
+// frame within. Forced keys stay. Keys or in-betweens that cross themselves are
+// fixed as in pruneTemporal (a key takes its own tracked position).
+FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviation& deviation, double theta,
+                                 const std::vector<int>& forced, const Progress& progress = {});
+
+// The local in-between (shape coordinates) at frame f.
+Polygon fittedInBetween(const KeyFitProblem& problem, const std::vector<int>& keys, const std::vector<Vec2>& values,
+                        int f);
+
+}  // namespace tutrace::detail

@@ -1,0 +1,29 @@
+// Private to tracking: least-squares transforms between corresponding point sets and
+// the fewest keys of a transform track.
+#pragma once
+
+#include <vector>
+
+#include "tutrace/animated_shape.h"
+
+namespace tutrace::detail {
+
+// The map M (p - center) + center + t of `kind` (similarity: rotation and uniform
+// scale; affine: any 2x2) taking from[i] nearest to to[i] in weighted least squares.
+// Identity for None, fewer than 2 points (3 for affine) or a degenerate spread.
+Affine2 fitTransform(TransformKind kind, const Vec2* from, const Vec2* to, const double* weights, int count, Vec2 center);
+
+// The same with weights lowered for points the first fits leave far off (parts that
+// deform beyond the transform), so the transform follows the bulk of the shape.
+Affine2 fitTransformRobust(TransformKind kind, const Vec2* from, const Vec2* to, int count, Vec2 center, double scale_px);
+
+// A key holding `map` (rotation unwrapped to within 180 degrees of `previous_rotate`).
+TransformKey keyOf(TransformKind kind, int frame, const Affine2& map, double previous_rotate);
+
+// Keys (a subset of `frames`' indices, first and last always) such that the keyed
+// track moves every point of points[f] (image positions at frame f, which maps[f]
+// produced) by at most `tolerance` from maps[f]; RDP over the frames.
+TransformTrack keyTransformTrack(TransformKind kind, Vec2 center, const std::vector<Affine2>& maps,
+                                 const std::vector<std::vector<Vec2>>& local_points, double tolerance);
+
+}  // namespace tutrace::detail
