@@ -65,8 +65,7 @@ TEST(Parameters, PaperDefaultsAreTheDefaultConstructedParameters) {
   for (const Parameter& p : parameterTable()) EXPECT_EQ(p.field.get(PipelineParams{}), p.paper) << p.key;
 }
 
-// The values productDefaults() gave before it came from the table, with the same
-// arithmetic, compared bit for bit.
+// The product's tuned values, with the same arithmetic, compared bit for bit.
 TEST(Parameters, ProductDefaultsAreTheTunedValuesBitForBit) {
   for (const auto& size : kSizes) {
     SCOPED_TRACE(std::to_string(size[0]) + "x" + std::to_string(size[1]));
@@ -79,6 +78,9 @@ TEST(Parameters, ProductDefaultsAreTheTunedValuesBitForBit) {
     expected.untangle.skip_tolerance = 0.5 * scale;
     expected.refit.enabled = true;
     expected.refit.max_shift = 2.0 * expected.contour.err_max;
+    expected.track.transform = TransformKind::Similarity;
+    expected.track.follow_material = true;
+    expected.track.slide_window = 20.0 * scale;
     const PipelineParams product = productDefaults(size[0], size[1]);
     EXPECT_TRUE(product == expected);
     EXPECT_EQ(product.refit.max_shift, expected.refit.max_shift);

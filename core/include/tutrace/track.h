@@ -22,9 +22,10 @@
 
 namespace tutrace {
 
+// Default-constructed: off (the paper's pipeline); productDefaults() turns both on.
 struct TrackParams {
-  TransformKind transform = TransformKind::Similarity;
-  bool follow_material = true;    // carry the vertices; off keeps their untangled positions
+  TransformKind transform = TransformKind::None;
+  bool follow_material = false;   // carry the vertices; off keeps their untangled positions
   double slide_window = 20.0;     // px along the boundary a carried vertex may stand from its untangled position
   double transform_tolerance = 0.05;  // px: farthest the keyed transform may move a point from the fitted one
   bool operator==(const TrackParams&) const = default;

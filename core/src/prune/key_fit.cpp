@@ -38,7 +38,13 @@ KeyFitProblem KeyFitProblem::make(const AnimatedPolygon& local, const AnimatedPo
   for (int f = 0; f < frames; ++f) {
     const Affine2 m = frame_transform.empty() ? Affine2{} : frame_transform[f];
     for (int i = 0; i < n; ++i) {
-      Vec2 tangent = image.at((i + 1) % n, f) - image.at((i + n - 1) % n, f);
+      // The nearest distinct neighbours: stacked vertices get the same weight, so they
+      // stay stacked exactly (rounding apart would make edges of 1e-13 px that cross).
+      const Vec2 here = image.at(i, f);
+      int next = (i + 1) % n, prev = (i + n - 1) % n;
+      for (int step = 0; step < n && image.at(next, f) == here; ++step) next = (next + 1) % n;
+      for (int step = 0; step < n && image.at(prev, f) == here; ++step) prev = (prev + n - 1) % n;
+      Vec2 tangent = image.at(next, f) - image.at(prev, f);
       const double length = norm(tangent);
       tangent = length > 0.0 ? (1.0 / length) * tangent : Vec2{1.0, 0.0};
       const Vec2 normal{-tangent.y, tangent.x};

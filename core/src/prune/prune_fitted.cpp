@@ -15,6 +15,7 @@ namespace {
 struct KeySet {
   std::vector<int> keys;
   std::vector<Vec2> values;  // [keys.size() x N]
+  std::vector<char> locked;  // [keys.size()] the key holds its frame's own shape, not a fit
 };
 
 }  // namespace
@@ -32,21 +33,23 @@ Polygon fittedInBetween(const detail::KeyFitProblem& problem, const std::vector<
   return shape;
 }
 
-FittedKeyResult selectFittedKeys(const detail::KeyFitProblem& problem, const FrameDeviation& deviation, double theta,
+FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviation& deviation, double theta,
                                  const std::vector<int>& forced, const Progress& progress) {
   const int frames = problem.frames(), n = problem.vertices();
   FittedKeyResult result;
+  if (frames == 0) return result;
   KeySet set;
   for (int f = 0; f < frames; ++f)
-    if (f == 0 || f == frames - 1 || std::find(forced.begin(), forced.end(), f) != forced.end()) set.keys.push_back(f);
-  auto toImage = [&](int f, Polygon& shape) {
-    if (problem.frame_transform.empty()) return;
-    const Affine2& m = problem.frame_transform[f];
-    for (Vec2& p : shape) p = m.apply(p, problem.center);
-  };
+    if (f == 0 || f == frames - 1 || std::find(forced.begin(), forced.end(), f) != forced.end()) {
+      set.keys.push_back(f);
+      set.locked.push_back(0);
+    }
+  auto keyCount = [&] { return static_cast<int>(set.keys.size()); };
+  auto isForced = [&](int frame) { return std::find(forced.begin(), forced.end(), frame) != forced.end(); };
   auto inBetween = [&](int f) {
     Polygon shape = fittedInBetween(problem, set.keys, set.values, f);
-    toImage(f, shape);
+    if (!problem.frame_transform.empty())
+      for (Vec2& p : shape) p = problem.frame_transform[f].apply(p, problem.center);
     return shape;
   };
   std::vector<double> dev(frames, 0.0);
@@ -55,79 +58,116 @@ FittedKeyResult selectFittedKeys(const detail::KeyFitProblem& problem, const Fra
     if (first > last) return;
     detail::parallelFor(last - first + 1, [&](int k) {
       const int f = first + k;
-      dev[f] = std::binary_search(set.keys.begin(), set.keys.end(), f) ? 0.0 : deviation(f, inBetween(f));
+      dev[f] = deviation(f, inBetween(f));  // keys too: a fitted key is not its frame's own shape
     });
   };
-  if (frames == 0) return result;
-  detail::fitKeys(problem, set.keys, 0, static_cast<int>(set.keys.size()) - 1, set.values);
-  measure(0, frames - 1);
-  // The key holding frame j's position in the list, and the frames its refit touches.
-  auto refitAround = [&](int j, int reach) {
-    const int first = std::max(j - reach, 0), last = std::min(j + reach, static_cast<int>(set.keys.size()) - 1);
-    detail::fitKeys(problem, set.keys, first, last, set.values);
-    measure(set.keys[std::max(first - 1, 0)], set.keys[std::min(last + 1, static_cast<int>(set.keys.size()) - 1)]);
+  // Refits keys [first, last] but the locked ones (each run between them on its own:
+  // a fixed key decouples the two sides), then measures every frame they touch.
+  auto refit = [&](int first, int last) {
+    first = std::max(first, 0), last = std::min(last, keyCount() - 1);
+    for (int j = first; j <= last;) {
+      if (set.locked[j]) { ++j; continue; }
+      int end = j;
+      while (end + 1 <= last && !set.locked[end + 1]) ++end;
+      detail::fitKeys(problem, set.keys, j, end, set.values);
+      j = end + 1;
+    }
+    measure(set.keys[std::max(first - 1, 0)], set.keys[std::min(last + 1, keyCount() - 1)]);
   };
-  // Insert the worst frame as a key until every frame is within theta.
-  for (;;) {
-    if (progress.cancelled()) throw Cancelled{};
-    const int worst = static_cast<int>(std::max_element(dev.begin(), dev.end()) - dev.begin());
-    if (!(dev[worst] > theta)) break;
-    const int j = static_cast<int>(std::upper_bound(set.keys.begin(), set.keys.end(), worst) - set.keys.begin());
-    set.keys.insert(set.keys.begin() + j, worst);
-    set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
-    refitAround(j, 1);
-    progress.report(std::min(0.8, 0.8 * static_cast<double>(set.keys.size()) / frames));
-  }
-  // One pass removing the keys whose neighbours, refitted, keep every frame within theta.
-  for (int j = 1; j + 1 < static_cast<int>(set.keys.size());) {
-    if (progress.cancelled()) throw Cancelled{};
-    const int frame = set.keys[j];
-    if (std::find(forced.begin(), forced.end(), frame) != forced.end()) { ++j; continue; }
-    const KeySet saved = set;
-    const std::vector<double> saved_dev = dev;
-    set.keys.erase(set.keys.begin() + j);
-    set.values.erase(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n,
-                     set.values.begin() + static_cast<std::ptrdiff_t>(j + 1) * n);
-    const int first = std::max(j - 2, 0), last = std::min(j + 1, static_cast<int>(set.keys.size()) - 1);
-    detail::fitKeys(problem, set.keys, first, last, set.values);
-    const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, static_cast<int>(set.keys.size()) - 1)];
-    measure(lo, hi);
-    bool within = true;
-    for (int f = lo; f <= hi && within; ++f) within = !(dev[f] > theta);
-    if (within) continue;  // the next key moved to index j
-    set = saved;
-    dev = saved_dev;
-    ++j;
-  }
-  // A key shape or an in-between that crosses itself: the key takes its own tracked
-  // position (crossing-free), the worst crossing in-between frame becomes such a key.
-  auto copied = [&](int j) {
+  // Key j takes its own frame's tracked shape for good.
+  auto lock = [&](int j) {
+    set.locked[j] = 1;
     for (int i = 0; i < n; ++i) set.values[static_cast<std::size_t>(j) * n + i] = problem.local.at(i, set.keys[j]);
   };
-  for (int j = 0; j < static_cast<int>(set.keys.size()); ++j)
-    if (!findProperCrossings(fittedInBetween(problem, set.keys, set.values, set.keys[j])).empty()) copied(j);
+  auto insert = [&](int frame) {
+    const int j = static_cast<int>(std::upper_bound(set.keys.begin(), set.keys.end(), frame) - set.keys.begin());
+    set.keys.insert(set.keys.begin() + j, frame);
+    set.locked.insert(set.locked.begin() + j, 0);
+    set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
+    return j;
+  };
+  set.values.resize(static_cast<std::size_t>(keyCount()) * n);
+  refit(0, keyCount() - 1);
+  // The worst frame becomes a key until every frame is within theta; a key that strays
+  // on its own frame is locked to that frame's shape instead.
+  auto insertUntilWithin = [&] {
+    for (;;) {
+      if (progress.cancelled()) throw Cancelled{};
+      const int worst = static_cast<int>(std::max_element(dev.begin(), dev.end()) - dev.begin());
+      if (!(dev[worst] > theta)) return;
+      const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), worst);
+      if (at != set.keys.end() && *at == worst) {
+        const int j = static_cast<int>(at - set.keys.begin());
+        lock(j);
+        measure(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
+        continue;
+      }
+      const int j = insert(worst);
+      refit(j - 1, j + 1);
+      progress.report(std::min(0.8, 0.8 * static_cast<double>(keyCount()) / frames));
+    }
+  };
+  // Passes dropping each key whose neighbours, refitted, keep every frame within theta.
+  auto removeWhileWithin = [&] {
+    for (bool removed = true; removed;) {
+      removed = false;
+      for (int j = 1; j + 1 < keyCount();) {
+        if (progress.cancelled()) throw Cancelled{};
+        if (set.locked[j] || isForced(set.keys[j])) { ++j; continue; }
+        const KeySet saved = set;
+        const std::vector<double> saved_dev = dev;
+        set.keys.erase(set.keys.begin() + j);
+        set.locked.erase(set.locked.begin() + j);
+        set.values.erase(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n,
+                         set.values.begin() + static_cast<std::ptrdiff_t>(j + 1) * n);
+        refit(j - 2, j + 1);
+        const int lo = set.keys[std::max(j - 3, 0)], hi = set.keys[std::min(j + 2, keyCount() - 1)];
+        bool within = true;
+        for (int f = lo; f <= hi && within; ++f) within = !(dev[f] > theta);
+        if (within) { removed = true; continue; }  // the next key moved to index j
+        set = saved;
+        dev = saved_dev;
+        ++j;
+      }
+    }
+  };
+  // A key shape or an in-between that crosses itself, as the hosts will draw it (in the
+  // image, through the transform): the key is locked to its frame's (crossing-free)
+  // shape, the worst crossing in-between becomes such a key. True when anything changed.
   std::vector<std::size_t> crossings(frames, 0);
   auto recount = [&](int first, int last) {
     detail::parallelFor(last - first + 1, [&](int k) {
       const int f = first + k;
-      crossings[f] = std::binary_search(set.keys.begin(), set.keys.end(), f)
-                         ? 0
-                         : findProperCrossings(fittedInBetween(problem, set.keys, set.values, f)).size();
+      // A locked key is its frame's own shape: nothing better is at hand.
+      const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), f);
+      const bool locked = at != set.keys.end() && *at == f && set.locked[at - set.keys.begin()];
+      crossings[f] = locked ? 0 : findProperCrossings(inBetween(f)).size();
     });
   };
-  recount(0, frames - 1);
-  for (;;) {
-    if (progress.cancelled()) throw Cancelled{};
-    const int worst = static_cast<int>(std::max_element(crossings.begin(), crossings.end()) - crossings.begin());
-    if (crossings[worst] == 0) break;
-    const int j = static_cast<int>(std::upper_bound(set.keys.begin(), set.keys.end(), worst) - set.keys.begin());
-    set.keys.insert(set.keys.begin() + j, worst);
-    set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
-    copied(j);
-    result.added_for_crossing.push_back(worst);
-    recount(set.keys[j - 1], set.keys[j + 1]);
-    measure(set.keys[j - 1], set.keys[j + 1]);
-  }
+  auto repairCrossings = [&] {
+    bool changed = false;
+    recount(0, frames - 1);
+    for (;;) {
+      if (progress.cancelled()) throw Cancelled{};
+      const int worst = static_cast<int>(std::max_element(crossings.begin(), crossings.end()) - crossings.begin());
+      if (crossings[worst] == 0) return changed;
+      changed = true;
+      const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), worst);
+      int j = static_cast<int>(at - set.keys.begin());
+      if (at == set.keys.end() || *at != worst) {
+        j = insert(worst);
+        result.added_for_crossing.push_back(worst);
+      }
+      lock(j);
+      recount(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
+      measure(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
+    }
+  };
+  // Locks and inserted keys only grow, so this ends (at worst with every frame a locked key).
+  do {
+    insertUntilWithin();
+    removeWhileWithin();
+  } while (repairCrossings());
   result.keyframes = set.keys;
   for (std::size_t j = 0; j < set.keys.size(); ++j)
     result.key_points.emplace_back(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n,

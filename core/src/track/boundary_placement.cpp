@@ -5,6 +5,10 @@
 
 namespace tutrace::detail {
 
+namespace {
+constexpr int kCandidatesPerSide = 6;
+}  // namespace
+
 ChordCost::ChordCost(const Polygon& boundary) : m_(static_cast<int>(boundary.size())) {
   for (Vec2 p : boundary) origin_ = origin_ + p;
   if (m_ > 0) origin_ = (1.0 / m_) * origin_;
@@ -51,42 +55,61 @@ std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anc
   if (n == 0 || m < 3) return anchors;
   for (int i = 1; i < n; ++i) anchors[i] = std::max(anchors[i], anchors[i - 1]);
   for (int i = 0; i < n; ++i) anchors[i] = std::min(anchors[i], anchors[0] + m - 1);
-  const int width = 2 * window + 1;
-  auto candidate = [&](int i, int c) { return anchors[i] - window + c; };
+  // Each vertex's candidates: the boundary points within `window` of its untangled
+  // position and of the boundary point nearest to where the motion carried it (sought
+  // within twice the window of the former), every `stride` points (re-placement
+  // refines the positions afterwards).
+  const int stride = std::max(1, (window + kCandidatesPerSide - 1) / kCandidatesPerSide);
+  std::vector<long> candidates;
+  std::vector<int> first(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    long lo = anchors[i] - window, hi = anchors[i] + window;
+    if (predictions) {
+      long nearest = anchors[i];
+      double best = squaredNorm(chords.point(nearest) - predictions[i]);
+      for (long k = anchors[i] - 2L * window; k <= anchors[i] + 2L * window; ++k) {
+        const double d = squaredNorm(chords.point(k) - predictions[i]);
+        if (d < best) best = d, nearest = k;
+      }
+      lo = std::min(lo, nearest - window), hi = std::max(hi, nearest + window);
+      candidates.push_back(nearest);  // exactly where the material went, whatever the stride
+    }
+    for (long k = lo; k <= hi; k += stride) candidates.push_back(k);
+    std::sort(candidates.begin() + first[i], candidates.end());
+    candidates.erase(std::unique(candidates.begin() + first[i], candidates.end()), candidates.end());
+    first[i + 1] = static_cast<int>(candidates.size());
+  }
   auto unary = [&](int i, long k) {
     return predictions ? material_weight * squaredNorm(chords.point(k) - predictions[i]) : 0.0;
   };
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(static_cast<std::size_t>(n) * width);
-  std::vector<int> from(static_cast<std::size_t>(n) * width, -1);
-  // One pass along the chain 0..n-1, vertex 0 free or fixed at `first`: fills cost and from.
-  auto pass = [&](bool fixed, long first) {
-    for (int c = 0; c < width; ++c) {
-      const long k = candidate(0, c);
-      cost[c] = fixed && k != first ? kInfinity : unary(0, k);
-    }
+  std::vector<double> cost(candidates.size());
+  std::vector<int> from(candidates.size(), -1);
+  // One pass along the chain 0..n-1, vertex 0 free or fixed at `fixed_first`.
+  auto pass = [&](bool fixed, long fixed_first) {
+    for (int c = first[0]; c < first[1]; ++c)
+      cost[c] = fixed && candidates[c] != fixed_first ? kInfinity : unary(0, candidates[c]);
     for (int i = 1; i < n; ++i) {
-      for (int c = 0; c < width; ++c) {
-        const long k = candidate(i, c);
+      for (int c = first[i]; c < first[i + 1]; ++c) {
+        const long k = candidates[c];
         double best = kInfinity;
         int best_from = -1;
-        for (int p = 0; p < width; ++p) {
-          const double before = cost[static_cast<std::size_t>(i - 1) * width + p];
-          const long q = candidate(i - 1, p);
-          if (before == kInfinity || q > k || k - q >= m) continue;
-          const double total = before + chords.cost(q, k);
+        for (int p = first[i - 1]; p < first[i]; ++p) {
+          const long q = candidates[p];
+          if (cost[p] == kInfinity || q > k || k - q >= m) continue;
+          const double total = cost[p] + chords.cost(q, k);
           if (total < best) best = total, best_from = p;
         }
-        cost[static_cast<std::size_t>(i) * width + c] = best == kInfinity ? kInfinity : best + unary(i, k);
-        from[static_cast<std::size_t>(i) * width + c] = best_from;
+        cost[c] = best == kInfinity ? kInfinity : best + unary(i, k);
+        from[c] = best_from;
       }
     }
   };
   auto backtrack = [&](int last) {
     std::vector<long> placed(n);
     for (int i = n - 1, c = last; i >= 0; --i) {
-      placed[i] = candidate(i, c);
-      if (i > 0) c = from[static_cast<std::size_t>(i) * width + c];
+      placed[i] = candidates[c];
+      if (i > 0) c = from[c];
     }
     return placed;
   };
@@ -94,18 +117,17 @@ std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anc
   pass(false, 0);
   int last = -1;
   double best = kInfinity;
-  for (int c = 0; c < width; ++c)
-    if (cost[static_cast<std::size_t>(n - 1) * width + c] < best) best = cost[static_cast<std::size_t>(n - 1) * width + c], last = c;
+  for (int c = first[n - 1]; c < first[n]; ++c)
+    if (cost[c] < best) best = cost[c], last = c;
   if (last < 0) return anchors;
-  const long first = backtrack(last)[0];
-  pass(true, first);
+  const long start = backtrack(last)[0];
+  pass(true, start);
   last = -1;
   best = kInfinity;
-  for (int c = 0; c < width; ++c) {
-    const double before = cost[static_cast<std::size_t>(n - 1) * width + c];
-    const long k = candidate(n - 1, c);
-    if (before == kInfinity || k > first + m) continue;
-    const double total = before + chords.cost(k, first + m);
+  for (int c = first[n - 1]; c < first[n]; ++c) {
+    const long k = candidates[c];
+    if (cost[c] == kInfinity || k > start + m) continue;
+    const double total = cost[c] + chords.cost(k, start + m);
     if (total < best) best = total, last = c;
   }
   return last < 0 ? anchors : backtrack(last);

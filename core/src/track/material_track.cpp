@@ -15,7 +15,9 @@ namespace {
 
 // Squared px of a vertex's distance from its carried position weigh as much as this
 // many squared px of boundary misfit (summed over the boundary points an edge spans).
-constexpr double kMaterialWeight = 1.0;
+constexpr double kMaterialWeight = 0.3;
+// Every how many traced boundary points of frame 0 the transform is aligned with.
+constexpr std::size_t kBoundaryStride = 2;
 
 Affine2 affineOf(const RigidTransform& motion) {
   const double c = motion.scale * std::cos(motion.angle), s = motion.scale * std::sin(motion.angle);
@@ -105,22 +107,46 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
     Vec2 center{0, 0};
     for (int i = 0; i < n; ++i) center = center + carried.at(i, 0);
     center = (1.0 / n) * center;
+    // First from the carried vertices, then refined on frame 0's whole traced boundary.
     std::vector<Affine2> fitted(frames);
+    std::vector<Vec2> source;
+    for (std::size_t k = 0; k < boundaries[0].size(); k += kBoundaryStride) source.push_back(boundaries[0][k]);
+    const auto& grids = boundaries.index().grids;
     detail::parallelFor(frames, [&](int f) {
-      fitted[f] = detail::fitTransformRobust(params.transform, &carried.points[0], &carried.points[static_cast<std::size_t>(f) * n],
-                                             n, center, 3.0);
+      if (progress.cancelled()) throw Cancelled{};
+      const Affine2 guess = detail::fitTransformRobust(params.transform, &carried.points[0],
+                                                       &carried.points[static_cast<std::size_t>(f) * n], n, center, 3.0);
+      const detail::BoundaryPath path(boundaries[f]);
+      fitted[f] = f == 0 ? guess : detail::alignToBoundary(params.transform, source, center, path, grids[f], guess, 8, 2.0);
     });
+    std::vector<int> reverted_after_transform(frames, 0);
     std::vector<std::vector<Vec2>> local_points(frames);
     for (int f = 0; f < frames; ++f) {
       local_points[f].resize(n);
       for (int i = 0; i < n; ++i) local_points[f][i] = fitted[f].applyInverse(result.image.at(i, f), center);
     }
     result.transform = detail::keyTransformTrack(params.transform, center, fitted, local_points, params.transform_tolerance);
-    for (int f = 0; f < frames; ++f) {
-      result.frame_transform[f] = result.transform.at(f);
-      for (int i = 0; i < n; ++i)
-        result.local.at(i, f) = result.frame_transform[f].applyInverse(result.image.at(i, f), center);
-    }
+    // A polygon that touches itself (re-placement can fold a vertex back along a
+    // straight run) is simple, but rounding through the transform may make the touch
+    // a crossing: such a frame falls back to the carried, then the untangled vertices.
+    detail::parallelFor(frames, [&](int f) {
+      const Affine2& m = result.frame_transform[f] = result.transform.at(f);
+      const AnimatedPolygon* sources[] = {&result.image, &carried, &polygon};
+      for (const AnimatedPolygon* source : sources) {
+        Polygon local(n), back(n);
+        for (int i = 0; i < n; ++i) {
+          local[i] = m.applyInverse(source->at(i, f), center);
+          back[i] = m.apply(local[i], center);
+        }
+        const bool last = source == &polygon;
+        if (last || (findProperCrossings(local).empty() && findProperCrossings(back).empty())) {
+          for (int i = 0; i < n; ++i) result.local.at(i, f) = local[i], result.image.at(i, f) = source->at(i, f);
+          if (source != &result.image) ++reverted_after_transform[f];
+          break;
+        }
+      }
+    });
+    for (int f = 0; f < frames; ++f) result.frames_reverted += reverted_after_transform[f];
   }
   progress.report(1.0);
   return result;

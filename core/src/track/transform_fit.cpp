@@ -60,6 +60,78 @@ Affine2 fitTransformRobust(TransformKind kind, const Vec2* from, const Vec2* to,
   return map;
 }
 
+namespace {
+
+// Solves the symmetric positive system a x = b of size n <= 6 by Gaussian elimination
+// with partial pivoting; false when singular.
+bool solve(double a[6][6], double b[6], int n, double x[6]) {
+  for (int col = 0; col < n; ++col) {
+    int pivot = col;
+    for (int r = col + 1; r < n; ++r)
+      if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
+    if (!(std::abs(a[pivot][col]) > 1e-12)) return false;
+    std::swap(a[col], a[pivot]);
+    std::swap(b[col], b[pivot]);
+    for (int r = col + 1; r < n; ++r) {
+      const double f = a[r][col] / a[col][col];
+      for (int c = col; c < n; ++c) a[r][c] -= f * a[col][c];
+      b[r] -= f * b[col];
+    }
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double v = b[r];
+    for (int c = r + 1; c < n; ++c) v -= a[r][c] * x[c];
+    x[r] = v / a[r][r];
+  }
+  return true;
+}
+
+}  // namespace
+
+Affine2 alignToBoundary(TransformKind kind, const std::vector<Vec2>& source, Vec2 center, const BoundaryPath& target,
+                        const SegmentGrid& grid, const Affine2& initial, int iterations, double scale_px) {
+  if (kind == TransformKind::None || target.empty() || source.size() < 3) return initial;
+  const int unknowns = kind == TransformKind::Affine ? 6 : 4;
+  Affine2 map = initial;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    double a[6][6] = {}, b[6] = {};
+    for (Vec2 q : source) {
+      const Vec2 moved = map.apply(q, center);
+      const double s = target.nearestArc(grid, moved);
+      const Vec2 z = target.pointAt(s), t = target.tangentAt(s);
+      const Vec2 normal{-t.y, t.x};
+      const double residual = dot(normal, moved - z) / scale_px;
+      const double w = 1.0 / (1.0 + residual * residual);
+      // moved = center + L (q - center) + translate, linear in L's entries and translate.
+      const Vec2 u = q - center;
+      double row[6];
+      if (unknowns == 4) {  // L = [a -b; b a]
+        row[0] = normal.x * u.x + normal.y * u.y;
+        row[1] = normal.y * u.x - normal.x * u.y;
+        row[2] = normal.x, row[3] = normal.y;
+      } else {  // L = [a c; b d] as Affine2
+        row[0] = normal.x * u.x, row[1] = normal.y * u.x, row[2] = normal.x * u.y, row[3] = normal.y * u.y;
+        row[4] = normal.x, row[5] = normal.y;
+      }
+      const double rhs = dot(normal, z - center);
+      for (int i = 0; i < unknowns; ++i) {
+        for (int j = 0; j < unknowns; ++j) a[i][j] += w * row[i] * row[j];
+        b[i] += w * row[i] * rhs;
+      }
+    }
+    double x[6];
+    if (!solve(a, b, unknowns, x)) break;
+    const Affine2 next = unknowns == 4 ? Affine2{x[0], x[1], -x[1], x[0], {x[2], x[3]}}
+                                       : Affine2{x[0], x[1], x[2], x[3], {x[4], x[5]}};
+    const double change = std::abs(next.a - map.a) + std::abs(next.b - map.b) + std::abs(next.c - map.c) +
+                          std::abs(next.d - map.d) + std::abs(next.translate.x - map.translate.x) +
+                          std::abs(next.translate.y - map.translate.y);
+    map = next;
+    if (change < 1e-7) break;
+  }
+  return map;
+}
+
 TransformKey keyOf(TransformKind kind, int frame, const Affine2& map, double previous_rotate) {
   TransformKey key;
   key.frame = frame;

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "support/boundary_path.h"
 #include "tutrace/animated_shape.h"
 
 namespace tutrace::detail {
@@ -16,6 +17,14 @@ Affine2 fitTransform(TransformKind kind, const Vec2* from, const Vec2* to, const
 // The same with weights lowered for points the first fits leave far off (parts that
 // deform beyond the transform), so the transform follows the bulk of the shape.
 Affine2 fitTransformRobust(TransformKind kind, const Vec2* from, const Vec2* to, int count, Vec2 center, double scale_px);
+
+// `initial` refined so that it carries the points `source` (frame 0's traced boundary)
+// onto the traced boundary `target` (indexed by `grid`): point-to-plane ICP, each
+// iteration a linear least-squares solve, with Cauchy weights of scale `scale_px` so
+// that parts deforming beyond the transform count less. Hundreds of boundary points
+// average the pixel steps away, which the shape's few vertices cannot.
+Affine2 alignToBoundary(TransformKind kind, const std::vector<Vec2>& source, Vec2 center, const BoundaryPath& target,
+                        const SegmentGrid& grid, const Affine2& initial, int iterations, double scale_px);
 
 // A key holding `map` (rotation unwrapped to within 180 degrees of `previous_rotate`).
 TransformKey keyOf(TransformKind kind, int frame, const Affine2& map, double previous_rotate);
