@@ -17,7 +17,7 @@ int controlPointOf(const PipelineResult& result, int vertex) {
 }
 
 Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame) {
-  const AnimatedPolygon& polygon = result.fitted->polygon;
+  const AnimatedPolygon& polygon = result.localPoints();
   const int f = std::clamp(frame - first_frame, 0, polygon.frame_count - 1);
   return polygon.at(point, f);
 }
@@ -35,8 +35,8 @@ Keyframe& keyAt(AnimatedShape& shape, const PipelineResult& result, int first_fr
   auto it = std::lower_bound(shape.keyframes.begin(), shape.keyframes.end(), frame,
                              [](const Keyframe& k, int f) { return k.frame < f; });
   if (it != shape.keyframes.end() && it->frame == frame) return *it;
-  const int f = std::clamp(frame - first_frame, 0, result.fitted->polygon.frame_count - 1);
-  Polygon points = result.fitted->polygon.frame(f);
+  const int f = std::clamp(frame - first_frame, 0, result.imagePoints().frame_count - 1);
+  Polygon points = result.imagePoints().frame(f);
   for (Vec2& p : points) p = toLocal(shape, frame, p);
   return *shape.keyframes.insert(it, Keyframe{frame, std::move(points)});
 }

@@ -1,0 +1,136 @@
+#include "track/boundary_placement.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace tutrace::detail {
+
+namespace {
+constexpr int kCandidatesPerSide = 6;
+}  // namespace
+
+ChordCost::ChordCost(const Polygon& boundary) : m_(static_cast<int>(boundary.size())) {
+  for (Vec2 p : boundary) origin_ = origin_ + p;
+  if (m_ > 0) origin_ = (1.0 / m_) * origin_;
+  points_.reserve(boundary.size());
+  for (Vec2 p : boundary) points_.push_back(p - origin_);
+  const std::size_t total = 2 * static_cast<std::size_t>(m_) + 1;
+  sx_.assign(total, 0.0), sy_.assign(total, 0.0), sxx_.assign(total, 0.0), sxy_.assign(total, 0.0), syy_.assign(total, 0.0);
+  for (std::size_t k = 0; k + 1 < total; ++k) {
+    const Vec2 p = points_[k % static_cast<std::size_t>(m_)];
+    sx_[k + 1] = sx_[k] + p.x, sy_[k + 1] = sy_[k] + p.y;
+    sxx_[k + 1] = sxx_[k] + p.x * p.x, sxy_[k + 1] = sxy_[k] + p.x * p.y, syy_[k + 1] = syy_[k] + p.y * p.y;
+  }
+}
+
+Vec2 ChordCost::point(long k) const {
+  const long m = m_;
+  return points_[static_cast<std::size_t>(((k % m) + m) % m)] + origin_;
+}
+
+double ChordCost::cost(long u, long v) const {
+  if (v - u < 2) return 0.0;
+  const long m = m_;
+  const long base = ((u % m) + m) % m;
+  const std::size_t lo = static_cast<std::size_t>(base + 1), hi = static_cast<std::size_t>(base + (v - u));  // [lo, hi)
+  const double count = static_cast<double>(hi - lo);
+  const Vec2 a = points_[static_cast<std::size_t>(base)], b = points_[static_cast<std::size_t>(((v % m) + m) % m)];
+  const Vec2 d = b - a;
+  const double length = norm(d);
+  const double sx = sx_[hi] - sx_[lo], sy = sy_[hi] - sy_[lo];
+  const double sxx = sxx_[hi] - sxx_[lo], sxy = sxy_[hi] - sxy_[lo], syy = syy_[hi] - syy_[lo];
+  // Scatter about a: sum (p - a)(p - a)^T.
+  const double cxx = sxx - 2.0 * a.x * sx + count * a.x * a.x;
+  const double cxy = sxy - a.x * sy - a.y * sx + count * a.x * a.y;
+  const double cyy = syy - 2.0 * a.y * sy + count * a.y * a.y;
+  if (!(length > 0.0)) return std::max(0.0, cxx + cyy);  // a closed loop: distances to the point
+  const double nx = -d.y / length, ny = d.x / length;
+  return std::max(0.0, nx * nx * cxx + 2.0 * nx * ny * cxy + ny * ny * cyy);
+}
+
+std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anchors, int window,
+                                  const Vec2* predictions, double material_weight) {
+  const int n = static_cast<int>(anchors.size());
+  const long m = chords.size();
+  if (n == 0 || m < 3) return anchors;
+  for (int i = 1; i < n; ++i) anchors[i] = std::max(anchors[i], anchors[i - 1]);
+  for (int i = 0; i < n; ++i) anchors[i] = std::min(anchors[i], anchors[0] + m - 1);
+  // Each vertex's candidates: the boundary points within `window` of its untangled
+  // position and of the boundary point nearest to where the motion carried it (sought
+  // within twice the window of the former), every `stride` points (re-placement
+  // refines the positions afterwards).
+  const int stride = std::max(1, (window + kCandidatesPerSide - 1) / kCandidatesPerSide);
+  std::vector<long> candidates;
+  std::vector<int> first(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    long lo = anchors[i] - window, hi = anchors[i] + window;
+    if (predictions) {
+      long nearest = anchors[i];
+      double best = squaredNorm(chords.point(nearest) - predictions[i]);
+      for (long k = anchors[i] - 2L * window; k <= anchors[i] + 2L * window; ++k) {
+        const double d = squaredNorm(chords.point(k) - predictions[i]);
+        if (d < best) best = d, nearest = k;
+      }
+      lo = std::min(lo, nearest - window), hi = std::max(hi, nearest + window);
+      candidates.push_back(nearest);  // exactly where the material went, whatever the stride
+    }
+    for (long k = lo; k <= hi; k += stride) candidates.push_back(k);
+    std::sort(candidates.begin() + first[i], candidates.end());
+    candidates.erase(std::unique(candidates.begin() + first[i], candidates.end()), candidates.end());
+    first[i + 1] = static_cast<int>(candidates.size());
+  }
+  auto unary = [&](int i, long k) {
+    return predictions ? material_weight * squaredNorm(chords.point(k) - predictions[i]) : 0.0;
+  };
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(candidates.size());
+  std::vector<int> from(candidates.size(), -1);
+  // One pass along the chain 0..n-1, vertex 0 free or fixed at `fixed_first`.
+  auto pass = [&](bool fixed, long fixed_first) {
+    for (int c = first[0]; c < first[1]; ++c)
+      cost[c] = fixed && candidates[c] != fixed_first ? kInfinity : unary(0, candidates[c]);
+    for (int i = 1; i < n; ++i) {
+      for (int c = first[i]; c < first[i + 1]; ++c) {
+        const long k = candidates[c];
+        double best = kInfinity;
+        int best_from = -1;
+        for (int p = first[i - 1]; p < first[i]; ++p) {
+          const long q = candidates[p];
+          if (cost[p] == kInfinity || q > k || k - q >= m) continue;
+          const double total = cost[p] + chords.cost(q, k);
+          if (total < best) best = total, best_from = p;
+        }
+        cost[c] = best == kInfinity ? kInfinity : best + unary(i, k);
+        from[c] = best_from;
+      }
+    }
+  };
+  auto backtrack = [&](int last) {
+    std::vector<long> placed(n);
+    for (int i = n - 1, c = last; i >= 0; --i) {
+      placed[i] = candidates[c];
+      if (i > 0) c = from[c];
+    }
+    return placed;
+  };
+  // First the open chain, to choose vertex 0; then the cycle closed through it.
+  pass(false, 0);
+  int last = -1;
+  double best = kInfinity;
+  for (int c = first[n - 1]; c < first[n]; ++c)
+    if (cost[c] < best) best = cost[c], last = c;
+  if (last < 0) return anchors;
+  const long start = backtrack(last)[0];
+  pass(true, start);
+  last = -1;
+  best = kInfinity;
+  for (int c = first[n - 1]; c < first[n]; ++c) {
+    const long k = candidates[c];
+    if (cost[c] == kInfinity || k > start + m) continue;
+    const double total = cost[c] + chords.cost(k, start + m);
+    if (total < best) best = total, last = c;
+  }
+  return last < 0 ? anchors : backtrack(last);
+}
+
+}  // namespace tutrace::detail
