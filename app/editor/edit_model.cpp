@@ -17,7 +17,7 @@ int controlPointOf(const PipelineResult& result, int vertex) {
 }
 
 Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame) {
-  const AnimatedPolygon& polygon = result.localPoints();
+  const AnimatedPolygon& polygon = result.imagePoints();
   const int f = std::clamp(frame - first_frame, 0, polygon.frame_count - 1);
   return polygon.at(point, f);
 }

@@ -82,10 +82,12 @@ void blenderRoundTrip(const std::string& script, const AnimatedShape& shape, lon
                                                               " --python-exit-code 9 --python " +
                                                               shellQuote(out.file("check_blend.py")));
   ASSERT_EQ(reopened.exit_code, 0) << reopened.output;
+  // Blender has no spline transform: the track is baked into the point keys.
+  const AnimatedShape baked = export_transform::bakeTransform(shape);
   const std::string expected =
-      "CHECK " + std::to_string(2 * shape.vertexCount()) + " " + std::to_string(shape.keyframeCount()) +
-      " ['LINEAR'] " + std::to_string(first_number + shape.keyframes.front().frame) + " " +
-      std::to_string(first_number + shape.keyframes.back().frame) + " {'CONSTANT'} " +
+      "CHECK " + std::to_string(2 * baked.vertexCount()) + " " + std::to_string(baked.keyframeCount()) +
+      " ['LINEAR'] " + std::to_string(first_number + baked.keyframes.front().frame) + " " +
+      std::to_string(first_number + baked.keyframes.back().frame) + " {'CONSTANT'} " +
       std::to_string(first_number + shape.first_frame) + " " + std::to_string(first_number + shape.last_frame);
   EXPECT_NE(reopened.output.find(expected), std::string::npos) << expected << "\n" << reopened.output;
 }

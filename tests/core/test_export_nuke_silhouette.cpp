@@ -51,12 +51,14 @@ TEST(ExportSilhouette, MatchesTheDocumentedExample) {
       << fxs;
 }
 
-// Every key has N points, is linear, and maps back through x = px·H/aspect + W/2, y = py·H + H/2.
+// Every key has N points, is linear, and maps back through x = px·H/aspect + cx, y = py·H + cy
+// (c: the frame's centre, or the transform's).
 TEST(ExportSilhouette, RealShotStructureAndCoordinatesRoundTrip) {
   TempDir out;
   const AnimatedShape shape = testing::exportEveryFormat(testing::realInput(), out);
   const std::string fxs = testing::readFile(out.file("shape.fxs"));
-  const std::regex key_pattern("<Key frame=\"(-?\\d+)\" interp=\"([a-z]+)\">([\\s\\S]*?)</Key>");
+  // The path's keys (the layer's transform has keys of its own).
+  const std::regex key_pattern("<Key frame=\"(-?\\d+)\" interp=\"([a-z]+)\">\\s*(<Path[\\s\\S]*?)</Key>");
   const std::regex point_pattern("<Point>\\((-?[0-9.]+),(-?[0-9.]+)\\)");
   std::size_t k = 0;
   for (auto it = std::sregex_iterator(fxs.begin(), fxs.end(), key_pattern); it != std::sregex_iterator(); ++it, ++k) {
@@ -69,8 +71,10 @@ TEST(ExportSilhouette, RealShotStructureAndCoordinatesRoundTrip) {
          p != std::sregex_iterator(); ++p, ++i) {
       ASSERT_LT(i, shape.keyframes[k].points.size());
       const Vec2 expected = shape.keyframes[k].points[i];
-      EXPECT_NEAR(std::stod((*p)[1]) * shape.height / shape.pixel_aspect + shape.width / 2.0, expected.x, 1e-6 * shape.height);
-      EXPECT_NEAR(std::stod((*p)[2]) * shape.height + shape.height / 2.0, expected.y, 1e-6 * shape.height);
+      // About the frame's centre, or the transform's when the layer carries the track.
+      const Vec2 origin = shape.transform.isIdentity() ? Vec2{shape.width / 2.0, shape.height / 2.0} : shape.transform.center;
+      EXPECT_NEAR(std::stod((*p)[1]) * shape.height / shape.pixel_aspect + origin.x, expected.x, 1e-6 * shape.height);
+      EXPECT_NEAR(std::stod((*p)[2]) * shape.height + origin.y, expected.y, 1e-6 * shape.height);
     }
     EXPECT_EQ(static_cast<int>(i), shape.vertexCount());
   }

@@ -64,9 +64,10 @@ void expectParsesBack(const std::string& svg, const AnimatedShape& shape) {
   EXPECT_EQ(times.front(), "0");
   EXPECT_EQ(times.back(), "1");
   const int first = shape.first_frame, last = shape.last_frame;
-  // Both ends (the holds), then every key strictly inside, at its exact frame.
-  expectSamePoints(parsePathData(paths.front()), shape.evaluate(first), "first frame");
-  expectSamePoints(parsePathData(paths.back()), shape.evaluate(last), "last frame");
+  // Both ends (the holds), then every key strictly inside, at its exact frame; the path
+  // is in the shape's own coordinates (the transform animates the group).
+  expectSamePoints(parsePathData(paths.front()), shape.evaluateLocal(first), "first frame");
+  expectSamePoints(parsePathData(paths.back()), shape.evaluateLocal(last), "last frame");
   std::size_t v = 1;
   for (const Keyframe& key : shape.keyframes) {
     if (key.frame <= first || key.frame >= last) continue;

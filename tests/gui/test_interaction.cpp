@@ -72,10 +72,12 @@ TEST_F(Interaction, DragPinsTheVertexAndKeysTheFrame) {
   EXPECT_NE(std::find(used.temporal.forced_keyframes.begin(), used.temporal.forced_keyframes.end(),
                       frame_ - editor().firstFrame()),
             used.temporal.forced_keyframes.end());
-  // Other points on the pinned frame sit at the pipeline's exact positions there.
+  // Other points on the pinned frame sit at the pipeline's positions there (to the
+  // rounding of the transform's round trip).
   const Vec2 other = shape.evaluate(frame_)[0];
   const Vec2 exact = app::pipelinePosition(editor().snapshot()->result, editor().firstFrame(), 0, frame_);
-  EXPECT_EQ(other, exact);
+  EXPECT_NEAR(other.x, exact.x, 1e-9);
+  EXPECT_NEAR(other.y, exact.y, 1e-9);
 }
 
 TEST_F(Interaction, UndoRestoresExactlyAndRedoReapplies) {
@@ -110,7 +112,8 @@ TEST_F(Interaction, ThetaChangeKeepsThePinAndRerunsTemporalPruningOnly) {
   EXPECT_EQ(after[1], before[1]) << "matching";
   EXPECT_EQ(after[2], before[2]) << "untangling";
   EXPECT_EQ(after[3], before[3]) << "spatial pruning";
-  EXPECT_EQ(after[4], before[4] + 1) << "temporal pruning";
+  EXPECT_EQ(after[4], before[4]) << "tracking";
+  EXPECT_EQ(after[5], before[5] + 1) << "temporal pruning";
   ASSERT_EQ(editor().document().project.pins.size(), 1u);
   EXPECT_FALSE(editor().document().project.pins.front().orphaned);
   EXPECT_EQ(frameIsKey(editor().shape(), frame_), 1);
@@ -150,7 +153,9 @@ TEST_F(Interaction, UpstreamRerunRemapsPinsOrMarksThemOrphaned) {
   if (!pin.orphaned) {
     const int point = app::controlPointOf(editor().snapshot()->result, pin.vertex);
     ASSERT_GE(point, 0) << "a remapped pin's vertex is forced into the circuit";
-    EXPECT_EQ(editor().shape().evaluate(frame_)[point], pin.position);
+    const Vec2 shown = editor().shape().evaluate(frame_)[point];
+    EXPECT_NEAR(shown.x, pin.position.x, 1e-9);
+    EXPECT_NEAR(shown.y, pin.position.y, 1e-9);
   }
   // Undo goes back to the old parameters with the old ids.
   fx.key(letter('Z'), true);
@@ -160,22 +165,16 @@ TEST_F(Interaction, UpstreamRerunRemapsPinsOrMarksThemOrphaned) {
   EXPECT_FALSE(editor().document().project.pins.front().orphaned);
 }
 
-// A drag is in image positions; on a shape with a transform track the composed keys
-// hold shape coordinates, and the shape on screen (evaluate) puts the dragged point
-// where it was dropped and the unpinned points, and those of an added key, at the
-// pipeline's image positions.
+// A drag is in image positions; the pipeline's shape carries a transform track, so
+// the composed keys hold shape coordinates, and the shape on screen (evaluate) puts the
+// dragged point where it was dropped and the unpinned points, and those of an added
+// key, at the pipeline's image positions.
 TEST_F(Interaction, DragLandsWhereDroppedOnAShapeWithATransform) {
   drag(3, 24.0f, -16.0f);
   fx.host().settle(2);
   const app::PipelineSnapshot& snapshot = *editor().snapshot();
-  PipelineResult result = snapshot.result;
-  TransformTrack& track = result.shape.transform;
-  track.kind = TransformKind::Similarity;
-  track.center = {snapshot.masks->width / 2.0, snapshot.masks->height / 2.0};
-  track.keyframes = {{editor().firstFrame(), {}, 0.0, 1.0, {}}, {editor().lastFrame(), {15.0, -10.0}, 30.0, 1.2, {}}};
-  // As a pipeline with the track would give it: the same image, keys in shape coordinates.
-  for (Keyframe& key : result.shape.keyframes)
-    for (Vec2& p : key.points) p = track.at(key.frame).applyInverse(p, track.center);
+  const PipelineResult& result = snapshot.result;
+  ASSERT_FALSE(result.shape.transform.isIdentity());
   Project project = editor().document().project;
   ASSERT_EQ(project.pins.size(), 1u);
   const Pin pin = project.pins.front();

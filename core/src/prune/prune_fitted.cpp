@@ -87,6 +87,9 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     return j;
   };
   set.values.resize(static_cast<std::size_t>(keyCount()) * n);
+  // A forced key is where the artist edits: it holds that frame's own shape.
+  for (int j = 0; j < keyCount(); ++j)
+    if (isForced(set.keys[j])) lock(j);
   refit(0, keyCount() - 1);
   // The worst frame becomes a key until every frame is within theta; a key that strays
   // on its own frame is locked to that frame's shape instead.
