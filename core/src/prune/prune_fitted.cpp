@@ -11,6 +11,8 @@ namespace tutrace {
 
 namespace {
 
+constexpr int kCoherentSamples = 2;
+
 // Keys by frame index with their fitted values.
 struct KeySet {
   std::vector<int> keys;
@@ -117,19 +119,26 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       for (int j = 1; j + 1 < keyCount();) {
         if (progress.cancelled()) throw Cancelled{};
         if (set.locked[j] || isForced(set.keys[j])) { ++j; continue; }
-        const KeySet saved = set;
-        const std::vector<double> saved_dev = dev;
+        // What the trial may change: keys j - 2 .. j + 1 and the frames they touch.
+        const int first = std::max(j - 2, 0), last = std::min(j + 2, keyCount() - 1);
+        const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
+        const int removed_frame = set.keys[j];
+        const std::vector<Vec2> saved_values(set.values.begin() + static_cast<std::ptrdiff_t>(first) * n,
+                                             set.values.begin() + static_cast<std::ptrdiff_t>(last + 1) * n);
+        const std::vector<double> saved_dev(dev.begin() + lo, dev.begin() + hi + 1);
         set.keys.erase(set.keys.begin() + j);
         set.locked.erase(set.locked.begin() + j);
         set.values.erase(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n,
                          set.values.begin() + static_cast<std::ptrdiff_t>(j + 1) * n);
         refit(j - 2, j + 1);
-        const int lo = set.keys[std::max(j - 3, 0)], hi = set.keys[std::min(j + 2, keyCount() - 1)];
         bool within = true;
         for (int f = lo; f <= hi && within; ++f) within = !(dev[f] > theta);
         if (within) { removed = true; continue; }  // the next key moved to index j
-        set = saved;
-        dev = saved_dev;
+        set.keys.insert(set.keys.begin() + j, removed_frame);
+        set.locked.insert(set.locked.begin() + j, 0);
+        set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
+        std::copy(saved_values.begin(), saved_values.end(), set.values.begin() + static_cast<std::ptrdiff_t>(first) * n);
+        std::copy(saved_dev.begin(), saved_dev.end(), dev.begin() + lo);
         ++j;
       }
     }
@@ -199,12 +208,24 @@ FittedKeyResult pruneTemporalFitted(const TrackResult& track, const FrameBoundar
     }
   });
   const detail::FrameDeviation deviation = [&](int f, const Polygon& shape) {
+    // Sample k: vertex k / 2 (even) or the midpoint after it (odd). The deviation of a
+    // run of kCoherentSamples consecutive samples is its smallest, the frame's the
+    // largest run's: a stray needs a vertex and an edge beside it to move off the
+    // boundary together, while a lone sample off it is the mask's own noise (a splash,
+    // a pixel flipping), which no key should chase.
+    const int samples = 2 * n;
     double worst = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const Vec2 p = shape[i], q = shape[(i + 1) % n];
-      const double* o = &own[(static_cast<std::size_t>(f) * n + i) * 2];
-      worst = std::max(worst, grids[f].distanceTo(p, worst + o[0]) - o[0]);
-      worst = std::max(worst, grids[f].distanceTo(lerp(p, q, 0.5), worst + o[1]) - o[1]);
+    auto sampleDeviation = [&](int k, double floor) {
+      const int i = k / 2;
+      const Vec2 p = shape[i];
+      const Vec2 s = k % 2 == 0 ? p : lerp(p, shape[(i + 1) % n], 0.5);
+      const double o = own[static_cast<std::size_t>(f) * samples + k];
+      return grids[f].distanceTo(s, floor + o) - o;
+    };
+    for (int k = 0; k < samples; ++k) {
+      double run = sampleDeviation(k, worst);
+      for (int r = 1; r < kCoherentSamples && run > worst; ++r) run = std::min(run, sampleDeviation((k + r) % samples, worst));
+      worst = std::max(worst, run);
     }
     return worst;
   };

@@ -1,5 +1,7 @@
-// Private helper: a closed traced boundary walked by arc length, for stages that move
-// points along it (re-placement finds spans, tracking slides vertices).
+// Private helper: nearest points on a closed traced boundary, for stages that move
+// points along it (tracking slides vertices, the transform fit aligns to it). Searches
+// are by edge index, so a point that moved a little is found again among the few edges
+// around where it was.
 #pragma once
 
 #include <vector>
@@ -9,29 +11,31 @@
 
 namespace tutrace::detail {
 
+struct BoundaryHit {
+  int edge = 0;      // joins boundary point edge to edge + 1
+  Vec2 point;        // the nearest point
+  Vec2 tangent{1.0, 0.0};  // the edge's unit direction
+  double squared_distance = 0.0;
+};
+
 class BoundaryPath {
  public:
   // The polygon must outlive the path.
   explicit BoundaryPath(const Polygon& boundary);
-  double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
-  int vertexCount() const { return static_cast<int>(polygon_->size()); }
-  bool empty() const { return polygon_->size() < 2 || !(length() > 0.0); }
-  // Arc length of point t in [0, 1] along edge e (vertex e to e + 1).
-  double arcAt(int edge, double t) const;
-  // The point and the unit tangent at arc length s, taken modulo the length.
-  Vec2 pointAt(double s) const;
-  Vec2 tangentAt(double s) const;
-  // Arc length (in [s0, s1], s1 - s0 below the length) of the point of the stretch
-  // [s0, s1] nearest to p.
-  double nearestInStretch(Vec2 p, double s0, double s1) const;
-  // Arc length in [0, length) of the point of the whole boundary nearest to p.
-  double nearestArc(const SegmentGrid& grid, Vec2 p) const;
+  int size() const { return static_cast<int>(polygon_->size()); }
+  bool empty() const { return polygon_->size() < 2; }
+  // The nearest point to p on edges first .. first + count - 1 (any integers, taken
+  // modulo the size).
+  BoundaryHit nearestOnEdges(Vec2 p, long first, int count) const;
+  // The nearest point to p on the whole boundary.
+  BoundaryHit nearest(const SegmentGrid& grid, Vec2 p) const;
 
  private:
-  int edgeAt(double wrapped) const;
-  double wrap(double s) const;
+  void consider(Vec2 p, int edge, BoundaryHit& best) const;
+  Vec2 direction(int edge) const;  // unit, zero for a zero-length edge
+  // Nothing but the polygon: paths are made per query batch, and allocations here would
+  // page in fresh memory for every frame.
   const Polygon* polygon_;
-  std::vector<double> cumulative_;  // [n + 1] arc length at each vertex, the last the whole length
 };
 
 // Index of the boundary vertex nearest to p (ties to the lower index).

@@ -9,17 +9,20 @@ namespace {
 constexpr int kCandidatesPerSide = 6;
 }  // namespace
 
-ChordCost::ChordCost(const Polygon& boundary) : m_(static_cast<int>(boundary.size())) {
+void ChordCost::assign(const Polygon& boundary) {
+  m_ = static_cast<int>(boundary.size());
+  origin_ = {0.0, 0.0};
   for (Vec2 p : boundary) origin_ = origin_ + p;
   if (m_ > 0) origin_ = (1.0 / m_) * origin_;
-  points_.reserve(boundary.size());
+  points_.clear();
   for (Vec2 p : boundary) points_.push_back(p - origin_);
   const std::size_t total = 2 * static_cast<std::size_t>(m_) + 1;
-  sx_.assign(total, 0.0), sy_.assign(total, 0.0), sxx_.assign(total, 0.0), sxy_.assign(total, 0.0), syy_.assign(total, 0.0);
+  sums_.resize(total);
+  sums_[0] = {0, 0, 0, 0, 0};
   for (std::size_t k = 0; k + 1 < total; ++k) {
-    const Vec2 p = points_[k % static_cast<std::size_t>(m_)];
-    sx_[k + 1] = sx_[k] + p.x, sy_[k + 1] = sy_[k] + p.y;
-    sxx_[k + 1] = sxx_[k] + p.x * p.x, sxy_[k + 1] = sxy_[k] + p.x * p.y, syy_[k + 1] = syy_[k] + p.y * p.y;
+    const Vec2 p = points_[k < static_cast<std::size_t>(m_) ? k : k - static_cast<std::size_t>(m_)];
+    const Sums& s = sums_[k];
+    sums_[k + 1] = {s.x + p.x, s.y + p.y, s.xx + p.x * p.x, s.xy + p.x * p.y, s.yy + p.y * p.y};
   }
 }
 
@@ -37,8 +40,9 @@ double ChordCost::cost(long u, long v) const {
   const Vec2 a = points_[static_cast<std::size_t>(base)], b = points_[static_cast<std::size_t>(((v % m) + m) % m)];
   const Vec2 d = b - a;
   const double length = norm(d);
-  const double sx = sx_[hi] - sx_[lo], sy = sy_[hi] - sy_[lo];
-  const double sxx = sxx_[hi] - sxx_[lo], sxy = sxy_[hi] - sxy_[lo], syy = syy_[hi] - syy_[lo];
+  const Sums &top = sums_[hi], &bottom = sums_[lo];
+  const double sx = top.x - bottom.x, sy = top.y - bottom.y;
+  const double sxx = top.xx - bottom.xx, sxy = top.xy - bottom.xy, syy = top.yy - bottom.yy;
   // Scatter about a: sum (p - a)(p - a)^T.
   const double cxx = sxx - 2.0 * a.x * sx + count * a.x * a.x;
   const double cxy = sxy - a.x * sy - a.y * sx + count * a.x * a.y;

@@ -18,7 +18,10 @@ namespace tutrace::detail {
 // Summed squared distances of boundary points to chords, in O(1) from prefix sums.
 class ChordCost {
  public:
-  explicit ChordCost(const Polygon& boundary);
+  ChordCost() = default;
+  explicit ChordCost(const Polygon& boundary) { assign(boundary); }
+  // Re-indexes another boundary, keeping the buffers (one object serves every frame).
+  void assign(const Polygon& boundary);
   int size() const { return m_; }
   // Boundary point of unwrapped index k (any integer).
   Vec2 point(long k) const;
@@ -30,7 +33,10 @@ class ChordCost {
   int m_ = 0;
   Vec2 origin_;                 // the points relative to it, for precision
   std::vector<Vec2> points_;    // [m] relative
-  std::vector<double> sx_, sy_, sxx_, sxy_, syy_;  // [2m + 1] prefix sums over two turns
+  struct Sums {
+    double x, y, xx, xy, yy;
+  };
+  std::vector<Sums> sums_;  // [2m + 1] prefix sums over two turns
 };
 
 // anchors: unwrapped boundary indices of the untangled vertices, in cyclic order

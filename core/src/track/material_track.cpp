@@ -55,24 +55,22 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
   AnimatedPolygon carried = polygon;
   if (params.follow_material && frames > 0 && n >= 3) {
     const auto& grids = boundaries.index().grids;
-    std::vector<std::optional<detail::BoundaryPath>> paths(frames);
-    std::vector<std::optional<detail::ChordCost>> chords(frames);
     std::vector<std::vector<long>> anchors(frames);
     detail::parallelFor(frames, [&](int f) {
       if (progress.cancelled()) throw Cancelled{};
-      paths[f].emplace(boundaries[f]);
-      chords[f].emplace(boundaries[f]);
-      if (!paths[f]->empty()) anchors[f] = untangledAnchors(polygon, f, boundaries[f], grids[f]);
+      if (boundaries[f].size() >= 2) anchors[f] = untangledAnchors(polygon, f, boundaries[f], grids[f]);
     });
+    detail::ChordCost chords;
     const int window = static_cast<int>(std::lround(params.slide_window));
     std::vector<Vec2> previous(n), settled(n), predicted(n);
     for (int f = 0; f < frames; ++f) {
       if (progress.cancelled()) throw Cancelled{};
-      const detail::BoundaryPath& path = *paths[f];
+      const detail::BoundaryPath path(boundaries[f]);
       if (path.empty()) continue;
+      chords.assign(boundaries[f]);
       auto place = [&](const Vec2* predictions) {
-        const std::vector<long> at = detail::placeOnBoundary(*chords[f], anchors[f], window, predictions, kMaterialWeight);
-        for (int i = 0; i < n; ++i) carried.at(i, f) = chords[f]->point(at[i]);
+        const std::vector<long> at = detail::placeOnBoundary(chords, anchors[f], window, predictions, kMaterialWeight);
+        for (int i = 0; i < n; ++i) carried.at(i, f) = chords.point(at[i]);
       };
       if (f == 0) {
         place(nullptr);
@@ -84,8 +82,7 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       Affine2 motion = affineOf(matches[f - 1].transform);
       for (int round = 0; round < 3; ++round) {
         for (int i = 0; i < n; ++i) {
-          const double anchor = path.arcAt(static_cast<int>(((anchors[f][i] % path.vertexCount()) + path.vertexCount()) % path.vertexCount()), 0.0);
-          settled[i] = path.pointAt(path.nearestInStretch(motion.apply(previous[i], {0, 0}), anchor - window, anchor + window));
+          settled[i] = path.nearestOnEdges(motion.apply(previous[i], {0, 0}), anchors[f][i] - window, 2 * window).point;
         }
         motion = detail::fitTransformRobust(TransformKind::Similarity, previous.data(), settled.data(), n, {0, 0}, 3.0);
       }

@@ -93,12 +93,19 @@ Affine2 alignToBoundary(TransformKind kind, const std::vector<Vec2>& source, Vec
   if (kind == TransformKind::None || target.empty() || source.size() < 3) return initial;
   const int unknowns = kind == TransformKind::Affine ? 6 : 4;
   Affine2 map = initial;
+  // Each point's nearest boundary point: found on the whole boundary first, then among
+  // the edges around where it was (the map moves little from one iteration to the next).
+  std::vector<int> edges(source.size());
+  constexpr int kReach = 4;  // edges either way
   for (int iteration = 0; iteration < iterations; ++iteration) {
     double a[6][6] = {}, b[6] = {};
-    for (Vec2 q : source) {
+    for (std::size_t k = 0; k < source.size(); ++k) {
+      const Vec2 q = source[k];
       const Vec2 moved = map.apply(q, center);
-      const double s = target.nearestArc(grid, moved);
-      const Vec2 z = target.pointAt(s), t = target.tangentAt(s);
+      const BoundaryHit hit = iteration == 0 ? target.nearest(grid, moved)
+                                             : target.nearestOnEdges(moved, edges[k] - kReach, 2 * kReach + 1);
+      edges[k] = hit.edge;
+      const Vec2 z = hit.point, t = hit.tangent;
       const Vec2 normal{-t.y, t.x};
       const double residual = dot(normal, moved - z) / scale_px;
       const double w = 1.0 / (1.0 + residual * residual);
