@@ -95,8 +95,8 @@ TEST(Track, RecoversARigidMotionAndKeysThePointsTwice) {
   const AnimatedShape& shape = result.shape;
   ASSERT_EQ(shape.transform.kind, TransformKind::Similarity);
   const Recovery r = recovery(shape, motion, frames);
-  std::printf("rigid: N %d, K %d, transform keys %zu, worst %.3f px, %.3f deg\n", shape.vertexCount(),
-              shape.keyframeCount(), shape.transform.keyframes.size(), r.worst_px, r.worst_degrees);
+  std::printf("rigid: N %d, K %d (%zu for crossings), transform keys %zu, worst %.3f px, %.3f deg\n", shape.vertexCount(),
+              shape.keyframeCount(), result.keysAddedForCrossing().size(), shape.transform.keyframes.size(), r.worst_px, r.worst_degrees);
   // The traced boundary's pixel steps leave about 0.1 px (0.15 at worst) of the motion unexplained.
   EXPECT_LE(r.worst_px, 0.2);
   EXPECT_LE(r.worst_degrees, 0.1);

@@ -11,7 +11,12 @@ namespace tutrace {
 
 namespace {
 
-constexpr int kCoherentSamples = 2;
+// The keyed transforms' in-between at a half frame: the shape's track interpolates
+// linearly between consecutive frames' maps only when they are keys, so this is the
+// map hosts draw up to the keying tolerance.
+Affine2 lerpAffine(const Affine2& a, const Affine2& b) {
+  return {0.5 * (a.a + b.a), 0.5 * (a.b + b.b), 0.5 * (a.c + b.c), 0.5 * (a.d + b.d), lerp(a.translate, b.translate, 0.5)};
+}
 
 // Keys by frame index with their fitted values.
 struct KeySet {
@@ -147,13 +152,26 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   // image, through the transform): the key is locked to its frame's (crossing-free)
   // shape, the worst crossing in-between becomes such a key. True when anything changed.
   std::vector<std::size_t> crossings(frames, 0);
+  auto isLockedKey = [&](int f) {
+    const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), f);
+    return at != set.keys.end() && *at == f && set.locked[at - set.keys.begin()];
+  };
+  // Hosts draw between frames too (motion blur): frame f's count includes the half
+  // frame after it. Between two locked keys nothing better is at hand.
   auto recount = [&](int first, int last) {
     detail::parallelFor(last - first + 1, [&](int k) {
       const int f = first + k;
-      // A locked key is its frame's own shape: nothing better is at hand.
-      const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), f);
-      const bool locked = at != set.keys.end() && *at == f && set.locked[at - set.keys.begin()];
-      crossings[f] = locked ? 0 : findProperCrossings(inBetween(f)).size();
+      std::size_t count = isLockedKey(f) ? 0 : findProperCrossings(inBetween(f)).size();
+      if (f + 1 < frames && !(isLockedKey(f) && isLockedKey(f + 1))) {
+        Polygon half = fittedInBetween(problem, set.keys, set.values, f);
+        const Polygon next = fittedInBetween(problem, set.keys, set.values, f + 1);
+        for (int i = 0; i < n; ++i) half[i] = lerp(half[i], next[i], 0.5);
+        if (!problem.frame_transform.empty()) {
+          for (Vec2& p : half) p = lerpAffine(problem.frame_transform[f], problem.frame_transform[f + 1]).apply(p, problem.center);
+        }
+        count += findProperCrossings(half).size();
+      }
+      crossings[f] = count;
     });
   };
   auto repairCrossings = [&] {
@@ -164,15 +182,20 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       const int worst = static_cast<int>(std::max_element(crossings.begin(), crossings.end()) - crossings.begin());
       if (crossings[worst] == 0) return changed;
       changed = true;
-      const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), worst);
+      // The frame itself, or (it is already a locked key, the crossing is at its half
+      // frame) the frame after it, becomes a locked key.
+      int frame = worst;
+      if (isLockedKey(frame) && frame + 1 < frames) frame = worst + 1;
+      const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), frame);
       int j = static_cast<int>(at - set.keys.begin());
-      if (at == set.keys.end() || *at != worst) {
-        j = insert(worst);
-        result.added_for_crossing.push_back(worst);
+      if (at == set.keys.end() || *at != frame) {
+        j = insert(frame);
+        result.added_for_crossing.push_back(frame);
       }
       lock(j);
-      recount(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
-      measure(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
+      const int lo = set.keys[std::max(j - 1, 0)], hi = set.keys[std::min(j + 1, keyCount() - 1)];
+      recount(std::max(lo - 1, 0), hi);
+      measure(lo, hi);
     }
   };
   // Locks and inserted keys only grow, so this ends (at worst with every frame a locked key).
@@ -208,24 +231,29 @@ FittedKeyResult pruneTemporalFitted(const TrackResult& track, const FrameBoundar
     }
   });
   const detail::FrameDeviation deviation = [&](int f, const Polygon& shape) {
-    // Sample k: vertex k / 2 (even) or the midpoint after it (odd). The deviation of a
-    // run of kCoherentSamples consecutive samples is its smallest, the frame's the
-    // largest run's: a stray needs a vertex and an edge beside it to move off the
-    // boundary together, while a lone sample off it is the mask's own noise (a splash,
-    // a pixel flipping), which no key should chase.
+    // Sample k: vertex k / 2 (even) or the midpoint after it (odd); the midpoints catch
+    // an edge that cuts a corner while its vertices slide along the sides. A stray
+    // counts in full where two consecutive samples (a vertex and an edge beside it)
+    // share it, at half where one sample is alone: the boundary's own pixel steps (a
+    // sharp tip blunted differently on every frame, a pixel flipping) move single
+    // samples by a pixel or two, which no key should chase, while a corner cut by more
+    // than twice the bound still is one.
     const int samples = 2 * n;
-    double worst = 0.0;
     auto sampleDeviation = [&](int k, double floor) {
       const int i = k / 2;
       const Vec2 p = shape[i];
-      const Vec2 s = k % 2 == 0 ? p : lerp(p, shape[(i + 1) % n], 0.5);
+      const Vec2 sample = k % 2 == 0 ? p : lerp(p, shape[(i + 1) % n], 0.5);
       const double o = own[static_cast<std::size_t>(f) * samples + k];
-      return grids[f].distanceTo(s, floor + o) - o;
+      return grids[f].distanceTo(sample, floor + o) - o;
     };
+    double worst = 0.0;
+    double previous = sampleDeviation(samples - 1, 0.0);
     for (int k = 0; k < samples; ++k) {
-      double run = sampleDeviation(k, worst);
-      for (int r = 1; r < kCoherentSamples && run > worst; ++r) run = std::min(run, sampleDeviation((k + r) % samples, worst));
-      worst = std::max(worst, run);
+      // Exact above `worst`: below it neither term can raise it (a query that stops
+      // early returns at most the floor, and `previous` only meets later, larger floors).
+      const double d = sampleDeviation(k, worst);
+      worst = std::max({worst, std::min(d, previous), 0.5 * d});
+      previous = d;
     }
     return worst;
   };

@@ -1,12 +1,15 @@
 #include "track/boundary_placement.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tutrace::detail {
 
 namespace {
 constexpr int kCandidatesPerSide = 6;
+constexpr long kFineReach = 2;  // boundary points either side of the carried position
+constexpr double kTrustPx = 4.0;  // distance off the boundary at which a carried position's pull falls to 1/e
 }  // namespace
 
 void ChordCost::assign(const Polygon& boundary) {
@@ -52,39 +55,54 @@ double ChordCost::cost(long u, long v) const {
   return std::max(0.0, nx * nx * cxx + 2.0 * nx * ny * cxy + ny * ny * cyy);
 }
 
-std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anchors, int window,
-                                  const Vec2* predictions, double material_weight) {
+double chordStray(const Polygon& boundary, long u, long v) {
+  const long m = static_cast<long>(boundary.size());
+  if (m == 0 || v - u < 2) return 0.0;
+  auto at = [&](long k) { return boundary[static_cast<std::size_t>(((k % m) + m) % m)]; };
+  const Vec2 a = at(u), b = at(v);
+  double worst = 0.0;
+  for (long k = u + 1; k < v && k - u < m; ++k) worst = std::max(worst, pointSegmentDistanceSquared(at(k), a, b));
+  return std::sqrt(worst);
+}
+
+std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anchors, const std::vector<long>* centres,
+                                  int window, const Vec2* predictions, double material_weight,
+                                  const std::vector<char>* released) {
   const int n = static_cast<int>(anchors.size());
   const long m = chords.size();
   if (n == 0 || m < 3) return anchors;
   for (int i = 1; i < n; ++i) anchors[i] = std::max(anchors[i], anchors[i - 1]);
   for (int i = 0; i < n; ++i) anchors[i] = std::min(anchors[i], anchors[0] + m - 1);
   // Each vertex's candidates: the boundary points within `window` of its untangled
-  // position and of the boundary point nearest to where the motion carried it (sought
-  // within twice the window of the former), every `stride` points (re-placement
-  // refines the positions afterwards).
+  // position and of its carried centre, every `stride` points, and every point within
+  // kFineReach of the centre (a vertex with nothing anchoring it must be able to stay
+  // exactly on its point of the object; re-placement refines the rest afterwards).
   const int stride = std::max(1, (window + kCandidatesPerSide - 1) / kCandidatesPerSide);
   std::vector<long> candidates;
   std::vector<int> first(n + 1, 0);
   for (int i = 0; i < n; ++i) {
-    long lo = anchors[i] - window, hi = anchors[i] + window;
-    if (predictions) {
-      long nearest = anchors[i];
-      double best = squaredNorm(chords.point(nearest) - predictions[i]);
-      for (long k = anchors[i] - 2L * window; k <= anchors[i] + 2L * window; ++k) {
-        const double d = squaredNorm(chords.point(k) - predictions[i]);
-        if (d < best) best = d, nearest = k;
-      }
-      lo = std::min(lo, nearest - window), hi = std::max(hi, nearest + window);
-      candidates.push_back(nearest);  // exactly where the material went, whatever the stride
+    for (long k = anchors[i] - window; k <= anchors[i] + window; k += stride) candidates.push_back(k);
+    if (centres) {
+      const long c = (*centres)[i];
+      for (long k = c - window; k <= c + window; k += stride) candidates.push_back(k);
+      for (long k = c - kFineReach; k <= c + kFineReach; ++k) candidates.push_back(k);
     }
-    for (long k = lo; k <= hi; k += stride) candidates.push_back(k);
     std::sort(candidates.begin() + first[i], candidates.end());
     candidates.erase(std::unique(candidates.begin() + first[i], candidates.end()), candidates.end());
     first[i + 1] = static_cast<int>(candidates.size());
   }
+  // A carried position off the boundary is a poor guess (that part moved otherwise than
+  // the whole): its pull fades with its distance to the nearest candidate.
+  std::vector<double> pull(n, material_weight);
+  if (predictions)
+    for (int i = 0; i < n; ++i) {
+      double nearest2 = 1e300;
+      for (int c = first[i]; c < first[i + 1]; ++c)
+        nearest2 = std::min(nearest2, squaredNorm(chords.point(candidates[c]) - predictions[i]));
+      pull[i] = released && (*released)[i] ? 0.0 : material_weight * std::exp(-nearest2 / (kTrustPx * kTrustPx));
+    }
   auto unary = [&](int i, long k) {
-    return predictions ? material_weight * squaredNorm(chords.point(k) - predictions[i]) : 0.0;
+    return predictions ? pull[i] * squaredNorm(chords.point(k) - predictions[i]) : 0.0;
   };
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   std::vector<double> cost(candidates.size());

@@ -1,6 +1,7 @@
 // Private to tracking: where on a frame's traced boundary the carried vertices stand.
 // Each vertex may take any boundary point within `window` points of its untangled
-// position (so the coverage untangling chose is kept); the choice minimises, over the
+// position (so the coverage untangling chose is kept) or of where the object's motion
+// carried it; the choice minimises, over the
 // whole cycle at once (dynamic programming along the cycle), the polygon's fit to the
 // boundary (each edge's summed squared distance of the boundary points it spans) plus
 // `material_weight` times each vertex's squared distance from where the object's
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "tutrace/geometry.h"
+
 
 namespace tutrace::detail {
 
@@ -40,9 +42,16 @@ class ChordCost {
 };
 
 // anchors: unwrapped boundary indices of the untangled vertices, in cyclic order
-// (non-decreasing after this call's own clamp, within one turn). predictions: where
-// the motion carried each vertex (null: fit only). Returns unwrapped indices.
-std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anchors, int window,
-                                  const Vec2* predictions, double material_weight);
+// (non-decreasing after this call's own clamp, within one turn); centres: the boundary
+// points nearest to where the motion carried each vertex, unwrapped alike (null: none);
+// predictions: those carried positions (null: fit only). Returns unwrapped indices.
+// released[i] != 0 drops vertex i's pull to its carried position (may be null).
+std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anchors, const std::vector<long>* centres,
+                                  int window, const Vec2* predictions, double material_weight,
+                                  const std::vector<char>* released = nullptr);
+
+// The largest distance of a boundary point between unwrapped indices u <= v from the
+// chord joining them.
+double chordStray(const Polygon& boundary, long u, long v);
 
 }  // namespace tutrace::detail

@@ -15,7 +15,11 @@ namespace {
 
 // Squared px of a vertex's distance from its carried position weigh as much as this
 // many squared px of boundary misfit (summed over the boundary points an edge spans).
-constexpr double kMaterialWeight = 0.3;
+constexpr double kMaterialWeight = 1.0;
+// An edge farther than this from the boundary it spans frees its vertices from the material.
+constexpr double kStrayPx = 3.0;
+// Farther than this from the boundary, a carried vertex has lost its part of the object.
+constexpr double kLostPx = 8.0;
 // Every how many traced boundary points of frame 0 the transform is aligned with.
 constexpr std::size_t kBoundaryStride = 2;
 
@@ -43,6 +47,36 @@ std::vector<long> untangledAnchors(const AnimatedPolygon& polygon, int f, const 
   return anchors;
 }
 
+// Where on this frame's boundary each vertex's search is centred: the point nearest to
+// where the motion carried it. The untangled vertices slide along the object, so only
+// where the carried point is lost (farther than kLostPx from the boundary: the part it
+// stood on is gone) or out of the cycle's order against its neighbour by more than
+// twice the window (it fell onto another part, across a gap) does the search centre on
+// its untangled position instead. Unwrapped like the anchors.
+std::vector<long> carriedCentres(const std::vector<Vec2>& predicted, const std::vector<long>& anchors,
+                                 const Polygon& boundary, const detail::SegmentGrid& grid, int window) {
+  const int n = static_cast<int>(predicted.size());
+  const long m = static_cast<long>(boundary.size());
+  auto wrapStep = [m](long step) {
+    step = ((step % m) + m) % m;
+    return step >= m / 2 ? step - m : step;
+  };
+  std::vector<long> centres(n);
+  for (int i = 0; i < n; ++i) {
+    const long k = detail::nearestBoundaryIndex(grid, boundary, predicted[i]);
+    const bool lost = squaredNorm(boundary[static_cast<std::size_t>(k)] - predicted[i]) > kLostPx * kLostPx;
+    centres[i] = lost ? anchors[i] : k;
+    if (i > 0) {
+      const long step = wrapStep(centres[i] - centres[i - 1]);
+      const long expected = anchors[i] - anchors[i - 1];
+      centres[i] = std::abs(step - expected) > 2L * window ? centres[i - 1] + expected : centres[i - 1] + step;
+    } else {
+      centres[0] = anchors[0] + wrapStep(centres[0] - anchors[0]);
+    }
+  }
+  return centres;
+}
+
 bool crosses(const AnimatedPolygon& polygon, int f) { return !findProperCrossings(polygon.frame(f)).empty(); }
 
 }  // namespace
@@ -68,26 +102,60 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       const detail::BoundaryPath path(boundaries[f]);
       if (path.empty()) continue;
       chords.assign(boundaries[f]);
-      auto place = [&](const Vec2* predictions) {
-        const std::vector<long> at = detail::placeOnBoundary(chords, anchors[f], window, predictions, kMaterialWeight);
+      auto place = [&](const std::vector<long>* centres, const Vec2* predictions) {
+        std::vector<long> at = detail::placeOnBoundary(chords, anchors[f], centres, window, predictions, kMaterialWeight);
+        // An edge that strays from the boundary it spans (a part grew, or the motion
+        // did not carry its vertices there) frees its ends, and every vertex untangling
+        // put on that stretch, from the material: placed again by the fit alone, they
+        // cover it as untangling did.
+        if (predictions) {
+          std::vector<char> released(n, 0);
+          bool any = false;
+          const long m = chords.size();
+          for (int i = 0; i < n; ++i) {
+            const int j = (i + 1) % n;
+            const long end = j == 0 ? at[0] + m : at[j];
+            if (detail::chordStray(boundaries[f], at[i], end) <= kStrayPx) continue;
+            released[i] = released[j] = 1, any = true;
+            for (int k = 0; k < n; ++k)
+              for (long turn = -1; turn <= 1; ++turn)
+                if (anchors[f][k] + turn * m >= at[i] && anchors[f][k] + turn * m <= end) released[k] = 1;
+          }
+          if (any) at = detail::placeOnBoundary(chords, anchors[f], centres, window, predictions, kMaterialWeight, &released);
+        }
         for (int i = 0; i < n; ++i) carried.at(i, f) = chords.point(at[i]);
+        return at;
+      };
+      // The largest stray of a placement's edges from the boundary they span.
+      auto stray = [&](const std::vector<long>& at) {
+        double worst = 0.0;
+        for (int i = 0; i < n; ++i) {
+          const long end = i + 1 < n ? at[i + 1] : at[0] + chords.size();
+          worst = std::max(worst, detail::chordStray(boundaries[f], at[i], end));
+        }
+        return worst;
       };
       if (f == 0) {
-        place(nullptr);
+        place(nullptr, nullptr);
         continue;
       }
       for (int i = 0; i < n; ++i) previous[i] = carried.at(i, f - 1);
       // The motion from the previous frame: ICP's first guess, refined on the carried
-      // vertices settled on this boundary near their untangled positions.
+      // vertices settled on this boundary.
       Affine2 motion = affineOf(matches[f - 1].transform);
       for (int round = 0; round < 3; ++round) {
-        for (int i = 0; i < n; ++i) {
-          settled[i] = path.nearestOnEdges(motion.apply(previous[i], {0, 0}), anchors[f][i] - window, 2 * window).point;
-        }
+        for (int i = 0; i < n; ++i) settled[i] = path.nearest(grids[f], motion.apply(previous[i], {0, 0})).point;
         motion = detail::fitTransformRobust(TransformKind::Similarity, previous.data(), settled.data(), n, {0, 0}, 3.0);
       }
       for (int i = 0; i < n; ++i) predicted[i] = motion.apply(previous[i], {0, 0});
-      place(predicted.data());
+      const std::vector<long> centres = carriedCentres(predicted, anchors[f], boundaries[f], grids[f], window);
+      // Carried vertices that cannot cover the frame as well as the untangled ones (a
+      // part grew where none of them can reach) give way: the frame is placed by the
+      // fit alone around the untangled vertices, whose coverage untangling chose.
+      if (stray(place(&centres, predicted.data())) > stray(anchors[f]) + kStrayPx) {
+        place(nullptr, nullptr);
+        ++result.frames_reverted;
+      }
       if (crosses(carried, f)) {
         for (int i = 0; i < n; ++i) carried.at(i, f) = polygon.at(i, f);
         ++result.frames_reverted;

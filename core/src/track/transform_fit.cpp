@@ -94,15 +94,16 @@ Affine2 alignToBoundary(TransformKind kind, const std::vector<Vec2>& source, Vec
   const int unknowns = kind == TransformKind::Affine ? 6 : 4;
   Affine2 map = initial;
   // Each point's nearest boundary point: found on the whole boundary first, then among
-  // the edges around where it was (the map moves little from one iteration to the next).
+  // the edges around where it was (the map moves little once it is near).
   std::vector<int> edges(source.size());
   constexpr int kReach = 4;  // edges either way
+  constexpr int kGlobalIterations = 2;  // the first moves may be long
   for (int iteration = 0; iteration < iterations; ++iteration) {
     double a[6][6] = {}, b[6] = {};
     for (std::size_t k = 0; k < source.size(); ++k) {
       const Vec2 q = source[k];
       const Vec2 moved = map.apply(q, center);
-      const BoundaryHit hit = iteration == 0 ? target.nearest(grid, moved)
+      const BoundaryHit hit = iteration < kGlobalIterations ? target.nearest(grid, moved)
                                              : target.nearestOnEdges(moved, edges[k] - kReach, 2 * kReach + 1);
       edges[k] = hit.edge;
       const Vec2 z = hit.point, t = hit.tangent;
