@@ -120,12 +120,15 @@ std::vector<Parameter> makeTable() {
        .min = 0.001, .max = kMaxLength, .paper = 0.05, .product = 0.05, .advanced = true,
        .field = member<&P::track, &TrackParams::transform_tolerance>()},
       {.key = "theta_kf", .flag = "--theta-kf", .stage = Stage::PruneTemporal, .unit = "px",
-       .help = "RDP threshold over the keyframes: higher = fewer keyframes (paper 7.2 theta_kf)",
+       .help = "Farthest any frame between keys may stray (see --temporal-error): higher = fewer keyframes "
+               "(paper 7.2 theta_kf)",
        .min = 0.0, .max = kMaxLength, .paper = 3.0, .product = 1.5, .scaling = PresetScaling::FrameLength,
        .slider = {.shown = true, .min = 0.1, .max = 20.0},
        .field = member<&P::temporal, &TemporalPruneParams::theta_kf>()},
       {.key = "temporal_error", .flag = "--temporal-error", .stage = Stage::PruneTemporal,
-       .type = ParameterType::Choice, .help = "What theta_kf bounds",
+       .type = ParameterType::Choice,
+       .help = "What theta_kf bounds when nothing is tracked (--transform none, --points untangled); "
+               "a tracked shape's fitted keys always use boundary",
        .choices = {{"boundary", "distance of each interpolated vertex and edge midpoint to that frame's traced boundary"},
                    {"position", "distance of each interpolated vertex to its own position"},
                    {"paper", "perpendicular distance in R^2N (the paper's reading)"}},
