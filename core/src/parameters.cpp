@@ -112,7 +112,8 @@ std::vector<Parameter> makeTable() {
                    {"material", "carried with the object's motion onto each frame's traced boundary"}},
        .paper = 0, .product = 1, .field = member<&P::track, &TrackParams::follow_material>()},
       {.key = "slide_window", .flag = "--slide-window", .stage = Stage::Track, .unit = "px",
-       .help = "Farthest along the boundary a carried vertex may stand from its untangled position",
+       .help = "Farthest along the boundary a carried vertex may stand from where the motion carried it, "
+               "or from its untangled position",
        .min = 0.0, .max = kMaxLength, .paper = 20.0, .product = 20.0, .scaling = PresetScaling::FrameLength,
        .advanced = true, .field = member<&P::track, &TrackParams::slide_window>()},
       {.key = "transform_tolerance", .flag = "--transform-tolerance", .stage = Stage::Track, .unit = "px",
