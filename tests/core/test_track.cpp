@@ -117,6 +117,18 @@ TEST(Track, RecoversASimilarityMotion) {
   expectSimpleEverywhere(result.shape);
 }
 
+// theta_kf 0 asks for every frame: every frame is a key, and the search ends (the
+// transform's round trip leaves keys 1e-13 px off their frames, which must not count).
+TEST(Track, ThetaZeroKeysEveryFrame) {
+  const Motion motion{5.0, 0.0};
+  auto masks = render(motion, 16);
+  PipelineParams params = productDefaults(masks->width, masks->height);
+  params.temporal.theta_kf = 0.0;
+  const PipelineResult result = Pipeline(masks).run(params);
+  EXPECT_EQ(result.shape.keyframeCount(), 16);
+  expectSimpleEverywhere(result.shape);
+}
+
 TEST(Track, OffKeepsTheUntangledVertices) {
   auto masks = render(Motion{}, 12);
   PipelineParams params = productDefaults(masks->width, masks->height);

@@ -59,13 +59,19 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       for (Vec2& p : shape) p = problem.frame_transform[f].apply(p, problem.center);
     return shape;
   };
+  auto isLockedKey = [&](int f) {
+    const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), f);
+    return at != set.keys.end() && *at == f && set.locked[at - set.keys.begin()];
+  };
   std::vector<double> dev(frames, 0.0);
   auto measure = [&](int first, int last) {  // frames [first, last]
     first = std::max(first, 0), last = std::min(last, frames - 1);
     if (first > last) return;
     detail::parallelFor(last - first + 1, [&](int k) {
       const int f = first + k;
-      dev[f] = deviation(f, inBetween(f));  // keys too: a fitted key is not its frame's own shape
+      // Keys too: a fitted key is not its frame's own shape. A locked key is (up to the
+      // rounding of the transform's round trip, which must not make keys at theta 0).
+      dev[f] = isLockedKey(f) ? 0.0 : deviation(f, inBetween(f));
     });
   };
   // Refits keys [first, last] but the locked ones (each run between them on its own:
@@ -152,10 +158,6 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   // image, through the transform): the key is locked to its frame's (crossing-free)
   // shape, the worst crossing in-between becomes such a key. True when anything changed.
   std::vector<std::size_t> crossings(frames, 0);
-  auto isLockedKey = [&](int f) {
-    const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), f);
-    return at != set.keys.end() && *at == f && set.locked[at - set.keys.begin()];
-  };
   // Hosts draw between frames too (motion blur): frame f's count includes the half
   // frame after it. Between two locked keys nothing better is at hand.
   auto recount = [&](int first, int last) {

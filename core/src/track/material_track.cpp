@@ -150,11 +150,12 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       for (int i = 0; i < n; ++i) predicted[i] = motion.apply(previous[i], {0, 0});
       const std::vector<long> centres = carriedCentres(predicted, anchors[f], boundaries[f], grids[f], window);
       // Carried vertices that cannot cover the frame as well as the untangled ones (a
-      // part grew where none of them can reach) give way: the frame is placed by the
-      // fit alone around the untangled vertices, whose coverage untangling chose.
+      // part grew where none of them can reach) give way to the untangled vertices,
+      // whose coverage untangling chose.
       if (stray(place(&centres, predicted.data())) > stray(anchors[f]) + kStrayPx) {
-        place(nullptr, nullptr);
+        for (int i = 0; i < n; ++i) carried.at(i, f) = polygon.at(i, f);
         ++result.frames_reverted;
+        continue;
       }
       if (crosses(carried, f)) {
         for (int i = 0; i < n; ++i) carried.at(i, f) = polygon.at(i, f);
