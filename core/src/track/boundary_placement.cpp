@@ -7,7 +7,7 @@
 namespace tutrace::detail {
 
 namespace {
-constexpr int kCandidatesPerSide = 6;
+constexpr int kCandidatesPerSide = 4;
 constexpr long kFineReach = 2;  // boundary points either side of the carried position
 constexpr double kTrustPx = 4.0;  // distance off the boundary at which a carried position's pull falls to 1/e
 }  // namespace
@@ -29,18 +29,23 @@ void ChordCost::assign(const Polygon& boundary) {
   }
 }
 
-Vec2 ChordCost::point(long k) const {
+// Candidates stay within a turn or two of [0, m): a few adds beat two divisions in
+// the dynamic programme's inner loop.
+long ChordCost::wrap(long k) const {
   const long m = m_;
-  return points_[static_cast<std::size_t>(((k % m) + m) % m)] + origin_;
+  while (k < 0) k += m;
+  while (k >= m) k -= m;
+  return k;
 }
+
+Vec2 ChordCost::point(long k) const { return points_[static_cast<std::size_t>(wrap(k))] + origin_; }
 
 double ChordCost::cost(long u, long v) const {
   if (v - u < 2) return 0.0;
-  const long m = m_;
-  const long base = ((u % m) + m) % m;
+  const long base = wrap(u);
   const std::size_t lo = static_cast<std::size_t>(base + 1), hi = static_cast<std::size_t>(base + (v - u));  // [lo, hi)
   const double count = static_cast<double>(hi - lo);
-  const Vec2 a = points_[static_cast<std::size_t>(base)], b = points_[static_cast<std::size_t>(((v % m) + m) % m)];
+  const Vec2 a = points_[static_cast<std::size_t>(base)], b = points_[static_cast<std::size_t>(wrap(v))];
   const Vec2 d = b - a;
   const double length = norm(d);
   const Sums &top = sums_[hi], &bottom = sums_[lo];

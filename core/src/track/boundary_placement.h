@@ -32,6 +32,7 @@ class ChordCost {
   double cost(long u, long v) const;
 
  private:
+  long wrap(long k) const;  // k modulo the size
   int m_ = 0;
   Vec2 origin_;                 // the points relative to it, for precision
   std::vector<Vec2> points_;    // [m] relative

@@ -143,7 +143,7 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       // The motion from the previous frame: ICP's first guess, refined on the carried
       // vertices settled on this boundary.
       Affine2 motion = affineOf(matches[f - 1].transform);
-      for (int round = 0; round < 3; ++round) {
+      for (int round = 0; round < 2; ++round) {
         for (int i = 0; i < n; ++i) settled[i] = path.nearest(grids[f], motion.apply(previous[i], {0, 0})).point;
         motion = detail::fitTransformRobust(TransformKind::Similarity, previous.data(), settled.data(), n, {0, 0}, 3.0);
       }
@@ -183,7 +183,7 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       const Affine2 guess = detail::fitTransformRobust(params.transform, &carried.points[0],
                                                        &carried.points[static_cast<std::size_t>(f) * n], n, center, 3.0);
       const detail::BoundaryPath path(boundaries[f]);
-      fitted[f] = f == 0 ? guess : detail::alignToBoundary(params.transform, source, center, path, grids[f], guess, 8, 2.0);
+      fitted[f] = f == 0 ? guess : detail::alignToBoundary(params.transform, source, center, path, grids[f], guess, 5, 2.0);
     });
     std::vector<int> reverted_after_transform(frames, 0);
     std::vector<std::vector<Vec2>> local_points(frames);

@@ -96,8 +96,8 @@ Affine2 alignToBoundary(TransformKind kind, const std::vector<Vec2>& source, Vec
   // Each point's nearest boundary point: found on the whole boundary first, then among
   // the edges around where it was (the map moves little once it is near).
   std::vector<int> edges(source.size());
-  constexpr int kReach = 4;  // edges either way
-  constexpr int kGlobalIterations = 2;  // the first moves may be long
+  constexpr int kReach = 8;  // edges either way
+  constexpr int kGlobalIterations = 1;  // the first move may be long
   for (int iteration = 0; iteration < iterations; ++iteration) {
     double a[6][6] = {}, b[6] = {};
     for (std::size_t k = 0; k < source.size(); ++k) {
