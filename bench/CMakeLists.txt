@@ -11,6 +11,10 @@ target_link_libraries(tutrace-bench-untangle PRIVATE tutrace_synthetic tutrace_w
 add_executable(tutrace-bench-e2e end_to_end.cpp $<TARGET_OBJECTS:tutrace_alloc_tracker>)
 target_link_libraries(tutrace-bench-e2e PRIVATE tutrace_synthetic tutrace_real_data tutrace_warnings)
 
+# What a pruning slider costs (docs/evaluation.md): cached re-runs against the targets.
+add_executable(tutrace-bench-rerun rerun.cpp)
+target_link_libraries(tutrace-bench-rerun PRIVATE tutrace_synthetic tutrace_real_data tutrace_warnings)
+
 # Memory bench for big shots (docs/evaluation.md). Built with everything, never run
 # by ctest or CI: it writes about 100 8K PNGs and takes minutes.
 add_executable(tutrace-bench-8k bench_8k.cpp)
