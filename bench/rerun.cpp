@@ -1,4 +1,4 @@
-// tutrace-bench-rerun [--rounds N] [--shot NAME]...: what moving a pruning slider costs
+// tutrace-bench-rerun [--rounds N] [--shot NAME]... [--slider KEY]...: what moving a pruning slider costs
 // in the editor, that is one cached re-run of the pipeline with the product defaults:
 // theta_kf re-runs temporal pruning only, l_max and w_base spatial pruning, tracking and
 // temporal pruning. Each re-run moves the value off its default and back, so every one
@@ -160,12 +160,13 @@ std::string verdict(double ms, double target_ms) {
 
 int main(int argc, char** argv) {
   int rounds = 7;
-  std::vector<std::string> only;
+  std::vector<std::string> only, only_sliders;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--shot") && i + 1 < argc) only.emplace_back(argv[++i]);
+    else if (!std::strcmp(argv[i], "--slider") && i + 1 < argc) only_sliders.emplace_back(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--rounds N] [--shot NAME]...\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--rounds N] [--shot NAME]... [--slider theta_kf|l_max|w_base]...\n", argv[0]);
       return 2;
     }
   }
@@ -187,6 +188,8 @@ int main(int argc, char** argv) {
     Pipeline pipeline(masks);
     pipeline.run(defaults);
     for (const Slider& slider : sliders) {
+      if (!only_sliders.empty() && std::find(only_sliders.begin(), only_sliders.end(), slider.key) == only_sliders.end())
+        continue;
       const RunCost cost = sliderCost(pipeline, defaults, slider, rounds);
       auto stage = [&](Stage s) {
         char text[48];
