@@ -125,6 +125,7 @@ void Editor::drawTimeline(ImVec2 position, ImVec2 size) {
 
 void Editor::refreshShown() {
   shown_.pipeline = snapshot_.get();
+  shown_.figures = figures();
   shown_.document = &doc_;
   shown_.shape = &shape();
   shown_.selection = &selection_;

@@ -110,6 +110,10 @@ class Editor {
 
   // --- results ----------------------------------------------------------------------
   const PipelineSnapshot* snapshot() const { return snapshot_.get(); }
+  // The artist's figures of snapshot()'s shape; null while they are being measured.
+  const SnapshotFigures* figures() const {
+    return snapshot_ && figures_ && figures_->generation == snapshot_->generation ? figures_.get() : nullptr;
+  }
   bool stale() const { return snapshot_ && snapshot_->generation < doc_.generation; }
   // The shape on screen: the snapshot's result with the live document's edits.
   const AnimatedShape& shape();
@@ -172,6 +176,7 @@ class Editor {
   // Edits and results (editor_edits.cpp).
   void restore(const Document& state);  // an undo stack state becomes the live document
   void adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot);
+  void adoptFigures(std::shared_ptr<const SnapshotFigures> figures);
   void pollWorker();
   // Documents (editor_documents.cpp).
   void startDocument(Project project, const std::string& project_path);
@@ -184,6 +189,7 @@ class Editor {
   std::uint64_t next_generation_ = 1;
   std::unique_ptr<PipelineWorker> worker_;
   std::shared_ptr<const PipelineSnapshot> snapshot_;
+  std::shared_ptr<const SnapshotFigures> figures_;  // of snapshot_ when their generations match
   std::optional<std::string> last_error_;
   DocumentFiles files_;
 

@@ -20,6 +20,7 @@ void Editor::startDocument(Project project, const std::string& project_path) {
   doc_.generation = next_generation_++;
   undo_.reset(doc_);
   snapshot_.reset();
+  figures_.reset();
   last_error_.reset();
   frame_ = doc_.project.current_frame;
   viewport_.fit_pending = true;

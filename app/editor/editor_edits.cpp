@@ -65,8 +65,16 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
   touch();
 }
 
+void Editor::adoptFigures(std::shared_ptr<const SnapshotFigures> figures) {
+  // Figures of any other snapshot than the one shown are never shown.
+  if (!snapshot_ || figures->generation != snapshot_->generation) return;
+  figures_ = std::move(figures);
+}
+
 void Editor::pollWorker() {
+  // The snapshot first: the worker publishes a snapshot's figures after it.
   if (auto s = worker_->takeSnapshot()) adoptSnapshot(std::move(s));
+  if (auto f = worker_->takeFigures()) adoptFigures(std::move(f));
   if (auto e = worker_->takeError()) {
     if (e->first == doc_.generation) {
       last_error_ = e->second;

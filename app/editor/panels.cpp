@@ -259,31 +259,37 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
       std::snprintf(text, sizeof text, "Matching not one-to-one between %zu frame pairs", flagged.size());
       line(Severity::Info, text, flagged);
     }
-    const MotionMetrics& m = snap->motion;
-    std::vector<int> worst_edge;
-    double worst = -1.0;
-    for (const FrameEdgeDistance& e : m.edge.frames)
-      if (e.distance.max > worst) {
-        worst = e.distance.max;
-        worst_edge = {e.frame};
-      }
-    std::snprintf(text, sizeof text, "Edge distance to the masks: mean %.2f px, p99 %.2f, max %.2f", m.edge.shot.mean,
-                  m.edge.shot.p99, m.edge.shot.max);
-    line(Severity::Info, text, worst_edge);
-    std::snprintf(text, sizeof text, "Keys: K/F %.2f (%d of %d frames), transform keys %d", m.keys.keys_per_frame,
-                  m.keys.point_keys, m.keys.frames, m.keys.transform_keys);
-    line(Severity::Info, text, {});
-    std::snprintf(text, sizeof text, "Vertex motion after the rigid motion: slide %.2f px/frame, swim %.2f px/frame",
-                  m.motion.slide_px, m.motion.swim_px);
-    line(Severity::Info, text, {});
-    std::snprintf(text, sizeof text, "Jumps: %lld vertex moves past 2 p99 + 3 px of the boundary's motion, in %zu frame pairs",
-                  m.jumps.count, m.jumps.frames.size());
-    line(m.jumps.count > 0 ? Severity::Warning : Severity::Info, text, m.jumps.frames);
-    const std::vector<int> half_failed = m.half_frames.failedFrames();
-    std::snprintf(text, sizeof text, "Half frames: %zu of %d cross, %zu stray from the masks (worst by %.2f px)",
-                  m.half_frames.crossing_frames.size(), m.half_frames.measured, m.half_frames.astray_frames.size(),
-                  m.half_frames.worst_excess_px);
-    line(half_failed.empty() ? Severity::Info : Severity::Warning, text, half_failed);
+    if (!shown.figures) {
+      // Published after the shape: the run is on screen before its slow figures.
+      line(Severity::Info, shown.computing ? "Edge distance, keys, motion, jumps, half frames: measuring..."
+                                           : "Edge distance, keys, motion, jumps, half frames: not measured", {});
+    } else {
+      const MotionMetrics& m = shown.figures->motion;
+      std::vector<int> worst_edge;
+      double worst = -1.0;
+      for (const FrameEdgeDistance& e : m.edge.frames)
+        if (e.distance.max > worst) {
+          worst = e.distance.max;
+          worst_edge = {e.frame};
+        }
+      std::snprintf(text, sizeof text, "Edge distance to the masks: mean %.2f px, p99 %.2f, max %.2f", m.edge.shot.mean,
+                    m.edge.shot.p99, m.edge.shot.max);
+      line(Severity::Info, text, worst_edge);
+      std::snprintf(text, sizeof text, "Keys: K/F %.2f (%d of %d frames), transform keys %d", m.keys.keys_per_frame,
+                    m.keys.point_keys, m.keys.frames, m.keys.transform_keys);
+      line(Severity::Info, text, {});
+      std::snprintf(text, sizeof text, "Vertex motion after the rigid motion: slide %.2f px/frame, swim %.2f px/frame",
+                    m.motion.slide_px, m.motion.swim_px);
+      line(Severity::Info, text, {});
+      std::snprintf(text, sizeof text, "Jumps: %lld vertex moves past 2 p99 + 3 px of the boundary's motion, in %zu frame pairs",
+                    m.jumps.count, m.jumps.frames.size());
+      line(m.jumps.count > 0 ? Severity::Warning : Severity::Info, text, m.jumps.frames);
+      const std::vector<int> half_failed = m.half_frames.failedFrames();
+      std::snprintf(text, sizeof text, "Half frames: %zu of %d cross, %zu stray from the masks (worst by %.2f px)",
+                    m.half_frames.crossing_frames.size(), m.half_frames.measured, m.half_frames.astray_frames.size(),
+                    m.half_frames.worst_excess_px);
+      line(half_failed.empty() ? Severity::Info : Severity::Warning, text, half_failed);
+    }
     ImGui::EndTable();
   }
 }

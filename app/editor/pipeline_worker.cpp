@@ -42,6 +42,11 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::takeSnapshot() {
   return std::exchange(published_, nullptr);
 }
 
+std::shared_ptr<const SnapshotFigures> PipelineWorker::takeFigures() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(published_figures_, nullptr);
+}
+
 std::optional<std::pair<std::uint64_t, std::string>> PipelineWorker::takeError() {
   std::lock_guard lock(mutex_);
   return std::exchange(error_, std::nullopt);
@@ -73,9 +78,9 @@ void PipelineWorker::loop() {
       fraction_ = 0.0;
     }
     try {
-      runJob(job);
+      measureFigures(*runJob(job));
     } catch (const Cancelled&) {
-      // Superseded or cancelled: nothing is published, the last good result stays.
+      // Superseded or cancelled: nothing more is published, the last good result stays.
     } catch (const Error& e) {
       std::lock_guard lock(mutex_);
       error_ = {{job.generation, e.what()}};
@@ -93,19 +98,24 @@ void PipelineWorker::loop() {
   }
 }
 
-void PipelineWorker::runJob(const PipelineRequest& job) {
-  const auto start = std::chrono::steady_clock::now();
+Progress PipelineWorker::jobProgress(std::uint64_t generation) {
   Progress progress;
   progress.cancel_flag = &cancel_;
-  progress.callback = [this, generation = job.generation](const std::string& stage, double fraction) {
-    if (hook_) hook_(generation, stage);
+  progress.callback = [this, generation](const std::string& stage, double fraction) {
     {
       std::lock_guard lock(mutex_);
       stage_ = stage;
       fraction_ = fraction;
     }
+    if (hook_) hook_(generation, stage);  // a test holding the job sees the status it reported
     if (wake_) wake_();
   };
+  return progress;
+}
+
+std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineRequest& job) {
+  const auto start = std::chrono::steady_clock::now();
+  const Progress progress = jobProgress(job.generation);
   if (!masks_ || job.input != loaded_input_ || job.sequence != loaded_sequence_) {
     masks_.reset();
     pipeline_.reset();
@@ -142,16 +152,27 @@ void PipelineWorker::runJob(const PipelineRequest& job) {
   snapshot->shape.fps = 24.0;
   if (progress.cancelled()) throw Cancelled{};
   snapshot->metrics = measureShape(snapshot->shape, *masks_);
-  if (progress.cancelled()) throw Cancelled{};
-  if (!boundaries_) boundaries_ = std::make_unique<const MaskBoundaries>(*masks_);
-  snapshot->motion = measureMotion(snapshot->shape, *boundaries_, {rigidMotions(*snapshot->result.matches), {}});
   for (int s = 0; s < kStageCount; ++s) snapshot->run_count[s] = pipeline_->runCount(static_cast<Stage>(s));
   snapshot->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::lock_guard lock(mutex_);
-  // Superseded while measuring: a newer request is pending, this result is stale.
+  // Superseded while composing: a newer request is pending, this result is stale.
   if (cancel_) throw Cancelled{};
   // The UI also discards anything older than what it shows.
-  if (!published_ || published_->generation < snapshot->generation) published_ = std::move(snapshot);
+  if (!published_ || published_->generation < snapshot->generation) published_ = snapshot;
+  return snapshot;
+}
+
+void PipelineWorker::measureFigures(const PipelineSnapshot& snapshot) {
+  const Progress progress = jobProgress(snapshot.generation).sub("measuring", 0, 1);
+  progress.report(0.0);
+  if (progress.cancelled()) throw Cancelled{};
+  if (!boundaries_) boundaries_ = std::make_unique<const MaskBoundaries>(*masks_);
+  auto figures = std::make_shared<SnapshotFigures>();
+  figures->generation = snapshot.generation;
+  figures->motion = measureMotion(snapshot.shape, *boundaries_, {rigidMotions(*snapshot.result.matches), {}}, progress);
+  std::lock_guard lock(mutex_);
+  if (cancel_) throw Cancelled{};
+  if (!published_figures_ || published_figures_->generation < figures->generation) published_figures_ = std::move(figures);
 }
 
 }  // namespace tutrace::app

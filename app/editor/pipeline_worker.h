@@ -3,6 +3,9 @@
 // requests tagged with the document generation; the newest request wins, a running
 // job older than it is cancelled, and results come back as immutable snapshots.
 // A cancelled or failed job publishes no snapshot, so the last good one stays.
+// A job publishes its snapshot as soon as the pipeline returns, then measures the
+// artist's figures of its shape (the slow part) and publishes them apart, tagged with
+// the same generation; a newer request cancels that measuring like a run.
 #pragma once
 
 #include <atomic>
@@ -42,9 +45,14 @@ struct PipelineSnapshot {
   VertexIdSpace pin_space;
   AnimatedShape shape;         // result + pins + keyframe edits
   ShapeMetrics metrics;        // of `shape` against the masks
-  MotionMetrics motion;        // of `shape`: edge distance, keys, slide, swim, jumps, half frames
   int run_count[kStageCount] = {};  // Pipeline::runCount after this run
   double seconds = 0.0;        // wall time of the run
+};
+
+// The artist's figures of one snapshot's shape, measured after it is published.
+struct SnapshotFigures {
+  std::uint64_t generation = 0;  // of the snapshot measured
+  MotionMetrics motion;          // edge distance, keys, slide, swim, jumps, half frames
 };
 
 struct WorkerStatus {
@@ -67,6 +75,9 @@ class PipelineWorker {
   void cancel();
   // The newest snapshot published since the last call, if any.
   std::shared_ptr<const PipelineSnapshot> takeSnapshot();
+  // The newest figures published since the last call, if any. Published after their
+  // snapshot: take the snapshot first, then figures for its generation.
+  std::shared_ptr<const SnapshotFigures> takeFigures();
   // The newest failure since the last call ("" = none): message and its generation.
   std::optional<std::pair<std::uint64_t, std::string>> takeError();
   WorkerStatus status() const;
@@ -81,7 +92,10 @@ class PipelineWorker {
 
  private:
   void loop();
-  void runJob(const PipelineRequest& request);
+  // Both publish their result, and throw Cancelled when superseded or cancelled.
+  std::shared_ptr<const PipelineSnapshot> runJob(const PipelineRequest& request);
+  void measureFigures(const PipelineSnapshot& snapshot);
+  Progress jobProgress(std::uint64_t generation);
 
   mutable std::mutex mutex_;
   std::condition_variable wake_worker_;
@@ -92,6 +106,7 @@ class PipelineWorker {
   std::uint64_t running_generation_ = 0;
   std::atomic<bool> cancel_{false};
   std::shared_ptr<const PipelineSnapshot> published_;
+  std::shared_ptr<const SnapshotFigures> published_figures_;
   std::optional<std::pair<std::uint64_t, std::string>> error_;
   std::string stage_;
   double fraction_ = 0.0;
@@ -103,7 +118,7 @@ class PipelineWorker {
   SequenceParams loaded_sequence_;
   std::shared_ptr<const MaskSequence> masks_;
   std::unique_ptr<Pipeline> pipeline_;
-  std::unique_ptr<const MaskBoundaries> boundaries_;  // of masks_, built on the first measure
+  std::unique_ptr<const MaskBoundaries> boundaries_;  // of masks_, built on the first figures
 
   std::thread thread_;  // last: starts after every member is constructed
 };

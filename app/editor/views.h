@@ -21,6 +21,7 @@ namespace tutrace::app {
 
 struct Document;
 struct PipelineSnapshot;
+struct SnapshotFigures;
 
 struct LayerToggles {
   bool mask = true;
@@ -46,6 +47,7 @@ struct KeyVertexPick {
 // never null.
 struct ViewSnapshot {
   const PipelineSnapshot* pipeline = nullptr;  // the last result; null before the first
+  const SnapshotFigures* figures = nullptr;    // of `pipeline`; null while being measured
   const Document* document = nullptr;          // the live document, edits not committed yet included
   const AnimatedShape* shape = nullptr;        // the pipeline's shape with the document's edits
   const std::set<int>* selection = nullptr;    // selected control points

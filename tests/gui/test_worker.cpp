@@ -1,6 +1,7 @@
-// The worker: cancelling mid-run publishes nothing (the previous result stays), and
-// a new request supersedes a running one. Jobs are held at a known stage through the
-// progress hook, so nothing depends on timing.
+// The worker: cancelling mid-run publishes nothing (the previous result stays), a new
+// request supersedes a running one, and a shape is published before its figures,
+// which arrive for the latest generation only. Jobs are held at a known stage through
+// the progress hook, so nothing depends on timing.
 #include <gtest/gtest.h>
 
 #include <condition_variable>
@@ -80,13 +81,16 @@ TEST(Worker, CancelMidRunLeavesThePreviousResult) {
   EXPECT_GT(first->shape.keyframeCount(), 0);
 }
 
-TEST(Worker, SnapshotsCarryTheMotionMetricsOfTheirShape) {
+TEST(Worker, FiguresCarryTheMotionMetricsOfTheirSnapshotsShape) {
   app::PipelineWorker worker;
   worker.request(request(1, 3.0));
   worker.waitIdle();
   auto snap = worker.takeSnapshot();
   ASSERT_TRUE(snap);
-  const MotionMetrics& m = snap->motion;
+  auto figures = worker.takeFigures();
+  ASSERT_TRUE(figures);
+  EXPECT_EQ(figures->generation, 1u);
+  const MotionMetrics& m = figures->motion;
   EXPECT_EQ(m.edge.frames.size(), static_cast<std::size_t>(snap->masks->frameCount()));
   EXPECT_GT(m.edge.shot.samples, 0);
   EXPECT_LT(m.edge.shot.mean, 2.0);
@@ -95,6 +99,57 @@ TEST(Worker, SnapshotsCarryTheMotionMetricsOfTheirShape) {
   // Measured as the snapshot's own shape, with the run's rigid motions.
   EXPECT_EQ(m.motion.slide_px,
             measureVertexMotion(snap->shape, rigidMotions(*snap->result.matches), snap->masks->first_frame).slide_px);
+}
+
+TEST(Worker, PublishesTheShapeBeforeItsFigures) {
+  app::PipelineWorker worker;
+  Gate gate;
+  worker.setProgressHook([&](std::uint64_t g, const std::string& s) { gate.hook(g, s); });
+  worker.request(request(1, 3.0));
+  worker.waitIdle();
+  ASSERT_TRUE(worker.takeSnapshot());
+  ASSERT_TRUE(worker.takeFigures());
+  gate.arm(2, "measuring");
+  worker.request(request(2, 6.0));  // theta_kf: only temporal pruning re-runs
+  gate.waitReached();
+  auto snapshot = worker.takeSnapshot();
+  ASSERT_TRUE(snapshot) << "the shape is out while its figures are measured";
+  EXPECT_EQ(snapshot->generation, 2u);
+  EXPECT_EQ(snapshot->params.temporal.theta_kf, 6.0);
+  EXPECT_FALSE(worker.takeFigures());
+  EXPECT_TRUE(worker.status().busy);
+  EXPECT_EQ(worker.status().stage, "measuring");
+  gate.release();
+  worker.waitIdle();
+  auto figures = worker.takeFigures();
+  ASSERT_TRUE(figures);
+  EXPECT_EQ(figures->generation, 2u);
+  EXPECT_EQ(figures->motion.keys.point_keys, snapshot->shape.keyframeCount());
+}
+
+TEST(Worker, ANewerRequestCancelsTheFiguresOfTheOlderOne) {
+  app::PipelineWorker worker;
+  Gate first, second;
+  worker.setProgressHook([&](std::uint64_t g, const std::string& s) {
+    first.hook(g, s);
+    second.hook(g, s);
+  });
+  first.arm(1, "measuring");
+  second.arm(2, "measuring");
+  worker.request(request(1, 3.0));
+  first.waitReached();
+  EXPECT_EQ(worker.takeSnapshot()->generation, 1u);
+  worker.request(request(2, 6.0));  // while generation 1 is being measured
+  first.release();
+  second.waitReached();
+  EXPECT_FALSE(worker.takeFigures()) << "generation 1's figures were abandoned";
+  EXPECT_EQ(worker.takeSnapshot()->generation, 2u);
+  second.release();
+  worker.waitIdle();
+  auto figures = worker.takeFigures();
+  ASSERT_TRUE(figures);
+  EXPECT_EQ(figures->generation, 2u);
+  EXPECT_FALSE(worker.takeFigures());
 }
 
 TEST(Worker, NewRequestSupersedesTheRunningOne) {
@@ -130,6 +185,48 @@ TEST(Worker, BadInputReportsAnErrorAndNoSnapshot) {
   ASSERT_TRUE(error);
   EXPECT_EQ(error->first, 1u);
   EXPECT_NE(error->second.find("no-such-sequence"), std::string::npos) << error->second;
+}
+
+// A live slider change in the editor: the new shape is on screen while its figures
+// are measured, and only figures of the shown generation are ever shown.
+TEST(EditorWorker, ALiveSliderShowsTheShapeBeforeItsFigures) {
+  Gate older, newer;  // outlive the editor, whose worker holds the hook
+  EditorFixture fixture;
+  ASSERT_TRUE(fixture.open(sourcePath("assets/sample"))) << fixture.error();
+  app::Editor& editor = fixture.editor();
+  ASSERT_TRUE(editor.snapshot());
+  ASSERT_TRUE(editor.figures());
+  const std::uint64_t shown = editor.snapshot()->generation;
+  ASSERT_EQ(editor.document().generation, shown);  // each run takes the next generation
+  editor.worker().setProgressHook([&](std::uint64_t g, const std::string& s) {
+    older.hook(g, s);
+    newer.hook(g, s);
+  });
+  double& theta = editor.liveDocument().project.params.temporal.theta_kf;
+  const double theta0 = theta;
+  older.arm(shown + 1, "measuring");
+  theta = theta0 * 2.0;
+  editor.requestRun();
+  older.waitReached();
+  fixture.host().frame();
+  ASSERT_EQ(editor.snapshot()->generation, shown + 1);
+  EXPECT_EQ(editor.snapshot()->params.temporal.theta_kf, theta0 * 2.0);
+  EXPECT_FALSE(editor.figures()) << "the previous shape's figures are not shown with the new one";
+  // Dragged on before those figures are done: they are abandoned for the newest.
+  newer.arm(shown + 2, "measuring");
+  theta = theta0 * 3.0;
+  editor.requestRun();
+  older.release();
+  newer.waitReached();
+  fixture.host().frame();
+  ASSERT_EQ(editor.snapshot()->generation, shown + 2);
+  EXPECT_FALSE(editor.figures());
+  newer.release();
+  fixture.host().settle(1);
+  ASSERT_TRUE(editor.figures());
+  EXPECT_EQ(editor.figures()->generation, shown + 2);
+  EXPECT_EQ(editor.figures()->motion.keys.point_keys, editor.snapshot()->shape.keyframeCount());
+  editor.worker().setProgressHook({});
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "tutrace/animated_shape.h"
 #include "tutrace/mask_sequence.h"
 #include "tutrace/matching.h"
+#include "tutrace/progress.h"
 
 namespace tutrace {
 
@@ -75,7 +76,9 @@ struct EdgeDistance {
   int frames_without_shape = 0;
   int frames_without_mask = 0;
 };
-EdgeDistance measureEdgeDistance(const AnimatedShape& shape, const MaskBoundaries& boundaries);
+// `progress` only to cancel: Cancelled is thrown between frames.
+EdgeDistance measureEdgeDistance(const AnimatedShape& shape, const MaskBoundaries& boundaries,
+                                 const Progress& progress = {});
 
 // 2. Keys, over a shot of `frames` frames.
 struct KeyCounts {
@@ -137,7 +140,8 @@ struct HalfFrames {
   double worst_excess_px = 0.0;  // largest mean distance - allowance (0 when none strays)
   std::vector<int> failedFrames() const;  // t of each t + 0.5 that crosses or strays, ascending
 };
-HalfFrames measureHalfFrames(const AnimatedShape& shape, const MaskBoundaries& boundaries);
+// `progress` only to cancel, as measureEdgeDistance's.
+HalfFrames measureHalfFrames(const AnimatedShape& shape, const MaskBoundaries& boundaries, const Progress& progress = {});
 
 // All of the above; truth swim only with a flow.
 struct MotionOptions {
@@ -153,6 +157,8 @@ struct MotionMetrics {
   Jumps jumps;
   HalfFrames half_frames;
 };
-MotionMetrics measureMotion(const AnimatedShape& shape, const MaskBoundaries& boundaries, const MotionOptions& options = {});
+// Reports progress between its parts; throws Cancelled once asked to stop.
+MotionMetrics measureMotion(const AnimatedShape& shape, const MaskBoundaries& boundaries, const MotionOptions& options = {},
+                            const Progress& progress = {});
 
 }  // namespace tutrace

@@ -49,13 +49,14 @@ std::vector<int> framePairs(const AnimatedShape& shape, const MaskBoundaries& bo
 
 }  // namespace
 
-EdgeDistance measureEdgeDistance(const AnimatedShape& shape, const MaskBoundaries& boundaries) {
+EdgeDistance measureEdgeDistance(const AnimatedShape& shape, const MaskBoundaries& boundaries, const Progress& progress) {
   enum class Outcome { Skipped, Measured, WithoutShape, WithoutMask };
   const int frames = boundaries.frameCount();
   std::vector<std::vector<double>> samples(static_cast<std::size_t>(frames));
   std::vector<Outcome> outcome(static_cast<std::size_t>(frames), Outcome::Skipped);
   std::vector<DistanceStats> stats(static_cast<std::size_t>(frames));
   detail::parallelFor(frames, [&](int i) {
+    if (progress.cancelled()) throw Cancelled{};
     const std::size_t slot = static_cast<std::size_t>(i);
     const int frame = boundaries.firstFrame() + i;
     if (!alive(shape, frame)) {
@@ -192,7 +193,7 @@ Jumps findJumps(const AnimatedShape& shape, const MaskBoundaries& boundaries) {
   return result;
 }
 
-HalfFrames measureHalfFrames(const AnimatedShape& shape, const MaskBoundaries& boundaries) {
+HalfFrames measureHalfFrames(const AnimatedShape& shape, const MaskBoundaries& boundaries, const Progress& progress) {
   const std::vector<int> pairs = framePairs(shape, boundaries, true);
   struct Half {
     bool crossing = false;
@@ -200,6 +201,7 @@ HalfFrames measureHalfFrames(const AnimatedShape& shape, const MaskBoundaries& b
   };
   std::vector<Half> halves(pairs.size());
   detail::parallelFor(static_cast<int>(pairs.size()), [&](int k) {
+    if (progress.cancelled()) throw Cancelled{};
     const int i = pairs[static_cast<std::size_t>(k)];
     const Polygon outline = shape.evaluate(boundaries.firstFrame() + i + 0.5);
     Half& half = halves[static_cast<std::size_t>(k)];
@@ -233,9 +235,16 @@ std::vector<int> HalfFrames::failedFrames() const {
   return failed;
 }
 
-MotionMetrics measureMotion(const AnimatedShape& shape, const MaskBoundaries& boundaries, const MotionOptions& options) {
+MotionMetrics measureMotion(const AnimatedShape& shape, const MaskBoundaries& boundaries, const MotionOptions& options,
+                            const Progress& progress) {
+  // Fractions by the parts' typical cost: the edge distance and the half frames.
+  auto done = [&](double fraction) {
+    if (progress.cancelled()) throw Cancelled{};
+    progress.report(fraction);
+  };
   MotionMetrics metrics;
-  metrics.edge = measureEdgeDistance(shape, boundaries);
+  metrics.edge = measureEdgeDistance(shape, boundaries, progress);
+  done(0.5);
   metrics.keys = countKeys(shape, boundaries.frameCount());
   metrics.motion = measureVertexMotion(shape, options.rigid, boundaries.firstFrame());
   if (options.truth) {
@@ -243,7 +252,9 @@ MotionMetrics measureMotion(const AnimatedShape& shape, const MaskBoundaries& bo
     metrics.truth = measureTruthSwim(shape, boundaries, options.truth);
   }
   metrics.jumps = findJumps(shape, boundaries);
-  metrics.half_frames = measureHalfFrames(shape, boundaries);
+  done(0.55);
+  metrics.half_frames = measureHalfFrames(shape, boundaries, progress);
+  done(1.0);
   return metrics;
 }
 
