@@ -4,11 +4,12 @@
 // hops between them (the "slide" of a few px a frame) and an in-between of two keys
 // is a blend of different parts of the object. Here each vertex is carried from frame
 // to frame by the fitted motion and settled on the next traced boundary, within a
-// window along it around its untangled position (which keeps the coverage that
-// untangling and spatial pruning chose: parts that appear get vertices). The transform
-// of every frame is then fitted to the carried points (Procrustes against frame 0,
-// so it does not drift) and keyed with its own bound; the points are kept in the
-// shape's own coordinates.
+// window along it around where it was carried or around its untangled position (which
+// keeps the coverage that untangling and spatial pruning chose: parts that appear get
+// vertices; a frame the carried vertices cannot cover keeps the untangled ones). The
+// transform of every frame is then fitted to the carried points and refined on frame
+// 0's whole traced boundary (so it does not drift), and keyed with its own bound; the
+// points are kept in the shape's own coordinates.
 #pragma once
 
 #include <vector>
@@ -26,7 +27,7 @@ namespace tutrace {
 struct TrackParams {
   TransformKind transform = TransformKind::None;
   bool follow_material = false;   // carry the vertices; off keeps their untangled positions
-  double slide_window = 20.0;     // px along the boundary a carried vertex may stand from its untangled position
+  double slide_window = 20.0;     // px along the boundary a vertex may settle from where it was carried (or its untangled position)
   double transform_tolerance = 0.05;  // px: farthest the keyed transform may move a point from the fitted one
   bool operator==(const TrackParams&) const = default;
 };
