@@ -77,8 +77,9 @@ Polygon AnimatedShape::evaluateLocal(double frame) const {
   const Keyframe *a = nullptr, *b = nullptr;
   double t = 0.0;
   bracket(keyframes, frame, a, b, t);
-  if (a == b) return a->points;
-  Polygon result(a->points.size());
+  // On a key its own points, exactly (and whatever the next key holds).
+  if (a == b || t == 0.0) return a->points;
+  Polygon result(std::min(a->points.size(), b->points.size()));
   for (std::size_t i = 0; i < result.size(); ++i) result[i] = lerp(a->points[i], b->points[i], t);
   return result;
 }
