@@ -77,8 +77,6 @@ std::vector<long> carriedCentres(const std::vector<Vec2>& predicted, const std::
   return centres;
 }
 
-bool crosses(const AnimatedPolygon& polygon, int f) { return !findProperCrossings(polygon.frame(f)).empty(); }
-
 }  // namespace
 
 TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMatch>& matches,
@@ -157,7 +155,7 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
         ++result.frames_reverted;
         continue;
       }
-      if (crosses(carried, f)) {
+      if (!isSimple(carried.frame(f))) {
         for (int i = 0; i < n; ++i) carried.at(i, f) = polygon.at(i, f);
         ++result.frames_reverted;
       }
@@ -205,7 +203,7 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
           back[i] = m.apply(local[i], center);
         }
         const bool last = source == &polygon;
-        if (last || (findProperCrossings(local).empty() && findProperCrossings(back).empty())) {
+        if (last || (isSimple(local) && isSimple(back))) {
           for (int i = 0; i < n; ++i) result.local.at(i, f) = local[i], result.image.at(i, f) = source->at(i, f);
           if (source != &result.image) ++reverted_after_transform[f];
           break;
