@@ -178,22 +178,21 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
       }
       case Stage::PruneSpatial: {
         const AnimatedPolygon positions = cyclePositions(out.untangled->cycle, *out.complex);
-        out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub.sub(stageName(stage), 0.0, 0.8)));
-        out.fitted.reset();
-        // With tracking the re-placement runs on the carried vertices instead.
-        if (!tracking(params))
-          out.fitted = std::make_shared<RefitResult>(
-              params.refit.enabled ? refitToBoundary(out.spatial->polygon, frameBoundaries(out), params.refit,
-                                                     sub.sub(stageName(stage), 0.8, 1.0))
-                                   : RefitResult{out.spatial->polygon, 0});
+        out.spatial = std::make_shared<SpatialPruneResult>(pruneSpatial(positions, params.spatial, sub));
         break;
       }
       case Stage::Track: {
+        // Re-placement runs here, on the carried vertices or (tracking off) on the
+        // spatially pruned ones, so switching tracking re-runs it either way.
         out.tracked.reset();
-        if (tracking(params)) {
+        out.fitted.reset();
+        if (tracking(params))
           out.tracked = std::make_shared<TrackResult>(
               trackShape(out.spatial->polygon, *out.matches, frameBoundaries(out), params.track, params.refit, sub));
-        }
+        else
+          out.fitted = std::make_shared<RefitResult>(
+              params.refit.enabled ? refitToBoundary(out.spatial->polygon, frameBoundaries(out), params.refit, sub)
+                                   : RefitResult{out.spatial->polygon, 0});
         break;
       }
       case Stage::PruneTemporal: {

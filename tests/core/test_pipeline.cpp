@@ -141,6 +141,24 @@ TEST(Pipeline, BoundaryIndexIsBuiltOncePerContoursAndOnlyWhenNeeded) {
   EXPECT_FALSE(Pipeline(sample()).run(plain).boundaries);
 }
 
+// Turning tracking off (or on) re-runs only tracking and temporal pruning, and gives
+// the shape a fresh pipeline gives.
+TEST(Pipeline, TrackingTogglesLikeAFreshRun) {
+  auto masks = sample();
+  Pipeline pipeline(masks);
+  PipelineParams params = productDefaults(masks->width, masks->height);
+  pipeline.run(params);
+  params.track.transform = TransformKind::None;
+  params.track.follow_material = false;
+  const AnimatedShape off = pipeline.run(params).shape;
+  EXPECT_EQ(pipeline.runCount(Stage::PruneSpatial), 1);
+  const AnimatedShape fresh = Pipeline(masks).run(params).shape;
+  ASSERT_EQ(off.keyframeCount(), fresh.keyframeCount());
+  for (int k = 0; k < off.keyframeCount(); ++k) EXPECT_EQ(off.keyframes[k].points, fresh.keyframes[k].points);
+  params = productDefaults(masks->width, masks->height);
+  EXPECT_EQ(pipeline.run(params).shape.transform.kind, TransformKind::Similarity);
+}
+
 TEST(Pipeline, DeterministicAcrossRuns) {
   auto masks = sample();
   const AnimatedShape a = Pipeline(masks).run({}).shape;
