@@ -308,6 +308,11 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
       std::snprintf(text, sizeof text, "Keys: K/F %.2f (%d of %d frames), transform keys %d", m.keys.keys_per_frame,
                     m.keys.point_keys, m.keys.frames, m.keys.transform_keys);
       line(Severity::Info, text, {});
+      if (m.keys.stacked_points > 0) {
+        std::snprintf(text, sizeof text, "Stacked points: %lld pairs of key points closer than %.1f px, on %zu keys",
+                      m.keys.stacked_points, kStackedPointPx, m.keys.stacked_frames.size());
+        line(Severity::Warning, text, m.keys.stacked_frames);
+      }
       std::snprintf(text, sizeof text, "Vertex motion after the rigid motion: slide %.2f px/frame, swim %.2f px/frame",
                     m.motion.slide_px, m.motion.swim_px);
       line(Severity::Info, text, {});

@@ -159,8 +159,9 @@ void printMotionMetrics(const MotionMetrics& m) {
   if (m.edge.frames_without_shape > 0) std::printf(", %d frames with foreground and no shape", m.edge.frames_without_shape);
   if (m.edge.frames_without_mask > 0) std::printf(", %d frames with a shape and no foreground", m.edge.frames_without_mask);
   std::printf("\n");
-  std::printf("keys        K/F %.2f (%d of %d frames), transform keys %d, N x K + 4 T = %lld\n", m.keys.keys_per_frame,
-              m.keys.point_keys, m.keys.frames, m.keys.transform_keys, m.keys.complexity);
+  std::printf("keys        K/F %.2f (%d of %d frames), transform keys %d, N x K + 4 T = %lld, %lld stacked points "
+              "(< %.1f px from the next)\n", m.keys.keys_per_frame, m.keys.point_keys, m.keys.frames, m.keys.transform_keys,
+              m.keys.complexity, m.keys.stacked_points, kStackedPointPx);
   printVertexMotion(m.motion);
   std::printf("jumps       %lld vertex moves past 2 p99 + 3 px of the boundary's own motion, in %zu frame pairs; "
               "largest %.2f of that\n", m.jumps.count, m.jumps.frames.size(), m.jumps.worst_ratio);
@@ -181,6 +182,7 @@ void addMotionMetrics(const MotionMetrics& m, nlohmann::json& report) {
   report["keys_per_frame"] = m.keys.keys_per_frame;
   report["transform_keys"] = m.keys.transform_keys;
   report["complexity_with_transform"] = m.keys.complexity;
+  report["stacked_key_points"] = m.keys.stacked_points;
   report["mean_slide_px"] = m.motion.slide_px;
   report["mean_swim_px"] = m.motion.swim_px;
   report["jumps"] = {{"count", m.jumps.count}, {"frame_pairs", m.jumps.frames}, {"worst_ratio", m.jumps.worst_ratio}};
@@ -321,15 +323,19 @@ nlohmann::json printSetFigures(const ShapeSet& set, const MaskSequence& masks) {
               "both ways)\n", e.mean, e.p95, e.p99, e.max);
   ShapeMetrics counts;
   countShapeSetKeys(set, counts);
-  long long complexity = 0;
-  for (const AnimatedShape& shape : set.shapes) complexity += countKeys(shape, masks.frameCount()).complexity;
+  long long complexity = 0, stacked = 0;
+  for (const AnimatedShape& shape : set.shapes) {
+    const KeyCounts keys = countKeys(shape, masks.frameCount());
+    complexity += keys.complexity, stacked += keys.stacked_points;
+  }
   const double per_frame = static_cast<double>(counts.keyframe_count) / masks.frameCount();
-  std::printf("keys (all)  K/F %.2f (%d of %d frames hold a key of some shape), N x K + 4 T = %lld over %zu shapes\n",
-              per_frame, counts.keyframe_count, masks.frameCount(), complexity, set.shapes.size());
+  std::printf("keys (all)  K/F %.2f (%d of %d frames hold a key of some shape), N x K + 4 T = %lld over %zu shapes, "
+              "%lld stacked points\n", per_frame, counts.keyframe_count, masks.frameCount(), complexity, set.shapes.size(), stacked);
   nlohmann::json figures;
   figures["edge_distance_px"] = distanceJson(e);
   figures["keys_per_frame"] = per_frame;
   figures["complexity_with_transform"] = complexity;
+  figures["stacked_key_points"] = stacked;
   return figures;
 }
 

@@ -92,7 +92,12 @@ struct KeyCounts {
   double keys_per_frame = 0.0;   // K / F
   int transform_keys = 0;        // T (0 for an identity track)
   long long complexity = 0;      // N K + 4 T
+  // Consecutive points of a key closer than kStackedPointPx in the image, over every
+  // key: an artist sees each pair as one point and cannot pull them apart.
+  long long stacked_points = 0;
+  std::vector<int> stacked_frames;  // the keys holding them
 };
+constexpr double kStackedPointPx = 0.5;
 KeyCounts countKeys(const AnimatedShape& shape, int frames);
 
 // 3. Slide and swim of the vertices, evaluated at every frame of the lifetime: each

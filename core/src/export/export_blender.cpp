@@ -20,9 +20,10 @@
 // `render(animation=True)` draws frame f - 1 at f, so --render sets each frame and
 // renders a still. Blender fills a mask through its scanline filler, which returns
 // no triangles (only the anti-aliased outline is drawn) when consecutive points
-// coincide, as Tutrace's zero-length edges do: such points are moved 0.05 px apart
-// along the following edge, which keeps every key's outline. Mask space: 0..1, origin
-// bottom-left, y up, the shorter side squeezed around 0.5 by the aspect ratio. A
+// coincide (the paper preset's untangled vertices do; the product spreads them in
+// tracking): such points are moved 0.05 px apart along the following edge, which
+// keeps every key's outline. Mask space: 0..1, origin bottom-left, y up, the shorter
+// side squeezed around 0.5 by the aspect ratio. A
 // transform track is baked into the point keys (export_transform.h), at the frames
 // that keep every point within 0.05 px.
 #include <algorithm>

@@ -134,6 +134,14 @@ KeyCounts countKeys(const AnimatedShape& shape, int frames) {
   keys.keys_per_frame = frames > 0 ? static_cast<double>(keys.point_keys) / frames : 0.0;
   keys.transform_keys = shape.transform.isIdentity() ? 0 : static_cast<int>(shape.transform.keyframes.size());
   keys.complexity = static_cast<long long>(keys.vertices) * keys.point_keys + 4LL * keys.transform_keys;
+  for (const Keyframe& key : shape.keyframes) {
+    const Polygon points = shape.evaluate(key.frame);
+    long long stacked = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (distance(points[i], points[(i + 1) % points.size()]) < kStackedPointPx) ++stacked;
+    keys.stacked_points += stacked;
+    if (stacked > 0) keys.stacked_frames.push_back(key.frame);
+  }
   return keys;
 }
 

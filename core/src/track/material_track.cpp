@@ -6,6 +6,7 @@
 #include "support/parallel.h"
 #include "support/segment_grid.h"
 #include "track/boundary_placement.h"
+#include "track/point_spacing.h"
 #include "track/transform_fit.h"
 #include "tutrace/track.h"
 
@@ -20,6 +21,9 @@ constexpr double kMaterialWeight = 1.0;
 constexpr double kStrayPx = 3.0;
 // Farther than this from the boundary, a carried vertex has lost its part of the object.
 constexpr double kLostPx = 8.0;
+// Consecutive vertices are kept this far apart: closer than half a pixel they look like
+// one point in a host, and the key fit may then move them a little.
+constexpr double kPointGapPx = 0.6;
 // Every how many traced boundary points of frame 0 the transform is aligned with.
 constexpr std::size_t kBoundaryStride = 2;
 
@@ -150,12 +154,7 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       // Carried vertices that cannot cover the frame as well as the untangled ones (a
       // part grew where none of them can reach) give way to the untangled vertices,
       // whose coverage untangling chose.
-      if (stray(place(&centres, predicted.data())) > stray(anchors[f]) + kStrayPx) {
-        for (int i = 0; i < n; ++i) carried.at(i, f) = polygon.at(i, f);
-        ++result.frames_reverted;
-        continue;
-      }
-      if (!isSimple(carried.frame(f))) {
+      if (stray(place(&centres, predicted.data())) > stray(anchors[f]) + kStrayPx || !isSimple(carried.frame(f))) {
         for (int i = 0; i < n; ++i) carried.at(i, f) = polygon.at(i, f);
         ++result.frames_reverted;
       }
@@ -163,6 +162,13 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
   }
   progress.report(0.5);
   result.image = refit.enabled ? refitToBoundary(carried, boundaries, refit).polygon : carried;
+  // Re-placement can bring two vertices together, and untangling stacks them.
+  auto spreadStacked = [](Polygon& frame) { detail::spreadStackedPoints(frame, kPointGapPx); };
+  detail::parallelFor(frames, [&](int f) {
+    Polygon frame = result.image.frame(f);
+    spreadStacked(frame);
+    for (int i = 0; i < n; ++i) result.image.at(i, f) = frame[static_cast<std::size_t>(i)];
+  });
   // The transform of every frame against frame 0, from the carried vertices (points of
   // the object, so a point-to-point fit), then keyed.
   result.frame_transform.assign(frames, Affine2{});
@@ -197,14 +203,15 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       const Affine2& m = result.frame_transform[f] = result.transform.at(f);
       const AnimatedPolygon* sources[] = {&result.image, &carried, &polygon};
       for (const AnimatedPolygon* source : sources) {
-        Polygon local(n), back(n);
+        Polygon image = source->frame(f), local(n), back(n);
+        if (source != &result.image) spreadStacked(image);
         for (int i = 0; i < n; ++i) {
-          local[i] = m.applyInverse(source->at(i, f), center);
+          local[i] = m.applyInverse(image[i], center);
           back[i] = m.apply(local[i], center);
         }
         const bool last = source == &polygon;
         if (last || (isSimple(local) && isSimple(back))) {
-          for (int i = 0; i < n; ++i) result.local.at(i, f) = local[i], result.image.at(i, f) = source->at(i, f);
+          for (int i = 0; i < n; ++i) result.local.at(i, f) = local[i], result.image.at(i, f) = image[i];
           if (source != &result.image) ++reverted_after_transform[f];
           break;
         }
