@@ -11,11 +11,11 @@ target_link_libraries(tutrace_core
   PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
 # The command line's parsing on its own, so fuzz/fuzz_cli_options.cpp can drive it.
-add_library(tutrace_cli_options STATIC tools/cli_options.cpp)
+add_library(tutrace_cli_options STATIC tools/cli_options.cpp tools/batch_manifest.cpp)
 target_include_directories(tutrace_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(tutrace_cli_options PUBLIC tutrace_core PRIVATE tutrace_warnings CLI11::CLI11)
+target_link_libraries(tutrace_cli_options PUBLIC tutrace_core PRIVATE tutrace_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(tutrace tools/cli.cpp)
+add_executable(tutrace tools/cli.cpp tools/cli_batch.cpp)
 target_link_libraries(tutrace PRIVATE tutrace_cli_options tutrace_core tutrace_warnings nlohmann_json::nlohmann_json)
 
 # Writes the synthetic sample sequence committed as assets/sample (see assets/README.md).

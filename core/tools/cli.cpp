@@ -16,7 +16,9 @@
 #include <sstream>
 #include <string>
 
+#include "cli_batch.h"
 #include "cli_options.h"
+#include "cli_run.h"
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
 #include "tutrace/label_maps.h"
@@ -39,10 +41,8 @@ struct PlannedOutput {
   std::string path;
 };
 
-// Every output of the command line, formats resolved, checked before any work is done
-// (output_plan.h), the input frames protected. A folder output's files are added once
-// the frames are known (planFolderFiles).
-std::vector<PlannedOutput> planOutputs(const Options& o, OutputPlan& files) {
+// Every output of the command line, formats resolved.
+std::vector<PlannedOutput> resolveOutputs(const Options& o) {
   std::vector<PlannedOutput> plan;
   if (!o.output.empty()) {
     const Exporter* chosen = nullptr;
@@ -72,6 +72,14 @@ std::vector<PlannedOutput> planOutputs(const Options& o, OutputPlan& files) {
                                            " (got \"" + spec + "\")");
     plan.push_back({exporter, spec.substr(equals + 1)});
   }
+  return plan;
+}
+
+// The outputs checked before any work is done (output_plan.h), the input frames
+// protected. A folder output's files are added once the frames are known
+// (planFolderFiles).
+std::vector<PlannedOutput> planOutputs(const Options& o, OutputPlan& files) {
+  std::vector<PlannedOutput> plan = resolveOutputs(o);
   files.protectSequence(o.input);
   for (const PlannedOutput& out : plan) {
     if (out.exporter->writes_folder) files.addFolder(out.path);
@@ -333,11 +341,28 @@ nlohmann::json printSetFigures(const ShapeSet& set, const MaskSequence& masks) {
   return figures;
 }
 
-int runCommand(const Options& o, bool evaluate) {
+}  // namespace
+
+namespace tutrace::cli {
+
+std::string shapeJsonOutput(const Options& o) {
+  for (const PlannedOutput& out : resolveOutputs(o))
+    if (std::string_view(out.exporter->name) == "json") return out.path;
+  return "";
+}
+
+std::vector<std::string> outputPaths(const Options& o) {
+  std::vector<std::string> paths;
+  for (const PlannedOutput& out : resolveOutputs(o)) paths.push_back(out.path);
+  return paths;
+}
+
+int runCommand(const Options& o, bool evaluate, const RunHooks* hooks) {
   const auto t0 = std::chrono::steady_clock::now();
   ProgressBar bar(!o.quiet && ::isatty(STDERR_FILENO));
   Progress progress;
   progress.callback = [&bar](const std::string& stage, double fraction) { bar(stage, fraction); };
+  if (hooks && hooks->progress) progress.callback = hooks->progress;
 
   OutputPlan output_files;
   const std::vector<PlannedOutput> outputs = planOutputs(o, output_files);
@@ -348,11 +373,7 @@ int runCommand(const Options& o, bool evaluate) {
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   planFolderFiles(o, outputs, *masks, {fps, o.first_frame_number.value_or(masks->source_first_frame)}, output_files);
 
-  PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(masks->width, masks->height);
-  const std::vector<Parameter>& table = parameterTable();
-  for (std::size_t i = 0; i < table.size(); ++i)
-    if (o.parameter_values[i]) table[i].field.set(params, *o.parameter_values[i]);
-  params.untangle.path_cap = o.untangle_cap;
+  const PipelineParams params = cli::pipelineParams(o, masks->width, masks->height);
   const bool largest = params.shapes.mode == ShapesMode::Largest;
   if (!o.quiet) printMatteReport(matte, largest);
   ShapeSetPipeline pipeline(matte.layers);
@@ -373,7 +394,11 @@ int runCommand(const Options& o, bool evaluate) {
   ExportSettings export_settings{fps, set.source_first_frame};
   export_settings.nuke_set_project = o.nuke_set_project;
   export_settings.fxs_session_start = o.fxs_session_start;
-  for (const PlannedOutput& out : outputs) out.exporter->write(out.path, set, export_settings);
+  // The hooks' shape JSON is written last: once it is there, every other output is.
+  const std::string held = hooks && hooks->write_shape_json ? shapeJsonOutput(o) : "";
+  for (const PlannedOutput& out : outputs)
+    if (out.path != held) out.exporter->write(out.path, set, export_settings);
+  if (!held.empty()) hooks->write_shape_json(held, exportShapeJson(set, export_settings));
   if (!o.quiet) {
     printDiagnostics(set_result.report);
     std::printf("loading     %.3fs\n", load_seconds);
@@ -466,6 +491,12 @@ int runCommand(const Options& o, bool evaluate) {
   return 0;
 }
 
+}  // namespace tutrace::cli
+
+namespace {
+
+using tutrace::cli::runCommand;
+
 // `tutrace params`: the parameter table as text, or as the README's option table.
 int paramsCommand(bool markdown, const std::string& readme) {
   if (!readme.empty()) {
@@ -510,6 +541,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (command.command == cli::Command::Params) return paramsCommand(command.markdown, command.readme);
+    if (command.command == cli::Command::Batch) return cli::batchCommand(command.batch);
     return runCommand(command.options, command.command == cli::Command::Eval);
   } catch (const Error& e) {
     std::fprintf(stderr, "%stutrace: error: %s\n", g_progress_line_open ? "\n" : "", e.what());

@@ -123,8 +123,8 @@ std::string exporterNames() {
 
 ParsedCommand parseCommandLine(const std::vector<std::string>& arguments) {
   std::vector<std::string> args = arguments;
-  if (!args.empty() && args[0] != "run" && args[0] != "eval" && args[0] != "params" && args[0] != "--help" &&
-      args[0] != "-h" && args[0] != "--version")
+  if (!args.empty() && args[0] != "run" && args[0] != "eval" && args[0] != "params" && args[0] != "batch" &&
+      args[0] != "--help" && args[0] != "-h" && args[0] != "--version")
     args.insert(args.begin(), "run");
 
   CLI::App app{"Tutrace: binary mask sequence -> one editable animated shape (N points keyed at K keyframes)."};
@@ -148,6 +148,18 @@ ParsedCommand parseCommandLine(const std::vector<std::string>& arguments) {
                      "Rewrite the option table between the README's <!-- parameters:begin --> and "
                      "<!-- parameters:end --> lines");
 
+  CLI::App* batch = app.add_subcommand("batch", "Run every shot of a manifest, skipping the shots already done");
+  batch->add_option("MANIFEST", parsed.batch.manifest, "The shots: a .json or .csv file (below)")->required();
+  batch->add_option("--shot", parsed.batch.shot, "Run only the Nth shot of the manifest, counted from 1 (one per farm task)")
+      ->check(checkValue(ValueRange{.min = 1.0, .max = 1e9, .integer = true}));
+  batch->add_option("--only", parsed.batch.only, "Run only the shot of this name");
+  batch->add_option("--progress", parsed.batch.progress,
+                    "bar (redrawn in place), lines (one line per 10% of a shot, for logs and host plug-ins) or auto "
+                    "(bar on a terminal, else lines)")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "bar", "lines"}));
+  batch->add_flag("-q,--quiet", parsed.batch.quiet, "No progress; only failures and the summary line");
+  batch->footer(kManifestHelp);
+
   std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector of arguments
   try {
     app.parse(args);
@@ -162,6 +174,8 @@ ParsedCommand parseCommandLine(const std::vector<std::string>& arguments) {
   }
   if (params->parsed()) {
     parsed.command = Command::Params;
+  } else if (batch->parsed()) {
+    parsed.command = Command::Batch;
   } else if (run->parsed()) {
     parsed.command = Command::Run;
     parsed.options = resolvedOptions(run_targets);
@@ -170,6 +184,15 @@ ParsedCommand parseCommandLine(const std::vector<std::string>& arguments) {
     parsed.options = resolvedOptions(eval_targets);
   }
   return parsed;
+}
+
+PipelineParams pipelineParams(const Options& o, int width, int height) {
+  PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(width, height);
+  const std::vector<Parameter>& table = parameterTable();
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (o.parameter_values[i]) table[i].field.set(params, *o.parameter_values[i]);
+  params.untangle.path_cap = o.untangle_cap;
+  return params;
 }
 
 SequenceParams sequenceParams(const Options& o) {

@@ -39,13 +39,23 @@ struct Options {
   std::vector<std::optional<double>> parameter_values;
 };
 
-enum class Command { Run, Eval, Params, Exit };
+// `tutrace batch`: the manifest and which of its shots to run.
+struct BatchOptions {
+  std::string manifest;
+  std::optional<long long> shot;  // --shot N: only the Nth shot, counted from 1
+  std::string only;               // --only NAME: only the shot of that name
+  bool quiet = false;
+  std::string progress = "auto";  // bar (a TTY), lines (a log, a host's parser), auto
+};
+
+enum class Command { Run, Eval, Params, Batch, Exit };
 
 struct ParsedCommand {
   Command command = Command::Exit;
   Options options;               // Run and Eval
   bool markdown = false;         // Params: --markdown
   std::string readme;            // Params: --update-readme
+  BatchOptions batch;            // Batch
   // Exit: the process ends with this code (0 after --help / --version, 2 bad usage)
   // and prints these texts, exactly as CLI11 words them.
   int exit_code = 0;
@@ -57,8 +67,15 @@ struct ParsedCommand {
 // Never throws for any argument list: every refusal comes back as Command::Exit.
 ParsedCommand parseCommandLine(const std::vector<std::string>& args);
 
+// What `tutrace batch --help` says of the manifest.
+extern const char* const kManifestHelp;
+
 // The listing of every exporter name, as the help and the usage errors word it.
 std::string exporterNames();
+
+// The pipeline's parameters for a frame of this size: the preset's, the typed ones over
+// them.
+PipelineParams pipelineParams(const Options& o, int width, int height);
 
 // The loader's settings from the options; Error(BadUsage) for a malformed --frames.
 SequenceParams sequenceParams(const Options& o);
