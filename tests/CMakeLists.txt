@@ -37,3 +37,11 @@ target_link_libraries(tutrace_tests PRIVATE tutrace_baselines)
 # The source tree's standing rules (file length, no path outside the repository).
 add_test(NAME SourceTree.NoFileOver600LinesAndNoPathOutsideTheRepository
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_layout.cmake)
+
+# The host plug-ins. Nuke's runs against the stand-in `nuke` module of the exporter tests
+# (tests/export/nuke_stub), not a real Nuke.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME HostPlugins.NukeTracesTheSelectedRead
+  COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/hosts -p test_nuke_plugin.py -v)
+set_tests_properties(HostPlugins.NukeTracesTheSelectedRead PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/export/nuke_stub:${PROJECT_SOURCE_DIR}/hosts/nuke;TUTRACE_CLI=$<TARGET_FILE:tutrace>;TUTRACE_SAMPLE=${PROJECT_SOURCE_DIR}/assets/sample")

@@ -1,6 +1,8 @@
 """Minimal stand-in for Nuke's `nuke` module, enough to run Tutrace's exported Roto
 script outside Nuke: it catches script errors, a wrong y flip and missing keys, not
-Nuke's behaviour. scriptSaveAs(path) writes the built state as JSON for the test."""
+Nuke's behaviour. scriptSaveAs(path) writes the built state as JSON for the test.
+For the Tutrace plug-in (hosts/nuke) it also has Read nodes, the selection, menus,
+ProgressTask and executeInMainThread, each recording what it was given."""
 import json
 
 GUI = False
@@ -39,12 +41,32 @@ class Node(object):
     def __init__(self, cls, name):
         self.cls, self.name_ = cls, name
         self.knobs = {"format": Knob(), "fps": Knob(), "first_frame": Knob(), "last_frame": Knob()}
+        self.inputs = {}
+        self.position = (0, 0)
 
     def __getitem__(self, key):
         return self.knobs[key]
 
     def name(self):
         return self.name_
+
+    def Class(self):
+        return self.cls
+
+    def setInput(self, index, node):
+        self.inputs[index] = node
+
+    def input(self, index):
+        return self.inputs.get(index)
+
+    def xpos(self):
+        return self.position[0]
+
+    def ypos(self):
+        return self.position[1]
+
+    def setXYpos(self, x, y):
+        self.position = (x, y)
 
 
 _root = Node("Root", "root")
@@ -72,7 +94,85 @@ class _Nodes(object):
         return node
 
 
+    def Read(self, file="", first=1, last=1, name="Read1"):
+        node = Node("Read", name)
+        node.knobs.update({"file": Knob(file), "first": Knob(first), "last": Knob(last)})
+        _nodes.append(node)
+        return node
+
+
 nodes = _Nodes()
+_selected = []
+
+
+def selectedNode():
+    if not _selected:
+        raise ValueError("no node selected")
+    return _selected[-1]
+
+
+def select(node):
+    """Stand-in only: what the artist's click would select."""
+    del _selected[:]
+    if node is not None:
+        _selected.append(node)
+
+
+def allNodes(filter=None):
+    return [n for n in _nodes if filter is None or n.cls == filter]
+
+
+messages = []
+
+
+def message(text):
+    messages.append(text)
+
+
+main_thread_calls = []
+
+
+def executeInMainThread(call, args=(), kwargs=None):
+    """Runs the call at once (there is no event loop here), recording it."""
+    main_thread_calls.append(call)
+    call(*args, **(kwargs or {}))
+
+
+progress_tasks = []
+
+
+class ProgressTask(object):
+    """Records every setProgress and setMessage; isCancelled() is what the test set."""
+    cancel_after = None  # the task reports cancelled once its progress reaches this
+
+    def __init__(self, title):
+        self.title, self.progress, self.messages = title, [], []
+        progress_tasks.append(self)
+
+    def setProgress(self, percent):
+        self.progress.append(percent)
+
+    def setMessage(self, text):
+        self.messages.append(text)
+
+    def isCancelled(self):
+        limit = ProgressTask.cancel_after
+        return limit is not None and bool(self.progress) and self.progress[-1] >= limit
+
+
+class Menu(object):
+    def __init__(self, name):
+        self.name, self.commands = name, {}
+
+    def addCommand(self, path, command, shortcut=""):
+        self.commands[path] = command
+
+
+_menus = {}
+
+
+def menu(name):
+    return _menus.setdefault(name, Menu(name))
 
 
 def scriptSaveAs(path, overwrite=0):
@@ -86,6 +186,8 @@ def scriptSaveAs(path, overwrite=0):
         return [[[k.time, k.value, k.interpolationType] for k in member.curves[d].keys] for d in (0, 1)]
 
     for node in _nodes:
+        if node.cls != "Roto":
+            continue
         shapes = []
         for shape in node["curves"].rootLayer.children:
             points = [keys(point.center) for point in shape]
@@ -94,7 +196,10 @@ def scriptSaveAs(path, overwrite=0):
                          for name, curves in shape.transform.curves.items()}
             shapes.append({"name": shape.name, "open": shape.open, "points": points, "tangents": tangents,
                            "transform": transform, "attributes": shape.attributes.keys})
-        state["nodes"].append({"class": node.cls, "name": node.name(), "format": fmt(node["format"].value()),
-                               "changed": node["curves"].changed_count, "shapes": shapes})
+        entry = {"class": node.cls, "name": node.name(), "format": fmt(node["format"].value()),
+                 "changed": node["curves"].changed_count, "shapes": shapes}
+        if node.inputs:
+            entry["input"] = node.inputs[0].name() if 0 in node.inputs else None
+        state["nodes"].append(entry)
     with open(path, "w") as out:
         json.dump(state, out)
