@@ -54,6 +54,7 @@ target_compile_options(tutrace_warnings INTERFACE -Wall -Wextra -Wpedantic -Werr
 
 include(third_party/dependencies.cmake)
 add_subdirectory(core)
+add_subdirectory(hosts)
 
 if(TUTRACE_BUILD_TESTS)
   enable_testing()

@@ -45,3 +45,9 @@ add_test(NAME HostPlugins.NukeTracesTheSelectedRead
   COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/hosts -p test_nuke_plugin.py -v)
 set_tests_properties(HostPlugins.NukeTracesTheSelectedRead PROPERTIES TIMEOUT 300 ENVIRONMENT
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/export/nuke_stub:${PROJECT_SOURCE_DIR}/hosts/nuke;TUTRACE_CLI=$<TARGET_FILE:tutrace>;TUTRACE_SAMPLE=${PROJECT_SOURCE_DIR}/assets/sample")
+# Blender's runs in the real Blender 3.4, headless, installing the add-on zip the build
+# writes into a user scripts folder of the build tree.
+add_test(NAME HostPlugins.BlenderAddonBuildsTheTracedMask
+  COMMAND blender -b --factory-startup --python-exit-code 9 --python ${CMAKE_CURRENT_SOURCE_DIR}/hosts/test_blender_addon.py)
+set_tests_properties(HostPlugins.BlenderAddonBuildsTheTracedMask PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "BLENDER_USER_SCRIPTS=${CMAKE_CURRENT_BINARY_DIR}/blender_user_scripts;TUTRACE_ADDON_ZIP=${TUTRACE_BLENDER_ADDON_ZIP};TUTRACE_CLI=$<TARGET_FILE:tutrace>;TUTRACE_SAMPLE=${PROJECT_SOURCE_DIR}/assets/sample")
