@@ -28,6 +28,11 @@ testing::CliResult batch(const std::string& manifest, const std::string& options
   return runCli("batch " + shellQuote(manifest) + " --progress lines " + options);
 }
 
+// Every one of `texts` is in the output.
+void expectPrinted(const testing::CliResult& r, std::initializer_list<std::string> texts) {
+  for (const std::string& text : texts) EXPECT_NE(r.output.find(text), std::string::npos) << text << "\n" << r.output;
+}
+
 // A copy of the sample the test may change.
 std::string copySample(const TempDir& dir) {
   const std::filesystem::path copy = std::filesystem::path(dir.str()) / "plate";
@@ -42,11 +47,8 @@ TEST(CliBatch, AJsonManifestTracesEveryShotAndItsExports) {
     {"input": ")" + kSample + R"(", "output": "out/two.json", "theta_kf": 3, "exports": {"fxs": "out/two.fxs"}}]})");
   const auto r = batch(dir.file("shots.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("[1/2] one: traced"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("[2/2] two.json: traced"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("[1/2] one: 50%"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("2 traced, 0 skipped, 0 failed"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("shots per hour"), std::string::npos) << r.output;
+  expectPrinted(r, {"[1/2] one: traced", "[2/2] two.json: traced", "[1/2] one: 50%", "2 traced, 0 skipped, 0 failed",
+                    "shots per hour"});
   for (const char* file : {"out/one.json", "out/one.py", "out/two.json", "out/two.fxs"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(file))) << file;
   // The record rides along in a file every reader still takes.
@@ -80,15 +82,15 @@ TEST(CliBatch, ARerunSkipsTheShotsDoneAndLeavesTheirFilesUntouched) {
   const auto json_time = modified(dir.file("a.json")), lottie_time = modified(dir.file("a.lottie.json"));
   const auto again = batch(dir.file("shots.json"));
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_NE(again.output.find("a.json: skipped"), std::string::npos) << again.output;
-  EXPECT_NE(again.output.find("0 traced, 1 skipped"), std::string::npos) << again.output;
+  expectPrinted(again, {"a.json: skipped"});
+  expectPrinted(again, {"0 traced, 1 skipped"});
   EXPECT_EQ(modified(dir.file("a.json")), json_time);
   EXPECT_EQ(modified(dir.file("a.lottie.json")), lottie_time);
 
   // An output gone: the shot is traced again.
   std::filesystem::remove(dir.file("a.lottie.json"));
   const auto missing = batch(dir.file("shots.json"));
-  EXPECT_NE(missing.output.find("a.json: traced"), std::string::npos) << missing.output;
+  expectPrinted(missing, {"a.json: traced"});
   EXPECT_TRUE(std::filesystem::exists(dir.file("a.lottie.json")));
 }
 
@@ -106,7 +108,7 @@ TEST(CliBatch, AChangedParameterOrInputTracesTheShotAgain) {
   manifest("4");
   const auto changed = batch(dir.file("shots.json"));
   ASSERT_EQ(changed.exit_code, 0) << changed.output;
-  EXPECT_NE(changed.output.find("a.json: traced"), std::string::npos) << changed.output;
+  expectPrinted(changed, {"a.json: traced"});
   EXPECT_EQ(record(dir.file("a.json"))["parameters"]["theta_kf"], "4");
   EXPECT_EQ(record(dir.file("a.json"))["input_digest"], first["input_digest"]);
   EXPECT_NE(batch(dir.file("shots.json")).output.find("a.json: skipped"), std::string::npos);
@@ -115,7 +117,7 @@ TEST(CliBatch, AChangedParameterOrInputTracesTheShotAgain) {
   std::filesystem::copy_file(plate + "/0003.png", plate + "/0004.png", std::filesystem::copy_options::overwrite_existing);
   const auto input = batch(dir.file("shots.json"));
   ASSERT_EQ(input.exit_code, 0) << input.output;
-  EXPECT_NE(input.output.find("a.json: traced"), std::string::npos) << input.output;
+  expectPrinted(input, {"a.json: traced"});
   EXPECT_NE(record(dir.file("a.json"))["input_digest"], first["input_digest"]);
 }
 
@@ -129,11 +131,8 @@ TEST(CliBatch, AFailingShotIsReportedAndTheOthersStillRun) {
     {"input": ")" + kSample + R"(", "output": "good2.json"}])");
   const auto r = batch(dir.file("shots.json"));
   EXPECT_EQ(r.exit_code, 5) << r.output;
-  EXPECT_NE(r.output.find("[2/5] bad.json: failed: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("no/such/plate"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("[3/5] typo.json: failed: bad options: --d-max"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("[4/5] noinput.json: failed: bad manifest entry: no \"input\""), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("2 traced, 0 skipped, 3 failed"), std::string::npos) << r.output;
+  expectPrinted(r, {"[2/5] bad.json: failed: ", "no/such/plate", "[3/5] typo.json: failed: bad options: --d-max",
+                    "[4/5] noinput.json: failed: bad manifest entry: no \"input\"", "2 traced, 0 skipped, 3 failed"});
   EXPECT_TRUE(std::filesystem::exists(dir.file("good1.json")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("good2.json")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.json")));
@@ -142,7 +141,7 @@ TEST(CliBatch, AFailingShotIsReportedAndTheOthersStillRun) {
   const auto quiet = runCli("batch " + shellQuote(dir.file("shots.json")) + " -q");
   EXPECT_EQ(quiet.exit_code, 5);
   EXPECT_EQ(quiet.output.find("good1.json: "), std::string::npos) << quiet.output;
-  EXPECT_NE(quiet.output.find("bad.json: failed"), std::string::npos) << quiet.output;
+  expectPrinted(quiet, {"bad.json: failed"});
 
   testing::writeFile(dir.file("broken.json"), "[{\"input\": ");
   EXPECT_EQ(batch(dir.file("broken.json")).exit_code, 1);
@@ -157,8 +156,8 @@ TEST(CliBatch, ShotAndOnlyRunOneShotOfTheManifest) {
     {"name": "third", "input": ")" + kSample + R"(", "output": "3.json"}])");
   const auto two = batch(dir.file("shots.json"), "--shot 2");
   ASSERT_EQ(two.exit_code, 0) << two.output;
-  EXPECT_NE(two.output.find("[2/3] second: traced"), std::string::npos) << two.output;
-  EXPECT_NE(two.output.find("1 shots: 1 traced"), std::string::npos) << two.output;
+  expectPrinted(two, {"[2/3] second: traced"});
+  expectPrinted(two, {"1 shots: 1 traced"});
   EXPECT_FALSE(std::filesystem::exists(dir.file("1.json")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("2.json")));
 
@@ -172,7 +171,7 @@ TEST(CliBatch, ShotAndOnlyRunOneShotOfTheManifest) {
   EXPECT_EQ(batch(dir.file("shots.json"), "--shot 0").exit_code, 2);
   const auto help = runCli("batch --help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.output.find("RESUMING"), std::string::npos) << help.output;
+  expectPrinted(help, {"RESUMING"});
 }
 
 TEST(CliBatch, AShotWithoutAShapeJsonIsTracedOnEveryRun) {
@@ -180,7 +179,7 @@ TEST(CliBatch, AShotWithoutAShapeJsonIsTracedOnEveryRun) {
   testing::writeFile(dir.file("shots.json"), R"([{"input": ")" + kSample + R"(", "output": "a.nk"}])");
   ASSERT_EQ(batch(dir.file("shots.json")).exit_code, 0);
   const auto again = batch(dir.file("shots.json"));
-  EXPECT_NE(again.output.find("a.nk: traced"), std::string::npos) << again.output;
+  expectPrinted(again, {"a.nk: traced"});
 }
 
 }  // namespace

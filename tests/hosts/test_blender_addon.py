@@ -49,26 +49,24 @@ def inside(polygon, x, y):
 
 
 def rendered_coverage(scene, mask, frame, folder):
-    """The mask rendered at `frame` through the compositor, as rows of booleans (top first)."""
+    """The mask as the compositor renders it at `frame`, saved and read back: rows of
+    booleans, top first."""
     scene.render.engine = "BLENDER_WORKBENCH"
+    scene.view_settings.view_transform = "Raw"  # 1.0 stays 1.0
     scene.use_nodes = True
-    tree = scene.node_tree
-    for node in list(tree.nodes):
-        tree.nodes.remove(node)
-    mask_node = tree.nodes.new("CompositorNodeMask")
-    mask_node.mask, mask_node.use_feather, mask_node.size_source = mask, False, "SCENE"
-    composite = tree.nodes.new("CompositorNodeComposite")
-    tree.links.new(mask_node.outputs[0], composite.inputs[0])
-    scene.view_settings.view_transform = "Raw"
-    scene.render.image_settings.file_format = "PNG"
+    nodes, links = scene.node_tree.nodes, scene.node_tree.links
+    nodes.clear()
+    source = nodes.new("CompositorNodeMask")
+    source.mask, source.use_feather, source.size_source = mask, False, "SCENE"
+    links.new(source.outputs["Mask"], nodes.new("CompositorNodeComposite").inputs["Image"])
     scene.frame_set(frame)
-    scene.render.filepath = os.path.join(folder, "frame.png")
-    bpy.ops.render.render(write_still=True)
-    image = bpy.data.images.load(scene.render.filepath)
-    width, height = image.size
-    pixels = list(image.pixels)
-    rows = [[pixels[4 * (y * width + x)] > 0.5 for x in range(width)] for y in range(height)]
-    return rows[::-1]  # Blender's pixels start at the bottom
+    bpy.ops.render.render()
+    path = os.path.join(folder, "render.png")
+    bpy.data.images["Render Result"].save_render(path, scene=scene)
+    picture = bpy.data.images.load(path)
+    width, height = picture.size
+    red = list(picture.pixels)[::picture.channels]
+    return [[red[y * width + x] > 0.5 for x in range(width)] for y in reversed(range(height))]
 
 
 folder = tempfile.mkdtemp(prefix="tutrace_blender_test_")
