@@ -7,7 +7,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 tutrace="${1:-$root/build/core/tutrace}"
 source "$root/scripts/real_data.sh"
-real="${TUTRACE_REAL_DATA:-$root/../shared/data/real}"
+real="${TUTRACE_REAL_DATA:?set TUTRACE_REAL_DATA to the folder of the real sequences}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 {

@@ -2,7 +2,7 @@
 // It is also the proof that core/ stands alone (no GL, no UI).
 //
 // Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 pipeline limit (untangling cap),
-// 4 output could not be written or was refused.
+// 4 output could not be written or was refused; `tutrace batch` 5 when a shot failed.
 #include <sys/resource.h>
 #include <unistd.h>
 
