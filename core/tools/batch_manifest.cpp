@@ -144,12 +144,16 @@ ShotFields jsonFields(const json& object) {
   ShotFields fields;
   for (const auto& [key, value] : object.items()) {
     std::vector<std::string> values;
-    if (normalKey(key) == "exports" && value.is_array()) {
-      for (const json& e : value) values.push_back(jsonText(e));
-    } else if (normalKey(key) == "exports" && value.is_object()) {
-      for (const auto& [format, path] : value.items()) values.push_back(format + "=" + jsonText(path));
-    } else {
-      values.push_back(jsonText(value));
+    try {
+      if (normalKey(key) == "exports" && value.is_array()) {
+        for (const json& e : value) values.push_back(jsonText(e));
+      } else if (normalKey(key) == "exports" && value.is_object()) {
+        for (const auto& [format, path] : value.items()) values.push_back(format + "=" + jsonText(path));
+      } else {
+        values.push_back(jsonText(value));
+      }
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("\"" + key + "\" " + e.what());
     }
     fields.emplace_back(key, std::move(values));
   }

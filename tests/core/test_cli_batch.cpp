@@ -128,11 +128,13 @@ TEST(CliBatch, AFailingShotIsReportedAndTheOthersStillRun) {
     {"input": "no/such/plate", "output": "bad.json"},
     {"input": ")" + kSample + R"(", "output": "typo.json", "d_max": -1},
     {"output": "noinput.json"},
-    {"input": ")" + kSample + R"(", "output": "good2.json"}])");
+    {"input": ")" + kSample + R"(", "output": "good2.json"},
+    {"input": ["a", "b"], "output": "list.json"}])");
   const auto r = batch(dir.file("shots.json"));
   EXPECT_EQ(r.exit_code, 5) << r.output;
-  expectPrinted(r, {"[2/5] bad.json: failed: ", "no/such/plate", "[3/5] typo.json: failed: bad options: --d-max",
-                    "[4/5] noinput.json: failed: bad manifest entry: no \"input\"", "2 traced, 0 skipped, 3 failed"});
+  expectPrinted(r, {"[2/6] bad.json: failed: ", "no/such/plate", "[3/6] typo.json: failed: bad options: --d-max",
+                    "[4/6] noinput.json: failed: bad manifest entry: no \"input\"",
+                    "[6/6] shot 6: failed: bad manifest entry: \"input\" takes a string", "2 traced, 0 skipped, 4 failed"});
   EXPECT_TRUE(std::filesystem::exists(dir.file("good1.json")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("good2.json")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.json")));
