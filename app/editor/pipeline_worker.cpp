@@ -8,6 +8,7 @@
 #include "editor/edit_model.h"
 #include "editor/exporters.h"
 #include "tutrace/error.h"
+#include "tutrace/matte_loading.h"
 
 namespace tutrace::app {
 
@@ -174,10 +175,10 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
     matte_.reset();
     matte_parts_.clear();
     boundaries_.clear();
-    auto masks = std::make_shared<MaskSequence>(loadMaskSequence(job.input, job.sequence, progress.sub("loading", 0, 1)));
+    LoadedMatte loaded = loadMatte(job.input, job.sequence, LabelMapMode::Auto, std::nullopt, progress.sub("loading", 0, 1));
     if (progress.cancelled()) throw Cancelled{};
-    masks_ = std::move(masks);
-    pipeline_ = std::make_unique<ShapeSetPipeline>(std::vector<MatteLayer>{{"object 1", -1, std::nullopt, masks_}});
+    masks_ = unionOfLayers(loaded);
+    pipeline_ = std::make_unique<ShapeSetPipeline>(std::move(loaded.layers));
     loaded_input_ = job.input;
     loaded_sequence_ = job.sequence;
   }

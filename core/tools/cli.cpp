@@ -22,6 +22,7 @@
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
 #include "tutrace/label_maps.h"
+#include "tutrace/matte_loading.h"
 #include "tutrace/metrics.h"
 #include "tutrace/motion_metrics.h"
 #include "tutrace/output_plan.h"
@@ -207,43 +208,15 @@ void printDiagnostics(const std::vector<Diagnostic>& report) {
   }
 }
 
-// The matte as layers: one for binary masks, one per object of a label map.
-struct LoadedMatte {
-  std::vector<MatteLayer> layers;
-  std::vector<Diagnostic> report;  // the label maps' own (ids found, gaps)
-};
-
-LoadedMatte loadMatte(const Options& o, const Progress& progress) {
-  const SequenceParams sequence = cli::sequenceParams(o);
-  const bool labels = o.labels == "on" || (o.labels == "auto" && isLabelMapSequence(o.input));
-  LoadedMatte matte;
-  if (!labels) {
-    if (o.object)
-      throw Error(ErrorKind::BadUsage, "--object picks an object of a label map, and " + o.input +
-                                           " is read as binary masks (palette PNGs are label maps; --labels on reads "
-                                           "grey values as ids)");
-    matte.layers.push_back({"object 1", -1, std::nullopt,
-                            std::make_shared<MaskSequence>(loadMaskSequence(o.input, sequence, progress))});
-    return matte;
-  }
+LoadedMatte loadInputMatte(const Options& o, const Progress& progress) {
+  const LabelMapMode mode = o.labels == "on" ? LabelMapMode::On : o.labels == "off" ? LabelMapMode::Off : LabelMapMode::Auto;
+  if (o.object && (mode == LabelMapMode::Off || (mode == LabelMapMode::Auto && !isLabelMapSequence(o.input))))
+    throw Error(ErrorKind::BadUsage, "--object picks an object of a label map, and " + o.input +
+                                         " is read as binary masks (palette PNGs are label maps; --labels on reads "
+                                         "grey values as ids)");
   std::optional<int> only;
   if (o.object) only = static_cast<int>(*o.object);
-  LabelSequence loaded = loadLabelSequence(o.input, sequence, only, progress);
-  matte.report = std::move(loaded.report);
-  for (LabelLayer& layer : loaded.layers)
-    matte.layers.push_back({"object " + std::to_string(layer.id), layer.id, layer.colour,
-                            std::make_shared<MaskSequence>(std::move(layer.masks))});
-  return matte;
-}
-
-// Every loading diagnostic; the cleaning's only for a single shape per object.
-std::vector<Diagnostic> matteDiagnostics(const LoadedMatte& matte, bool largest) {
-  std::vector<Diagnostic> all = matte.report;
-  for (const MatteLayer& layer : matte.layers) {
-    all.insert(all.end(), layer.masks->report.begin(), layer.masks->report.end());
-    if (largest) all.insert(all.end(), layer.masks->cleaning_report.begin(), layer.masks->cleaning_report.end());
-  }
-  return all;
+  return loadMatte(o.input, cli::sequenceParams(o), mode, only, progress);
 }
 
 void printMatteReport(const LoadedMatte& matte, bool largest) { printDiagnostics(matteDiagnostics(matte, largest)); }
@@ -374,7 +347,7 @@ int runCommand(const Options& o, bool evaluate, const RunHooks* hooks) {
   const std::vector<PlannedOutput> outputs = planOutputs(o, output_files);
   if (!evaluate && outputs.empty()) throw Error(ErrorKind::BadUsage, "run needs -o PATH or --export FORMAT=PATH");
   const FrameRate fps = parseFrameRate(o.fps);
-  const LoadedMatte matte = loadMatte(o, progress.sub("loading", 0.0, 0.2));
+  const LoadedMatte matte = loadInputMatte(o, progress.sub("loading", 0.0, 0.2));
   const std::shared_ptr<const MaskSequence> masks = matte.layers.front().masks;
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   planFolderFiles(o, outputs, *masks, {fps, o.first_frame_number.value_or(masks->source_first_frame)}, output_files);
