@@ -86,16 +86,12 @@ bool spreadOnce(Polygon& frame, double min_gap) {
     if (n * step > perimeter) break;
     std::vector<double> slack(n);
     for (int r = 0; r < n; ++r) slack[r] = arc[static_cast<std::size_t>(r) + 1] - r * step;
-    int first = 0;
-    for (const auto& [mean, count] : poolAdjacentViolators(slack)) {
-      const int begin = first;
-      first += count;
-      if (count == 1) continue;  // had room: stays exactly where it was
-      bool free = true;
-      for (int r = begin; r < first && free; ++r) free = !settled[(cut + r) % n];
-      if (!free) continue;
-      // The block's span once corners have widened it, centred where the block stood.
-      const double centre = mean + 0.5 * (begin + first - 1) * step;
+    // Lays vertices [begin, end) of the opened cycle along the outline about `centre`;
+    // false (and nothing moved) when they land too close to a neighbour.
+    auto tryBlock = [&](int begin, int end, double centre) {
+      for (int r = begin; r < end; ++r)
+        if (settled[(cut + r) % n]) return false;
+      const int count = end - begin;
       const std::vector<double> trial = placeAlong(outline, arc, centre, count, step, min_gap);
       const double span = trial.back() - trial.front();
       for (double shift : {0.0, 0.5 * step, -0.5 * step}) {
@@ -103,16 +99,36 @@ bool spreadOnce(Polygon& frame, double min_gap) {
         const double lo = std::clamp(centre - 0.5 * span + shift, 0.0, std::max(0.0, perimeter - span));
         const std::vector<double> placed = placeAlong(outline, arc, lo, count, step, min_gap);
         if (placed.back() > perimeter) continue;
-        for (int r = begin; r < first; ++r)
+        for (int r = begin; r < end; ++r)
           spread[static_cast<std::size_t>((cut + r) % n)] = pointAlong(outline, arc, placed[static_cast<std::size_t>(r - begin)]);
         bool apart = true;
-        for (int r = begin - 1; r < first && apart; ++r) apart = gapOk(((cut + r) % n + n) % n);
+        for (int r = begin - 1; r < end && apart; ++r) apart = gapOk(((cut + r) % n + n) % n);
         if (apart) {
-          for (int r = begin; r < first; ++r) settled[(cut + r) % n] = 1;
+          for (int r = begin; r < end; ++r) settled[(cut + r) % n] = 1;
+          return true;
+        }
+        for (int r = begin; r < end; ++r) spread[static_cast<std::size_t>((cut + r) % n)] = at(cut + r);
+      }
+      return false;
+    };
+    int first = 0;
+    for (const auto& [mean, count] : poolAdjacentViolators(slack)) {
+      const int begin = first;
+      first += count;
+      if (count == 1) continue;  // had room: stays exactly where it was
+      if (tryBlock(begin, first, mean + 0.5 * (begin + first - 1) * step)) {
+        any = true;
+        continue;
+      }
+      // Hemmed in by its neighbours: the block takes them along, more each time.
+      for (int grow = 1; grow <= 8; grow *= 2) {
+        const int from = std::max(0, begin - grow), to = std::min(n, first + grow);
+        double centre = 0.0;
+        for (int r = from; r < to; ++r) centre += arc[static_cast<std::size_t>(r) + 1];
+        if (tryBlock(from, to, centre / (to - from))) {
           any = true;
           break;
         }
-        for (int r = begin; r < first; ++r) spread[static_cast<std::size_t>((cut + r) % n)] = at(cut + r);
       }
     }
     bool done = true;
