@@ -3,6 +3,7 @@
 // frame and the one before, so the cost is linear in pixels whatever the piece count.
 #include "tutrace/component_tracks.h"
 
+#include <bit>
 #include <map>
 #include <utility>
 
@@ -12,11 +13,31 @@ namespace tutrace {
 
 namespace {
 
+// Each row's columns [first, end) from its first foreground pixel to past its last
+// (first == end on an empty row): every label of the frame's fills and holes is in
+// them (a hole has foreground on both sides in its row, or it would reach the border).
+using RowSpans = std::vector<std::pair<int, int>>;
+
+RowSpans foregroundSpans(const BitMask& mask) {
+  RowSpans spans(static_cast<std::size_t>(mask.height()), {0, 0});
+  const int words = mask.wordsPerRow();
+  for (int y = 0; y < mask.height(); ++y) {
+    const std::uint64_t* row = mask.row(y);
+    int lo = 0, hi = words - 1;
+    while (lo < words && row[lo] == 0) ++lo;
+    if (lo == words) continue;
+    while (row[hi] == 0) --hi;
+    spans[static_cast<std::size_t>(y)] = {64 * lo + std::countr_zero(row[lo]), 64 * hi + 64 - std::countl_zero(row[hi])};
+  }
+  return spans;
+}
+
 // One frame's kept pieces of one kind (fills or holes) and the tracks they belong to.
 struct Pieces {
   std::vector<int> label;        // [pixel] piece id or -1
   std::vector<long long> area;   // [piece]
   std::vector<int> track;        // [piece] its track, -1 when under the minimum area
+  RowSpans rows;                 // [row] where its labels may be
 };
 
 // Shared pixels of each (current piece, previous track) pair.
@@ -24,12 +45,28 @@ using Overlaps = std::map<std::pair<int, int>, long long>;
 
 Overlaps countOverlaps(const Pieces& current, const Pieces& previous) {
   Overlaps shared;
-  if (previous.label.size() != current.label.size()) return shared;
-  for (std::size_t p = 0; p < current.label.size(); ++p) {
-    const int c = current.label[p], q = previous.label[p];
-    if (c < 0 || q < 0) continue;
-    const int t = previous.track[static_cast<std::size_t>(q)];
-    if (t >= 0) ++shared[{c, t}];
+  if (previous.label.size() != current.label.size() || previous.rows.size() != current.rows.size() ||
+      current.rows.empty())
+    return shared;
+  const std::size_t width = current.label.size() / current.rows.size();
+  // Neighbouring pixels mostly share their pair: its count is looked up once per run.
+  long long* count = nullptr;
+  std::pair<int, int> counted{-1, -1};
+  for (std::size_t y = 0; y < current.rows.size(); ++y) {
+    const int first = std::max(current.rows[y].first, previous.rows[y].first);
+    const int end = std::min(current.rows[y].second, previous.rows[y].second);
+    for (int x = first; x < end; ++x) {
+      const std::size_t p = y * width + static_cast<std::size_t>(x);
+      const int c = current.label[p], q = previous.label[p];
+      if (c < 0 || q < 0) continue;
+      const int t = previous.track[static_cast<std::size_t>(q)];
+      if (t < 0) continue;
+      if (counted.first != c || counted.second != t) {
+        counted = {c, t};
+        count = &shared[counted];
+      }
+      ++*count;
+    }
   }
   return shared;
 }
@@ -57,16 +94,19 @@ std::vector<int> mutualBest(const Overlaps& shared, const Pieces& current, Allow
 }
 
 // The kept pieces' masks from a label image, in one pass over its runs.
-std::vector<BitMask> pieceMasks(const std::vector<int>& label, const std::vector<int>& track, int width, int height) {
+std::vector<BitMask> pieceMasks(const Pieces& pieces, int width, int height) {
+  const std::vector<int>& label = pieces.label;
+  const std::vector<int>& track = pieces.track;
   std::vector<BitMask> masks(track.size());
   for (std::size_t i = 0; i < track.size(); ++i)
     if (track[i] >= 0) masks[i] = BitMask(width, height);
   for (int y = 0; y < height; ++y) {
     const int* row = label.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-    for (int x = 0; x < width;) {
+    const int last = pieces.rows[static_cast<std::size_t>(y)].second;
+    for (int x = pieces.rows[static_cast<std::size_t>(y)].first; x < last;) {
       const int id = row[x];
       int end = x + 1;
-      while (end < width && row[end] == id) ++end;
+      while (end < last && row[end] == id) ++end;
       if (id >= 0 && track[static_cast<std::size_t>(id)] >= 0) masks[static_cast<std::size_t>(id)].setSpan(y, x, end);
       x = end;
     }
@@ -85,8 +125,9 @@ class Tracker {
     const std::size_t first_new = result_.tracks.size();
     ComponentLabels components = labelComponents8(mask);
     HoleLabels holes = labelHoles4(mask, components);
-    Pieces fills{std::move(components.label), std::move(components.area), {}};
-    Pieces gaps{std::move(holes.label), std::move(holes.area), {}};
+    const RowSpans rows = foregroundSpans(mask);
+    Pieces fills{std::move(components.label), std::move(components.area), {}, rows};
+    Pieces gaps{std::move(holes.label), std::move(holes.area), {}, rows};
     keepLarge(fills);
     keepLarge(gaps);
     for (std::size_t h = 0; h < gaps.area.size(); ++h)  // a hole of a dropped component goes with it
@@ -161,7 +202,7 @@ class Tracker {
   }
 
   void appendMasks(const Pieces& pieces, int width, int height) {
-    std::vector<BitMask> masks = pieceMasks(pieces.label, pieces.track, width, height);
+    std::vector<BitMask> masks = pieceMasks(pieces, width, height);
     for (std::size_t i = 0; i < pieces.area.size(); ++i) {
       const int t = pieces.track[i];
       if (t < 0) continue;
