@@ -38,11 +38,14 @@ void forEachCurvedContact(const Polygon& flat, const std::vector<char>& curved, 
   const Box box = boundingBox(flat);
   double length = 0.0;
   for (int e : edges) length += distance(flat[e], flat[(e + 1) % count]);
-  const double span = std::max(box.max_x - box.min_x, box.max_y - box.min_y);
+  const double width = box.max_x - box.min_x, height = box.max_y - box.min_y;
+  const double span = std::max(width, height);
   const GridLayout grid(box.min_x - kContactPx, box.min_y - kContactPx, box.max_x + kContactPx, box.max_y + kContactPx,
                         // no smaller than the reach, or a collapsed candidate's edges would each
-                        // cover millions of cells
-                        std::max({2.0 * length / n, span / 1024.0, kContactPx}));
+                        // cover millions of cells; nor than gives some 8 cells an edge, mostly
+                        // empty ones where the curve is flattened into short edges (any grid
+                        // finds the same pairs)
+                        std::max({2.0 * length / n, span / 1024.0, kContactPx, std::sqrt(width * height / (8.0 * n))}));
   const Vec2 reach{kContactPx, kContactPx};
   auto cellsOf = [&](int k, auto&& add) {
     const Vec2 a = flat[edges[k]], b = flat[(edges[k] + 1) % count];
@@ -54,16 +57,23 @@ void forEachCurvedContact(const Polygon& flat, const std::vector<char>& curved, 
   };
   CellBuckets cells;
   cells.fill(grid.cellCount(), n, cellsOf);
+  // Edges whose boxes are farther apart than this cannot be within kContactPx, however
+  // their distance rounds.
+  constexpr double kApart = 2.0 * kContactPx;
   std::vector<std::pair<int, int>> pairs;
-  for (std::size_t c = 0; c + 1 < cells.start.size(); ++c)
-    for (int u = cells.start[c]; u < cells.start[c + 1]; ++u)
-      for (int v = u + 1; v < cells.start[c + 1]; ++v) {
+  const std::size_t cell_count = grid.cellCount();
+  for (std::size_t c = 0; c < cell_count; ++c)
+    for (int u = cells.start[c], last = cells.start[c + 1]; u < last; ++u)
+      for (int v = u + 1; v < last; ++v) {
         const int i = cells.items[static_cast<std::size_t>(u)], j = cells.items[static_cast<std::size_t>(v)];
         if (j == i + 1 || (i == 0 && j == n - 1)) continue;
         const int e = edges[i], f = edges[j];
         if (!curved[e] && !curved[f]) continue;
-        if (segmentDistance(flat[e], flat[(e + 1) % count], flat[f], flat[(f + 1) % count]) < kContactPx)
-          pairs.push_back({e, f});
+        const Vec2 a = flat[e], b = flat[(e + 1) % count], p = flat[f], q = flat[(f + 1) % count];
+        if (std::min(p.x, q.x) - std::max(a.x, b.x) > kApart || std::min(a.x, b.x) - std::max(p.x, q.x) > kApart ||
+            std::min(p.y, q.y) - std::max(a.y, b.y) > kApart || std::min(a.y, b.y) - std::max(p.y, q.y) > kApart)
+          continue;
+        if (segmentDistance(a, b, p, q) < kContactPx) pairs.push_back({e, f});
       }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

@@ -75,6 +75,17 @@ void forEachProperCrossing(const Polygon& polygon, Fn&& fn) {
   double cell = std::max(perimeter(polygon) / n * 2.0, 1e-9);
   const double span = std::max(max_x - min_x, max_y - min_y);
   cell = std::max(cell, span / 1024.0);  // bounds the grid size
+  // Cells no smaller than fit the dense grid below: a curve flattened into short edges
+  // would otherwise spread over a sparse grid of many empty cells, and sorting its
+  // entries costs more than the few more pairs each larger cell tests. (Any grid
+  // reports the same pairs.)
+  const double limit = 8.0 * n + 64.0, w = max_x - min_x, h = max_y - min_y;
+  if ((w / cell + 1.0) * (h / cell + 1.0) > limit) {
+    // The cell side where (w / cell + 1) (h / cell + 1) = limit, a little wider.
+    const double per = w * h > 0.0 ? (std::sqrt((w + h) * (w + h) + 4.0 * w * h * (limit - 1.0)) - (w + h)) / (2.0 * w * h)
+                                    : (limit - 1.0) / (w + h);
+    cell = std::max(cell, 1.001 / per);
+  }
   // One function places edges in cells and picks the cell that reports a pair, so any
   // monotone one keeps every pair whose boxes meet (the only ones segmentsCrossProperly
   // accepts) reported exactly once: a product, not a division.
