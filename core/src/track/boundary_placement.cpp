@@ -160,11 +160,14 @@ std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anc
         const long k = candidates[c];
         double best = kInfinity;
         int best_from = -1;
-        for (int p = first[i - 1]; p < first[i]; ++p) {
+        // The nearest candidates first: their chords are cheap, so the paths they give
+        // bound the rest early. A chord costs nothing or more, so a path dearer already
+        // cannot win; of equal ones the first candidate does.
+        for (int p = first[i] - 1; p >= first[i - 1]; --p) {
           const long q = candidates[p];
-          if (cost[p] == kInfinity || q > k - gap || k - q >= m) continue;
+          if (cost[p] == kInfinity || cost[p] > best || q > k - gap || k - q >= m) continue;
           const double total = cost[p] + chords.cost(q, k);
-          if (total < best) best = total, best_from = p;
+          if (total < best || (total == best && total != kInfinity)) best = total, best_from = p;
         }
         cost[c] = best == kInfinity ? kInfinity : best + unary(i, k);
         from[c] = best_from;
