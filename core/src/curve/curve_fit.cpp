@@ -1,5 +1,8 @@
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "curve/bezier_fit.h"
@@ -71,16 +74,50 @@ Vec2 rotated(Vec2 v, double radians) {
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 
+// Each segment's fit by the directions it was fitted with, the last few per segment:
+// refineDirections fits a segment again with directions it has just tried (each turn
+// starts from where the last one left it), and the handles are fitted once more with
+// the directions it keeps.
+class SegmentFits {
+ public:
+  explicit SegmentFits(const std::vector<std::vector<Vec2>>& data) : data_(data), kept_(data.size()), next_(data.size(), 0) {}
+
+  const detail::SegmentFit& fit(int i, Vec2 out, Vec2 in) {
+    std::array<Kept, kKept>& kept = kept_[static_cast<std::size_t>(i)];
+    for (Kept& k : kept)
+      if (k.valid && sameBits(k.out, out) && sameBits(k.in, in)) return k.fit;
+    Kept& k = kept[static_cast<std::size_t>(next_[static_cast<std::size_t>(i)])];
+    next_[static_cast<std::size_t>(i)] = (next_[static_cast<std::size_t>(i)] + 1) % kKept;
+    k = {true, out, in, detail::fitSegment(data_[static_cast<std::size_t>(i)], out, in)};
+    return k.fit;
+  }
+
+ private:
+  // The same bits, not equal values: a fit through -0 and one through +0 may differ.
+  static bool sameBits(Vec2 a, Vec2 b) {
+    return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
+           std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y);
+  }
+  // A turn tries two directions after the one it starts from.
+  static constexpr int kKept = 4;
+  struct Kept {
+    bool valid = false;
+    Vec2 out, in;
+    detail::SegmentFit fit;
+  };
+  const std::vector<std::vector<Vec2>>& data_;
+  std::vector<std::array<Kept, kKept>> kept_;
+  std::vector<int> next_;
+};
+
 // Each anchor's directions turned, a few degrees at a time, while that lowers the
 // squared error of the segments beside it: the estimate from a few boundary points
 // is noisy, and with the anchors chosen the fit can look at both whole segments. A
 // smooth anchor turns both its handles together, so it stays G1.
 void refineDirections(const std::vector<std::vector<Vec2>>& data, const std::vector<int>& anchors,
-                      const std::vector<char>& corner, FrameCurve& curve) {
+                      const std::vector<char>& corner, FrameCurve& curve, SegmentFits& fits) {
   const int m = static_cast<int>(anchors.size());
-  auto segmentError = [&](int i) {
-    return detail::fitSegment(data[i], curve.out_dir[i], curve.in_dir[(i + 1) % m]).squared_error;
-  };
+  auto segmentError = [&](int i) { return fits.fit(i, curve.out_dir[i], curve.in_dir[(i + 1) % m]).squared_error; };
   // First the better of the local estimate and the segments' own end directions.
   std::vector<Vec2> scratch;
   for (int i = 0; i < m; ++i) {
@@ -259,9 +296,10 @@ CurveResult fitCurves(const AnimatedPolygon& image, const AnimatedPolygon& local
         curve.in_dir[(i + 1) % m] = endDirection(f, b);
         spans[f].spanPoints(a, b > a ? b : b + n, data[i]);
       }
-      refineDirections(data, anchors, corner, curve);
+      SegmentFits fits(data);
+      refineDirections(data, anchors, corner, curve, fits);
       for (int i = 0; i < m; ++i) {
-        const detail::SegmentFit fit = detail::fitSegment(data[i], curve.out_dir[i], curve.in_dir[(i + 1) % m]);
+        const detail::SegmentFit fit = fits.fit(i, curve.out_dir[i], curve.in_dir[(i + 1) % m]);
         curve.out_length[i] = fit.out_length;
         curve.in_length[i] = fit.in_length;
         worst[f] = std::max(worst[f], fit.max_error);
