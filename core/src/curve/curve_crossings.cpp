@@ -23,18 +23,22 @@ double segmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                              pointSegmentDistanceSquared(c, a, b), pointSegmentDistanceSquared(d, a, b)}));
 }
 
-// Calls touch(i, j) for the pairs of non-adjacent edges of `flat` within kContactPx of
-// each other of which one at least is `curved`. Edges joined through a run of
-// zero-length ones (stacked anchors) count as adjacent: they share their point.
-template <class Touch>
-void forEachCurvedContact(const Polygon& flat, const std::vector<char>& curved, Touch&& touch) {
+// Calls cross(i, j) for the pairs of non-adjacent edges of `flat` that cross properly
+// (as findProperCrossings reports them), and touch(i, j) for those within kContactPx
+// of each other of which one at least is `curved`, each pair once or more. For
+// touching, edges joined through a run of zero-length ones (stacked anchors) count as
+// adjacent: they share their point. One grid over the edges of positive length finds
+// both: a zero-length edge crosses nothing.
+template <class Cross, class Touch>
+void forEachCrossingOrContact(const Polygon& flat, const std::vector<char>& curved, Cross&& cross, Touch&& touch) {
   // The edges of positive length, each by its index in `flat`.
   std::vector<int> edges;
   const int count = static_cast<int>(flat.size());
   for (int e = 0; e < count; ++e)
     if (!(flat[e] == flat[(e + 1) % count])) edges.push_back(e);
   const int n = static_cast<int>(edges.size());
-  if (n < 4) return;
+  if (n < 2) return;
+  const bool crossings = count >= 4, contacts = n >= 4;  // below, neither query reports anything
   const Box box = boundingBox(flat);
   double length = 0.0;
   for (int e : edges) length += distance(flat[e], flat[(e + 1) % count]);
@@ -60,24 +64,21 @@ void forEachCurvedContact(const Polygon& flat, const std::vector<char>& curved, 
   // Edges whose boxes are farther apart than this cannot be within kContactPx, however
   // their distance rounds.
   constexpr double kApart = 2.0 * kContactPx;
-  std::vector<std::pair<int, int>> pairs;
   const std::size_t cell_count = grid.cellCount();
   for (std::size_t c = 0; c < cell_count; ++c)
     for (int u = cells.start[c], last = cells.start[c + 1]; u < last; ++u)
       for (int v = u + 1; v < last; ++v) {
         const int i = cells.items[static_cast<std::size_t>(u)], j = cells.items[static_cast<std::size_t>(v)];
-        if (j == i + 1 || (i == 0 && j == n - 1)) continue;
         const int e = edges[i], f = edges[j];
-        if (!curved[e] && !curved[f]) continue;
         const Vec2 a = flat[e], b = flat[(e + 1) % count], p = flat[f], q = flat[(f + 1) % count];
+        if (crossings && f != e + 1 && !(e == 0 && f == count - 1) && segmentsCrossProperly(a, b, p, q)) cross(e, f);
+        if (!contacts || j == i + 1 || (i == 0 && j == n - 1)) continue;
+        if (!curved[e] && !curved[f]) continue;
         if (std::min(p.x, q.x) - std::max(a.x, b.x) > kApart || std::min(a.x, b.x) - std::max(p.x, q.x) > kApart ||
             std::min(p.y, q.y) - std::max(a.y, b.y) > kApart || std::min(a.y, b.y) - std::max(p.y, q.y) > kApart)
           continue;
-        if (segmentDistance(a, b, p, q) < kContactPx) pairs.push_back({e, f});
+        if (segmentDistance(a, b, p, q) < kContactPx) touch(e, f);
       }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (const auto& [e, f] : pairs) touch(e, f);
 }
 
 // Farther than any frame is wide (px).
@@ -111,12 +112,15 @@ std::vector<int> crossingSegments(const Polygon& controls) {
     segment_of.resize(flat.size(), i);
     curved.resize(flat.size(), !(p1 == p0 && p2 == p3));
   }
-  for (const Crossing& c : findProperCrossings(flat))
-    for (int edge : {c.edge_a, c.edge_b}) segments.push_back(segment_of[edge]);
-  forEachCurvedContact(flat, curved, [&](int e, int f) {
-    for (int edge : {e, f})
-      if (curved[edge]) segments.push_back(segment_of[edge]);
-  });
+  forEachCrossingOrContact(
+      flat, curved,
+      [&](int e, int f) {
+        for (int edge : {e, f}) segments.push_back(segment_of[edge]);
+      },
+      [&](int e, int f) {
+        for (int edge : {e, f})
+          if (curved[edge]) segments.push_back(segment_of[edge]);
+      });
   std::sort(segments.begin(), segments.end());
   segments.erase(std::unique(segments.begin(), segments.end()), segments.end());
   return segments;
