@@ -71,6 +71,13 @@ if(TUTRACE_BUILD_GUI)
   endif()
 endif()
 
+# The Python module (python/): built into build/python/tutrace, installed by pip from
+# the repository root (pyproject.toml).
+option(TUTRACE_PYTHON "Build the Python module tutrace (pybind11)" ON)
+if(TUTRACE_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(TUTRACE_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -9,14 +9,22 @@ target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
   PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json)
+# Linked into the Python extension module (python/) as well as the executables.
+set_target_properties(tutrace_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The command line's parsing on its own, so fuzz/fuzz_cli_options.cpp can drive it.
 add_library(tutrace_cli_options STATIC tools/cli_options.cpp)
 target_include_directories(tutrace_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(tutrace_cli_options PUBLIC tutrace_core PRIVATE tutrace_warnings CLI11::CLI11)
 
+# What run and eval do around the pipeline (loading the matte, the eval figures and
+# report), shared with the Python module so both trace and measure alike.
+add_library(tutrace_cli_run STATIC tools/matte_loading.cpp tools/eval_report.cpp)
+target_link_libraries(tutrace_cli_run PUBLIC tutrace_cli_options nlohmann_json::nlohmann_json PRIVATE tutrace_warnings)
+set_target_properties(tutrace_cli_options tutrace_cli_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 add_executable(tutrace tools/cli.cpp)
-target_link_libraries(tutrace PRIVATE tutrace_cli_options tutrace_core tutrace_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(tutrace PRIVATE tutrace_cli_run tutrace_core tutrace_warnings nlohmann_json::nlohmann_json)
 
 # Writes the synthetic sample sequence committed as assets/sample (see assets/README.md).
 add_executable(tutrace-make-sample tools/make_sample.cpp)

@@ -17,9 +17,10 @@
 #include <string>
 
 #include "cli_options.h"
+#include "eval_report.h"
+#include "matte_loading.h"
 #include "tutrace/atomic_file.h"
 #include "tutrace/export.h"
-#include "tutrace/label_maps.h"
 #include "tutrace/metrics.h"
 #include "tutrace/motion_metrics.h"
 #include "tutrace/output_plan.h"
@@ -32,7 +33,16 @@ namespace {
 
 using namespace tutrace;
 
+using cli::Evaluation;
+using cli::LayerError;
+using cli::LoadedMatte;
 using cli::Options;
+using cli::SetFigures;
+using cli::evaluationReport;
+using cli::loadMatte;
+using cli::matteDiagnostics;
+using cli::pipelineParams;
+using cli::stampPlate;
 
 struct PlannedOutput {
   const Exporter* exporter = nullptr;
@@ -169,27 +179,6 @@ void printMotionMetrics(const MotionMetrics& m) {
               m.half_frames.worst_excess_px);
 }
 
-nlohmann::json distanceJson(const DistanceStats& d) {
-  return {{"mean", d.mean}, {"p95", d.p95}, {"p99", d.p99}, {"max", d.max}, {"samples", d.samples}};
-}
-
-void addMotionMetrics(const MotionMetrics& m, nlohmann::json& report) {
-  nlohmann::json edge = distanceJson(m.edge.shot);
-  edge["frames_without_shape"] = m.edge.frames_without_shape;
-  edge["frames_without_mask"] = m.edge.frames_without_mask;
-  report["edge_distance_px"] = std::move(edge);
-  report["keys_per_frame"] = m.keys.keys_per_frame;
-  report["transform_keys"] = m.keys.transform_keys;
-  report["complexity_with_transform"] = m.keys.complexity;
-  report["mean_slide_px"] = m.motion.slide_px;
-  report["mean_swim_px"] = m.motion.swim_px;
-  report["jumps"] = {{"count", m.jumps.count}, {"frame_pairs", m.jumps.frames}, {"worst_ratio", m.jumps.worst_ratio}};
-  report["half_frames"] = {{"measured", m.half_frames.measured},
-                           {"crossing_frames", m.half_frames.crossing_frames},
-                           {"astray_frames", m.half_frames.astray_frames},
-                           {"worst_excess_px", m.half_frames.worst_excess_px}};
-}
-
 void printDiagnostics(const std::vector<Diagnostic>& report) {
   for (const Diagnostic& d : report) {
     const char* tag = d.severity == Severity::Warning ? "warning" : d.severity == Severity::Error ? "error" : "note";
@@ -197,72 +186,7 @@ void printDiagnostics(const std::vector<Diagnostic>& report) {
   }
 }
 
-// The matte as layers: one for binary masks, one per object of a label map.
-struct LoadedMatte {
-  std::vector<MatteLayer> layers;
-  std::vector<Diagnostic> report;  // the label maps' own (ids found, gaps)
-};
-
-LoadedMatte loadMatte(const Options& o, const Progress& progress) {
-  const SequenceParams sequence = cli::sequenceParams(o);
-  const bool labels = o.labels == "on" || (o.labels == "auto" && isLabelMapSequence(o.input));
-  LoadedMatte matte;
-  if (!labels) {
-    if (o.object)
-      throw Error(ErrorKind::BadUsage, "--object picks an object of a label map, and " + o.input +
-                                           " is read as binary masks (palette PNGs are label maps; --labels on reads "
-                                           "grey values as ids)");
-    matte.layers.push_back({"object 1", -1, std::nullopt,
-                            std::make_shared<MaskSequence>(loadMaskSequence(o.input, sequence, progress))});
-    return matte;
-  }
-  std::optional<int> only;
-  if (o.object) only = static_cast<int>(*o.object);
-  LabelSequence loaded = loadLabelSequence(o.input, sequence, only, progress);
-  matte.report = std::move(loaded.report);
-  for (LabelLayer& layer : loaded.layers)
-    matte.layers.push_back({"object " + std::to_string(layer.id), layer.id, layer.colour,
-                            std::make_shared<MaskSequence>(std::move(layer.masks))});
-  return matte;
-}
-
-// Every loading diagnostic; the cleaning's only for a single shape per object.
-std::vector<Diagnostic> matteDiagnostics(const LoadedMatte& matte, bool largest) {
-  std::vector<Diagnostic> all = matte.report;
-  for (const MatteLayer& layer : matte.layers) {
-    all.insert(all.end(), layer.masks->report.begin(), layer.masks->report.end());
-    if (largest) all.insert(all.end(), layer.masks->cleaning_report.begin(), layer.masks->cleaning_report.end());
-  }
-  return all;
-}
-
 void printMatteReport(const LoadedMatte& matte, bool largest) { printDiagnostics(matteDiagnostics(matte, largest)); }
-
-// The set against the masks: each object's shapes against its own layer, summed.
-ShapeMetrics measureLayers(const ShapeSet& set, const std::vector<MatteLayer>& layers) {
-  if (layers.size() == 1) return measureShapeSet(set, *layers.front().masks);
-  ShapeMetrics total;
-  for (const MatteLayer& layer : layers) {
-    const ShapeMetrics m = measureShapeSet(shapesOfLabel(set, layer.label), *layer.masks);
-    std::printf("object %-4d error %.3f x1e-4 vs its cleaned masks, %.3f vs its raw masks\n", layer.label,
-                m.error_cleaned_e4, m.error_raw_e4);
-    if (total.frames.empty()) total = m;
-    else
-      for (std::size_t f = 0; f < total.frames.size(); ++f) {
-        total.frames[f].error_pixels_raw += m.frames[f].error_pixels_raw;
-        total.frames[f].error_pixels_cleaned += m.frames[f].error_pixels_cleaned;
-        total.frames[f].crossings += m.frames[f].crossings;
-      }
-    if (&layer != &layers.front()) {
-      total.error_raw_e4 += m.error_raw_e4;
-      total.error_cleaned_e4 += m.error_cleaned_e4;
-    }
-  }
-  total.crossing_frames = 0;
-  for (const FrameMetrics& f : total.frames) total.crossing_frames += f.crossings > 0;
-  countShapeSetKeys(set, total);
-  return total;
-}
 
 // The shapes of a set, one line each: what it is, when it lives and why it starts and ends there.
 void printShapeSet(const ShapeSetResult& r) {
@@ -288,49 +212,14 @@ void printShapeSet(const ShapeSetResult& r) {
   }
 }
 
-nlohmann::json shapeSetJson(const ShapeSetResult& r) {
-  nlohmann::json shapes = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.set.shapes.size(); ++i) {
-    const AnimatedShape& shape = r.set.shapes[i];
-    const ShapeSource& source = r.sources[i];
-    nlohmann::json entry = {{"name", shape.name},
-                            {"role", shapeRoleName(shape.role)},
-                            {"parent", shape.role == ShapeRole::Hole ? nlohmann::json(shape.parent) : nlohmann::json()},
-                            {"first_frame", shape.first_frame},
-                            {"last_frame", shape.last_frame},
-                            {"vertex_count", shape.vertexCount()},
-                            {"keyframe_count", shape.keyframeCount()}};
-    if (source.track >= 0) {
-      const ComponentTrack& t = r.tracking[static_cast<std::size_t>(source.layer)]->tracks[static_cast<std::size_t>(source.track)];
-      entry["starts"] = trackStartName(t.start);
-      entry["ends"] = trackEndName(t.end);
-    }
-    shapes.push_back(std::move(entry));
-  }
-  return shapes;
-}
-
 // What an artist sees of the whole set: its outlines against the raw masks' boundaries
-// (holes and every small part included), and the keys of all shapes. Also as JSON.
-nlohmann::json printSetFigures(const ShapeSet& set, const MaskSequence& masks) {
-  MaskSequence raw = masks;
-  raw.cleaned = masks.raw;
-  const EdgeDistance edge = measureEdgeDistance(set, MaskBoundaries(raw));
-  const DistanceStats& e = edge.shot;
+// (holes and every small part included), and the keys of all shapes.
+void printSetFigures(const SetFigures& figures) {
+  const DistanceStats& e = figures.edge;
   std::printf("edge (all)  mean %.2f px, p95 %.2f, p99 %.2f, max %.2f (every shape's outline to the raw masks' boundaries, "
               "both ways)\n", e.mean, e.p95, e.p99, e.max);
-  ShapeMetrics counts;
-  countShapeSetKeys(set, counts);
-  long long complexity = 0;
-  for (const AnimatedShape& shape : set.shapes) complexity += countKeys(shape, masks.frameCount()).complexity;
-  const double per_frame = static_cast<double>(counts.keyframe_count) / masks.frameCount();
   std::printf("keys (all)  K/F %.2f (%d of %d frames hold a key of some shape), N x K + 4 T = %lld over %zu shapes\n",
-              per_frame, counts.keyframe_count, masks.frameCount(), complexity, set.shapes.size());
-  nlohmann::json figures;
-  figures["edge_distance_px"] = distanceJson(e);
-  figures["keys_per_frame"] = per_frame;
-  figures["complexity_with_transform"] = complexity;
-  return figures;
+              figures.keys_per_frame, figures.keyframe_count, figures.frames, figures.complexity, figures.shape_count);
 }
 
 int runCommand(const Options& o, bool evaluate) {
@@ -348,28 +237,15 @@ int runCommand(const Options& o, bool evaluate) {
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   planFolderFiles(o, outputs, *masks, {fps, o.first_frame_number.value_or(masks->source_first_frame)}, output_files);
 
-  PipelineParams params = o.preset == "paper" ? paperDefaults() : productDefaults(masks->width, masks->height);
-  const std::vector<Parameter>& table = parameterTable();
-  for (std::size_t i = 0; i < table.size(); ++i)
-    if (o.parameter_values[i]) table[i].field.set(params, *o.parameter_values[i]);
-  params.untangle.path_cap = o.untangle_cap;
+  const PipelineParams params = pipelineParams(o, *masks);
   const bool largest = params.shapes.mode == ShapesMode::Largest;
   if (!o.quiet) printMatteReport(matte, largest);
   ShapeSetPipeline pipeline(matte.layers);
   ShapeSetResult set_result = pipeline.run(params, progress.sub("pipeline", 0.2, 1.0));
-  ShapeSet& set = set_result.set;
-  set.params["threshold"] = o.threshold;
-  set.fps = fps.value();
-  if (o.first_frame_number) set.source_first_frame = *o.first_frame_number;
-  for (AnimatedShape& shape : set.shapes) {
-    shape.params["threshold"] = o.threshold;
-    shape.fps = set.fps;
-    shape.source_first_frame = set.source_first_frame;
-  }
-  // The first shape is the one --shapes largest makes: its stages are reported in full.
+  stampPlate(set_result, o, fps);
+  const ShapeSet& set = set_result.set;
   const ShapeSource& primary = set_result.sources.front();
-  PipelineResult& result = set_result.sources.front().result;
-  result.shape = set.shapes.front();
+  const PipelineResult& result = primary.result;
   ExportSettings export_settings{fps, set.source_first_frame};
   export_settings.nuke_set_project = o.nuke_set_project;
   export_settings.fxs_session_start = o.fxs_session_start;
@@ -386,76 +262,30 @@ int runCommand(const Options& o, bool evaluate) {
   }
   if (!evaluate) return 0;
 
-  const ShapeMetrics metrics = measureLayers(set, matte.layers);
-  std::vector<Polygon> dense;
-  std::size_t dense_max = 0, dense_total = 0;
-  for (const DenseContour& c : *result.contours) {
-    dense.push_back(c.vertices);
-    dense_max = std::max(dense_max, c.vertices.size());
-    dense_total += c.vertices.size();
-  }
-  const double dense_error = polygonSequenceErrorE4(dense, *primary.masks);
-  const double cleaning_floor =
-      [&] {
-        long long differing = 0;
-        for (int f = 0; f < masks->frameCount(); ++f)
-          differing += static_cast<long long>(masks->raw[f].countDifferent(masks->cleaned[f]));
-        return 1e4 * static_cast<double>(differing) / (static_cast<double>(masks->width) * masks->height * masks->frameCount());
-      }();
-  const MotionMetrics motion =
-      measureMotion(result.shape, MaskBoundaries(*primary.masks), {rigidMotions(*result.matches), {}});
+  const Evaluation evaluation = cli::evaluate(set_result, matte, params);
+  const ShapeMetrics& metrics = evaluation.metrics;
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const LayerError& layer : evaluation.layers)
+    std::printf("object %-4d error %.3f x1e-4 vs its cleaned masks, %.3f vs its raw masks\n", layer.label,
+                layer.error_cleaned_e4, layer.error_raw_e4);
   std::printf("error       %.3f x1e-4 vs cleaned masks, %.3f vs raw masks (cleaning alone %.3f); dense contours %.3f\n",
-              metrics.error_cleaned_e4, metrics.error_raw_e4, cleaning_floor, dense_error);
-  std::printf("dense       %zu vertices per frame at most, %.1f on average; N / max = %.2f%s\n", dense_max,
-              static_cast<double>(dense_total) / static_cast<double>(result.contours->size()),
-              static_cast<double>(result.shape.vertexCount()) / static_cast<double>(std::max<std::size_t>(dense_max, 1)),
+              metrics.error_cleaned_e4, metrics.error_raw_e4, evaluation.cleaning_floor_e4, evaluation.dense_error_e4);
+  std::printf("dense       %zu vertices per frame at most, %.1f on average; N / max = %.2f%s\n", evaluation.dense_max,
+              evaluation.dense_mean,
+              static_cast<double>(result.shape.vertexCount()) / static_cast<double>(std::max<std::size_t>(evaluation.dense_max, 1)),
               set.shapes.size() > 1 ? " (first shape)" : "");
   std::printf("crossings   %d frames with a proper crossing\n", metrics.crossing_frames);
   if (set.shapes.size() > 1) std::printf("first shape (%s):\n", set.shapes.front().name.c_str());
-  printMotionMetrics(motion);
-  nlohmann::json set_figures;
-  if (params.shapes.mode == ShapesMode::All) set_figures = printSetFigures(set, *masks);
+  printMotionMetrics(evaluation.motion);
+  if (evaluation.set) printSetFigures(*evaluation.set);
   std::printf("total       %.3fs, peak memory %.1f MiB\n", total_seconds, peakMemoryMiB());
 
   if (!o.report_json.empty()) {
-    nlohmann::json report;
+    nlohmann::json report = evaluationReport(evaluation, set_result, matte, params);
     report["input"] = o.input;
-    report["frames"] = masks->frameCount();
-    report["first_frame"] = masks->first_frame;
-    report["width"] = masks->width;
-    report["height"] = masks->height;
-    report["vertex_count"] = metrics.vertex_count;
-    if (params.shapes.mode == ShapesMode::All) report["shapes"] = shapeSetJson(set_result);
-    report["keyframe_count"] = metrics.keyframe_count;
-    report["complexity"] = metrics.complexity;
-    report["error_cleaned_e4"] = metrics.error_cleaned_e4;
-    report["error_raw_e4"] = metrics.error_raw_e4;
-    report["cleaning_floor_e4"] = cleaning_floor;
-    report["dense_contour_error_e4"] = dense_error;
-    report["dense_vertices_max"] = dense_max;
-    report["dense_vertices_mean"] = static_cast<double>(dense_total) / static_cast<double>(result.contours->size());
-    report["untangled_vertices"] = result.untangled->cycle.vertexCount();
-    report["crossing_frames"] = metrics.crossing_frames;
-    addMotionMetrics(motion, report);
-    if (!set_figures.is_null()) report["set"] = set_figures;
-    report["paths_generated"] = result.untangled->path_count;
     report["load_seconds"] = load_seconds;
-    for (int s = 0; s < kStageCount; ++s) report["stage_seconds"][stageName(static_cast<Stage>(s))] = result.stage_seconds[s];
     report["total_seconds"] = total_seconds;
     report["peak_memory_mib"] = peakMemoryMiB();
-    nlohmann::json per_frame = nlohmann::json::array();
-    auto edge = motion.edge.frames.begin();
-    for (const FrameMetrics& f : metrics.frames) {
-      per_frame.push_back({{"frame", f.frame}, {"error_pixels_cleaned", f.error_pixels_cleaned},
-                           {"error_pixels_raw", f.error_pixels_raw}, {"crossings", f.crossings}});
-      for (; edge != motion.edge.frames.end() && edge->frame <= f.frame; ++edge)
-        if (edge->frame == f.frame) per_frame.back()["edge_distance_px"] = distanceJson(edge->distance);
-    }
-    report["per_frame"] = std::move(per_frame);
-    report["warnings"] = nlohmann::json::array();
-    for (const Diagnostic& d : matteDiagnostics(matte, largest))
-      if (d.severity == Severity::Warning) report["warnings"].push_back(d.message);
     writeFileAtomically(o.report_json, report.dump(1) + "\n");
     if (!o.quiet) std::printf("wrote       %s\n", o.report_json.c_str());
   }

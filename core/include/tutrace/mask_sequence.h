@@ -72,6 +72,13 @@ struct MaskSequence {
 MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& params,
                               const Progress& progress = {});
 
+// A sequence from masks already in memory (frame k is masks[k], source_first_frame 0),
+// trimmed, held and cleaned as loadMaskSequence does with the on_empty and
+// max_frame_pixels of `params`; `name` stands for the files in messages ("NAME[k]").
+// Errors as loading: no frame, frames of different sizes, every frame empty.
+MaskSequence maskSequenceFromMasks(std::vector<BitMask> masks, const std::string& name, const SequenceParams& params,
+                                   const Progress& progress = {});
+
 const char* channelModeName(ChannelMode mode);
 
 // Width and height of the first frame of INPUT, read from its header only (e.g. to

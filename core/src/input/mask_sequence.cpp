@@ -105,11 +105,10 @@ std::vector<BitMask> binarize(std::vector<detail::DecodedFrame>& decoded, const 
 
 // Trims empty frames at the head and tail of `run` and holds (on_empty Hold) or refuses
 // empty ones in mid-shot; warns about full frames, which are legal but usually a wrong
-// threshold or channel. Throws Error(BadInput) when every frame is empty. Sets
-// seq.first_frame.
-void trimEmptyFrames(FrameRun& run, const DetailedListing& listing, const FrameSelection& sel,
-                     const SequenceParams& params, const BinarizationRule& rule, const std::string& input,
-                     MaskSequence& seq) {
+// threshold or channel. Throws Error(BadInput) naming `pattern` (the listing, shown)
+// and the range up to `last` when every frame is empty. Sets seq.first_frame.
+void trimEmptyFrames(FrameRun& run, const std::string& pattern, int last, const SequenceParams& params,
+                     const BinarizationRule& rule, const std::string& input, MaskSequence& seq) {
   std::vector<BitMask>& raw = run.raw;
   std::vector<std::string>& paths = run.paths;
   const int start = run.first;
@@ -126,8 +125,8 @@ void trimEmptyFrames(FrameRun& run, const DetailedListing& listing, const FrameS
                   ": the shape there is the frame border (check --channel and --threshold)", full);
   auto first_ne = std::find(empty.begin(), empty.end(), 0);
   if (first_ne == empty.end())
-    badInput("every frame is empty (no pixel passes " + rule.test + " >= " + rule.threshold + ") in " +
-                 listing.pub.pattern + ", frames " + std::to_string(start) + " to " + std::to_string(sel.last),
+    badInput("every frame is empty (no pixel passes " + rule.test + " >= " + rule.threshold + ") in " + pattern +
+                 ", frames " + std::to_string(start) + " to " + std::to_string(last),
              input);
   const std::size_t lo = static_cast<std::size_t>(first_ne - empty.begin());
   std::size_t hi = raw.size() - 1;
@@ -195,8 +194,42 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
   detail::HeldFrames held = detail::holdGaps(listing, sel, seq.report);
   FrameRun run = heldMasks(held, masks);
   seq.plate = FrameRange{sel.first, sel.last};
-  trimEmptyFrames(run, listing, sel, params, rule, input, seq);
+  trimEmptyFrames(run, listing.pub.pattern, sel.last, params, rule, input, seq);
   detail::cleanFrames(run, seq, progress.sub("clean", 0.8, 1.0));
+  return seq;
+}
+
+MaskSequence maskSequenceFromMasks(std::vector<BitMask> masks, const std::string& name, const SequenceParams& params,
+                                   const Progress& progress) {
+  detail::checkParams(params);
+  if (masks.empty()) throw Error(ErrorKind::BadInput, name + " holds no frame", name);
+  if (static_cast<long long>(masks.size()) > kMaxSequenceFrames)
+    throw Error(ErrorKind::BadInput, name + " spans " + std::to_string(masks.size()) + " frames, more than " +
+                                         std::to_string(kMaxSequenceFrames), name);
+  MaskSequence seq;
+  seq.width = masks.front().width();
+  seq.height = masks.front().height();
+  seq.channel_used = ChannelMode::Any;
+  FrameRun run;
+  for (std::size_t k = 0; k < masks.size(); ++k) {
+    const std::string frame_name = name + "[" + std::to_string(k) + "]";
+    if (masks[k].width() != seq.width || masks[k].height() != seq.height)
+      badInput(detail::describeFile(frame_name, static_cast<int>(k)) + ": frame size differs from the first frame: expected " +
+                   std::to_string(seq.width) + "x" + std::to_string(seq.height) + ", found " +
+                   std::to_string(masks[k].width()) + "x" + std::to_string(masks[k].height()),
+               name, static_cast<int>(k));
+    run.paths.push_back(frame_name);
+  }
+  if (seq.width <= 0 || seq.height <= 0) badInput(name + " has frames of no pixels", name);
+  if (static_cast<std::int64_t>(seq.width) * seq.height > params.max_frame_pixels)
+    badInput(name + ": frames of " + std::to_string(seq.width) + "x" + std::to_string(seq.height) +
+                 " pixels, more than the largest accepted (" + std::to_string(params.max_frame_pixels) + ")",
+             name);
+  run.raw = std::move(masks);
+  const int last = static_cast<int>(run.raw.size()) - 1;
+  seq.plate = FrameRange{0, last};
+  trimEmptyFrames(run, name, last, params, BinarizationRule{"value", "1"}, name, seq);
+  detail::cleanFrames(run, seq, progress);
   return seq;
 }
 
