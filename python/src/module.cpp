@@ -58,6 +58,31 @@ py::list parameterList() {
   return out;
 }
 
+// The binarized frames of a folder or pattern as `tutrace run` reads them (before cleaning).
+py::array_t<bool> loadMasks(const std::string& path, const py::dict& keywords) {
+  for (const auto& [name, value] : keywords) {
+    const std::string key = py::str(name);
+    if (key == "on_empty" || key == "frames" || key == "on_gap" || key == "threshold" || key == "channel" ||
+        key == "max_frame_pixels")
+      continue;
+    throw py::type_error("load_masks() got an unexpected keyword argument '" + key +
+                         "'; valid ones: threshold, channel, frames, on_gap, on_empty, max_frame_pixels");
+  }
+  cli::Options options = optionsFromKeywords(keywords, true);
+  MaskSequence masks;
+  {
+    py::gil_scoped_release released;
+    masks = loadMaskSequence(path, cli::sequenceParams(options));
+  }
+  const auto frames = static_cast<py::ssize_t>(masks.raw.size());
+  py::array_t<bool> out({frames, static_cast<py::ssize_t>(masks.height), static_cast<py::ssize_t>(masks.width)});
+  auto view = out.mutable_unchecked<3>();
+  for (py::ssize_t f = 0; f < frames; ++f)
+    for (int y = 0; y < masks.height; ++y)
+      for (int x = 0; x < masks.width; ++x) view(f, y, x) = masks.raw[static_cast<std::size_t>(f)].get(x, y);
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_tutrace, m) {
@@ -77,6 +102,7 @@ PYBIND11_MODULE(_tutrace, m) {
     if (masks.empty()) throw py::value_error("masks holds no frame");
     return runTrace(std::move(options), std::move(masks), progress);
   }, py::arg("arrays"), py::arg("progress"), py::arg("keywords"));
+  m.def("load_masks", &loadMasks, py::arg("path"), py::arg("keywords"));
   m.def("formats", &formatList, "Every export format: name, extension, description, writes_folder.");
   m.def("parameters", &parameterList, "The pipeline parameters trace() takes, with their ranges and defaults.");
   m.def("keyword_names", &keywordNames, "Every keyword argument trace() takes.");

@@ -177,6 +177,8 @@ void bindResult(py::module_& m) {
           seconds[stageName(static_cast<Stage>(s))] = run->result.sources.front().result.stage_seconds[s];
         return seconds;
       }, "The first shape's time in each pipeline stage.")
+      .def_property_readonly("load_seconds", [](const Run& run) { return run->load_seconds; },
+                             "Time spent reading (or converting) and cleaning the masks.")
       .def_property_readonly("warnings", [](const Run& run) {
         std::vector<std::string> out;
         for (const Diagnostic& d : cli::matteDiagnostics(run->matte, run->params.shapes.mode == ShapesMode::Largest))

@@ -87,6 +87,7 @@ std::shared_ptr<TraceRun> runTrace(cli::Options options, std::vector<BitMask> ma
   try {
     py::gil_scoped_release released;
     const cli::Options& o = run->options;
+    const auto start = std::chrono::steady_clock::now();
     if (masks.empty()) {
       run->matte = cli::loadMatte(o, reporting.sub("loading", 0.0, 0.2));
     } else {
@@ -95,6 +96,7 @@ std::shared_ptr<TraceRun> runTrace(cli::Options options, std::vector<BitMask> ma
                                    std::make_shared<MaskSequence>(maskSequenceFromMasks(
                                        std::move(masks), "masks", sequence, reporting.sub("loading", 0.0, 0.2)))});
     }
+    run->load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run->params = cli::pipelineParams(o, *run->matte.layers.front().masks);
     ShapeSetPipeline pipeline(run->matte.layers);
     run->result = pipeline.run(run->params, reporting.sub("pipeline", 0.2, 1.0));

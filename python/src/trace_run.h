@@ -4,6 +4,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,7 @@ struct TraceRun {
   cli::LoadedMatte matte;
   PipelineParams params;
   ShapeSetResult result;
+  double load_seconds = 0.0;  // reading (or converting) and cleaning the masks
   std::optional<std::string> report;  // the eval report as JSON, once measured
 };
 

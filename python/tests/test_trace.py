@@ -105,3 +105,13 @@ def test_example_writes_a_nuke_file(tmp_path):
     env = dict(os.environ)
     subprocess.run([os.sys.executable, str(example), str(tmp_path / "disc.nk")], check=True, env=env)
     assert (tmp_path / "disc.nk").read_text().count("Roto {") == 1
+
+
+def test_loaded_masks_trace_as_the_folder_does(sample_dir):
+    masks = tutrace.load_masks(sample_dir)
+    assert masks.dtype == np.bool_ and masks.ndim == 3
+    from_arrays = tutrace.trace(masks).shapes[0]
+    from_folder = tutrace.trace(sample_dir).shapes[0]
+    assert np.array_equal(from_arrays.keys, from_folder.keys)
+    with pytest.raises(TypeError):
+        tutrace.load_masks(sample_dir, d_max=1.0)

@@ -18,7 +18,7 @@ from ._tutrace import (Cancelled, Error, InputError, LimitError, OutputError, Re
                        keyword_names, parameters)
 from . import _tutrace
 
-__all__ = ["trace", "Result", "Shape", "Cancelled", "Error", "InputError", "LimitError", "OutputError",
+__all__ = ["trace", "load_masks", "Result", "Shape", "Cancelled", "Error", "InputError", "LimitError", "OutputError",
            "formats", "parameters"]
 __version__ = "0.1.0"
 
@@ -95,3 +95,23 @@ def trace(masks, *, progress=None, **params):
     if isinstance(masks, (str, os.PathLike)):
         return _tutrace.trace_path(os.fspath(masks), progress, params)
     return _tutrace.trace_arrays(_mask_arrays(masks), progress, params)
+
+
+def load_masks(path, **options):
+    """Read a folder or pattern of masks as ``tutrace run`` binarizes them.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A folder of images or a printf pattern (``shot.%04d.png``).
+    **options
+        The loader's ``threshold``, ``channel``, ``frames``, ``on_gap``, ``on_empty``
+        and ``max_frame_pixels``, as for ``trace``.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool, (frames, height, width): the binarized frames (empty head and tail
+        frames trimmed, gaps held), before cleaning.
+    """
+    return _tutrace.load_masks(os.fspath(path), options)
