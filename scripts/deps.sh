@@ -13,6 +13,8 @@ TUTRACE_PACKAGES+=(librlottie-dev blender chromium python3 nodejs)
 # The evaluation bench (tutrace-bench-compare): libpotrace in-process (linked by the
 # bench library and the tests), the potrace CLI for its wall-time row.
 TUTRACE_PACKAGES+=(libpotrace-dev potrace)
+# The Python module (python/) and its tests; pip installs it with setuptools and wheel.
+TUTRACE_PACKAGES+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel)
 
 tutrace_install_deps() {
   local missing=()
