@@ -1,6 +1,7 @@
 #include "trace_run.h"
 
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
 
@@ -25,18 +26,32 @@ PyObject* newError(py::module_& module, const char* name, const char* doc, PyObj
   return type;
 }
 
+// Python is called at most this often (and at the end): each call waits for the GIL,
+// which a busy Python thread holds for up to its switch interval (5 ms).
+constexpr auto kProgressInterval = std::chrono::milliseconds(20);
+
 // What the progress callable asked for, shared by every thread that reports.
 struct ProgressState {
   py::object callable;
   std::atomic<bool> cancel{false};
   std::exception_ptr raised;  // what the callable (or a signal) raised, under the GIL
+  std::mutex mutex;           // guards last_call
+  std::chrono::steady_clock::time_point last_call = std::chrono::steady_clock::now() - kProgressInterval;
+
+  bool due(double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (fraction < 0.999 && now - last_call < kProgressInterval) return false;
+    last_call = now;
+    return true;
+  }
 };
 
 Progress progressFor(ProgressState& state) {
   Progress progress;
   progress.cancel_flag = &state.cancel;
   progress.callback = [&state](const std::string& stage, double fraction) {
-    if (state.cancel.load(std::memory_order_relaxed)) return;
+    if (state.cancel.load(std::memory_order_relaxed) || !state.due(fraction)) return;
     py::gil_scoped_acquire gil;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
