@@ -73,7 +73,14 @@ endif()
 
 # The Python module (python/): built into build/python/tutrace, installed by pip from
 # the repository root (pyproject.toml).
-option(TUTRACE_PYTHON "Build the Python module tutrace (pybind11)" ON)
+# Off by default in the sanitizer and fuzz trees: an instrumented module only loads into
+# a Python started with the sanitizer's run-time preloaded.
+if(TUTRACE_SANITIZE OR TUTRACE_FUZZ)
+  set(TUTRACE_PYTHON_DEFAULT OFF)
+else()
+  set(TUTRACE_PYTHON_DEFAULT ON)
+endif()
+option(TUTRACE_PYTHON "Build the Python module tutrace (pybind11)" ${TUTRACE_PYTHON_DEFAULT})
 if(TUTRACE_PYTHON)
   add_subdirectory(python)
 endif()
