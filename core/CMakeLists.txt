@@ -8,7 +8,8 @@ target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
-  PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json
+    PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::FFMPEG)
 
 # The command line's parsing on its own, so fuzz/fuzz_cli_options.cpp can drive it.
 add_library(tutrace_cli_options STATIC tools/cli_options.cpp)

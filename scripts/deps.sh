@@ -13,6 +13,8 @@ TUTRACE_PACKAGES+=(librlottie-dev blender chromium python3 nodejs)
 # The evaluation bench (tutrace-bench-compare): libpotrace in-process (linked by the
 # bench library and the tests), the potrace CLI for its wall-time row.
 TUTRACE_PACKAGES+=(libpotrace-dev potrace)
+# Mask inputs: OpenEXR frames, TIFF pages, video files (FFmpeg's libraries).
+TUTRACE_PACKAGES+=(libopenexr-dev libtiff-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev)
 
 tutrace_install_deps() {
   local missing=()

@@ -13,13 +13,19 @@ target_link_libraries(tutrace_synthetic PUBLIC tutrace_core PRIVATE tutrace_warn
 # The truth shots index their outlines with core's private segment grid.
 target_include_directories(tutrace_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 
+# OpenEXR, TIFF and video mattes written with the libraries the loader reads them with
+# (tests, fuzz seeds, the input bench).
+add_library(tutrace_matte_writers STATIC support/matte_writers.cpp)
+target_include_directories(tutrace_matte_writers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(tutrace_matte_writers PRIVATE tutrace_warnings PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::FFMPEG)
+
 include(GoogleTest)
 file(GLOB TUTRACE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(tutrace_tests ${TUTRACE_TEST_SOURCES})
 target_link_libraries(tutrace_tests PRIVATE tutrace_core tutrace_synthetic tutrace_real_data tutrace_warnings
   tutrace_stb nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # The hostile-input tests write PNGs with zlib (one whose data inflates to 1 GiB).
-target_link_libraries(tutrace_tests PRIVATE ZLIB::ZLIB)
+target_link_libraries(tutrace_tests PRIVATE ZLIB::ZLIB tutrace_matte_writers PkgConfig::OPENEXR)
 target_compile_definitions(tutrace_tests PRIVATE
   TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")

@@ -342,9 +342,10 @@ int runCommand(const Options& o, bool evaluate) {
   OutputPlan output_files;
   const std::vector<PlannedOutput> outputs = planOutputs(o, output_files);
   if (!evaluate && outputs.empty()) throw Error(ErrorKind::BadUsage, "run needs -o PATH or --export FORMAT=PATH");
-  const FrameRate fps = parseFrameRate(o.fps);
+  FrameRate fps = parseFrameRate(o.fps);
   const LoadedMatte matte = loadMatte(o, progress.sub("loading", 0.0, 0.2));
   const std::shared_ptr<const MaskSequence> masks = matte.layers.front().masks;
+  if (!o.fps_typed && masks->rate_numerator > 0) fps = {masks->rate_numerator, masks->rate_denominator};
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   planFolderFiles(o, outputs, *masks, {fps, o.first_frame_number.value_or(masks->source_first_frame)}, output_files);
 

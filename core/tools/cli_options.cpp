@@ -34,7 +34,9 @@ void addExportOptions(CLI::App& app, Options& o) {
                  "Format of -o when its extension does not decide it (.py: nuke or blender); one of " + exporterNames());
   app.add_option("--export", o.exports,
                  "Also write FORMAT=PATH (repeatable); FORMAT one of " + exporterNames() + "; svg-frames takes a folder");
-  app.add_option("--fps", o.fps, "Frame rate written to every export: 24, 25, 23.976 or 24000/1001")->capture_default_str();
+  app.add_option("--fps", o.fps,
+                 "Frame rate written to every export: 24, 25, 23.976 or 24000/1001 (default: a video input's own rate, "
+                 "else 24)")->capture_default_str();
   // Exported frame numbers are this plus the frame, and Lottie keeps them as doubles.
   app.add_option("--first-frame", o.first_frame_number,
                  "Frame number of the first input file in the exports, -1e15 to 1e15 (default: the file's own "
@@ -71,8 +73,17 @@ void addPipelineOptions(CLI::App& app, OptionTargets& targets) {
   }
   app.add_option("--frames", o.frames, "Inclusive frame range A:B (frame = file number - first file number)");
   app.add_option("--channel", o.channel,
-                 "Binarization channel: auto (alpha if any frame has a non-opaque alpha, else any), alpha, luma, any (max of R,G,B)")
-      ->capture_default_str()->check(CLI::IsMember({"auto", "alpha", "luma", "any"}));
+                 "Binarization channel: auto (alpha if any frame has a non-opaque alpha, else any; OpenEXR: A, else Y, "
+                 "else R; video: alpha, else luma), alpha, luma, any (max of R,G,B), or an OpenEXR channel (A, matte.R) "
+                 "or layer (matte: its A, else Y, else R)")
+      ->capture_default_str()->check(CLI::Validator(
+          [](std::string& text) {
+            const bool printable = std::all_of(text.begin(), text.end(), [](char c) { return c > ' ' && c < 127; });
+            return !text.empty() && text.size() <= 255 && printable
+                       ? std::string()
+                       : "--channel expects auto, alpha, luma, any or an OpenEXR channel or layer name";
+          },
+          "", ""));
   app.add_option("--labels", o.labels,
                  "Label maps (each pixel's value the id of an object, 0 the background): auto (palette PNGs are), on "
                  "(8/16-bit grey ids too), off (binarize)")
@@ -165,9 +176,11 @@ ParsedCommand parseCommandLine(const std::vector<std::string>& arguments) {
   } else if (run->parsed()) {
     parsed.command = Command::Run;
     parsed.options = resolvedOptions(run_targets);
+    parsed.options.fps_typed = run->get_option("--fps")->count() > 0;
   } else {
     parsed.command = Command::Eval;
     parsed.options = resolvedOptions(eval_targets);
+    parsed.options.fps_typed = eval->get_option("--fps")->count() > 0;
   }
   return parsed;
 }
@@ -178,6 +191,7 @@ SequenceParams sequenceParams(const Options& o) {
               : o.channel == "luma" ? ChannelMode::Luma
               : o.channel == "any"  ? ChannelMode::Any
                                     : ChannelMode::Auto;
+  if (o.channel != "auto" && o.channel != "alpha" && o.channel != "luma" && o.channel != "any") p.channel_name = o.channel;
   p.threshold = o.threshold;
   p.on_gap = o.on_gap == "hold" ? GapPolicy::Hold : GapPolicy::Stop;
   p.on_empty = o.on_empty == "hold" ? EmptyPolicy::Hold : EmptyPolicy::Stop;

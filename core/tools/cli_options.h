@@ -16,7 +16,7 @@ struct Options {
   std::string input;
   std::string output;
   std::string frames;
-  std::string channel = "auto";
+  std::string channel = "auto";     // a mode, or an OpenEXR channel or layer name
   std::string labels = "auto";      // label maps: auto (palette PNGs), on, off
   std::optional<long long> object;  // the one label map id to trace
   std::string on_gap = "stop";
@@ -26,6 +26,7 @@ struct Options {
   std::string format;                // format of -o when its extension does not say (.py)
   std::vector<std::string> exports;  // FORMAT=PATH
   std::string fps = "24";
+  bool fps_typed = false;  // --fps given: it overrides a video input's own rate
   std::optional<long long> first_frame_number;
   bool nuke_set_project = false;                // the Nuke script also sets format, fps and range
   std::optional<long long> fxs_session_start;  // Silhouette's session start frame number

@@ -33,6 +33,9 @@ struct FrameRange {
 
 struct SequenceParams {
   ChannelMode channel = ChannelMode::Auto;
+  // An OpenEXR channel (A, matte.R) or layer (matte: its A, else Y, else R) to read
+  // instead of `channel`; other formats refuse it.
+  std::string channel_name;
   double threshold = 0.5;  // in [0, 1] of the channel's full scale (8 or 16 bit)
   GapPolicy on_gap = GapPolicy::Stop;
   EmptyPolicy on_empty = EmptyPolicy::Stop;
@@ -57,6 +60,9 @@ struct MaskSequence {
   // Every frame of the selected files, the trimmed empty head and tail included (unset:
   // first_frame..lastFrame()).
   std::optional<FrameRange> plate;
+  // The input's own frame rate (a video's); numerator 0 when it has none.
+  long long rate_numerator = 0;
+  long long rate_denominator = 1;
 
   int frameCount() const { return static_cast<int>(cleaned.size()); }
   int lastFrame() const { return first_frame + frameCount() - 1; }

@@ -9,6 +9,9 @@
 // %04d writes -2 as -002), while a '-' after a word is a separator (shot-0001.png
 // is 1); so handles numbered -5..-1 come before frame 0. A file without a number is
 // ordered by name and numbered by its position in the listing.
+//
+// A single file holding several frames is a sequence too: a multi-page TIFF (one frame
+// per page) or a video file (every frame of its video stream), numbered from 0.
 #pragma once
 
 #include <string>
@@ -33,6 +36,7 @@ struct SequenceFile {
   long long number = 0;     // number parsed from the name (position if none)
   bool has_number = false;
   int frame = 0;            // number - first number of the listing
+  int page = -1;            // a multi-frame file (TIFF pages, video): which of its frames; -1 the whole file
 };
 
 struct SequenceListing {
@@ -40,9 +44,13 @@ struct SequenceListing {
   long long source_first_frame = 0;    // number of the first file of the full listing
   std::vector<int> missing_frames;     // frame numbers with no file, between the first and last
   std::string pattern;                 // printable description, e.g. "dir/shot.%04d.png"
+  bool video = false;                  // every frame is a frame of one video file
+  long long rate_numerator = 0;        // a video's own frame rate (0: none)
+  long long rate_denominator = 1;
 };
 
-// Lists the frames of INPUT (a folder or a printf pattern). Throws
+// Lists the frames of INPUT (a folder, a printf pattern, a multi-page TIFF or a video
+// file). Throws
 // Error(BadInput) when the folder does not exist or holds no image, for a file
 // number of more than 15 digits, two files with the same number, a span over
 // kMaxSequenceFrames, and a candidate frame file that is not a readable file (a

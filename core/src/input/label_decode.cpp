@@ -6,6 +6,7 @@
 #include "input/label_decode.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -136,6 +137,10 @@ LabelFrame decodeLabelFrameFromMemory(const std::vector<unsigned char>& data, co
 
 bool isPalettePng(const std::string& path, int frame) {
   const ImageFile file(path, frame);
+  // Only a PNG can be a palette label map; other formats are not parsed here.
+  static constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  unsigned char start[8] = {};
+  if (file.source().read(0, start, 8) != 8 || std::memcmp(start, kPngSignature, 8) != 0) return false;
   const ImageHeader header = readImageHeader(file.source());
   return header.format == ImageFormat::Png && header.png_color_type == 3;
 }

@@ -25,6 +25,19 @@ struct DecodedFrame {
   // Channel::Auto only, and only when the file has alpha: the alpha mask, kept until
   // the sequence-wide decision is made.
   BitMask alpha;
+  // What `color` tests when the decoder chose it itself (an OpenEXR channel, a video's
+  // alpha or luma), as messages show it; empty: the sequence-wide decision applies.
+  std::string test;
+};
+
+// How one frame is read: the channel (a mode, or an OpenEXR channel or layer name),
+// the threshold, the pixel limit, and which page of a multi-page TIFF.
+struct DecodeOptions {
+  ChannelMode mode = ChannelMode::Auto;
+  std::string channel_name;  // OpenEXR only; empty: `mode`
+  double threshold = 0.5;
+  std::int64_t max_pixels = SequenceParams{}.max_frame_pixels;
+  int page = 0;
 };
 
 // Decodes `path` (shown as frame `frame` in messages). Throws Error(BadInput) naming the
@@ -40,7 +53,13 @@ DecodedFrame decodeFrame(const std::string& path, int frame, ChannelMode mode, d
 DecodedFrame decodeFrameFromMemory(const std::vector<unsigned char>& data, const std::string& path, int frame,
                                    ChannelMode mode, double threshold, std::int64_t max_pixels);
 
-// Width and height from the header only. Throws like decodeFrame.
-FrameSize readFrameSize(const std::string& path, int frame);
+// The same with every setting; OpenEXR and TIFF files are told apart from the other
+// formats by their first bytes.
+DecodedFrame decodeFrame(const std::string& path, int frame, const DecodeOptions& options);
+DecodedFrame decodeFrameFromMemory(const std::vector<unsigned char>& data, const std::string& path, int frame,
+                                   const DecodeOptions& options);
+
+// Width and height from the header only (of `page` for a TIFF). Throws like decodeFrame.
+FrameSize readFrameSize(const std::string& path, int frame, int page = 0);
 
 }  // namespace tutrace::detail

@@ -16,9 +16,11 @@
 #include <algorithm>
 #include <utility>
 
+#include "input/image_bytes.h"
 #include "input/mask_decode.h"
 #include "input/sequence_listing_detail.h"
 #include "input/sequence_loading.h"
+#include "input/video_decode.h"
 
 namespace tutrace {
 namespace {
@@ -73,13 +75,19 @@ std::vector<BitMask> binarize(std::vector<detail::DecodedFrame>& decoded, const 
         break;
       }
   }
+  // A decoder that chose the channel itself (OpenEXR's matte channel, a video's alpha
+  // or luma) has put the mask in `color`.
+  const std::string& decoder_test = decoded.front().test;
+  if (!decoder_test.empty()) auto_reason = "";
   seq.channel_used = used;
   rule.threshold = std::to_string(params.threshold);
   rule.threshold.erase(rule.threshold.find_last_not_of('0') + 1);
   if (rule.threshold.back() == '.') rule.threshold += '0';
   rule.test = used == ChannelMode::Alpha ? "alpha" : used == ChannelMode::Luma ? "Rec.709 luma" : "max(R,G,B)";
-  seq.report.push_back({Severity::Info, std::string("binarization: channel ") + channelModeName(used) + " (" + rule.test +
-                                            " >= " + rule.threshold + ")" + auto_reason, {}, {}});
+  const std::string channel = params.channel_name.empty() ? channelModeName(used) : params.channel_name;
+  if (!decoder_test.empty()) rule.test = decoder_test;
+  seq.report.push_back({Severity::Info, "binarization: channel " + channel + " (" + rule.test + " >= " + rule.threshold +
+                                            ")" + auto_reason, {}, {}});
   std::vector<BitMask> masks(n);
   std::vector<int> no_alpha;
   for (std::size_t k = 0; k < n; ++k) {
@@ -165,6 +173,26 @@ void trimEmptyFrames(FrameRun& run, const DetailedListing& listing, const FrameS
   seq.first_frame = run.first;
 }
 
+// The selected files decoded in frame order: a video's frames in one pass through the
+// file, other files on the worker pool.
+std::vector<detail::DecodedFrame> decodeSelection(const DetailedListing& listing, const FrameSelection& sel,
+                                                  const SequenceParams& params, const Progress& progress) {
+  detail::DecodeOptions options;
+  options.mode = params.channel;
+  options.channel_name = params.channel_name;
+  options.threshold = params.threshold;
+  options.max_pixels = params.max_frame_pixels;
+  if (listing.pub.video) {
+    const detail::ImageFile file(sel.files.front()->path, sel.first);
+    return detail::decodeVideo(file.source(), options, sel.files.front()->page, sel.files.back()->page, progress);
+  }
+  return detail::decodeInOrder<detail::DecodedFrame>(sel.files, progress, [&options](const SequenceFile& file) {
+    detail::DecodeOptions page = options;
+    page.page = std::max(file.page, 0);
+    return detail::decodeFrame(file.path, file.frame, page);
+  });
+}
+
 }  // namespace
 
 const char* channelModeName(ChannelMode mode) {
@@ -181,15 +209,14 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
   detail::checkParams(params);
   const DetailedListing listing = detail::listSequenceDetailed(input);
   const FrameSelection sel = detail::selectFrames(listing, params, input);
-  std::vector<detail::DecodedFrame> decoded = detail::decodeInOrder<detail::DecodedFrame>(
-      sel.files, progress.sub("decode", 0.0, 0.8), [&params](const SequenceFile& file) {
-        return detail::decodeFrame(file.path, file.frame, params.channel, params.threshold, params.max_frame_pixels);
-      });
+  std::vector<detail::DecodedFrame> decoded = decodeSelection(listing, sel, params, progress.sub("decode", 0.0, 0.8));
 
   MaskSequence seq;
   seq.width = decoded.front().width;
   seq.height = decoded.front().height;
   seq.source_first_frame = listing.pub.source_first_frame;
+  seq.rate_numerator = listing.pub.rate_numerator;
+  seq.rate_denominator = listing.pub.rate_denominator;
   BinarizationRule rule;
   std::vector<BitMask> masks = binarize(decoded, sel.files, params, seq, rule);
   detail::HeldFrames held = detail::holdGaps(listing, sel, seq.report);
@@ -203,7 +230,12 @@ MaskSequence loadMaskSequence(const std::string& input, const SequenceParams& pa
 FrameSize probeFrameSize(const std::string& input) {
   const SequenceListing listing = listSequence(input);
   const SequenceFile& first = listing.files.front();
-  return detail::readFrameSize(first.path, first.frame);
+  if (listing.video) {
+    const detail::ImageFile file(first.path, first.frame);
+    const detail::VideoInfo info = detail::probeVideo(file.source(), kMaxSequenceFrames);
+    return {info.width, info.height};
+  }
+  return detail::readFrameSize(first.path, first.frame, std::max(first.page, 0));
 }
 
 }  // namespace tutrace

@@ -2,9 +2,12 @@
 // sequence, their numbers and frames, the gaps, and a printable pattern.
 //
 // Decisions (see also sequence_listing.h):
-// - Folder input lists regular files with a png/jpg/jpeg/bmp/tga/pgm/ppm extension
-//   (case-insensitive); names starting with '.' are skipped (editor and macOS
-//   "._" side files would otherwise break the numbering).
+// - Folder input lists regular files with a png/jpg/jpeg/bmp/tga/pgm/ppm/exr/tif/tiff
+//   extension (case-insensitive; a TIFF in a folder is its first page); names
+//   starting with '.' are skipped (editor and macOS "._" side files would otherwise
+//   break the numbering).
+// - A file input is a multi-frame file: a TIFF (.tif, .tiff), one frame per page, or a
+//   video (video_decode.h), every frame; numbered from 0, without gaps.
 // - The number of a file is the LAST run of digits in its stem (pattern input: the
 //   text matched by the pattern's %d field, printf's output: an optional '-' and
 //   digits). In a folder a '-' right before that run is a minus sign when it starts
@@ -27,7 +30,10 @@
 #include <filesystem>
 #include <optional>
 
+#include "input/image_bytes.h"
 #include "input/sequence_listing_detail.h"
+#include "input/tiff_decode.h"
+#include "input/video_decode.h"
 #include "tutrace/error.h"
 
 namespace tutrace {
@@ -46,7 +52,7 @@ std::string lower(std::string s) {
 }
 
 bool isImageExtension(const fs::path& p) {
-  static const char* const kExtensions[] = {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".pgm", ".ppm"};
+  static const char* const kExtensions[] = {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".pgm", ".ppm", ".exr", ".tif", ".tiff"};
   const std::string ext = lower(p.extension().string());
   return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
 }
@@ -242,7 +248,7 @@ DetailedListing orderNames(const std::string& input, const fs::path& dir, const 
     }
   if (entries.empty()) {
     if (pattern) badInput("no file matches the sequence pattern " + input, input);
-    badInput("no image (png, jpg, jpeg, bmp, tga, pgm, ppm) in folder " + input, input);
+    badInput("no image (png, jpg, jpeg, bmp, tga, pgm, ppm, exr, tif, tiff) in folder " + input, input);
   }
 
   const bool all_numbered = std::all_of(entries.begin(), entries.end(), [](const Entry& e) { return e.file.has_number; });
@@ -314,6 +320,36 @@ std::string whyNotAFile(const fs::path& path) {
   return is_link ? "is a symlink to something that is not a regular file" : "is not a regular file";
 }
 
+bool isTiffPath(const fs::path& p) {
+  const std::string ext = lower(p.extension().string());
+  return ext == ".tif" || ext == ".tiff";
+}
+
+// The frames of one multi-frame file: TIFF pages or video frames, numbered from 0.
+DetailedListing multiFrameListing(const std::string& input) {
+  const ImageFile file(input, 0);
+  DetailedListing listing;
+  const fs::path path(input);
+  listing.dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  int frames = 0;
+  if (isTiffPath(path)) {
+    frames = countTiffPages(file.source(), kMaxSequenceFrames);
+    listing.pub.pattern = input + " (" + std::to_string(frames) + (frames == 1 ? " page)" : " pages)");
+  } else {
+    const VideoInfo info = probeVideo(file.source(), kMaxSequenceFrames);
+    frames = info.frames;
+    listing.pub.video = true;
+    listing.pub.rate_numerator = info.rate_numerator;
+    listing.pub.rate_denominator = info.rate_denominator;
+    listing.pub.pattern = input + " (" + std::to_string(frames) + (frames == 1 ? " frame)" : " frames)");
+  }
+  for (int k = 0; k < frames; ++k) {
+    listing.pub.files.push_back({input, k, true, k, k});
+    listing.names.push_back({path.filename().string(), 0, 0});
+  }
+  return listing;
+}
+
 }  // namespace
 
 DetailedListing listSequenceDetailed(const std::string& input) {
@@ -330,7 +366,9 @@ DetailedListing listSequenceDetailed(const std::string& input) {
     if (!fs::is_directory(dir, ec))
       badInput("input folder not found: " + dir.string() + " (from pattern " + input + ")", input);
   } else if (fs::exists(in, ec)) {
-    badInput("input " + input + " is a file; give its folder or a pattern such as dir/shot.%04d.png", input);
+    if (isTiffPath(in) || isVideoPath(input)) return multiFrameListing(input);
+    badInput("input " + input + " is a file; give its folder or a pattern such as dir/shot.%04d.png (a single file "
+             "may be a multi-page TIFF or a video)", input);
   } else {
     badInput("input folder not found: " + input, input);
   }

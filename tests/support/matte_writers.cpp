@@ -1,0 +1,200 @@
+#include "matte_writers.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <ImfTiledOutputFile.h>
+#include <half.h>
+#include <tiffio.h>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/pixdesc.h>
+}
+
+#include <cstring>
+#include <exception>
+#include <memory>
+
+namespace tutrace::testing {
+
+bool writeExr(const std::string& path, const ExrSpec& spec, std::string* error) {
+  try {
+    const int dw = spec.data_width > 0 ? spec.data_width : spec.width;
+    const int dh = spec.data_height > 0 ? spec.data_height : spec.height;
+    const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(spec.width - 1, spec.height - 1));
+    const Imath::Box2i data(Imath::V2i(spec.data_x0, spec.data_y0),
+                            Imath::V2i(spec.data_x0 + dw - 1, spec.data_y0 + dh - 1));
+    Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
+                       spec.zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION);
+    const Imf::PixelType type = spec.half ? Imf::HALF : Imf::FLOAT;
+    for (const ExrChannelData& c : spec.channels) header.channels().insert(c.name, Imf::Channel(type));
+    std::vector<std::vector<half>> halves;
+    Imf::FrameBuffer buffer;
+    for (const ExrChannelData& c : spec.channels) {
+      if (spec.half) {
+        halves.emplace_back(c.values.begin(), c.values.end());
+        buffer.insert(c.name, Imf::Slice::Make(Imf::HALF, halves.back().data(), data, sizeof(half), sizeof(half) * dw));
+      } else {
+        buffer.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.values.data(), data, sizeof(float), sizeof(float) * dw));
+      }
+    }
+    if (spec.tiled) {
+      header.setTileDescription(Imf::TileDescription(16, 16, Imf::ONE_LEVEL));
+      Imf::TiledOutputFile file(path.c_str(), header);
+      file.setFrameBuffer(buffer);
+      file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);
+    } else {
+      Imf::OutputFile file(path.c_str(), header);
+      file.setFrameBuffer(buffer);
+      file.writePixels(dh);
+    }
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+}
+
+bool writeTiff(const std::string& path, const std::vector<TiffPage>& pages) {
+  TIFF* tiff = TIFFOpen(path.c_str(), "w");
+  if (!tiff) return false;
+  bool ok = true;
+  for (const TiffPage& page : pages) {
+    TIFFSetField(tiff, TIFFTAG_IMAGEWIDTH, static_cast<std::uint32_t>(page.width));
+    TIFFSetField(tiff, TIFFTAG_IMAGELENGTH, static_cast<std::uint32_t>(page.height));
+    TIFFSetField(tiff, TIFFTAG_SAMPLESPERPIXEL, static_cast<std::uint16_t>(page.channels));
+    TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, static_cast<std::uint16_t>(page.bits));
+    TIFFSetField(tiff, TIFFTAG_SAMPLEFORMAT, static_cast<std::uint16_t>(page.bits == 32 ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT));
+    TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, static_cast<std::uint16_t>(page.channels >= 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
+    TIFFSetField(tiff, TIFFTAG_PLANARCONFIG, static_cast<std::uint16_t>(PLANARCONFIG_CONTIG));
+    TIFFSetField(tiff, TIFFTAG_COMPRESSION, static_cast<std::uint16_t>(COMPRESSION_ADOBE_DEFLATE));
+    TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, static_cast<std::uint32_t>(8));
+    if (page.channels == 2 || page.channels == 4) {
+      const std::uint16_t extra[1] = {EXTRASAMPLE_UNASSALPHA};
+      TIFFSetField(tiff, TIFFTAG_EXTRASAMPLES, static_cast<std::uint16_t>(1), extra);
+    }
+    if (pages.size() > 1) TIFFSetField(tiff, TIFFTAG_SUBFILETYPE, static_cast<std::uint32_t>(FILETYPE_PAGE));
+    const std::size_t row_samples = static_cast<std::size_t>(page.width) * static_cast<std::size_t>(page.channels);
+    std::vector<unsigned char> row(row_samples * static_cast<std::size_t>(page.bits / 8));
+    for (int y = 0; y < page.height && ok; ++y) {
+      for (std::size_t i = 0; i < row_samples; ++i) {
+        const double v = page.samples[static_cast<std::size_t>(y) * row_samples + i];
+        if (page.bits == 8) row[i] = static_cast<unsigned char>(v);
+        if (page.bits == 16) reinterpret_cast<std::uint16_t*>(row.data())[i] = static_cast<std::uint16_t>(v);
+        if (page.bits == 32) reinterpret_cast<float*>(row.data())[i] = static_cast<float>(v);
+      }
+      ok = TIFFWriteScanline(tiff, row.data(), static_cast<std::uint32_t>(y), 0) >= 0;
+    }
+    ok = ok && TIFFWriteDirectory(tiff);
+  }
+  TIFFClose(tiff);
+  return ok;
+}
+
+namespace {
+
+std::string avText(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+// Fills `frame` (of a format with plain samples) from `source`: the Y or R, G, B
+// components from luma, chroma at mid-scale, alpha from alpha.
+void fillFrame(AVFrame* frame, const VideoFrame& source) {
+  const AVPixFmtDescriptor* desc = av_pix_fmt_desc_get(static_cast<AVPixelFormat>(frame->format));
+  const bool rgb = desc->flags & AV_PIX_FMT_FLAG_RGB;
+  const bool alpha = desc->flags & AV_PIX_FMT_FLAG_ALPHA;
+  const int w = frame->width, h = frame->height;
+  std::vector<std::uint16_t> line(static_cast<std::size_t>(w));
+  for (int c = 0; c < desc->nb_components; ++c) {
+    const bool chroma = !rgb && (c == 1 || c == 2);
+    const bool is_alpha = alpha && c == desc->nb_components - 1;
+    const int cw = chroma ? AV_CEIL_RSHIFT(w, desc->log2_chroma_w) : w;
+    const int ch = chroma ? AV_CEIL_RSHIFT(h, desc->log2_chroma_h) : h;
+    for (int y = 0; y < ch; ++y) {
+      for (int x = 0; x < cw; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+        line[static_cast<std::size_t>(x)] = chroma     ? 128
+                                            : is_alpha ? (source.alpha.empty() ? 255 : source.alpha[i])
+                                                       : source.luma[i];
+      }
+      av_write_image_line2(line.data(), frame->data, frame->linesize, desc, 0, y, c, cw, 2);
+    }
+  }
+}
+
+}  // namespace
+
+bool writeVideo(const std::string& path, const std::string& codec_name, const std::string& pixel_format, int width,
+                int height, int rate_numerator, int rate_denominator, const std::vector<VideoFrame>& frames,
+                std::string* error) {
+  const auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  const AVCodec* codec = avcodec_find_encoder_by_name(codec_name.c_str());
+  if (!codec) return fail("no encoder " + codec_name);
+  const AVPixelFormat format = av_get_pix_fmt(pixel_format.c_str());
+  AVFormatContext* out = nullptr;
+  if (avformat_alloc_output_context2(&out, nullptr, nullptr, path.c_str()) < 0 || !out) return fail("no muxer for " + path);
+  struct Close {
+    AVFormatContext* out;
+    AVCodecContext* codec = nullptr;
+    ~Close() {
+      avcodec_free_context(&codec);
+      if (out->pb) avio_closep(&out->pb);
+      avformat_free_context(out);
+    }
+  } close{out};
+  AVStream* stream = avformat_new_stream(out, nullptr);
+  AVCodecContext* ctx = avcodec_alloc_context3(codec);
+  close.codec = ctx;
+  ctx->width = width;
+  ctx->height = height;
+  ctx->pix_fmt = format;
+  ctx->time_base = AVRational{rate_denominator, rate_numerator};
+  ctx->framerate = AVRational{rate_numerator, rate_denominator};
+  ctx->gop_size = 1;
+  if (out->oformat->flags & AVFMT_GLOBALHEADER) ctx->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  int err = avcodec_open2(ctx, codec, nullptr);
+  if (err < 0) return fail("cannot open " + codec_name + ": " + avText(err));
+  avcodec_parameters_from_context(stream->codecpar, ctx);
+  stream->time_base = ctx->time_base;
+  stream->avg_frame_rate = ctx->framerate;
+  if ((err = avio_open(&out->pb, path.c_str(), AVIO_FLAG_WRITE)) < 0) return fail("cannot write " + path + ": " + avText(err));
+  if ((err = avformat_write_header(out, nullptr)) < 0) return fail("header: " + avText(err));
+  std::unique_ptr<AVPacket, void (*)(AVPacket*)> packet(av_packet_alloc(), [](AVPacket* p) { av_packet_free(&p); });
+  const auto drain = [&]() {
+    while (avcodec_receive_packet(ctx, packet.get()) == 0) {
+      av_packet_rescale_ts(packet.get(), ctx->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      av_interleaved_write_frame(out, packet.get());
+    }
+  };
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    // A fresh frame each time: an encoder may keep a reference to the last one.
+    std::unique_ptr<AVFrame, void (*)(AVFrame*)> frame(av_frame_alloc(), [](AVFrame* f) { av_frame_free(&f); });
+    frame->format = format;
+    frame->width = width;
+    frame->height = height;
+    if (av_frame_get_buffer(frame.get(), 0) < 0) return fail("no frame buffer");
+    // av_write_image_line2 ORs samples into the buffer.
+    for (AVBufferRef* buffer : frame->buf)
+      if (buffer) std::memset(buffer->data, 0, buffer->size);
+    fillFrame(frame.get(), frames[k]);
+    frame->pts = static_cast<std::int64_t>(k);
+    if ((err = avcodec_send_frame(ctx, frame.get())) < 0) return fail("encode: " + avText(err));
+    drain();
+  }
+  avcodec_send_frame(ctx, nullptr);
+  drain();
+  if ((err = av_write_trailer(out)) < 0) return fail("trailer: " + avText(err));
+  return true;
+}
+
+}  // namespace tutrace::testing
