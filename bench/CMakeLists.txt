@@ -38,3 +38,8 @@ target_link_libraries(tutrace-bench-compare PRIVATE tutrace_baselines tutrace_sy
 target_compile_definitions(tutrace-bench-compare PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUTRACE_BINARY_DIR="${PROJECT_BINARY_DIR}" TUTRACE_CLI_PATH="$<TARGET_FILE:tutrace>")
 add_dependencies(tutrace-bench-compare tutrace)
+
+# OpenEXR decode time per frame against PNG at 854 x 480 (docs/evaluation.md).
+add_executable(tutrace-bench-inputs input_decode.cpp)
+target_link_libraries(tutrace-bench-inputs PRIVATE tutrace_core tutrace_matte_writers tutrace_warnings tutrace_stb)
+target_include_directories(tutrace-bench-inputs PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

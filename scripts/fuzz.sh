@@ -12,7 +12,7 @@ seconds="${1:-30}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then targets=(fuzz_mask_decode fuzz_label_decode fuzz_sequence_names fuzz_shape_json fuzz_project_file fuzz_contour fuzz_cli_options
-  fuzz_gui_command_line); fi
+  fuzz_gui_command_line fuzz_exr_decode fuzz_tiff_decode fuzz_video_decode); fi
 source "$root/scripts/sanitizer_env.sh"
 artifacts="$root/fuzz-artifacts"
 mkdir -p "$artifacts"

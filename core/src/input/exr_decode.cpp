@@ -177,14 +177,25 @@ void checkExrSizes(const ExrHeader& h, const ByteSource& source, std::int64_t ma
                 std::to_string(h.data.width()) + " pixels x " + std::to_string(chunk_rows) + " rows)");
 }
 
-// OpenEXR reads the ByteSource through this stream.
+// OpenEXR reads the ByteSource through this stream, in many small reads (attributes,
+// offsets, chunk headers): a window of the file is kept.
 class SourceStream : public Imf::IStream {
  public:
   explicit SourceStream(const ByteSource& source) : Imf::IStream(source.path().c_str()), source_(source) {}
   bool read(char c[], int n) override {
     if (n < 0 || static_cast<std::int64_t>(n) > source_.size() - position_)
       throw std::runtime_error("unexpected end of file");
-    source_.read(position_, c, static_cast<std::size_t>(n));
+    const auto count = static_cast<std::size_t>(n);
+    if (count > kWindowBytes / 4) {
+      source_.read(position_, c, count);
+    } else {
+      if (position_ < window_start_ || position_ + n > window_start_ + static_cast<std::int64_t>(window_.size())) {
+        window_.resize(kWindowBytes);
+        window_.resize(source_.read(position_, window_.data(), kWindowBytes));
+        window_start_ = position_;
+      }
+      std::memcpy(c, window_.data() + (position_ - window_start_), count);
+    }
     position_ += n;
     return position_ < source_.size();
   }
@@ -194,8 +205,11 @@ class SourceStream : public Imf::IStream {
   }
 
  private:
+  static constexpr std::size_t kWindowBytes = 256 * 1024;
   const ByteSource& source_;
   std::int64_t position_ = 0;
+  std::vector<char> window_;
+  std::int64_t window_start_ = 0;
 };
 
 bool hasChannel(const ExrHeader& h, const std::string& name) {
@@ -262,7 +276,9 @@ DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, 
     source.fail("inconsistent OpenEXR header");
   const int n = static_cast<int>(choice.names.size());
   const std::int64_t data_width = h.data.width();
-  const int block = 64;
+  // Rows read at once: whole chunks (lines or rows of tiles), so none decodes twice.
+  const std::int64_t chunk_rows = h.tiled ? h.tile_height : linesPerChunk(h.compression);
+  const std::int64_t block = std::max<std::int64_t>(1, 128 / chunk_rows) * chunk_rows;
   std::vector<float> chunk(static_cast<std::size_t>(data_width * block * n));
   DecodedFrame out;
   out.width = static_cast<int>(h.display.width());
@@ -280,7 +296,7 @@ DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, 
     std::fill(row.begin(), row.end(), 0.0f);
     if (fy < h.data.y0 || fy > h.data.y1 || x_lo > x_hi) return row.data();
     if (fy > chunk_last) {
-      chunk_first = fy;
+      chunk_first = h.data.y0 + (fy - h.data.y0) / block * block;
       chunk_last = std::min(fy + block - 1, h.data.y1);
       Imf::FrameBuffer buffer;
       const Imath::Box2i window(Imath::V2i(dw.min.x, static_cast<int>(chunk_first)),
