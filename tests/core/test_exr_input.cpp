@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -204,6 +205,37 @@ TEST(ExrInput, BadFilesNameTheFileFrameAndProblem) {
   detail::DecodeOptions named;
   named.channel_name = "A";
   testing::expectBadInput([&] { detail::decodeFrame(dir.file("p.png"), 0, named); }, {"names an OpenEXR channel"});
+}
+
+// A header declaring a huge image in a few bytes is refused before OpenEXR allocates.
+std::string hostileHeader(int side) {
+  std::string h("\x76\x2f\x31\x01\x02\0\0\0", 8);
+  const auto attribute = [&h](const std::string& name, const std::string& type, const std::string& value) {
+    h += name + '\0' + type + '\0';
+    const auto size = static_cast<std::uint32_t>(value.size());
+    for (int i = 0; i < 4; ++i) h += static_cast<char>((size >> (8 * i)) & 0xff);
+    h += value;
+  };
+  const auto box = [](int x1, int y1) {
+    std::string v(16, '\0');
+    for (int i = 0; i < 4; ++i) v[8 + i] = static_cast<char>((x1 >> (8 * i)) & 0xff), v[12 + i] = static_cast<char>((y1 >> (8 * i)) & 0xff);
+    return v;
+  };
+  attribute("channels", "chlist", std::string("A\0\1\0\0\0\0\0\0\0\1\0\0\0\1\0\0\0\0", 19));
+  attribute("compression", "compression", std::string(1, '\0'));
+  attribute("dataWindow", "box2i", box(side - 1, side - 1));
+  attribute("displayWindow", "box2i", box(side - 1, side - 1));
+  return h + '\0' + std::string(64, '\0');
+}
+
+TEST(ExrInput, HostileHeadersAreRefusedBeforeAllocating) {
+  TempDir dir;
+  testing::writeFile(dir.file("huge.exr"), hostileHeader(60000));
+  testing::expectBadInput([&] { detail::decodeFrame(dir.file("huge.exr"), 2, detail::DecodeOptions{}); },
+                          {"huge.exr (frame 2)", "frame too large"});
+  testing::writeFile(dir.file("big.exr"), hostileHeader(16000));
+  testing::expectBadInput([&] { detail::decodeFrame(dir.file("big.exr"), 0, detail::DecodeOptions{}); },
+                          {"truncated OpenEXR file (16000 chunks declared in"});
 }
 
 TEST(ExrInput, CliTracesAnExrSequence) {
