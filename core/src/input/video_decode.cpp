@@ -14,6 +14,8 @@ extern "C" {
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <memory>
+#include <new>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -67,7 +69,17 @@ std::int64_t avSeek(void* opaque, std::int64_t offset, int whence) {
   return s->position;
 }
 
-// An opened container with its first video stream's decoder.
+struct FreeIo {
+  void operator()(AVIOContext* io) const {
+    av_freep(&io->buffer);
+    avio_context_free(&io);
+  }
+};
+struct CloseFormat { void operator()(AVFormatContext* f) const { avformat_close_input(&f); } };
+struct FreeCodec { void operator()(AVCodecContext* c) const { avcodec_free_context(&c); } };
+
+// An opened container with its first video stream's decoder. Every resource is held by
+// a member, so a constructor that throws frees what it opened.
 class VideoFile {
  public:
   explicit VideoFile(const ByteSource& source) {
@@ -75,60 +87,58 @@ class VideoFile {
     stream_.source = &source;
     constexpr int kBufferBytes = 64 * 1024;
     auto* buffer = static_cast<unsigned char*>(av_malloc(kBufferBytes));
-    io_ = avio_alloc_context(buffer, kBufferBytes, 0, &stream_, avRead, nullptr, avSeek);
-    if (!io_) av_free(buffer);
-    format_ = avformat_alloc_context();
-    if (!io_ || !format_) fail("out of memory");
-    format_->pb = io_;
-    format_->flags |= AVFMT_FLAG_CUSTOM_IO;
-    format_->max_streams = 64;
-    int err = avformat_open_input(&format_, source.path().c_str(), nullptr, nullptr);
+    if (!buffer) throw std::bad_alloc();
+    io_.reset(avio_alloc_context(buffer, kBufferBytes, 0, &stream_, avRead, nullptr, avSeek));
+    if (!io_) {
+      av_free(buffer);
+      throw std::bad_alloc();
+    }
+    AVFormatContext* format = avformat_alloc_context();
+    if (!format) throw std::bad_alloc();
+    format->pb = io_.get();
+    format->flags |= AVFMT_FLAG_CUSTOM_IO;
+    format->max_streams = 64;
+    // On failure avformat_open_input frees the context itself.
+    int err = avformat_open_input(&format, source.path().c_str(), nullptr, nullptr);
     if (err < 0) fail("not a readable video (" + avError(err) + ")");
+    format_.reset(format);
     // The decoders opened to find the streams' parameters refuse huge frames too (the
     // caller checks the stream's size against its own limit).
     std::vector<AVDictionary*> stream_options(format_->nb_streams, nullptr);
     for (AVDictionary*& d : stream_options) av_dict_set_int(&d, "max_pixels", SequenceParams{}.max_frame_pixels, 0);
-    err = avformat_find_stream_info(format_, stream_options.empty() ? nullptr : stream_options.data());
+    err = avformat_find_stream_info(format_.get(), stream_options.empty() ? nullptr : stream_options.data());
     for (AVDictionary*& d : stream_options) av_dict_free(&d);
     if (err < 0) fail("corrupt video (" + avError(err) + ")");
-    index_ = av_find_best_stream(format_, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    index_ = av_find_best_stream(format_.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
     if (index_ < 0) fail("no video stream");
   }
-  ~VideoFile() {
-    avcodec_free_context(&codec_);
-    avformat_close_input(&format_);
-    if (io_) av_freep(&io_->buffer);
-    avio_context_free(&io_);
-  }
-  VideoFile(const VideoFile&) = delete;
-  VideoFile& operator=(const VideoFile&) = delete;
 
   [[noreturn]] void fail(const std::string& problem) const {
     if (stream_.read_error) std::rethrow_exception(stream_.read_error);
     stream_.source->fail(problem);
   }
-  AVFormatContext* format() const { return format_; }
+  AVFormatContext* format() const { return format_.get(); }
   AVStream* stream() const { return format_->streams[index_]; }
   int index() const { return index_; }
 
   AVCodecContext* openDecoder(std::int64_t max_pixels) {
     const AVCodec* decoder = avcodec_find_decoder(stream()->codecpar->codec_id);
     if (!decoder) fail(std::string("no decoder for the video's codec ") + avcodec_get_name(stream()->codecpar->codec_id));
-    codec_ = avcodec_alloc_context3(decoder);
-    if (!codec_ || avcodec_parameters_to_context(codec_, stream()->codecpar) < 0) fail("out of memory");
+    codec_.reset(avcodec_alloc_context3(decoder));
+    if (!codec_ || avcodec_parameters_to_context(codec_.get(), stream()->codecpar) < 0) throw std::bad_alloc();
     codec_->max_pixels = max_pixels;
     codec_->thread_count = 1;  // frames of one file come in order; the caller decodes files in parallel
     codec_->err_recognition = AV_EF_EXPLODE | AV_EF_CRCCHECK;  // corrupt data is an error, not concealed
-    const int err = avcodec_open2(codec_, decoder, nullptr);
+    const int err = avcodec_open2(codec_.get(), decoder, nullptr);
     if (err < 0) fail("cannot open the video decoder (" + avError(err) + ")");
-    return codec_;
+    return codec_.get();
   }
 
  private:
   AvStream stream_;
-  AVIOContext* io_ = nullptr;
-  AVFormatContext* format_ = nullptr;
-  AVCodecContext* codec_ = nullptr;
+  std::unique_ptr<AVIOContext, FreeIo> io_;  // declared first: freed last
+  std::unique_ptr<AVFormatContext, CloseFormat> format_;
+  std::unique_ptr<AVCodecContext, FreeCodec> codec_;
   int index_ = -1;
 };
 
