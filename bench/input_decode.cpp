@@ -30,7 +30,8 @@ float matte(int x, int y) {
   return static_cast<float>(std::clamp((1.0 - d) * 40.0, 0.0, 1.0));
 }
 
-// Median seconds per decode of `path` over `repeats` runs.
+// Fastest of `repeats` decodes of `path`, in seconds: on a shared machine the other
+// runs measure the scheduler.
 double decodeSeconds(const std::string& path, int repeats) {
   std::vector<double> times;
   const tutrace::detail::DecodeOptions options;
@@ -42,8 +43,7 @@ double decodeSeconds(const std::string& path, int repeats) {
     check += frame.color.countSet();
   }
   if (check == 0) std::fprintf(stderr, "%s decoded to an empty mask\n", path.c_str());
-  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
-  return times[static_cast<std::size_t>(repeats / 2)];
+  return *std::min_element(times.begin(), times.end());
 }
 
 }  // namespace
