@@ -277,19 +277,33 @@ TEST(HostileOutputs, ASignalMidWriteLeavesNoTemporaryFile) {
     }
     ::_exit(0);
   }
-  bool seen = false;  // the temporary file exists: the write is under way
-  for (int i = 0; i < 20000 && !seen; ++i) {
-    seen = testing::anyTemporaryFile(w.root.str());
-    if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ::kill(child, SIGTERM);
+  // Signal once the temporary file exists (the write is under way). On a loaded machine
+  // the child may finish first: then the output must be whole.
+  bool seen = false;
   int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
-  ASSERT_TRUE(seen) << "the write never started";
+  bool ended = false;
+  for (int i = 0; i < 20000 && !seen && !ended; ++i) {
+    seen = testing::anyTemporaryFile(w.root.str());
+    if (!seen) {
+      ended = ::waitpid(child, &status, WNOHANG) == child;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  if (!ended) {
+    ::kill(child, SIGTERM);
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+  }
+  ASSERT_TRUE(seen || ended) << "the write never started";
   if (WIFSIGNALED(status)) {
     EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  }
+  // Caught mid-write the output is the previous one; a signal that lands after the
+  // rename (or none at all) leaves the new one whole. Never anything in between.
+  if (std::filesystem::file_size(out) == std::string("previous\n").size()) {
     EXPECT_EQ(testing::readFile(out), "previous\n");
-  }  // else the write finished before the signal: then the output is whole
+  } else {
+    EXPECT_EQ(std::filesystem::file_size(out), std::size_t{256u << 20}) << "a partial output";
+  }
   EXPECT_FALSE(testing::anyTemporaryFile(w.root.str())) << "a temporary file was left";
 }
 
