@@ -4,6 +4,7 @@
 #include "tutrace/component_tracks.h"
 
 #include <bit>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -93,13 +94,34 @@ std::vector<int> mutualBest(const Overlaps& shared, const Pieces& current, Allow
   return continued;
 }
 
-// The kept pieces' masks from a label image, in one pass over its runs.
+// Ors `part` into `mask` with the part's pixel (0, 0) at (x0, y0), a word at a time.
+void paste(const BitMask& part, int x0, int y0, BitMask& mask) {
+  const int shift = x0 & 63, first = x0 >> 6, words = mask.wordsPerRow();
+  for (int y = 0; y < part.height(); ++y) {
+    const std::uint64_t* from = part.row(y);
+    std::uint64_t* to = mask.row(y0 + y);
+    for (int k = 0; k < part.wordsPerRow(); ++k) {
+      if (from[k] == 0) continue;
+      to[first + k] |= from[k] << shift;
+      if (shift != 0 && first + k + 1 < words) to[first + k + 1] |= from[k] >> (64 - shift);
+    }
+  }
+}
+
+// The kept pieces' masks from a label image, in one pass over its runs. Each piece's
+// holes are filled within its bounding box: background there reaching the box's edge
+// reaches the frame's, as everything outside the box is background.
 std::vector<BitMask> pieceMasks(const Pieces& pieces, int width, int height) {
   const std::vector<int>& label = pieces.label;
   const std::vector<int>& track = pieces.track;
-  std::vector<BitMask> masks(track.size());
-  for (std::size_t i = 0; i < track.size(); ++i)
-    if (track[i] >= 0) masks[i] = BitMask(width, height);
+  struct Span {
+    int y, x0, x1;
+  };
+  struct Extent {
+    int x0 = std::numeric_limits<int>::max(), x1 = 0, y0 = std::numeric_limits<int>::max(), y1 = 0;
+    std::vector<Span> spans;
+  };
+  std::vector<Extent> extents(track.size());
   for (int y = 0; y < height; ++y) {
     const int* row = label.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
     const int last = pieces.rows[static_cast<std::size_t>(y)].second;
@@ -107,12 +129,24 @@ std::vector<BitMask> pieceMasks(const Pieces& pieces, int width, int height) {
       const int id = row[x];
       int end = x + 1;
       while (end < last && row[end] == id) ++end;
-      if (id >= 0 && track[static_cast<std::size_t>(id)] >= 0) masks[static_cast<std::size_t>(id)].setSpan(y, x, end);
+      if (id >= 0 && track[static_cast<std::size_t>(id)] >= 0) {
+        Extent& e = extents[static_cast<std::size_t>(id)];
+        e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, end), e.y0 = std::min(e.y0, y), e.y1 = y + 1;
+        e.spans.push_back({y, x, end});
+      }
       x = end;
     }
   }
-  for (BitMask& mask : masks)
-    if (!mask.empty()) mask = fillHoles(mask);
+  std::vector<BitMask> masks(track.size());
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    if (track[i] < 0) continue;
+    masks[i] = BitMask(width, height);
+    const Extent& e = extents[i];
+    if (e.spans.empty()) continue;
+    BitMask box(e.x1 - e.x0, e.y1 - e.y0);
+    for (const Span& s : e.spans) box.setSpan(s.y - e.y0, s.x0 - e.x0, s.x1 - e.x0);
+    paste(fillHoles(box), e.x0, e.y0, masks[i]);
+  }
   return masks;
 }
 
