@@ -59,8 +59,11 @@ SegmentFit fitSegment(const std::vector<Vec2>& points, Vec2 start_direction, Vec
     }
     return fit;
   }
-  // Chord-length parameters to start from.
-  std::vector<double> u(static_cast<std::size_t>(m), 0.0);
+  // Chord-length parameters to start from, in a buffer kept per thread: fits come by
+  // the million and most are short, so an allocation each would weigh.
+  thread_local std::vector<double> parameters;
+  std::vector<double>& u = parameters;
+  u.assign(static_cast<std::size_t>(m), 0.0);
   for (int k = 1; k < m; ++k) u[k] = u[k - 1] + distance(points[k - 1], points[k]);
   const double total = u.back();
   for (int k = 1; k < m; ++k) u[k] = total > 0.0 ? u[k] / total : static_cast<double>(k) / (m - 1);
