@@ -71,12 +71,15 @@ void forEachCrossingOrContact(const Polygon& flat, const std::vector<char>& curv
         const int i = cells.items[static_cast<std::size_t>(u)], j = cells.items[static_cast<std::size_t>(v)];
         const int e = edges[i], f = edges[j];
         const Vec2 a = flat[e], b = flat[(e + 1) % count], p = flat[f], q = flat[(f + 1) % count];
-        if (crossings && f != e + 1 && !(e == 0 && f == count - 1) && segmentsCrossProperly(a, b, p, q)) cross(e, f);
-        if (!contacts || j == i + 1 || (i == 0 && j == n - 1)) continue;
-        if (!curved[e] && !curved[f]) continue;
+        // Most pairs sharing a cell are neighbours along the curve whose boxes are
+        // apart: they neither cross (segmentsCrossProperly wants the boxes to meet)
+        // nor touch.
         if (std::min(p.x, q.x) - std::max(a.x, b.x) > kApart || std::min(a.x, b.x) - std::max(p.x, q.x) > kApart ||
             std::min(p.y, q.y) - std::max(a.y, b.y) > kApart || std::min(a.y, b.y) - std::max(p.y, q.y) > kApart)
           continue;
+        if (crossings && f != e + 1 && !(e == 0 && f == count - 1) && segmentsCrossProperly(a, b, p, q)) cross(e, f);
+        if (!contacts || j == i + 1 || (i == 0 && j == n - 1)) continue;
+        if (!curved[e] && !curved[f]) continue;
         if (segmentDistance(a, b, p, q) < kContactPx) touch(e, f);
       }
 }
