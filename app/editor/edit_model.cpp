@@ -188,6 +188,17 @@ Tangents draggedTangents(Tangents before, bool out_side, Vec2 tangent, bool smoo
   return t;
 }
 
+Vec2 transformedOffset(const SelectionTransform& t, Vec2 v) {
+  const double radians = t.degrees * (3.14159265358979323846 / 180.0);
+  // y points down in image space: a positive angle turns counter-clockwise on screen.
+  const double c = std::cos(radians), s = std::sin(radians);
+  return {t.scale * (c * v.x + s * v.y), t.scale * (-s * v.x + c * v.y)};
+}
+
+Vec2 transformedPoint(const SelectionTransform& t, Vec2 pivot, Vec2 point) {
+  return pivot + transformedOffset(t, point - pivot) + t.offset;
+}
+
 double remapRadius(const PipelineParams& params) { return std::max(2.0, 0.5 * params.contour.d_max); }
 
 }  // namespace tutrace::app

@@ -3,6 +3,7 @@
 // Pins are remapped here when an upstream re-run changed the animated-vertex ids.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "tutrace/animated_shape.h"
@@ -59,6 +60,19 @@ Tangents alignedTangents(Tangents tangents);
 // The handle on `out_side` (else in) dragged to `tangent`. On a smooth anchor the other
 // handle turns to stay opposite, keeping its length; on a corner it stays.
 Tangents draggedTangents(Tangents before, bool out_side, Vec2 tangent, bool smooth);
+
+// A rigid-plus-scale move of selected points on one frame: rotated by `degrees`
+// (counter-clockwise on screen, y down) and scaled by `scale` about `pivot` (the
+// selection's centroid when unset), then moved by `offset`, all in image px.
+struct SelectionTransform {
+  Vec2 offset;
+  double degrees = 0.0;
+  double scale = 1.0;
+  std::optional<Vec2> pivot;
+};
+Vec2 transformedPoint(const SelectionTransform& transform, Vec2 pivot, Vec2 point);
+// A tangent (an offset from its anchor): rotated and scaled, never moved.
+Vec2 transformedOffset(const SelectionTransform& transform, Vec2 offset);
 
 // Default remap radius: half the densest contour spacing (d_max / 2), at least 2 px.
 double remapRadius(const PipelineParams& params);

@@ -160,7 +160,7 @@ void Editor::ViewEdits::setPlaying(bool playing) {
 }
 
 void Editor::ViewEdits::select(std::set<int> points) {
-  editor_.selection_ = std::move(points);
+  editor_.select(std::move(points));
   editor_.refreshShown();
 }
 
@@ -181,10 +181,7 @@ void Editor::ViewEdits::setComposite(const CompositeSettings& composite) {
 }
 
 void Editor::ViewEdits::movePoints(const std::vector<PointMove>& moves) {
-  for (const PointMove& move : moves) {
-    if (move.tangents) editor_.pinPoint(move.point, move.position, move.in, move.out);
-    else editor_.pinPoint(move.point, move.position);
-  }
+  editor_.movePoints(moves);
   editor_.refreshShown();  // once: each refresh recomposes the shape
 }
 

@@ -15,6 +15,7 @@
 
 #include "editor/document.h"
 #include "editor/document_files.h"
+#include "editor/edit_model.h"
 #include "editor/file_browser.h"
 #include "editor/frame_textures.h"
 #include "editor/modals.h"
@@ -134,7 +135,18 @@ class Editor {
   // Deletes the pins of the selected points on the current frame.
   void unpinSelectionHere();
 
+  // Pins moved on the current frame, live (a drag commits on release).
+  void movePoints(const std::vector<PointMove>& moves);
+  // The selection moved, rotated and scaled on the current frame: one undo entry.
+  void transformSelection(const SelectionTransform& transform);
+  // Key edits by frame number; each one undo entry. "" when done, else why not.
+  std::string deleteKeyframe(int frame);
+  // The key on `from` moved to `to` with its points (image positions) as they were;
+  // refused onto another key or outside the shape's lifetime.
+  std::string moveKeyframe(int from, int to);
+
   const std::set<int>& selection() const { return selection_; }
+  void select(std::set<int> points) { selection_ = std::move(points); }
   void selectAllPoints();
   void clearSelection() { selection_.clear(); }
   const KeyVertexPick& pickedKeyVertex() const { return picked_; }

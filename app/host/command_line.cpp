@@ -11,7 +11,10 @@ namespace {
 const char* kUsage =
     "usage: tutrace-gui [SEQUENCE | PROJECT.tutrace]\n"
     "       tutrace-gui --headless [--size 1280x800] [--frame N] [--layers shape,complex,qc,...]\n"
-    "                   [--zoom Z] [--plate PLATE_SEQUENCE] [--bench N] --screenshot out.png SEQUENCE\n"
+    "                   [--zoom Z] [--plate PLATE_SEQUENCE] [--bench N] [--actions SCRIPT]\n"
+    "                   [--screenshot out.png] SEQUENCE\n"
+    "--actions runs a script of edits (frame, select, drag, transform, key-move, key-delete, set,\n"
+    "undo, redo, export, screenshot, save; one a line) before the screenshot.\n"
     "Window smoke test: --exit-after SECONDS [--screenshot out.png] grabs the window and quits.\n"
     "SEQUENCE is a folder of mask images or a printf pattern (shots/a.%04d.png).\n";
 
@@ -88,6 +91,8 @@ GuiCommandLine parse(const std::vector<std::string>& args) {
       window.exit_after = checkedValue(a, value(), {.min = 0, .max = 86400, .unit = "s"});
     } else if (a == "--plate") {
       headless.plate = value();
+    } else if (a == "--actions") {
+      headless.actions = value();
     } else if (a == "--bench") {
       headless.bench_frames = static_cast<int>(checkedValue(a, value(), {.min = 0, .max = 100000, .integer = true}));
     } else if (!a.empty() && a[0] == '-') {

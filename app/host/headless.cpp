@@ -5,12 +5,32 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "host/action_script.h"
 
 #include "host/offscreen_host.h"
 
 namespace tutrace::app {
 
 int runHeadless(const HeadlessOptions& o) {
+  // The script is read and parsed first: a bad line is refused before the pipeline runs.
+  ParsedScript script;
+  if (!o.actions.empty()) {
+    std::ifstream file(o.actions, std::ios::binary);
+    if (!file) {
+      std::fprintf(stderr, "tutrace-gui: cannot read the action script %s\n", o.actions.c_str());
+      return 2;
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    script = parseActionScript(text.str());
+    if (!script.error.empty()) {
+      std::fprintf(stderr, "tutrace-gui: %s: %s\n", o.actions.c_str(), script.error.c_str());
+      return 2;
+    }
+  }
   EditorConfig config;
   config.screenshot_mode = true;
   OffscreenHost host;
@@ -83,6 +103,10 @@ int runHeadless(const HeadlessOptions& o) {
                          vp.last_size.y * 0.5f - static_cast<float>(focus.y) * vp.view.zoom);
   }
   host.settle(4);
+  if (const std::string failed = runActionScript(host, script.actions); !failed.empty()) {
+    std::fprintf(stderr, "tutrace-gui: %s: %s\n", o.actions.c_str(), failed.c_str());
+    return 2;
+  }
   // --bench: whole frames (UI + llvmpipe rasterisation + glFinish) and the UI thread's
   // own work (editor draw + uploads + ImGui::Render) in wall and thread-CPU time.
   struct Times {

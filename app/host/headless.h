@@ -16,9 +16,10 @@ struct HeadlessOptions {
   std::string plate;              // optional backdrop sequence (File > Load Plate)
   double zoom = 0.0;              // > 0: zoom on the picked key vertex (complex) or the image centre
   int bench_frames = 0;           // extra frames to time (reports the slowest)
+  std::string actions;            // an action script run before the screenshot (host/action_script.h)
 };
 
-// Exit code: 0 ok, 1 bad input, 2 bad usage, 4 output failed.
+// Exit code: 0 ok, 1 bad input, 2 bad usage or a failing action, 4 output failed.
 int runHeadless(const HeadlessOptions& options);
 
 }  // namespace tutrace::app

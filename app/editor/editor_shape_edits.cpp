@@ -1,0 +1,89 @@
+// The editor's edits of the selected shape's geometry and keys as whole operations
+// (one undo entry each): moving, rotating and scaling the selection, deleting and
+// moving keys. The viewport, the timeline and action scripts all come through here.
+#include <algorithm>
+
+#include "editor/editor.h"
+
+namespace tutrace::app {
+
+void Editor::movePoints(const std::vector<PointMove>& moves) {
+  for (const PointMove& move : moves) {
+    if (move.tangents) pinPoint(move.point, move.position, move.in, move.out);
+    else pinPoint(move.point, move.position);
+  }
+}
+
+void Editor::transformSelection(const SelectionTransform& transform) {
+  if (!canEdit() || selection_.empty()) return;
+  const AnimatedShape& edited = shape();
+  const CurveFrame curve = edited.evaluateCurve(frame_);
+  const int n = static_cast<int>(curve.points.size());
+  Vec2 pivot{};
+  int count = 0;
+  for (int p : selection_)
+    if (p < n) pivot = pivot + curve.points[p], ++count;
+  if (count == 0) return;
+  pivot = transform.pivot ? *transform.pivot : (1.0 / count) * pivot;
+  const bool bezier = edited.isBezier() && static_cast<int>(curve.in.size()) == n;
+  std::vector<PointMove> moves;
+  for (int p : selection_) {
+    if (p >= n) continue;
+    PointMove move{p, transformedPoint(transform, pivot, curve.points[p])};
+    if (bezier) {
+      move.tangents = true;
+      move.in = transformedOffset(transform, curve.in[p]);
+      move.out = transformedOffset(transform, curve.out[p]);
+    }
+    moves.push_back(move);
+  }
+  movePoints(moves);
+  commit();
+}
+
+namespace {
+
+bool hasKey(const AnimatedShape& shape, int frame) {
+  return std::any_of(shape.keyframes.begin(), shape.keyframes.end(), [&](const Keyframe& k) { return k.frame == frame; });
+}
+
+}  // namespace
+
+std::string Editor::deleteKeyframe(int frame) {
+  if (!editable()) return "the selected shape cannot be edited";
+  if (!hasKey(shape(), frame)) return "no key on frame " + std::to_string(frame);
+  if (shape().keyframes.size() <= 1) return "the shape's only key cannot go";
+  setFrame(frame);
+  deleteKeyframeHere();
+  return "";
+}
+
+std::string Editor::moveKeyframe(int from, int to) {
+  if (!canEdit()) return "the selected shape cannot be edited";
+  const SnapshotShape& part = *selectedPart();
+  if (!hasKey(shape(), from)) return "no key on frame " + std::to_string(from);
+  if (to < part.masks->first_frame || to > part.masks->lastFrame())
+    return "frame " + std::to_string(to) + " is outside the shape's frames";
+  if (to == from) return "";
+  if (hasKey(shape(), to)) return "frame " + std::to_string(to) + " already has a key";
+  // The key's points as they are on `from`, pinned on `to`: the key moves, not the pipeline's shape there.
+  const CurveFrame curve = shape().evaluateCurve(from);
+  const bool bezier = shape().isBezier() && curve.in.size() == curve.points.size();
+  ShapeEdits& edits = selectedEdits();
+  std::erase_if(edits.pins, [&](const Pin& p) { return p.frame == from || p.frame == to; });
+  std::erase(edits.added_keyframes, from);
+  std::erase(edits.deleted_keyframes, to);
+  if (std::find(edits.deleted_keyframes.begin(), edits.deleted_keyframes.end(), from) == edits.deleted_keyframes.end())
+    edits.deleted_keyframes.push_back(from);
+  const int keep = frame_;
+  frame_ = to;
+  for (int p = 0; p < static_cast<int>(curve.points.size()); ++p) {
+    if (bezier) pinPoint(p, curve.points[p], curve.in[p], curve.out[p]);
+    else pinPoint(p, curve.points[p]);
+  }
+  frame_ = keep;
+  commit();
+  return "";
+}
+
+}  // namespace tutrace::app

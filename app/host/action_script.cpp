@@ -1,0 +1,212 @@
+// Action scripts: parsed line by line into plain actions, then run through the
+// editor's public edit calls (the ones its views' handlers make).
+#include "host/action_script.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "editor/edit_model.h"
+#include "editor/exporters.h"
+#include "host/offscreen_host.h"
+#include "tutrace/animated_shape.h"
+#include "tutrace/parameters.h"
+
+namespace tutrace::app {
+
+namespace {
+
+struct Syntax {
+  const char* word;
+  Action::Kind kind;
+  int min_numbers, max_numbers;  // -1: any count from min
+  int texts;                     // words before the numbers (set, export, screenshot, save)
+  const char* usage;
+};
+
+const Syntax kSyntax[] = {
+    {"frame", Action::Kind::Frame, 1, 1, 0, "frame N"},
+    {"select", Action::Kind::Select, 1, -1, 0, "select I [I...]"},
+    {"drag", Action::Kind::Drag, 2, 2, 0, "drag DX DY"},
+    {"transform", Action::Kind::Transform, 2, 4, 0, "transform ROT_DEG SCALE [PIVOT_X PIVOT_Y]"},
+    {"delete-points", Action::Kind::DeletePoints, 0, 0, 0, "delete-points"},
+    {"add-point", Action::Kind::AddPoint, 2, 2, 0, "add-point EDGE T"},
+    {"key-move", Action::Kind::KeyMove, 2, 2, 0, "key-move FROM TO"},
+    {"key-delete", Action::Kind::KeyDelete, 1, 1, 0, "key-delete F"},
+    {"set", Action::Kind::Set, 0, 0, 2, "set KEY VALUE"},
+    {"undo", Action::Kind::Undo, 0, 0, 0, "undo"},
+    {"redo", Action::Kind::Redo, 0, 0, 0, "redo"},
+    {"export", Action::Kind::Export, 0, 0, 2, "export FORMAT PATH"},
+    {"screenshot", Action::Kind::Screenshot, 0, 0, 1, "screenshot PATH"},
+    {"save", Action::Kind::Save, 0, 0, 1, "save PROJECT"},
+};
+
+bool readNumber(const std::string& word, double* value) {
+  std::istringstream in(word);
+  in >> *value;
+  return in && in.peek() == std::char_traits<char>::eof() && std::isfinite(*value);
+}
+
+bool integral(double value) { return value == std::floor(value) && std::abs(value) < 1e9; }
+
+std::string onLine(int line, const std::string& what) { return "line " + std::to_string(line) + ": " + what; }
+
+}  // namespace
+
+ParsedScript parseActionScript(std::string_view text) {
+  ParsedScript script;
+  std::istringstream lines{std::string(text)};
+  std::string line_text;
+  for (int line = 1; std::getline(lines, line_text); ++line) {
+    if (const auto hash = line_text.find('#'); hash != std::string::npos) line_text.erase(hash);
+    std::istringstream words(line_text);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (w.empty()) continue;
+    const Syntax* syntax = nullptr;
+    for (const Syntax& s : kSyntax)
+      if (w[0] == s.word) syntax = &s;
+    if (!syntax) {
+      script.error = onLine(line, "unknown action '" + w[0] + "'");
+      return script;
+    }
+    const int given = static_cast<int>(w.size()) - 1 - syntax->texts;
+    const bool count_ok = given >= syntax->min_numbers && (syntax->max_numbers < 0 || given <= syntax->max_numbers) &&
+                          static_cast<int>(w.size()) - 1 >= syntax->texts;
+    const bool pivot_pair = syntax->kind != Action::Kind::Transform || given != 3;
+    if (!count_ok || !pivot_pair) {
+      script.error = onLine(line, std::string("expected '") + syntax->usage + "'");
+      return script;
+    }
+    Action action;
+    action.kind = syntax->kind;
+    action.line = line;
+    if (syntax->texts >= 1) (syntax->texts == 2 ? action.key : action.path) = w[1];
+    if (syntax->texts == 2) (action.kind == Action::Kind::Set ? action.value : action.path) = w[2];
+    for (std::size_t i = 1 + static_cast<std::size_t>(syntax->texts); i < w.size(); ++i) {
+      double value = 0.0;
+      if (!readNumber(w[i], &value)) {
+        script.error = onLine(line, "'" + w[i] + "' is not a number (" + syntax->usage + ")");
+        return script;
+      }
+      action.numbers.push_back(value);
+    }
+    const bool integers = action.kind == Action::Kind::Frame || action.kind == Action::Kind::Select ||
+                          action.kind == Action::Kind::KeyMove || action.kind == Action::Kind::KeyDelete ||
+                          action.kind == Action::Kind::AddPoint;
+    for (std::size_t i = 0; integers && i < action.numbers.size(); ++i) {
+      const bool t_of_add_point = action.kind == Action::Kind::AddPoint && i == 1;
+      if (t_of_add_point) continue;
+      if (!integral(action.numbers[i]) || (action.kind == Action::Kind::Select && action.numbers[i] < 0)) {
+        script.error = onLine(line, "'" + w[i + 1] + "' is not a whole number (" + syntax->usage + ")");
+        return script;
+      }
+    }
+    if (action.kind == Action::Kind::Select)
+      for (double n : action.numbers) action.indices.push_back(static_cast<int>(n));
+    script.actions.push_back(std::move(action));
+  }
+  return script;
+}
+
+namespace {
+
+// One action on the editor; "" when it was done.
+std::string run(OffscreenHost& host, const Action& a) {
+  Editor& editor = host.editor();
+  const auto editable = [&]() -> std::string {
+    if (editor.canEdit()) return "";
+    return "the selected shape cannot be edited on frame " + std::to_string(editor.frame());
+  };
+  const auto number = [&](std::size_t i) { return a.numbers[i]; };
+  switch (a.kind) {
+    case Action::Kind::Frame: {
+      const int frame = static_cast<int>(number(0));
+      if (frame < editor.firstFrame() || frame > editor.lastFrame())
+        return "frame " + std::to_string(frame) + " is outside the shot (" + std::to_string(editor.firstFrame()) + " to " +
+               std::to_string(editor.lastFrame()) + ")";
+      editor.setFrame(frame);
+      return "";
+    }
+    case Action::Kind::Select: {
+      const int count = editor.shape().vertexCount();
+      for (int point : a.indices)
+        if (point >= count) return "no point " + std::to_string(point) + " (the shape has " + std::to_string(count) + ")";
+      editor.select({a.indices.begin(), a.indices.end()});
+      return "";
+    }
+    case Action::Kind::Drag:
+    case Action::Kind::Transform: {
+      if (auto why = editable(); !why.empty()) return why;
+      if (editor.selection().empty()) return "nothing is selected";
+      SelectionTransform t;
+      if (a.kind == Action::Kind::Drag) {
+        t.offset = {number(0), number(1)};
+      } else {
+        t.degrees = number(0);
+        t.scale = number(1);
+        if (a.numbers.size() == 4) t.pivot = Vec2{number(2), number(3)};
+      }
+      editor.transformSelection(t);
+      return "";
+    }
+    case Action::Kind::DeletePoints:
+      if (auto why = editable(); !why.empty()) return why;
+      if (editor.selection().empty()) return "nothing is selected";
+      return "delete-points is not available yet";
+    case Action::Kind::AddPoint:
+      if (auto why = editable(); !why.empty()) return why;
+      return "add-point is not available yet";
+    case Action::Kind::KeyMove:
+      return editor.moveKeyframe(static_cast<int>(number(0)), static_cast<int>(number(1)));
+    case Action::Kind::KeyDelete:
+      return editor.deleteKeyframe(static_cast<int>(number(0)));
+    case Action::Kind::Set: {
+      const Parameter* parameter = findParameter(a.key);
+      if (!parameter) return "no parameter '" + a.key + "'";
+      const ParsedValue parsed = parseParameterValue(*parameter, a.value);
+      if (!parsed.problem.empty()) return a.key + " " + parsed.problem;
+      parameter->field.set(editor.liveDocument().project.params, parsed.value);
+      editor.commit();
+      return "";
+    }
+    case Action::Kind::Undo:
+      if (!editor.undoStack().canUndo()) return "nothing to undo";
+      editor.undo();
+      return "";
+    case Action::Kind::Redo:
+      if (!editor.undoStack().canRedo()) return "nothing to redo";
+      editor.redo();
+      return "";
+    case Action::Kind::Export: {
+      const tutrace::Exporter* core = findExporter(a.key);
+      const auto& list = exporters();
+      for (std::size_t i = 0; core && i < list.size(); ++i)
+        if (list[i].core == core) {
+          if (editor.exportShape(a.path, static_cast<int>(i))) return "";
+          return editor.latestNotice() ? editor.latestNotice()->text : "export failed";
+        }
+      return "no export format '" + a.key + "'";
+    }
+    case Action::Kind::Screenshot:
+      host.settle(2);
+      if (!OffscreenHost::writePng(a.path, host.width(), host.height(), host.pixels())) return "cannot write " + a.path;
+      return "";
+    case Action::Kind::Save:
+      if (editor.saveProject(a.path)) return "";
+      return editor.latestNotice() ? editor.latestNotice()->text : "cannot save " + a.path;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string runActionScript(OffscreenHost& host, const std::vector<Action>& actions) {
+  for (const Action& action : actions) {
+    host.settle(1);
+    if (std::string why = run(host, action); !why.empty()) return onLine(action.line, why);
+  }
+  host.settle(1);
+  return "";
+}
+
+}  // namespace tutrace::app
