@@ -23,6 +23,9 @@ void forceEdits(const ShapeEdits& edits, int first_frame, int frame_count, Pipel
   // An anchor the artist made smooth or corner stays in the shape like a pinned one.
   for (const CornerEdit& edit : edits.corners)
     if (!edit.orphaned) p.spatial.forced.push_back(edit.vertex);
+  // A deleted point stays in the pipeline's shape, so its id holds: composing removes it.
+  for (const PointDeletion& deletion : edits.deleted_points)
+    if (!deletion.orphaned) p.spatial.forced.push_back(deletion.vertex);
   for (int f : edits.added_keyframes) forceFrame(f);
   // Canonical order so equal edit sets hit the pipeline cache.
   for (auto* list : {&p.spatial.forced, &p.temporal.forced_keyframes}) {

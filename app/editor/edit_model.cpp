@@ -37,6 +37,41 @@ int controlPointOf(const PipelineResult& result, int vertex) {
   return anchor == anchors.end() || *anchor != tracked ? -1 : static_cast<int>(anchor - anchors.begin());
 }
 
+namespace {
+
+// The pipeline's control points deleted by `edits`, ascending; none when fewer than 3 would stay.
+std::vector<int> deletedPoints(const PipelineResult& result, const ShapeEdits& edits) {
+  std::vector<int> points;
+  for (const PointDeletion& d : edits.deleted_points) {
+    const int point = d.orphaned ? -1 : controlPointOf(result, d.vertex);
+    if (point >= 0) points.push_back(point);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (controlPointCount(result) - static_cast<int>(points.size()) < 3) points.clear();
+  return points;
+}
+
+}  // namespace
+
+int pipelinePointOf(const PipelineResult& result, const ShapeEdits& edits, int shown) {
+  if (shown < 0) return -1;
+  int point = shown;
+  for (int deleted : deletedPoints(result, edits))  // ascending: each one at or before shifts it on
+    if (deleted <= point) ++point;
+  return point < controlPointCount(result) ? point : -1;
+}
+
+int shownPointOf(const PipelineResult& result, const ShapeEdits& edits, int point) {
+  if (point < 0 || point >= controlPointCount(result)) return -1;
+  int shown = point;
+  for (int deleted : deletedPoints(result, edits)) {
+    if (deleted == point) return -1;
+    if (deleted < point) --shown;
+  }
+  return shown;
+}
+
 Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame) {
   const AnimatedPolygon& polygon = result.imagePoints();
   const int f = std::clamp(frame - first_frame, 0, polygon.frame_count - 1);
@@ -149,6 +184,20 @@ AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& mas
       if (!edit.orphaned && point >= 0 && point < n) shape.corner[static_cast<std::size_t>(point)] = edit.corner;
     }
   }
+  const std::vector<int> deleted = controlPointCount(result) == n ? deletedPoints(result, edits) : std::vector<int>{};
+  if (!deleted.empty()) {
+    // From the last, so earlier indices stay valid; a Bezier anchor goes with its tangents.
+    auto erase = [&](auto& list) {
+      for (auto it = deleted.rbegin(); it != deleted.rend(); ++it)
+        if (*it < static_cast<int>(list.size())) list.erase(list.begin() + *it);
+    };
+    for (Keyframe& key : shape.keyframes) {
+      erase(key.points);
+      erase(key.in);
+      erase(key.out);
+    }
+    erase(shape.corner);
+  }
   return shape;
 }
 
@@ -160,6 +209,11 @@ std::vector<Pin> remapPins(const std::vector<Pin>& pins, const PipelineResult& r
 std::vector<CornerEdit> remapCorners(const std::vector<CornerEdit>& corners, const PipelineResult& result,
                                      int first_frame, double radius) {
   return remapEdits(corners, result, first_frame, radius);
+}
+
+std::vector<PointDeletion> remapDeletions(const std::vector<PointDeletion>& deletions, const PipelineResult& result,
+                                          int first_frame, double radius) {
+  return remapEdits(deletions, result, first_frame, radius);
 }
 
 namespace {

@@ -24,13 +24,20 @@ int animatedVertexOf(const PipelineResult& result, int point);
 // spatial pruning did not keep it or the curve did not make it an anchor.
 int controlPointOf(const PipelineResult& result, int vertex);
 
+// The shape's points as shown (composed) against the pipeline's control points: deleted
+// points leave the shown list. The pipeline's control point of shown point `shown`, or -1.
+int pipelinePointOf(const PipelineResult& result, const ShapeEdits& edits, int shown);
+// The shown index of the pipeline's control point `point`, or -1 when it was deleted.
+int shownPointOf(const PipelineResult& result, const ShapeEdits& edits, int point);
+
 // The pipeline position of control point `point` on frame `frame` (frame numbering).
 Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame);
 
 // The edited shape: a pinned frame becomes a key for every control point (the
 // unpinned ones at the pipeline's exact positions there), each pin overrides its
 // point, added frames become keys, deleted keys go (unless pinned; one key is
-// always left). Pins whose vertex is not kept (a result older than the pin) wait.
+// always left), deleted points leave every key (while at least 3 stay). Pins whose
+// vertex is not kept (a result older than the pin) wait.
 // Pins and the pipeline's positions are image positions: on a shape with a transform
 // track they become key points through the inverse of the transform on their frame.
 // A Bezier shape's new keys take the pipeline shape's tangents on their frame, a pin
@@ -47,6 +54,9 @@ std::vector<Pin> remapPins(const std::vector<Pin>& pins, const PipelineResult& r
 // The same for corner edits, each found again near its anchor on the frame it was made.
 std::vector<CornerEdit> remapCorners(const std::vector<CornerEdit>& corners, const PipelineResult& result,
                                      int first_frame, double radius);
+// The same for point deletions.
+std::vector<PointDeletion> remapDeletions(const std::vector<PointDeletion>& deletions, const PipelineResult& result,
+                                          int first_frame, double radius);
 
 // One anchor's tangents (offsets from it), as a handle drag edits them.
 struct Tangents {

@@ -145,6 +145,9 @@ class Editor {
   // refused onto another key or outside the shape's lifetime.
   std::string moveKeyframe(int from, int to);
 
+  // The selected points removed from every key of the shape (at least 3 stay); one undo entry.
+  std::string deleteSelectedPoints();
+
   const std::set<int>& selection() const { return selection_; }
   void select(std::set<int> points) { selection_ = std::move(points); }
   void selectAllPoints();

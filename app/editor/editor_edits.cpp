@@ -62,7 +62,7 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
   const bool first = !snapshot_ || snapshot_->masks != snapshot->masks;
   snapshot_ = std::move(snapshot);
   const bool no_edits = std::all_of(doc_.project.shapes.begin(), doc_.project.shapes.end(),
-                                    [](const ShapeEdits& e) { return e.pins.empty() && e.corners.empty(); });
+                                    [](const ShapeEdits& e) { return e.pins.empty() && e.corners.empty() && e.deleted_points.empty(); });
   if (snapshot_->generation == doc_.generation && (snapshot_->pins_remapped || no_edits)) {
     // The worker remapped the pins into the new vertex ids: the document follows,
     // in place of its undo entry (undo restores the old parameters and ids).
@@ -70,6 +70,7 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
       for (const SnapshotShape& shape : snapshot_->shapes) {
         doc_.project.edits(shape.edits).pins = shape.pins;
         doc_.project.edits(shape.edits).corners = shape.corners;
+        doc_.project.edits(shape.edits).deleted_points = shape.deleted_points;
       }
     doc_.pin_space = snapshot_->pin_space;
     undo_.amend(doc_);
@@ -194,6 +195,7 @@ void Editor::setFrame(int frame) {
 Pin* Editor::pinHere(int point) {
   if (!canEdit()) return nullptr;
   const PipelineResult& result = selectedPart()->result;
+  point = pipelinePointOf(result, selectedEdits(), point);
   const int vertex = animatedVertexOf(result, point);
   if (vertex < 0) return nullptr;
   auto& pins = selectedEdits().pins;
@@ -228,6 +230,7 @@ void Editor::pinPoint(int point, Vec2 position, Vec2 in, Vec2 out) {
 void Editor::setCorner(int point, bool corner) {
   if (!canEdit() || !shape().isBezier()) return;
   const PipelineResult& result = selectedPart()->result;
+  point = pipelinePointOf(result, selectedEdits(), point);
   const int vertex = animatedVertexOf(result, point);
   if (vertex < 0) return;
   auto& corners = selectedEdits().corners;
@@ -310,7 +313,8 @@ void Editor::unpinSelectionHere() {
   const std::size_t before = pins.size();
   std::erase_if(pins, [&](const Pin& p) {
     if (p.frame != frame_ || p.orphaned) return false;
-    const int point = controlPointOf(selectedPart()->result, p.vertex);
+    const PipelineResult& result = selectedPart()->result;
+    const int point = shownPointOf(result, selectedEdits(), controlPointOf(result, p.vertex));
     return point >= 0 && selection_.count(point);
   });
   if (pins.size() != before) commit();

@@ -41,6 +41,32 @@ void Editor::transformSelection(const SelectionTransform& transform) {
   commit();
 }
 
+std::string Editor::deleteSelectedPoints() {
+  if (!canEdit()) return "the selected shape cannot be edited on frame " + std::to_string(frame_);
+  if (selection_.empty()) return "nothing is selected";
+  const PipelineResult& result = selectedPart()->result;
+  ShapeEdits& edits = selectedEdits();
+  const int n = shape().vertexCount();
+  std::vector<PointDeletion> deletions;
+  for (int shown : selection_) {
+    const int point = shown < n ? pipelinePointOf(result, edits, shown) : -1;
+    const int vertex = animatedVertexOf(result, point);
+    if (vertex < 0) continue;
+    deletions.push_back({vertex, frame_, pipelinePosition(result, shapeFirstFrame(), point, frame_), false});
+  }
+  if (deletions.empty()) return "nothing is selected";
+  if (n - static_cast<int>(deletions.size()) < 3) return "a shape keeps at least 3 points";
+  for (const PointDeletion& d : deletions) {
+    // The point's own edits go with it (undo brings them back).
+    std::erase_if(edits.pins, [&](const Pin& p) { return !p.orphaned && p.vertex == d.vertex; });
+    std::erase_if(edits.corners, [&](const CornerEdit& c) { return !c.orphaned && c.vertex == d.vertex; });
+    edits.deleted_points.push_back(d);
+  }
+  selection_.clear();
+  commit();
+  return "";
+}
+
 namespace {
 
 bool hasKey(const AnimatedShape& shape, int frame) {

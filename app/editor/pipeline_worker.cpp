@@ -119,7 +119,7 @@ namespace {
 
 bool anyPinsOrCorners(const Project& project) {
   return std::any_of(project.shapes.begin(), project.shapes.end(),
-                     [](const ShapeEdits& e) { return !e.pins.empty() || !e.corners.empty(); });
+                     [](const ShapeEdits& e) { return !e.pins.empty() || !e.corners.empty() || !e.deleted_points.empty(); });
 }
 
 // The parameters every shape shares: the forced lists come from each shape's edits.
@@ -195,6 +195,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
       ShapeEdits edits = doc.project.edits(part);
       edits.pins.clear();
       edits.corners.clear();
+      edits.deleted_points.clear();
       forceEdits(edits, masks.first_frame, masks.frameCount(), p);
     };
     const ShapeSetResult probe = pipeline_->run(snapshot->params, bare, progress);
@@ -203,6 +204,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
       ShapeEdits& edits = doc.project.edits(source.part);
       edits.pins = remapPins(edits.pins, source.result, source.masks->first_frame, radius);
       edits.corners = remapCorners(edits.corners, source.result, source.masks->first_frame, radius);
+      edits.deleted_points = remapDeletions(edits.deleted_points, source.result, source.masks->first_frame, radius);
     }
     snapshot->pins_remapped = true;
   }
@@ -231,6 +233,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
     withEdits(source.part, *source.masks, shape.params);
     shape.pins = doc.project.edits(source.part).pins;
     shape.corners = doc.project.edits(source.part).corners;
+    shape.deleted_points = doc.project.edits(source.part).deleted_points;
     for (int s = 0; s < kStageCount; ++s) {
       shape.run_count[s] = pipeline_->runCount(source.part, static_cast<Stage>(s));
       snapshot->run_count[s] += shape.run_count[s];

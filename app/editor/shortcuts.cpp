@@ -64,7 +64,9 @@ void handleShortcuts(Editor& editor) {
   if (keyPressedOnce(keys::letter('H'))) layers.all_handles = !layers.all_handles;
   if (keyPressedOnce(keys::letter('Z'))) editor.convertSelection(/*corner=*/io.KeyShift);
   if (keyPressedOnce(keys::kEscape)) editor.clearSelection();
-  if (keyPressedOnce(keys::kDelete) || keyPressedOnce(keys::kBackspace)) editor.unpinSelectionHere();
+  // Delete removes the selected points from the shape; Backspace only their pins here.
+  if (keyPressedOnce(keys::kDelete)) editor.deleteSelectedPoints();
+  if (keyPressedOnce(keys::kBackspace)) editor.unpinSelectionHere();
 }
 
 }  // namespace tutrace::app

@@ -170,7 +170,7 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   const std::set<int>& selection = *shown.selection;
   for (const Pin& p : shape_edits.pins) {
     if (p.orphaned || !shown.part) continue;
-    const int point = controlPointOf(shown.part->result, p.vertex);
+    const int point = shownPointOf(shown.part->result, shape_edits, controlPointOf(shown.part->result, p.vertex));
     if (point >= 0 && selection.count(point))
       diamond(dl, ImVec2(xOf(p.frame), y + sel_h * 0.5f), 4.0f, theme::kSelected, IM_COL32(0, 0, 0, 200));
   }

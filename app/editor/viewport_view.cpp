@@ -143,7 +143,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
     for (int point = 0; point < controlPointCount(result); ++point) {
       const int v = trackedVertexOf(result, point);
       for (int g = 0; g < poly.frame_count; ++g) track[g] = view.toScreen(poly.at(v, g));
-      const bool selected = selection.count(point) > 0;
+      const bool selected = selection.count(shownPointOf(result, *shown.edits, point)) > 0;
       dl->AddPolyline(track.data(), poly.frame_count, selected ? theme::kSelected : theme::kTrajectory, 0,
                       selected ? 1.6f : 1.0f);
     }
@@ -158,7 +158,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   std::vector<char> pinned(points.size(), 0);
   for (const Pin& pin : shown.edits->pins)
     if (!pin.orphaned && pin.frame == frame) {
-      const int point = controlPointOf(result, pin.vertex);
+      const int point = shownPointOf(result, *shown.edits, controlPointOf(result, pin.vertex));
       if (point >= 0 && point < static_cast<int>(pinned.size())) pinned[point] = 1;
     }
 

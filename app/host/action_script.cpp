@@ -152,7 +152,7 @@ std::string run(OffscreenHost& host, const Action& a) {
     case Action::Kind::DeletePoints:
       if (auto why = editable(); !why.empty()) return why;
       if (editor.selection().empty()) return "nothing is selected";
-      return "delete-points is not available yet";
+      return editor.deleteSelectedPoints();
     case Action::Kind::AddPoint:
       if (auto why = editable(); !why.empty()) return why;
       return "add-point is not available yet";

@@ -9,6 +9,7 @@
 
 #include "../core/cli_test_support.h"
 #include "../core/mask_test_support.h"
+#include "editor/keys.h"
 #include "gui_test_support.h"
 #include "host/action_script.h"
 #include "tutrace/shape_json.h"
@@ -144,6 +145,52 @@ TEST_F(ActionScript, KeyDeleteAndKeyMoveAreOneUndoStepEach) {
   // Onto another key: refused, naming the line.
   const std::string refused = run("\nkey-move " + std::to_string(keys[0]) + " " + std::to_string(keys[2]) + "\n");
   EXPECT_NE(refused.find("line 2: frame " + std::to_string(keys[2]) + " already has a key"), std::string::npos) << refused;
+  EXPECT_EQ(shapeJson(), original);
+}
+
+TEST_F(ActionScript, DeletePointsRemovesThemFromEveryKeyAndUndoIsExact) {
+  const AnimatedShape before = editor().shape();
+  const int n = before.vertexCount();
+  ASSERT_GT(n, 5);
+  ASSERT_EQ(run("frame 4\nselect 1 3\ndelete-points\n"), "");
+  const AnimatedShape& after = editor().shape();
+  EXPECT_EQ(after.vertexCount(), n - 2);
+  for (const Keyframe& k : after.keyframes) EXPECT_EQ(static_cast<int>(k.points.size()), n - 2) << k.frame;
+  EXPECT_TRUE(editor().selection().empty());
+  // Nothing else moves: the other points are where they were on every frame.
+  for (int f = before.first_frame; f <= before.last_frame; ++f) {
+    const Polygon was = before.evaluate(f), is = after.evaluate(f);
+    for (int p = 0, q = 0; p < n; ++p)
+      if (p != 1 && p != 3) {
+        EXPECT_NEAR(norm(is[q++] - was[p]), 0.0, 1e-9) << f << " " << p;
+      }
+  }
+  const std::string deleted = shapeJson();
+  ASSERT_EQ(run("undo\n"), "");
+  EXPECT_EQ(shapeJson(), original);
+  ASSERT_EQ(run("redo\n"), "");
+  EXPECT_EQ(shapeJson(), deleted);
+  // Saved and opened again: the same shape.
+  testing::TempDir dir;
+  ASSERT_TRUE(editor().saveProject(dir.file("p.tutrace")));
+  ASSERT_TRUE(editor().openProject(dir.file("p.tutrace")));
+  fx.host().settle(2);
+  EXPECT_EQ(shapeJson(), deleted);
+  // All but two: refused, the shape unchanged.
+  std::string all_but_two = "frame 4\nselect";
+  for (int p = 0; p + 2 < editor().shape().vertexCount(); ++p) all_but_two += " " + std::to_string(p);
+  EXPECT_NE(run(all_but_two + "\ndelete-points\n").find("line 3: a shape keeps at least 3 points"), std::string::npos);
+  EXPECT_EQ(shapeJson(), deleted);
+}
+
+TEST_F(ActionScript, DeleteInTheViewportDeletesTheSelectedPoints) {
+  const int n = editor().shape().vertexCount();
+  ASSERT_EQ(run("frame 4\nselect 2\n"), "");
+  fx.key(app::keys::kDelete);
+  fx.host().settle(2);
+  EXPECT_EQ(editor().shape().vertexCount(), n - 1);
+  editor().undo();
+  fx.host().settle(2);
   EXPECT_EQ(shapeJson(), original);
 }
 

@@ -41,6 +41,16 @@ struct CornerEdit {
   bool operator==(const CornerEdit&) const = default;
 };
 
+// A control point the artist removed from the shape, on every key. Found again after
+// an upstream re-run as a pin is: near `anchor` on `frame`.
+struct PointDeletion {
+  int vertex = 0;  // id in the untangled cycle
+  int frame = 0;   // where it was deleted
+  Vec2 anchor;     // where the pipeline had the vertex then
+  bool orphaned = false;
+  bool operator==(const PointDeletion&) const = default;
+};
+
 // One shape's edits and its state in the editor.
 struct ShapeEdits {
   std::string name;    // the artist's name for the shape ("" = the pipeline's); exported
@@ -48,6 +58,7 @@ struct ShapeEdits {
   bool locked = false;  // refuses edits
   std::vector<Pin> pins;
   std::vector<CornerEdit> corners;     // at most one per vertex
+  std::vector<PointDeletion> deleted_points;  // at most one per vertex
   std::vector<int> added_keyframes;    // frames made keys by hand
   std::vector<int> deleted_keyframes;  // frames whose key was removed by hand
   bool operator==(const ShapeEdits&) const = default;

@@ -116,10 +116,21 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
                        {"frame", c.frame},
                        {"anchor", {c.anchor.x, c.anchor.y}},
                        {"orphaned", c.orphaned}});
-  return {{"index", index},         {"name", e.name},
-          {"hidden", e.hidden},     {"locked", e.locked},
-          {"pins", std::move(pins)}, {"corners", std::move(corners)},
-          {"added_keyframes", e.added_keyframes}, {"deleted_keyframes", e.deleted_keyframes}};
+  json out = {{"index", index},         {"name", e.name},
+              {"hidden", e.hidden},     {"locked", e.locked},
+              {"pins", std::move(pins)}, {"corners", std::move(corners)},
+              {"added_keyframes", e.added_keyframes}, {"deleted_keyframes", e.deleted_keyframes}};
+  // Only when there are some: projects without point deletions read as they always did.
+  if (!e.deleted_points.empty()) {
+    json deleted = json::array();
+    for (const PointDeletion& d : e.deleted_points)
+      deleted.push_back({{"vertex", d.vertex},
+                         {"frame", d.frame},
+                         {"anchor", {d.anchor.x, d.anchor.y}},
+                         {"orphaned", d.orphaned}});
+    out["deleted_points"] = std::move(deleted);
+  }
+  return out;
 }
 
 // The edits of one shape from `e`, field names under `at` ("" for a version 1 file's top level).
@@ -173,6 +184,21 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
       edit.anchor = r.point(r.member(c, "anchor", in), in + "anchor");
       edit.orphaned = r.boolean(r.member(c, "orphaned", in), in + "orphaned");
       out.corners.push_back(edit);
+    }
+  }
+  if (auto it = e.find("deleted_points"); it != e.end()) {
+    if (!it->is_array()) r.fail(at + "deleted_points", "is not an array");
+    if (it->size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail(at + "deleted_points", "is too long");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string in = at + "deleted_points[" + std::to_string(i) + "].";
+      const json& d = (*it)[i];
+      if (!d.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
+      PointDeletion deletion;
+      deletion.vertex = r.integer(r.member(d, "vertex", in), in + "vertex", 0, 1 << 30);
+      deletion.frame = r.integer(r.member(d, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+      deletion.anchor = r.point(r.member(d, "anchor", in), in + "anchor");
+      deletion.orphaned = r.boolean(r.member(d, "orphaned", in), in + "orphaned");
+      out.deleted_points.push_back(deletion);
     }
   }
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
