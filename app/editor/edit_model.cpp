@@ -268,4 +268,27 @@ std::vector<int> nonOneToOneCounts(const TutraceComplex& complex) {
   return counts;
 }
 
+std::vector<char> attentionPairs(const std::vector<int>& counts) {
+  std::vector<char> flagged(counts.size(), 0);
+  if (counts.empty()) return flagged;
+  std::vector<int> sorted = counts;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const int median = sorted[sorted.size() / 2];
+  for (std::size_t g = 0; g < counts.size(); ++g) flagged[g] = counts[g] > 2 * median && counts[g] >= median + 2;
+  return flagged;
+}
+
+std::string keyReadout(const AnimatedShape& shape, int frame) {
+  const int count = shape.keyframeCount();
+  std::string text = std::to_string(count) + (count == 1 ? " key" : " keys");
+  if (count == 0) return text;
+  const auto after = std::upper_bound(shape.keyframes.begin(), shape.keyframes.end(), frame,
+                                      [](int f, const Keyframe& k) { return f < k.frame; });
+  const int before = static_cast<int>(after - shape.keyframes.begin());  // keys at or before `frame`
+  if (before == 0) return text + ", before key 1";
+  if (shape.keyframes[static_cast<std::size_t>(before - 1)].frame == frame)
+    return text + ", key " + std::to_string(before) + " of " + std::to_string(count);
+  return text + ", after key " + std::to_string(before);
+}
+
 }  // namespace tutrace::app

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tutrace/animated_shape.h"
@@ -94,5 +95,14 @@ namespace tutrace::app {
 // [F-1] per frame pair f -> f+1: key vertices of either frame whose temporal edges
 // are not one-to-one (out-degree or in-degree other than 1). Marked on the timeline.
 std::vector<int> nonOneToOneCounts(const TutraceComplex& complex);
+
+// The pairs of `counts` (nonOneToOneCounts) that need the artist's attention. Splits and
+// merges happen on nearly every pair of a moving matte, so a pair stands out only when
+// its count is more than twice the shot's median and at least 2 above it.
+std::vector<char> attentionPairs(const std::vector<int>& counts);
+
+// The timeline's key readout on `frame`: "9 keys, key 3 of 9" on a key, "9 keys, after
+// key 3" between keys, "9 keys, before key 1" ahead of the first.
+std::string keyReadout(const AnimatedShape& shape, int frame);
 
 }  // namespace tutrace::app

@@ -92,6 +92,10 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   ImGui::SameLine(0, 20);
   if (ImGui::Button("Worst frame") && worst >= 0) edits.seekFrame(worst);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Jump to the frame with the largest shape-vs-mask error");
+  if (snap && shown.shape->vertexCount() > 0) {
+    ImGui::SameLine(0, 20);
+    ImGui::TextColored(theme::kTextDim, "%s", keyReadout(*shown.shape, frame).c_str());
+  }
 
   // Tracks.
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -175,16 +179,17 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
       diamond(dl, ImVec2(xOf(p.frame), y + sel_h * 0.5f), 4.0f, theme::kSelected, IM_COL32(0, 0, 0, 200));
   }
   y += sel_h;
-  // Flags: matching not one-to-one (between frames) and input warnings (on frames).
+  // Flags: frame pairs whose matching stands out (between frames) and input warnings (on frames).
   label("Flags", y, flag_h);
+  const ImU32 matching_colour = IM_COL32(160, 120, 255, 200), input_colour = IM_COL32(240, 200, 80, 230);
   if (shown.part && shown.part->result.complex) {
-    const std::vector<int> counts = nonOneToOneCounts(*shown.part->result.complex);
+    const std::vector<char> flagged = attentionPairs(nonOneToOneCounts(*shown.part->result.complex));
     const double shape_first = shown.part->masks->first_frame;
-    for (std::size_t g = 0; g < counts.size(); ++g)
-      if (counts[g] > 0) {
+    for (std::size_t g = 0; g < flagged.size(); ++g)
+      if (flagged[g]) {
         const float x0 = xOf(shape_first + static_cast<double>(g)), x1 = xOf(shape_first + static_cast<double>(g) + 1);
         dl->AddRectFilled(ImVec2(x0 + 1, y + 2), ImVec2(std::max(x0 + 2, x1 - 1), y + flag_h * 0.5f),
-                          IM_COL32(160, 120, 255, 200));
+                          matching_colour);
       }
   }
   const bool one_shape = snap->params.shapes.mode == ShapesMode::Largest;  // cleaning's news then
@@ -195,8 +200,22 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
         for (int f : d.frames) {
           const float x = xOf(f);
           dl->AddRectFilled(ImVec2(x - 1.5f, y + flag_h * 0.5f + 1), ImVec2(x + 1.5f, y + flag_h),
-                            IM_COL32(240, 200, 80, 230));
+                            input_colour);
         }
+  }
+  // The legend, right-aligned on the row: what each mark says.
+  {
+    const char* match_text = "matching stands out";
+    const char* input_text = "input warning";
+    const float gap = 14.0f, box = 9.0f, text_y = y + (flag_h - ImGui::GetFontSize()) * 0.5f;
+    float lx = track_max.x - ImGui::CalcTextSize(input_text).x - 4;
+    dl->AddText(ImVec2(lx, text_y), dim, input_text);
+    lx -= 3 + 4;
+    dl->AddRectFilled(ImVec2(lx, y + 3), ImVec2(lx + 3, y + flag_h - 3), input_colour);
+    lx -= gap + ImGui::CalcTextSize(match_text).x;
+    dl->AddText(ImVec2(lx, text_y), dim, match_text);
+    lx -= box + 4;
+    dl->AddRectFilled(ImVec2(lx, y + 4), ImVec2(lx + box, y + flag_h * 0.5f + 1), matching_colour);
   }
   y += flag_h + 2;
   // Error curve: pixels differing from the cleaned mask, per frame.

@@ -9,6 +9,7 @@
 
 #include "../core/cli_test_support.h"
 #include "../core/mask_test_support.h"
+#include "editor/edit_model.h"
 #include "editor/keys.h"
 #include "gui_test_support.h"
 #include "host/action_script.h"
@@ -235,6 +236,29 @@ TEST(ActionScriptCommand, ExportsScreenshotsAndExitsTwoNamingAFailingLine) {
   r = testing::runCommand(gui + "--actions " + testing::shellQuote(failing) + " " + sample);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("line 2: nothing to undo"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tutrace::test
+
+namespace tutrace::test {
+namespace {
+
+TEST(TimelineFlags, OnlyPairsFarAboveTheShotsUsualCountNeedAttention) {
+  // Every pair has splits and merges (blackswan: all of them); one stands out.
+  EXPECT_EQ(app::attentionPairs({4, 5, 4, 6, 30, 5}), (std::vector<char>{0, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(app::attentionPairs({0, 0, 1, 0, 3}), (std::vector<char>{0, 0, 0, 0, 1}));
+  EXPECT_EQ(app::attentionPairs({7, 7, 7}), (std::vector<char>{0, 0, 0}));
+  EXPECT_TRUE(app::attentionPairs({}).empty());
+}
+
+TEST(TimelineKeys, TheReadoutSaysTheCountAndTheCurrentKey) {
+  AnimatedShape shape;
+  for (int f : {2, 5, 9}) shape.keyframes.push_back({f, {{0, 0}, {1, 0}, {0, 1}}});
+  EXPECT_EQ(app::keyReadout(shape, 0), "3 keys, before key 1");
+  EXPECT_EQ(app::keyReadout(shape, 5), "3 keys, key 2 of 3");
+  EXPECT_EQ(app::keyReadout(shape, 7), "3 keys, after key 2");
+  EXPECT_EQ(app::keyReadout(shape, 300), "3 keys, after key 3");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // structural checks of the whole window.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bezier_test_support.h"
@@ -29,6 +30,14 @@ TEST_F(Screenshots, ViewportQcMatchesGolden) {
   fx.editor().layers().qc = true;
   fx.host().settle(3);
   expectGolden(viewportImage(fx), "viewport_qc");
+}
+
+// The timeline: transport with the key readout, keys, flags with their legend, error curve.
+TEST_F(Screenshots, TimelineMatchesGolden) {
+  fx.host().settle(3);
+  const Image whole = fx.capture();
+  const int top = static_cast<int>(fx.editor().timeline().keys_y) - 50;
+  expectGolden(whole.crop(0, top, whole.width, std::min(whole.height - top, 150)), "timeline");
 }
 
 // The layer texture is updated in place: a live edit redraws the shape raster only,
