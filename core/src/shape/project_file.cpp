@@ -133,6 +133,21 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
   return out;
 }
 
+// Each object of the optional array `key` of `e`, read with its field prefix ("corners[2].").
+template <class Read>
+void readOptionalObjects(const Reader& r, const json& e, const std::string& at, const char* key, Read read) {
+  const auto it = e.find(key);
+  if (it == e.end()) return;
+  if (!it->is_array()) r.fail(at + key, "is not an array");
+  if (it->size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail(at + key, "is too long");
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const std::string in = at + key + "[" + std::to_string(i) + "].";
+    const json& object = (*it)[i];
+    if (!object.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
+    read(object, in);
+  }
+}
+
 // The edits of one shape from `e`, field names under `at` ("" for a version 1 file's top level).
 // `pins`, `added_keyframes` and `deleted_keyframes` are required at the top level of version 1.
 ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at, bool version1) {
@@ -169,38 +184,24 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     }
     out.pins.push_back(pin);
   }
-  // Optional: files written before corner edits existed have none.
-  if (auto it = e.find("corners"); it != e.end()) {
-    if (!it->is_array()) r.fail(at + "corners", "is not an array");
-    if (it->size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail(at + "corners", "is too long");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const std::string in = at + "corners[" + std::to_string(i) + "].";
-      const json& c = (*it)[i];
-      if (!c.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
-      CornerEdit edit;
-      edit.vertex = r.integer(r.member(c, "vertex", in), in + "vertex", 0, 1 << 30);
-      edit.corner = r.boolean(r.member(c, "corner", in), in + "corner");
-      edit.frame = r.integer(r.member(c, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
-      edit.anchor = r.point(r.member(c, "anchor", in), in + "anchor");
-      edit.orphaned = r.boolean(r.member(c, "orphaned", in), in + "orphaned");
-      out.corners.push_back(edit);
-    }
-  }
-  if (auto it = e.find("deleted_points"); it != e.end()) {
-    if (!it->is_array()) r.fail(at + "deleted_points", "is not an array");
-    if (it->size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail(at + "deleted_points", "is too long");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const std::string in = at + "deleted_points[" + std::to_string(i) + "].";
-      const json& d = (*it)[i];
-      if (!d.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
-      PointDeletion deletion;
-      deletion.vertex = r.integer(r.member(d, "vertex", in), in + "vertex", 0, 1 << 30);
-      deletion.frame = r.integer(r.member(d, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
-      deletion.anchor = r.point(r.member(d, "anchor", in), in + "anchor");
-      deletion.orphaned = r.boolean(r.member(d, "orphaned", in), in + "orphaned");
-      out.deleted_points.push_back(deletion);
-    }
-  }
+  // Optional: files written before corner edits (or point deletions) existed have none.
+  readOptionalObjects(r, e, at, "corners", [&](const json& c, const std::string& in) {
+    CornerEdit edit;
+    edit.vertex = r.integer(r.member(c, "vertex", in), in + "vertex", 0, 1 << 30);
+    edit.corner = r.boolean(r.member(c, "corner", in), in + "corner");
+    edit.frame = r.integer(r.member(c, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+    edit.anchor = r.point(r.member(c, "anchor", in), in + "anchor");
+    edit.orphaned = r.boolean(r.member(c, "orphaned", in), in + "orphaned");
+    out.corners.push_back(edit);
+  });
+  readOptionalObjects(r, e, at, "deleted_points", [&](const json& d, const std::string& in) {
+    PointDeletion deletion;
+    deletion.vertex = r.integer(r.member(d, "vertex", in), in + "vertex", 0, 1 << 30);
+    deletion.frame = r.integer(r.member(d, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+    deletion.anchor = r.point(r.member(d, "anchor", in), in + "anchor");
+    deletion.orphaned = r.boolean(r.member(d, "orphaned", in), in + "orphaned");
+    out.deleted_points.push_back(deletion);
+  });
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
   out.deleted_keyframes = r.frames(list("deleted_keyframes"), at + "deleted_keyframes");
   return out;
