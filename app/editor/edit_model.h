@@ -3,6 +3,8 @@
 // Pins are remapped here when an upstream re-run changed the animated-vertex ids.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "tutrace/animated_shape.h"
@@ -23,13 +25,20 @@ int animatedVertexOf(const PipelineResult& result, int point);
 // spatial pruning did not keep it or the curve did not make it an anchor.
 int controlPointOf(const PipelineResult& result, int vertex);
 
+// The shape's points as shown (composed) against the pipeline's control points: deleted
+// points leave the shown list. The pipeline's control point of shown point `shown`, or -1.
+int pipelinePointOf(const PipelineResult& result, const ShapeEdits& edits, int shown);
+// The shown index of the pipeline's control point `point`, or -1 when it was deleted.
+int shownPointOf(const PipelineResult& result, const ShapeEdits& edits, int point);
+
 // The pipeline position of control point `point` on frame `frame` (frame numbering).
 Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, int frame);
 
 // The edited shape: a pinned frame becomes a key for every control point (the
 // unpinned ones at the pipeline's exact positions there), each pin overrides its
 // point, added frames become keys, deleted keys go (unless pinned; one key is
-// always left). Pins whose vertex is not kept (a result older than the pin) wait.
+// always left), deleted points leave every key (while at least 3 stay). Pins whose
+// vertex is not kept (a result older than the pin) wait.
 // Pins and the pipeline's positions are image positions: on a shape with a transform
 // track they become key points through the inverse of the transform on their frame.
 // A Bezier shape's new keys take the pipeline shape's tangents on their frame, a pin
@@ -46,6 +55,9 @@ std::vector<Pin> remapPins(const std::vector<Pin>& pins, const PipelineResult& r
 // The same for corner edits, each found again near its anchor on the frame it was made.
 std::vector<CornerEdit> remapCorners(const std::vector<CornerEdit>& corners, const PipelineResult& result,
                                      int first_frame, double radius);
+// The same for point deletions.
+std::vector<PointDeletion> remapDeletions(const std::vector<PointDeletion>& deletions, const PipelineResult& result,
+                                          int first_frame, double radius);
 
 // One anchor's tangents (offsets from it), as a handle drag edits them.
 struct Tangents {
@@ -60,6 +72,19 @@ Tangents alignedTangents(Tangents tangents);
 // handle turns to stay opposite, keeping its length; on a corner it stays.
 Tangents draggedTangents(Tangents before, bool out_side, Vec2 tangent, bool smooth);
 
+// A rigid-plus-scale move of selected points on one frame: rotated by `degrees`
+// (counter-clockwise on screen, y down) and scaled by `scale` about `pivot` (the
+// selection's centroid when unset), then moved by `offset`, all in image px.
+struct SelectionTransform {
+  Vec2 offset;
+  double degrees = 0.0;
+  double scale = 1.0;
+  std::optional<Vec2> pivot;
+};
+Vec2 transformedPoint(const SelectionTransform& transform, Vec2 pivot, Vec2 point);
+// A tangent (an offset from its anchor): rotated and scaled, never moved.
+Vec2 transformedOffset(const SelectionTransform& transform, Vec2 offset);
+
 // Default remap radius: half the densest contour spacing (d_max / 2), at least 2 px.
 double remapRadius(const PipelineParams& params);
 
@@ -70,5 +95,14 @@ namespace tutrace::app {
 // [F-1] per frame pair f -> f+1: key vertices of either frame whose temporal edges
 // are not one-to-one (out-degree or in-degree other than 1). Marked on the timeline.
 std::vector<int> nonOneToOneCounts(const TutraceComplex& complex);
+
+// The pairs of `counts` (nonOneToOneCounts) that need the artist's attention. Splits and
+// merges happen on nearly every pair of a moving matte, so a pair stands out only when
+// its count is more than twice the shot's median and at least 2 above it.
+std::vector<char> attentionPairs(const std::vector<int>& counts);
+
+// The timeline's key readout on `frame`: "9 keys, key 3 of 9" on a key, "9 keys, after
+// key 3" between keys, "9 keys, before key 1" ahead of the first.
+std::string keyReadout(const AnimatedShape& shape, int frame);
 
 }  // namespace tutrace::app

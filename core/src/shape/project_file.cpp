@@ -116,10 +116,36 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
                        {"frame", c.frame},
                        {"anchor", {c.anchor.x, c.anchor.y}},
                        {"orphaned", c.orphaned}});
-  return {{"index", index},         {"name", e.name},
-          {"hidden", e.hidden},     {"locked", e.locked},
-          {"pins", std::move(pins)}, {"corners", std::move(corners)},
-          {"added_keyframes", e.added_keyframes}, {"deleted_keyframes", e.deleted_keyframes}};
+  json out = {{"index", index},         {"name", e.name},
+              {"hidden", e.hidden},     {"locked", e.locked},
+              {"pins", std::move(pins)}, {"corners", std::move(corners)},
+              {"added_keyframes", e.added_keyframes}, {"deleted_keyframes", e.deleted_keyframes}};
+  // Only when there are some: projects without point deletions read as they always did.
+  if (!e.deleted_points.empty()) {
+    json deleted = json::array();
+    for (const PointDeletion& d : e.deleted_points)
+      deleted.push_back({{"vertex", d.vertex},
+                         {"frame", d.frame},
+                         {"anchor", {d.anchor.x, d.anchor.y}},
+                         {"orphaned", d.orphaned}});
+    out["deleted_points"] = std::move(deleted);
+  }
+  return out;
+}
+
+// Each object of the optional array `key` of `e`, read with its field prefix ("corners[2].").
+template <class Read>
+void readOptionalObjects(const Reader& r, const json& e, const std::string& at, const char* key, Read read) {
+  const auto it = e.find(key);
+  if (it == e.end()) return;
+  if (!it->is_array()) r.fail(at + key, "is not an array");
+  if (it->size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail(at + key, "is too long");
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const std::string in = at + key + "[" + std::to_string(i) + "].";
+    const json& object = (*it)[i];
+    if (!object.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
+    read(object, in);
+  }
 }
 
 // The edits of one shape from `e`, field names under `at` ("" for a version 1 file's top level).
@@ -158,23 +184,24 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     }
     out.pins.push_back(pin);
   }
-  // Optional: files written before corner edits existed have none.
-  if (auto it = e.find("corners"); it != e.end()) {
-    if (!it->is_array()) r.fail(at + "corners", "is not an array");
-    if (it->size() > static_cast<std::size_t>(kProjectMaxPins)) r.fail(at + "corners", "is too long");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const std::string in = at + "corners[" + std::to_string(i) + "].";
-      const json& c = (*it)[i];
-      if (!c.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
-      CornerEdit edit;
-      edit.vertex = r.integer(r.member(c, "vertex", in), in + "vertex", 0, 1 << 30);
-      edit.corner = r.boolean(r.member(c, "corner", in), in + "corner");
-      edit.frame = r.integer(r.member(c, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
-      edit.anchor = r.point(r.member(c, "anchor", in), in + "anchor");
-      edit.orphaned = r.boolean(r.member(c, "orphaned", in), in + "orphaned");
-      out.corners.push_back(edit);
-    }
-  }
+  // Optional: files written before corner edits (or point deletions) existed have none.
+  readOptionalObjects(r, e, at, "corners", [&](const json& c, const std::string& in) {
+    CornerEdit edit;
+    edit.vertex = r.integer(r.member(c, "vertex", in), in + "vertex", 0, 1 << 30);
+    edit.corner = r.boolean(r.member(c, "corner", in), in + "corner");
+    edit.frame = r.integer(r.member(c, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+    edit.anchor = r.point(r.member(c, "anchor", in), in + "anchor");
+    edit.orphaned = r.boolean(r.member(c, "orphaned", in), in + "orphaned");
+    out.corners.push_back(edit);
+  });
+  readOptionalObjects(r, e, at, "deleted_points", [&](const json& d, const std::string& in) {
+    PointDeletion deletion;
+    deletion.vertex = r.integer(r.member(d, "vertex", in), in + "vertex", 0, 1 << 30);
+    deletion.frame = r.integer(r.member(d, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+    deletion.anchor = r.point(r.member(d, "anchor", in), in + "anchor");
+    deletion.orphaned = r.boolean(r.member(d, "orphaned", in), in + "orphaned");
+    out.deleted_points.push_back(deletion);
+  });
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
   out.deleted_keyframes = r.frames(list("deleted_keyframes"), at + "deleted_keyframes");
   return out;
