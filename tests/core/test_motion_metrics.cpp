@@ -262,8 +262,9 @@ TEST(MotionMetrics, TransformTracksAreMeasuredAsDrawn) {
   EXPECT_EQ(countKeys(shape, 20).transform_keys, 0);
 }
 
-// The product's shapes on the real sequences: measured fast, and close to the masks.
-TEST(MotionMetrics, RealSequencesMeasureInWellUnderASecond) {
+// The product's shapes on the real sequences: close to the masks, every frame measured.
+// The time is printed, not asserted (the bench measures speed).
+TEST(MotionMetrics, RealSequencesAreMeasuredCloseToTheMasks) {
   std::error_code ec;
   int measured = 0;
   for (const auto& entry : std::filesystem::directory_iterator(realDataFolder(), ec)) {
@@ -277,7 +278,6 @@ TEST(MotionMetrics, RealSequencesMeasureInWellUnderASecond) {
     std::printf("%-16s edge mean %.2f p99 %.2f max %.2f, K/F %.2f, slide %.2f swim %.2f, jumps %lld, %.3f s\n",
                 entry.path().filename().c_str(), m.edge.shot.mean, m.edge.shot.p99, m.edge.shot.max,
                 m.keys.keys_per_frame, m.motion.slide_px, m.motion.swim_px, m.jumps.count, seconds);
-    EXPECT_LT(seconds, 3.0);  // well under a second on 2 cores, with room for a loaded machine
     EXPECT_LT(m.edge.shot.mean, 1.0);
     EXPECT_EQ(m.edge.frames.size(), static_cast<std::size_t>(masks->frameCount()));
     ++measured;
