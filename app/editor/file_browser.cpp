@@ -24,7 +24,8 @@ namespace {
 bool isImage(const fs::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".bmp" || e == ".tga" || e == ".pgm" || e == ".ppm";
+  return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".bmp" || e == ".tga" || e == ".pgm" || e == ".ppm" ||
+         e == ".exr" || e == ".tif" || e == ".tiff";
 }
 
 const char* title(FileBrowser::Mode mode) {
