@@ -10,8 +10,11 @@ target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
   PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json
     PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::FFMPEG)
-# Linked into the Python extension module (python/) as well as the executables.
+# Linked into the Python extension module (python/) as well as the executables. Position-
+# independent code would otherwise let every exported function be interposed, and so
+# never be inlined: 30 % more CPU on the pipeline.
 set_target_properties(tutrace_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(tutrace_core PRIVATE -fno-semantic-interposition)
 
 # The command line's parsing on its own, so fuzz/fuzz_cli_options.cpp can drive it.
 add_library(tutrace_cli_options STATIC tools/cli_options.cpp tools/batch_manifest.cpp)
