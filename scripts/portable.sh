@@ -13,7 +13,23 @@ build="${TUTRACE_PORTABLE_BUILD:-$root/build-portable}"
 rm -rf "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTUTRACE_NO_SIMD=ON -DTUTRACE_BUILD_GUI=OFF >/dev/null
 cmake --build "$build" -j2 --target tutrace tutrace_tests
-"$build/tests/tutrace_tests"
+# The core tests in two shards side by side (one per core), each to its own log.
+shard_logs="$(mktemp -d)"
+shard_pids=()
+for shard in 0 1; do
+  GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=$shard "$build/tests/tutrace_tests" >"$shard_logs/$shard.log" 2>&1 &
+  shard_pids+=($!)
+done
+shards_failed=0
+for shard in 0 1; do
+  if ! wait "${shard_pids[$shard]}"; then
+    shards_failed=1
+    tail -n 80 "$shard_logs/$shard.log"
+  fi
+  grep -E "^\[  (PASSED|FAILED)  \]" "$shard_logs/$shard.log" | sed "s/^/shard $shard: /" || true
+done
+rm -rf "$shard_logs"
+if [ "$shards_failed" -ne 0 ]; then echo "portable.sh: core tests failed in the portable build" >&2; exit 1; fi
 inputs=("$root/assets/sample")
 real="${TUTRACE_REAL_DATA:-$(sed -n 's/^TUTRACE_REAL_DATA:PATH=//p' "$fast/CMakeCache.txt")}"
 if [ -d "$real" ]; then
