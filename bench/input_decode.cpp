@@ -1,5 +1,5 @@
 // Input decode bench: the time to decode one 854 x 480 matte frame as OpenEXR (a
-// single A channel, half and float, ZIP and uncompressed, scanline and tiled) against
+// single A channel, half and float, ZIP, PIZ and uncompressed, scanline and tiled) against
 // the same matte as an 8-bit grey PNG, side by side with the ratio to PNG. Decoding
 // includes binarizing to the 1-bit mask, as the loader does for every frame.
 // Usage: tutrace-bench-inputs [REPEATS]   (default 200; TUTRACE_BENCH_KEEP=1 keeps the files
@@ -63,10 +63,16 @@ int main(int argc, char** argv) {
   if (!stbi_write_png(png.c_str(), kWidth, kHeight, 1, grey.data(), kWidth)) return 1;
   struct Variant {
     const char* name;
-    bool half, tiled, zip;
+    bool half, tiled, zip, piz;
   };
-  const Variant variants[] = {{"EXR half ZIP scanline", true, false, true}, {"EXR half ZIP tiled", true, true, true},
-                              {"EXR float ZIP scanline", false, false, true}, {"EXR half uncompressed", true, false, false}};
+  const Variant variants[] = {{"EXR half ZIP scanline", true, false, true, false},
+                              {"EXR half ZIP tiled", true, true, true, false},
+                              {"EXR float ZIP scanline", false, false, true, false},
+                              {"EXR float ZIP tiled", false, true, true, false},
+                              {"EXR half PIZ scanline", true, false, false, true},
+                              {"EXR half PIZ tiled", true, true, false, true},
+                              {"EXR half uncompressed", true, false, false, false},
+                              {"EXR float uncompressed", false, false, false, false}};
   const double png_seconds = decodeSeconds(png, repeats);
   std::printf("%-24s %9s %9s %8s\n", "input (854x480 matte)", "bytes", "ms/frame", "vs PNG");
   std::printf("%-24s %9lld %9.3f %8s\n", "PNG grey 8-bit", static_cast<long long>(fs::file_size(png)), png_seconds * 1e3, "1.00x");
@@ -77,6 +83,7 @@ int main(int argc, char** argv) {
     spec.half = v.half;
     spec.tiled = v.tiled;
     spec.zip = v.zip;
+    spec.piz = v.piz;
     spec.channels = {{"A", values}};
     const std::string path = (dir / (std::string(v.name) + ".exr")).string();
     if (!tutrace::testing::writeExr(path, spec)) return 1;

@@ -9,7 +9,7 @@ target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
   PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json
-    PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::FFMPEG)
+    PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::FFMPEG)
 # Linked into the Python extension module (python/) as well as the executables. Position-
 # independent code would otherwise let every exported function be interposed, and so
 # never be inlined: 30 % more CPU on the pipeline.

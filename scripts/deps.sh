@@ -16,7 +16,7 @@ TUTRACE_PACKAGES+=(libpotrace-dev potrace)
 # The Python module (python/) and its tests; pip installs it with setuptools and wheel.
 TUTRACE_PACKAGES+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-wheel)
 # Mask inputs: OpenEXR frames, TIFF pages, video files (FFmpeg's libraries).
-TUTRACE_PACKAGES+=(libopenexr-dev libtiff-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev)
+TUTRACE_PACKAGES+=(libopenexr-dev libtiff-dev libdeflate-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev)
 
 tutrace_install_deps() {
   local missing=()

@@ -42,7 +42,7 @@ std::vector<float> plane(int x0, int y0, int w, int h, int frame, float scale = 
 
 // What the loader must produce: the display window with `value >= 0.5` inside the
 // data window, 0 outside it. Half values round, so the test uses the stored value.
-BitMask expected(const ExrSpec& spec, const std::string& channel) {
+BitMask expected(const ExrSpec& spec, const std::string& channel, float threshold = 0.5f) {
   BitMask mask(spec.width, spec.height);
   const int dw = spec.data_width > 0 ? spec.data_width : spec.width;
   const int dh = spec.data_height > 0 ? spec.data_height : spec.height;
@@ -53,7 +53,7 @@ BitMask expected(const ExrSpec& spec, const std::string& channel) {
         const int fx = spec.data_x0 + x, fy = spec.data_y0 + y;
         float v = c.values[static_cast<std::size_t>(y * dw + x)];
         if (spec.half) v = static_cast<float>(half(v));
-        if (fx >= 0 && fy >= 0 && fx < spec.width && fy < spec.height && v >= 0.5f) mask.set(fx, fy);
+        if (fx >= 0 && fy >= 0 && fx < spec.width && fy < spec.height && v >= threshold) mask.set(fx, fy);
       }
   }
   return mask;
@@ -76,14 +76,19 @@ void writeOrFail(const std::string& path, const ExrSpec& s) {
 
 std::string frameName(const TempDir& dir, int k) { return dir.file("m." + std::to_string(1000 + k) + ".exr"); }
 
-class ExrVariants : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
+enum class ExrCompression { Zip, Piz, None };
+
+// Uncompressed and ZIP are read chunk by chunk, PIZ by OpenEXR: the same masks.
+class ExrVariants : public ::testing::TestWithParam<std::tuple<bool, bool, ExrCompression>> {};
 
 TEST_P(ExrVariants, LoadsTheAlphaPixelExactly) {
-  const auto [half, tiled] = GetParam();
+  const auto [half, tiled, compression] = GetParam();
   TempDir dir;
   std::vector<ExrSpec> specs;
   for (int k = 0; k < 3; ++k) {
     specs.push_back(spec(k, half, tiled, {"A", "B", "G", "R"}));
+    specs.back().zip = compression == ExrCompression::Zip;
+    specs.back().piz = compression == ExrCompression::Piz;
     writeOrFail(frameName(dir, k), specs.back());
   }
   const MaskSequence seq = loadMaskSequence(dir.str(), {});
@@ -96,7 +101,28 @@ TEST_P(ExrVariants, LoadsTheAlphaPixelExactly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(HalfFloatScanlineTiled, ExrVariants,
-                         ::testing::Combine(::testing::Bool(), ::testing::Bool()));
+                         ::testing::Combine(::testing::Bool(), ::testing::Bool(),
+                                            ::testing::Values(ExrCompression::Zip, ExrCompression::Piz,
+                                                              ExrCompression::None)));
+
+TEST(ExrInput, ThresholdsBetweenAndOnStoredValuesAreExact) {
+  for (bool half : {true, false})
+    for (bool tiled : {false, true}) {
+      TempDir dir;
+      ExrSpec s = spec(0, half, tiled, {"A", "B", "G"});
+      s.data_x0 = 3, s.data_width = kW - 3;
+      s.channels[1].values = plane(3, 0, kW - 3, kH, 1);
+      for (ExrChannelData& c : s.channels) c.values.resize(static_cast<std::size_t>((kW - 3) * kH));
+      writeOrFail(dir.file("m.0.exr"), s);
+      for (const float threshold : {1e-4f, 0.25f, 0.5f, 0.7501f, 1.0f, 2.0f}) {
+        detail::DecodeOptions options;
+        options.channel_name = "B";
+        options.threshold = threshold;
+        EXPECT_EQ(detail::decodeFrame(dir.file("m.0.exr"), 0, options).color, expected(s, "B", threshold))
+            << half << tiled << " " << threshold;
+      }
+    }
+}
 
 TEST(ExrInput, DataWindowInsideTheDisplayWindowLeavesTheRestZero) {
   for (bool tiled : {false, true}) {

@@ -29,7 +29,7 @@ bool writeExr(const std::string& path, const ExrSpec& spec, std::string* error) 
     const Imath::Box2i data(Imath::V2i(spec.data_x0, spec.data_y0),
                             Imath::V2i(spec.data_x0 + dw - 1, spec.data_y0 + dh - 1));
     Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
-                       spec.zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION);
+                       spec.piz ? Imf::PIZ_COMPRESSION : spec.zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION);
     const Imf::PixelType type = spec.half ? Imf::HALF : Imf::FLOAT;
     for (const ExrChannelData& c : spec.channels) header.channels().insert(c.name, Imf::Channel(type));
     std::vector<std::vector<half>> halves;

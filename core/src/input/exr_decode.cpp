@@ -13,169 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "input/exr_chunks.h"
+#include "input/exr_header.h"
 #include "input/image_header.h"
 #include "input/row_binarize.h"
 #include "tutrace/error.h"
 
 namespace tutrace::detail {
 namespace {
-
-constexpr unsigned char kMagic[4] = {0x76, 0x2f, 0x31, 0x01};
-constexpr std::uint32_t kTiledFlag = 0x200, kLongNamesFlag = 0x400, kDeepFlag = 0x800, kMultiPartFlag = 0x1000;
-// The most bytes one decoded chunk (lines or a row of tiles over the data window's
-// width) may take: a hostile header cannot make OpenEXR allocate more.
-constexpr std::int64_t kMaxChunkBytes = std::int64_t{512} << 20;
-
-struct ExrChannel {
-  std::string name;
-  int bytes = 4;  // per sample: 2 for half
-  int x_sampling = 1, y_sampling = 1;
-};
-
-struct Box {
-  std::int64_t x0 = 0, y0 = 0, x1 = -1, y1 = -1;
-  std::int64_t width() const { return x1 - x0 + 1; }
-  std::int64_t height() const { return y1 - y0 + 1; }
-};
-
-// What the header declares, read without OpenEXR.
-struct ExrHeader {
-  Box data, display;
-  std::vector<ExrChannel> channels;
-  int compression = 0;
-  bool tiled = false;
-  std::int64_t tile_width = 0, tile_height = 0;
-};
-
-std::uint32_t le32(const unsigned char* p) {
-  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
-}
-std::int32_t sle32(const unsigned char* p) { return static_cast<std::int32_t>(le32(p)); }
-
-// Reads a NUL-terminated name of at most `limit` characters at `pos` (advanced past it).
-std::string readName(ByteReader& reader, std::size_t limit, const ByteSource& source) {
-  std::string name;
-  for (;;) {
-    const int c = reader.byte();
-    if (c < 0) source.fail("truncated OpenEXR header");
-    if (c == 0) return name;
-    if (name.size() >= limit) source.fail("corrupt OpenEXR header (a name over " + std::to_string(limit) + " characters)");
-    name += static_cast<char>(c);
-  }
-}
-
-Box readBox(const std::vector<unsigned char>& v, const ByteSource& source) {
-  if (v.size() != 16) source.fail("corrupt OpenEXR header (a window attribute of " + std::to_string(v.size()) + " bytes)");
-  return {sle32(&v[0]), sle32(&v[4]), sle32(&v[8]), sle32(&v[12])};
-}
-
-std::vector<ExrChannel> readChannels(const std::vector<unsigned char>& v, std::size_t name_limit, const ByteSource& source) {
-  std::vector<ExrChannel> channels;
-  std::size_t i = 0;
-  while (i < v.size() && v[i] != 0) {
-    const auto end = std::find(v.begin() + static_cast<std::ptrdiff_t>(i), v.end(), 0);
-    ExrChannel c;
-    c.name.assign(v.begin() + static_cast<std::ptrdiff_t>(i), end);
-    i = static_cast<std::size_t>(end - v.begin()) + 1;
-    if (c.name.size() > name_limit || i + 16 > v.size()) source.fail("corrupt OpenEXR channel list");
-    const std::int32_t type = sle32(&v[i]);
-    if (type < 0 || type > 2) source.fail("corrupt OpenEXR channel list (pixel type " + std::to_string(type) + ")");
-    c.bytes = type == 1 ? 2 : 4;
-    c.x_sampling = sle32(&v[i + 8]);
-    c.y_sampling = sle32(&v[i + 12]);
-    i += 16;
-    channels.push_back(std::move(c));
-  }
-  if (channels.empty()) source.fail("OpenEXR file without channels");
-  return channels;
-}
-
-int linesPerChunk(int compression) {
-  switch (compression) {
-    case 3: case 5: return 16;                  // ZIP, PXR24
-    case 4: case 6: case 7: case 8: return 32;  // PIZ, B44, B44A, DWAA
-    case 9: return 256;                         // DWAB
-    default: return 1;
-  }
-}
-
-ExrHeader readExrHeader(const ByteSource& source) {
-  unsigned char start[8] = {};
-  if (source.read(0, start, 8) != 8 || std::memcmp(start, kMagic, 4) != 0) source.fail("not an OpenEXR file");
-  const std::uint32_t version = le32(start + 4);
-  if ((version & 0xff) != 2) source.fail("unsupported OpenEXR version " + std::to_string(version & 0xff));
-  if (version & kDeepFlag) source.fail("deep OpenEXR files are not supported (flat images only)");
-  if (version & kMultiPartFlag) source.fail("multi-part OpenEXR files are not supported (single-part only)");
-  const std::size_t name_limit = version & kLongNamesFlag ? 255 : 31;
-  ExrHeader h;
-  h.tiled = version & kTiledFlag;
-  bool seen_data = false, seen_display = false, seen_channels = false;
-  ByteReader reader(source, 8);
-  for (;;) {
-    const std::string name = readName(reader, name_limit, source);
-    if (name.empty()) break;
-    const std::string type = readName(reader, name_limit, source);
-    unsigned char size_bytes[4];
-    if (reader.read(size_bytes, 4) != 4) source.fail("truncated OpenEXR header");
-    const std::int32_t size = sle32(size_bytes);
-    if (size < 0 || size > source.size() - reader.position())
-      source.fail("truncated OpenEXR header (attribute " + name + " of " + std::to_string(size) + " bytes)");
-    const bool wanted = name == "dataWindow" || name == "displayWindow" || name == "channels" ||
-                        name == "compression" || name == "tiles";
-    if (!wanted) {
-      reader.skip(size);
-      continue;
-    }
-    std::vector<unsigned char> value(static_cast<std::size_t>(size));
-    if (reader.read(value.data(), value.size()) != value.size()) source.fail("truncated OpenEXR header");
-    if (name == "dataWindow") h.data = readBox(value, source), seen_data = true;
-    if (name == "displayWindow") h.display = readBox(value, source), seen_display = true;
-    if (name == "channels") h.channels = readChannels(value, name_limit, source), seen_channels = true;
-    if (name == "compression" && !value.empty()) h.compression = value[0];
-    if (name == "tiles" && value.size() >= 8) h.tile_width = le32(&value[0]), h.tile_height = le32(&value[4]);
-  }
-  if (!seen_data || !seen_display || !seen_channels)
-    source.fail("corrupt OpenEXR header (no dataWindow, displayWindow or channels attribute)");
-  if (h.data.width() <= 0 || h.data.height() <= 0 || h.display.width() <= 0 || h.display.height() <= 0)
-    source.fail("corrupt OpenEXR header (an empty data or display window)");
-  if (h.tiled && (h.tile_width <= 0 || h.tile_height <= 0)) source.fail("corrupt OpenEXR header (no tile size)");
-  return h;
-}
-
-int clampSide(std::int64_t side) { return static_cast<int>(std::min<std::int64_t>(side, 1 << 30)); }
-
-// The windows, tiles, chunk table and chunk buffers fit the limits and the file.
-void checkExrSizes(const ExrHeader& h, const ByteSource& source, std::int64_t max_pixels) {
-  checkFrameSize(clampSide(h.display.width()), clampSide(h.display.height()), max_pixels, source);
-  if (h.data.width() > (1 << 30) || h.data.height() > (1 << 30) || h.data.width() * h.data.height() > max_pixels)
-    source.fail("OpenEXR data window too large: " + std::to_string(h.data.width()) + "x" +
-                std::to_string(h.data.height()) + ", the limit is " + std::to_string(max_pixels) + " pixels");
-  std::int64_t pixel_bytes = 0;
-  for (const ExrChannel& c : h.channels) {
-    if (c.x_sampling != 1 || c.y_sampling != 1)
-      source.fail("subsampled OpenEXR channel " + c.name + " is not supported");
-    pixel_bytes += c.bytes;
-  }
-  // Each chunk costs at least its offset (8 bytes) and its header in the file.
-  std::int64_t chunks = 0, chunk_rows = 0;
-  if (h.tiled) {
-    if (h.tile_width > h.data.width() * 2 + 64 || h.tile_height > h.data.height() * 2 + 64)
-      source.fail("corrupt OpenEXR header (tiles of " + std::to_string(h.tile_width) + "x" +
-                  std::to_string(h.tile_height) + " over a data window of " + std::to_string(h.data.width()) + "x" +
-                  std::to_string(h.data.height()) + ")");
-    chunks = ((h.data.width() + h.tile_width - 1) / h.tile_width) * ((h.data.height() + h.tile_height - 1) / h.tile_height);
-    chunk_rows = h.tile_height;
-  } else {
-    chunk_rows = linesPerChunk(h.compression);
-    chunks = (h.data.height() + chunk_rows - 1) / chunk_rows;
-  }
-  if (chunks * 16 > source.size())
-    source.fail("truncated OpenEXR file (" + std::to_string(chunks) + " chunks declared in " +
-                std::to_string(source.size()) + " bytes)");
-  if (h.data.width() * pixel_bytes * chunk_rows > kMaxChunkBytes)
-    source.fail("OpenEXR chunks too large (" + std::to_string(h.channels.size()) + " channels of " +
-                std::to_string(h.data.width()) + " pixels x " + std::to_string(chunk_rows) + " rows)");
-}
 
 // OpenEXR reads the ByteSource through this stream, in many small reads (attributes,
 // offsets, chunk headers): a window of the file is kept.
@@ -267,6 +112,18 @@ ChannelChoice chooseChannels(const ExrHeader& h, const DecodeOptions& options, c
   return choice;
 }
 
+// The decoded frame's description, before its masks.
+DecodedFrame frameFor(const ExrHeader& h, const ChannelChoice& choice) {
+  DecodedFrame out;
+  out.width = static_cast<int>(h.display.width());
+  out.height = static_cast<int>(h.display.height());
+  out.channels = static_cast<int>(choice.names.size());
+  out.bits = std::all_of(h.channels.begin(), h.channels.end(), [](const ExrChannel& c) { return c.bytes == 2; }) ? 16 : 32;
+  out.has_alpha = choice.has_alpha;
+  out.test = choice.test;
+  return out;
+}
+
 DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, const ByteSource& source,
                                const DecodeOptions& options) {
   SourceStream stream(source);
@@ -280,13 +137,7 @@ DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, 
   const std::int64_t chunk_rows = h.tiled ? h.tile_height : linesPerChunk(h.compression);
   const std::int64_t block = std::max<std::int64_t>(1, 128 / chunk_rows) * chunk_rows;
   std::vector<float> chunk(static_cast<std::size_t>(data_width * block * n));
-  DecodedFrame out;
-  out.width = static_cast<int>(h.display.width());
-  out.height = static_cast<int>(h.display.height());
-  out.channels = n;
-  out.bits = std::all_of(h.channels.begin(), h.channels.end(), [](const ExrChannel& c) { return c.bytes == 2; }) ? 16 : 32;
-  out.has_alpha = choice.has_alpha;
-  out.test = choice.test;
+  DecodedFrame out = frameFor(h, choice);
   std::vector<float> row(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(n));
   // The columns of the display window the data window covers.
   const std::int64_t x_lo = std::max(h.data.x0, h.display.x0), x_hi = std::min(h.data.x1, h.display.x1);
@@ -317,15 +168,20 @@ DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, 
 
 }  // namespace
 
-bool isExr(const ByteSource& source) {
-  unsigned char start[4] = {};
-  return source.read(0, start, 4) == 4 && std::memcmp(start, kMagic, 4) == 0;
-}
-
 DecodedFrame decodeExr(const ByteSource& source, const DecodeOptions& options) {
   const ExrHeader h = readExrHeader(source);
   checkExrSizes(h, source, options.max_pixels);
   const ChannelChoice choice = chooseChannels(h, options, source);
+  if (choice.names.size() == 1 && choice.mode == ChannelMode::Any) {
+    const auto channel = static_cast<std::size_t>(
+        std::find_if(h.channels.begin(), h.channels.end(), [&](const ExrChannel& c) { return c.name == choice.names[0]; }) -
+        h.channels.begin());
+    if (exrChunksFit(h, channel, options.threshold)) {
+      DecodedFrame out = frameFor(h, choice);
+      out.color = BitMask(out.width, out.height);
+      if (decodeExrChunks(h, channel, options.threshold, source, out.color)) return out;
+    }
+  }
   try {
     return decodeWithOpenExr(h, choice, source, options);
   } catch (const Error&) {

@@ -1,8 +1,8 @@
 // Private to tutrace_core: OpenEXR masks (scanline and tiled, half, float and uint
-// channels). The header is read here first, so the declared windows, tiles and chunk
-// tables are bounded (by the pixel limit and by the file's size) before OpenEXR
-// allocates anything for them; then OpenEXR decodes the channels as floats, and the
-// mask tests `value >= threshold` (1.0 is full scale, as 255 is for an 8-bit PNG).
+// channels). The header is read first (exr_header.h). One half or float channel of an
+// uncompressed or ZIP file is read chunk by chunk and thresholded where it lies
+// (exr_chunks.h); everything else OpenEXR decodes as floats. The mask tests
+// `value >= threshold` (1.0 is full scale, as 255 is for an 8-bit PNG).
 //
 // The frame is the display window; pixels outside the data window are 0. Channels:
 // --channel auto picks A, else Y, else R; a channel name (A, matte.R) picks that one; a
@@ -13,13 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "input/exr_header.h"
 #include "input/image_bytes.h"
 #include "input/mask_decode.h"
 
 namespace tutrace::detail {
-
-// The file starts with the OpenEXR magic number.
-bool isExr(const ByteSource& source);
 
 // Decodes one OpenEXR frame. Throws Error(BadInput) naming the file and frame: a
 // corrupt or truncated file, a deep or multi-part file, subsampled channels, a window

@@ -1,0 +1,28 @@
+// Private to tutrace_core: the direct path for the usual OpenEXR matte, one half or
+// float channel of an uncompressed, ZIPS or ZIP file (scanlines, or tiles of one level).
+// Each chunk is read, inflated with libdeflate and un-predicted in place, and the one
+// channel's samples are thresholded straight into the mask rows: no float image, no
+// frame buffer. Halves are compared as their bit patterns, which order like the values
+// they stand for, so the mask is the one `float(value) >= threshold` gives.
+#pragma once
+
+#include <cstddef>
+
+#include "input/exr_header.h"
+#include "tutrace/bitmask.h"
+
+namespace tutrace::detail {
+
+// Whether decodeExrChunks handles channel `channel` of this file at this threshold
+// (above 0, so the pixels outside the data window, 0, stay background).
+bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold);
+
+// Sets in `mask` (display window size, all clear) the pixels whose value of channel
+// `channel` is >= threshold. false, without throwing, on a chunk that does not read as
+// the header says (a bad offset, a chunk of another line, data that does not inflate):
+// then OpenEXR decodes the file and reports the problem in its own words. A read error
+// throws Error(BadInput) naming the file and frame.
+bool decodeExrChunks(const ExrHeader& h, std::size_t channel, double threshold, const ByteSource& source,
+                     BitMask& mask);
+
+}  // namespace tutrace::detail
