@@ -1,5 +1,5 @@
-// TIFF mattes: 8-bit, 16-bit and float pages, grey, grey + alpha, RGB and RGBA, written
-// with libtiff and compared pixel for pixel; a multi-page file is a sequence numbered
+// TIFF mattes: 8-bit, 16-bit and float pages, grey, grey + alpha, RGB and RGBA, in
+// strips or tiles, contiguous or planar, written with libtiff and compared pixel for pixel; a multi-page file is a sequence numbered
 // from 0; bad files fail naming the file, the frame and the problem.
 #include <gtest/gtest.h>
 
@@ -72,6 +72,71 @@ TEST_P(TiffVariants, LoadsPixelExactly) {
 
 INSTANTIATE_TEST_SUITE_P(GreyRgbAndDepths, TiffVariants,
                          ::testing::Combine(::testing::Values(1, 2, 3, 4), ::testing::Values(8, 16, 32)));
+
+// Each channel its own ramp, so a plane read into the wrong channel shows.
+TiffPage shiftedPage(int channels, int bits, int frame, bool tiled, bool planar) {
+  TiffPage p = page(channels, bits, frame);
+  const double full = bits == 8 ? 255.0 : bits == 16 ? 65535.0 : 1.0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      for (int c = 0; c < channels; ++c) {
+        const double v = level(x + 4 * c, y + c, frame) * full;
+        p.samples[static_cast<std::size_t>((y * kW + x) * channels + c)] = bits == 32 ? v : std::round(v);
+      }
+  p.tiled = tiled;
+  p.planar = planar;
+  return p;
+}
+
+// What auto reads: the alpha (the last channel) when there is one, else max(R, G, B).
+BitMask expectedAuto(const TiffPage& p) {
+  BitMask mask(p.width, p.height);
+  const double full = p.bits == 8 ? 255.0 : p.bits == 16 ? 65535.0 : 1.0;
+  const double cut = p.bits == 32 ? 0.5 : std::ceil(0.5 * full - 1e-9);
+  const bool alpha = p.channels == 2 || p.channels == 4;
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x) {
+      const double* s = &p.samples[static_cast<std::size_t>((y * p.width + x) * p.channels)];
+      const double v = alpha ? s[p.channels - 1] : *std::max_element(s, s + p.channels);
+      if (v >= cut) mask.set(x, y);
+    }
+  return mask;
+}
+
+class TiffLayouts : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
+
+TEST_P(TiffLayouts, TilesAndPlanesLoadPixelExactly) {
+  const auto [channels, bits, layout] = GetParam();
+  TempDir dir;
+  const TiffPage p = shiftedPage(channels, bits, 0, layout != 1, layout != 0);
+  ASSERT_TRUE(testing::writeTiff(dir.file("m.0001.tif"), {p}));
+  const MaskSequence seq = loadMaskSequence(dir.str(), {});
+  ASSERT_EQ(seq.width, kW);
+  ASSERT_EQ(seq.height, kH);
+  EXPECT_EQ(seq.raw.front(), expectedAuto(p));
+  // The same pixels as the strip of contiguous samples the loader has always read.
+  TiffPage strips = p;
+  strips.tiled = strips.planar = false;
+  ASSERT_TRUE(testing::writeTiff(dir.file("strips.tif"), {strips}));
+  EXPECT_EQ(loadMaskSequence(dir.file("strips.tif"), {}).raw.front(), seq.raw.front());
+}
+
+// Layout 0: tiles, contiguous; 1: strips, planar; 2: tiles, planar.
+INSTANTIATE_TEST_SUITE_P(TiledPlanar, TiffLayouts,
+                         ::testing::Combine(::testing::Values(1, 2, 3, 4), ::testing::Values(8, 16, 32),
+                                            ::testing::Values(0, 1, 2)));
+
+TEST(TiffInput, MultiPageFileMixesLayouts) {
+  TempDir dir;
+  std::vector<TiffPage> pages;
+  for (int k = 0; k < 4; ++k) pages.push_back(shiftedPage(3, k % 2 ? 16 : 8, k, k % 2 == 0, k >= 2));
+  const std::string path = dir.file("matte.tif");
+  ASSERT_TRUE(testing::writeTiff(path, pages));
+  const MaskSequence seq = loadMaskSequence(path, {});
+  ASSERT_EQ(seq.frameCount(), 4);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(seq.raw[static_cast<std::size_t>(k)], expectedAuto(pages[static_cast<std::size_t>(k)])) << k;
+}
 
 TEST(TiffInput, MultiPageFileIsASequenceFromFrameZero) {
   TempDir dir;

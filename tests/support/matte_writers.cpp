@@ -15,6 +15,8 @@ extern "C" {
 #include <libavutil/pixdesc.h>
 }
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -70,25 +72,49 @@ bool writeTiff(const std::string& path, const std::vector<TiffPage>& pages) {
     TIFFSetField(tiff, TIFFTAG_BITSPERSAMPLE, static_cast<std::uint16_t>(page.bits));
     TIFFSetField(tiff, TIFFTAG_SAMPLEFORMAT, static_cast<std::uint16_t>(page.bits == 32 ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT));
     TIFFSetField(tiff, TIFFTAG_PHOTOMETRIC, static_cast<std::uint16_t>(page.channels >= 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
-    TIFFSetField(tiff, TIFFTAG_PLANARCONFIG, static_cast<std::uint16_t>(PLANARCONFIG_CONTIG));
+    TIFFSetField(tiff, TIFFTAG_PLANARCONFIG,
+                 static_cast<std::uint16_t>(page.planar ? PLANARCONFIG_SEPARATE : PLANARCONFIG_CONTIG));
     TIFFSetField(tiff, TIFFTAG_COMPRESSION, static_cast<std::uint16_t>(COMPRESSION_ADOBE_DEFLATE));
-    TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, static_cast<std::uint32_t>(8));
+    constexpr int kTile = 16, kStripRows = 8;
+    if (page.tiled) {
+      TIFFSetField(tiff, TIFFTAG_TILEWIDTH, static_cast<std::uint32_t>(kTile));
+      TIFFSetField(tiff, TIFFTAG_TILELENGTH, static_cast<std::uint32_t>(kTile));
+    } else {
+      TIFFSetField(tiff, TIFFTAG_ROWSPERSTRIP, static_cast<std::uint32_t>(kStripRows));
+    }
     if (page.channels == 2 || page.channels == 4) {
       const std::uint16_t extra[1] = {EXTRASAMPLE_UNASSALPHA};
       TIFFSetField(tiff, TIFFTAG_EXTRASAMPLES, static_cast<std::uint16_t>(1), extra);
     }
     if (pages.size() > 1) TIFFSetField(tiff, TIFFTAG_SUBFILETYPE, static_cast<std::uint32_t>(FILETYPE_PAGE));
-    const std::size_t row_samples = static_cast<std::size_t>(page.width) * static_cast<std::size_t>(page.channels);
-    std::vector<unsigned char> row(row_samples * static_cast<std::size_t>(page.bits / 8));
-    for (int y = 0; y < page.height && ok; ++y) {
-      for (std::size_t i = 0; i < row_samples; ++i) {
-        const double v = page.samples[static_cast<std::size_t>(y) * row_samples + i];
-        if (page.bits == 8) row[i] = static_cast<unsigned char>(v);
-        if (page.bits == 16) reinterpret_cast<std::uint16_t*>(row.data())[i] = static_cast<std::uint16_t>(v);
-        if (page.bits == 32) reinterpret_cast<float*>(row.data())[i] = static_cast<float>(v);
-      }
-      ok = TIFFWriteScanline(tiff, row.data(), static_cast<std::uint32_t>(y), 0) >= 0;
-    }
+    const int planes = page.planar ? page.channels : 1, per_pixel = page.planar ? 1 : page.channels;
+    const int bytes = page.bits / 8, block_width = page.tiled ? kTile : page.width;
+    const int block_rows = page.tiled ? kTile : kStripRows;
+    // Tiles and strips alike: blocks of block_width x block_rows pixels, tiles padded with 0.
+    std::vector<unsigned char> block;
+    for (int p = 0; p < planes && ok; ++p)
+      for (int y0 = 0; y0 < page.height && ok; y0 += block_rows)
+        for (int x0 = 0; x0 < page.width && ok; x0 += block_width) {
+          const int rows = page.tiled ? block_rows : std::min(block_rows, page.height - y0);
+          block.assign(static_cast<std::size_t>(block_width * rows * per_pixel * bytes), 0);
+          for (int r = 0; r < rows && y0 + r < page.height; ++r)
+            for (int x = 0; x < block_width && x0 + x < page.width; ++x)
+              for (int c = 0; c < per_pixel; ++c) {
+                const std::size_t from = (static_cast<std::size_t>(y0 + r) * static_cast<std::size_t>(page.width) +
+                                          static_cast<std::size_t>(x0 + x)) * static_cast<std::size_t>(page.channels) +
+                                         static_cast<std::size_t>(p + c);
+                const double v = page.samples[from];
+                unsigned char* to = block.data() + static_cast<std::size_t>(((r * block_width + x) * per_pixel + c) * bytes);
+                const auto u8 = static_cast<unsigned char>(v);
+                const auto u16 = static_cast<std::uint16_t>(v);
+                const auto f = static_cast<float>(v);
+                std::memcpy(to, bytes == 1 ? static_cast<const void*>(&u8) : bytes == 2 ? static_cast<const void*>(&u16) : &f, bytes);
+              }
+          const auto plane = static_cast<std::uint16_t>(p);
+          ok = page.tiled ? TIFFWriteTile(tiff, block.data(), static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(y0), 0, plane) >= 0
+                          : TIFFWriteEncodedStrip(tiff, TIFFComputeStrip(tiff, static_cast<std::uint32_t>(y0), plane),
+                                                  block.data(), static_cast<tmsize_t>(block.size())) >= 0;
+        }
     ok = ok && TIFFWriteDirectory(tiff);
   }
   TIFFClose(tiff);

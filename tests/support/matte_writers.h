@@ -34,6 +34,8 @@ struct TiffPage {
   int channels = 1;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
   int bits = 8;      // 8, 16, or 32 (float)
   std::vector<double> samples;
+  bool tiled = false;   // 16x16 tiles, else strips of 8 rows
+  bool planar = false;  // one plane per channel, else contiguous samples
 };
 
 bool writeTiff(const std::string& path, const std::vector<TiffPage>& pages);

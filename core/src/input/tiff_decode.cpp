@@ -2,6 +2,7 @@
 
 #include <tiffio.h>
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
@@ -111,6 +112,9 @@ struct TiffLayout {
   int channels = 0;
   int bits = 8;
   bool is_float = false;
+  bool planar = false;  // one plane per channel, else contiguous samples
+  bool tiled = false;
+  std::uint32_t block_width = 0, block_rows = 0;  // a tile, or a strip (its width: the page's)
 };
 
 FrameSize pageSize(const TiffFile& file) {
@@ -143,10 +147,89 @@ TiffLayout readLayout(const TiffFile& file) {
   if (!sample_ok)
     source.fail("unsupported TIFF samples (" + std::to_string(bits) + "-bit, format " + std::to_string(format) +
                 "): 8- and 16-bit unsigned and 32-bit float are read");
-  if (planar != PLANARCONFIG_CONTIG) source.fail("unsupported TIFF layout (separate planes): contiguous samples are read");
-  if (TIFFIsTiled(t)) source.fail("unsupported TIFF layout (tiles): strips are read");
+  if (planar != PLANARCONFIG_CONTIG && planar != PLANARCONFIG_SEPARATE)
+    source.fail("unsupported TIFF layout (planar configuration " + std::to_string(planar) + ")");
+  layout.planar = planar == PLANARCONFIG_SEPARATE && samples > 1;
+  layout.tiled = TIFFIsTiled(t);
+  if (layout.tiled) {
+    if (!TIFFGetField(t, TIFFTAG_TILEWIDTH, &layout.block_width) || !TIFFGetField(t, TIFFTAG_TILELENGTH, &layout.block_rows) ||
+        layout.block_width == 0 || layout.block_rows == 0)
+      file.fail("no tile size");
+    if (layout.block_width > (1u << 16) || layout.block_rows > (1u << 16))
+      source.fail("unsupported TIFF tiles of " + std::to_string(layout.block_width) + "x" +
+                  std::to_string(layout.block_rows) + " pixels (at most 65536 a side)");
+  } else {
+    layout.block_width = static_cast<std::uint32_t>(size.width);
+    TIFFGetFieldDefaulted(t, TIFFTAG_ROWSPERSTRIP, &layout.block_rows);
+    layout.block_rows = std::clamp<std::uint32_t>(layout.block_rows, 1, static_cast<std::uint32_t>(std::max(size.height, 1)));
+  }
   return layout;
 }
+
+// The rows of a tiled or planar page, a band of tiles or strips at a time, gathered
+// into contiguous samples. Every block is read once.
+template <typename T>
+class BandReader {
+ public:
+  BandReader(TiffFile& file, const TiffLayout& layout, int page) : file_(file), layout_(layout), page_(page) {
+    const std::int64_t block_samples = std::int64_t{layout.block_width} * layout.block_rows *
+                                       (layout.planar ? 1 : layout.channels);
+    const std::int64_t block_bytes = layout.tiled ? static_cast<std::int64_t>(TIFFTileSize64(file.get()))
+                                                  : static_cast<std::int64_t>(TIFFStripSize64(file.get()));
+    if (block_bytes != block_samples * static_cast<std::int64_t>(sizeof(T))) file.fail("inconsistent tile or strip size");
+    const std::int64_t band_samples = std::int64_t{layout.width} * layout.channels * layout.block_rows;
+    if (std::max(block_bytes, band_samples * static_cast<std::int64_t>(sizeof(T))) > kMaxTiffAllocation)
+      file.source().fail("TIFF tiles or strips too large (" + std::to_string(layout.block_width) + "x" +
+                         std::to_string(layout.block_rows) + " pixels)");
+    block_.resize(static_cast<std::size_t>(block_samples));
+    band_.resize(static_cast<std::size_t>(band_samples));
+  }
+
+  const T* row(int y) {
+    const std::int64_t rows = layout_.block_rows;
+    if (y < band_y0_ || y >= band_end_) readBand(static_cast<std::int64_t>(y) / rows * rows);
+    return band_.data() + (y - band_y0_) * std::int64_t{layout_.width} * layout_.channels;
+  }
+
+ private:
+  void readBand(std::int64_t y0) {
+    const int planes = layout_.planar ? layout_.channels : 1;
+    const int per_pixel = layout_.planar ? 1 : layout_.channels;
+    const std::int64_t rows = std::min<std::int64_t>(layout_.block_rows, layout_.height - y0);
+    band_y0_ = y0;
+    band_end_ = y0 + rows;
+    const auto bytes = static_cast<tmsize_t>(block_.size() * sizeof(T));
+    for (int p = 0; p < planes; ++p)
+      for (std::int64_t x0 = 0; x0 < layout_.width; x0 += layout_.block_width) {
+        const auto x = static_cast<std::uint32_t>(x0), y = static_cast<std::uint32_t>(y0);
+        const auto plane = static_cast<std::uint16_t>(p);
+        const tmsize_t got = layout_.tiled ? TIFFReadTile(file_.get(), block_.data(), x, y, 0, plane)
+                                           : TIFFReadEncodedStrip(file_.get(), TIFFComputeStrip(file_.get(), y, plane),
+                                                                  block_.data(), bytes);
+        // A strip at the bottom holds only the rows left.
+        if (got < 0 || got < static_cast<tmsize_t>(rows * layout_.block_width * per_pixel * std::int64_t{sizeof(T)}))
+          file_.fail("the block at row " + std::to_string(y0) + ", column " + std::to_string(x0) + " of page " +
+                     std::to_string(page_));
+        const std::int64_t columns = std::min<std::int64_t>(layout_.block_width, layout_.width - x0);
+        for (std::int64_t r = 0; r < rows; ++r) {
+          const T* from = block_.data() + r * layout_.block_width * per_pixel;
+          T* to = band_.data() + (r * layout_.width + x0) * layout_.channels + p;
+          if (!layout_.planar) {
+            std::copy(from, from + columns * per_pixel, to);
+            continue;
+          }
+          for (std::int64_t i = 0; i < columns; ++i) to[i * layout_.channels] = from[i];
+        }
+      }
+    file_.checkNoError("the band at row " + std::to_string(y0) + " of page " + std::to_string(page_));
+  }
+
+  TiffFile& file_;
+  const TiffLayout& layout_;
+  int page_;
+  std::vector<T> block_, band_;
+  std::int64_t band_y0_ = 0, band_end_ = 0;  // the rows held in band_
+};
 
 template <typename T>
 DecodedFrame decodeRows(TiffFile& file, const TiffLayout& layout, const DecodeOptions& options) {
@@ -156,10 +239,15 @@ DecodedFrame decodeRows(TiffFile& file, const TiffLayout& layout, const DecodeOp
   out.channels = layout.channels;
   out.bits = layout.bits;
   out.has_alpha = layout.channels == 2 || layout.channels == 4;
+  const int full = layout.bits == 16 ? 65535 : 255;
+  if (layout.tiled || layout.planar) {
+    BandReader<T> reader(file, layout, options.page);
+    binarizeRows<T>(out, options.mode, options.threshold, full, [&](int y) { return reader.row(y); });
+    return out;
+  }
   const std::size_t samples = static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.channels);
   if (TIFFScanlineSize64(file.get()) != static_cast<std::uint64_t>(samples * sizeof(T))) file.fail("inconsistent row size");
   std::vector<T> row(samples);
-  const int full = layout.bits == 16 ? 65535 : 255;
   binarizeRows<T>(out, options.mode, options.threshold, full, [&](int y) {
     if (TIFFReadScanline(file.get(), row.data(), static_cast<std::uint32_t>(y), 0) < 0)
       file.fail("row " + std::to_string(y) + " of page " + std::to_string(options.page));

@@ -1,6 +1,6 @@
 // Private to tutrace_core: TIFF masks through libtiff: 8- and 16-bit unsigned and
-// 32-bit float samples, grey, grey + alpha, RGB and RGBA, in strips (contiguous
-// samples). A multi-page file is a sequence, one frame per page. libtiff reads the
+// 32-bit float samples, grey, grey + alpha, RGB and RGBA, in strips or tiles, samples
+// contiguous or in separate planes. A multi-page file is a sequence, one frame per page. libtiff reads the
 // ByteSource through callbacks, its errors are kept per file (never printed), and its
 // allocations are capped; the page's size is checked against the pixel limit before
 // any row is read. Float samples are on a 0..1 scale.
@@ -15,8 +15,8 @@ namespace tutrace::detail {
 bool isTiff(const ByteSource& source);
 
 // Decodes page options.page. Throws Error(BadInput) naming the file and frame: corrupt
-// or truncated data, a missing page, an unsupported layout (palette, tiles, planes,
-// other sample sizes), a page over the pixel limit.
+// or truncated data, a missing page, an unsupported layout (palette, other sample
+// sizes), a page over the pixel limit.
 DecodedFrame decodeTiff(const ByteSource& source, const DecodeOptions& options);
 
 // The number of pages (at most `limit`; more throws). Throws like decodeTiff.
