@@ -100,6 +100,8 @@ class VideoFile {
     format->max_streams = 64;
     // On failure avformat_open_input frees the context itself.
     int err = avformat_open_input(&format, source.path().c_str(), nullptr, nullptr);
+    // Matroska without a single frame ends inside what the demuxer reads to open it.
+    if (err == AVERROR_EOF) fail("not a readable video (it ends before its first frame)");
     if (err < 0) fail("not a readable video (" + avError(err) + ")");
     format_.reset(format);
     // The decoders opened to find the streams' parameters refuse huge frames too (the
