@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "label_test_support.h"
+#include "matte_writers.h"
 
 namespace tutrace {
 namespace {
@@ -138,6 +139,51 @@ TEST(LabelMaps, SixteenBitGreyIds) {
   EXPECT_EQ(labels.layers[1].masks.cleaned[1].countSet(), 25u);
   EXPECT_TRUE(hasMessage(labels.report, Severity::Info, "ids from grey values"));
   EXPECT_FALSE(isLabelMapSequence(dir.str()));
+}
+
+// A page of ids: 1000 still, 300 moving right from frame 1 on.
+testing::TiffPage idPage(int f, int bits, bool tiled) {
+  testing::TiffPage p;
+  p.width = 20, p.height = 18, p.bits = bits, p.tiled = tiled;
+  p.samples.assign(20 * 18, 0.0);
+  for (int y = 0; y < 18; ++y)
+    for (int x = 0; x < 20; ++x) {
+      if (x >= 1 && x < 6 && y >= 1 && y < 6) p.samples[static_cast<std::size_t>(y * 20 + x)] = bits == 8 ? 200 : 1000;
+      if (f > 0 && x >= 10 + f && x < 16 + f && y >= 2 && y < 8) p.samples[static_cast<std::size_t>(y * 20 + x)] = 30;
+    }
+  return p;
+}
+
+TEST(LabelMaps, GreyTiffIdsInFilesAndPages) {
+  for (const int bits : {8, 16}) {
+    TempDir files, pages;
+    std::vector<testing::TiffPage> all;
+    for (int f = 0; f < 3; ++f) {
+      all.push_back(idPage(f, bits, f == 1));
+      ASSERT_TRUE(testing::writeTiff(files.file("ids_" + std::to_string(f) + ".tif"), {all.back()}));
+    }
+    ASSERT_TRUE(testing::writeTiff(pages.file("ids.tif"), all));
+    for (const std::string& input : {files.str(), pages.file("ids.tif")}) {
+      SCOPED_TRACE(input);
+      const LabelSequence labels = loadLabelSequence(input, {}, std::nullopt);
+      ASSERT_EQ(labels.layers.size(), 2u);
+      EXPECT_EQ(labels.layers[0].id, 30);
+      EXPECT_EQ(labels.layers[1].id, bits == 8 ? 200 : 1000);
+      EXPECT_EQ(labels.layers[0].masks.raw[0].countSet(), 0u);
+      EXPECT_EQ(labels.layers[0].masks.raw[2].countSet(), 36u);
+      EXPECT_TRUE(labels.layers[0].masks.raw[2].get(12, 2));
+      EXPECT_EQ(labels.layers[1].masks.raw[1].countSet(), 25u);
+      EXPECT_TRUE(hasMessage(labels.report, Severity::Info, "ids from grey values"));
+      EXPECT_FALSE(isLabelMapSequence(input));
+    }
+  }
+  TempDir rgb;
+  testing::TiffPage colour = idPage(0, 8, false);
+  colour.channels = 3;
+  colour.samples.resize(colour.samples.size() * 3, 0.0);
+  ASSERT_TRUE(testing::writeTiff(rgb.file("ids_0.tif"), {colour}));
+  expectBadInput([&] { loadLabelSequence(rgb.str(), {}, std::nullopt); },
+                 {"ids_0.tif (frame 0)", "not a label map (an 8-bit RGB TIFF"});
 }
 
 TEST(LabelMaps, AutoDetectionTellsPaletteFromBinaryGrey) {

@@ -14,6 +14,7 @@
 #include "input/image_header.h"
 #include "input/png_check.h"
 #include "input/png_rows.h"
+#include "input/tiff_decode.h"
 
 namespace tutrace::detail {
 namespace {
@@ -33,30 +34,23 @@ bool isLabelMap(const ImageHeader& h) {
 // The mask of each id, built from the rows as they come.
 class ObjectMasks {
  public:
-  ObjectMasks(const ImageHeader& h, const ByteSource& source)
-      : width_(h.width), height_(h.height), depth_(h.png_depth), source_(source),
-        slot_(std::size_t{1} << depth_, -1), ids_(static_cast<std::size_t>(h.width)) {
-    const std::int64_t mask_bytes = std::int64_t{(h.width + 63) / 64} * 8 * h.height;
+  ObjectMasks(int width, int height, int depth, const ByteSource& source)
+      : width_(width), height_(height), depth_(depth), source_(source),
+        slot_(std::size_t{1} << depth_, -1), ids_(static_cast<std::size_t>(width)) {
+    const std::int64_t mask_bytes = std::int64_t{(width + 63) / 64} * 8 * height;
     limit_ = static_cast<int>(std::clamp<std::int64_t>(kMaxObjectMaskBytes / mask_bytes, 1, kMaxObjectsPerFrame));
   }
 
+  // A PNG row, packed as in the file.
   void row(const PngPass& pass, std::int64_t row_in_pass, const unsigned char* bytes) {
-    const int y = static_cast<int>(pass.y0 + row_in_pass * pass.dy);
-    const std::size_t n = static_cast<std::size_t>(pass.width);
-    unpack(bytes, n);
-    for (std::size_t i = 0; i < n;) {
-      const std::uint16_t id = ids_[i];
-      std::size_t end = i + 1;
-      while (end < n && ids_[end] == id) ++end;
-      if (id != 0) {
-        BitMask& mask = maskOf(id);
-        if (pass.dx == 1)
-          mask.setSpan(y, pass.x0 + static_cast<int>(i), pass.x0 + static_cast<int>(end));
-        else
-          for (std::size_t k = i; k < end; ++k) mask.set(pass.x0 + static_cast<int>(k) * pass.dx, y);
-      }
-      i = end;
-    }
+    unpack(bytes, static_cast<std::size_t>(pass.width));
+    setIds(pass, static_cast<int>(pass.y0 + row_in_pass * pass.dy));
+  }
+
+  // A full row of ids.
+  void row(int y, const std::uint16_t* ids) {
+    std::copy(ids, ids + width_, ids_.begin());
+    setIds(PngPass{0, 0, 1, 1, width_, height_}, y);
   }
 
   // `palette`: the PLTE bytes of a palette PNG, empty for a grey one.
@@ -76,6 +70,24 @@ class ObjectMasks {
   }
 
  private:
+  // Sets the pixels of the ids in ids_ (pass.width of them) on row y.
+  void setIds(const PngPass& pass, int y) {
+    const std::size_t n = static_cast<std::size_t>(pass.width);
+    for (std::size_t i = 0; i < n;) {
+      const std::uint16_t id = ids_[i];
+      std::size_t end = i + 1;
+      while (end < n && ids_[end] == id) ++end;
+      if (id != 0) {
+        BitMask& mask = maskOf(id);
+        if (pass.dx == 1)
+          mask.setSpan(y, pass.x0 + static_cast<int>(i), pass.x0 + static_cast<int>(end));
+        else
+          for (std::size_t k = i; k < end; ++k) mask.set(pass.x0 + static_cast<int>(k) * pass.dx, y);
+      }
+      i = end;
+    }
+  }
+
   void unpack(const unsigned char* bytes, std::size_t n) {
     if (depth_ == 16) {
       for (std::size_t i = 0; i < n; ++i) ids_[i] = static_cast<std::uint16_t>((bytes[2 * i] << 8) | bytes[2 * i + 1]);
@@ -110,12 +122,23 @@ class ObjectMasks {
   std::vector<LabelObject> objects_;
 };
 
-LabelFrame decodeSource(const ByteSource& source, std::int64_t max_pixels) {
+// Page `page` of a grey TIFF, its size read first for the masks.
+LabelFrame decodeTiffLabels(const ByteSource& source, int page, std::int64_t max_pixels) {
+  const FrameSize size = readTiffSize(source, page);
+  checkFrameSize(size.width, size.height, max_pixels, source);
+  ObjectMasks masks(size.width, size.height, 16, source);
+  readTiffGreyRows(source, page, max_pixels, [&masks](int y, const std::uint16_t* ids) { masks.row(y, ids); });
+  return masks.finish(false, {});
+}
+
+LabelFrame decodeSource(const ByteSource& source, int page, std::int64_t max_pixels) {
+  if (isTiff(source)) return decodeTiffLabels(source, std::max(page, 0), max_pixels);
   const ImageHeader header = readImageHeader(source);
   if (!isLabelMap(header))
-    source.fail("not a label map (" + describeImage(header) + "; a label map is a palette PNG or an 8- or 16-bit grey PNG)");
+    source.fail("not a label map (" + describeImage(header) +
+                "; a label map is a palette PNG, or an 8- or 16-bit grey PNG or TIFF)");
   checkFrameSize(header.width, header.height, max_pixels, source);
-  ObjectMasks masks(header, source);
+  ObjectMasks masks(header.width, header.height, header.png_depth, source);
   PngImageReader reader;
   reader.row = [&masks](const PngPass& pass, std::int64_t row, const unsigned char* bytes) { masks.row(pass, row, bytes); };
   checkPng(header, source, &reader);
@@ -124,15 +147,15 @@ LabelFrame decodeSource(const ByteSource& source, std::int64_t max_pixels) {
 
 }  // namespace
 
-LabelFrame decodeLabelFrame(const std::string& path, int frame, std::int64_t max_pixels) {
+LabelFrame decodeLabelFrame(const std::string& path, int frame, std::int64_t max_pixels, int page) {
   const ImageFile file(path, frame);
-  return decodeSource(file.source(), max_pixels);
+  return decodeSource(file.source(), page, max_pixels);
 }
 
 LabelFrame decodeLabelFrameFromMemory(const std::vector<unsigned char>& data, const std::string& path, int frame,
                                       std::int64_t max_pixels) {
   const ByteSource source(data.data(), data.size(), path, frame);
-  return decodeSource(source, max_pixels);
+  return decodeSource(source, 0, max_pixels);
 }
 
 bool isPalettePng(const std::string& path, int frame) {

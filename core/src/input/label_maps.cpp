@@ -111,7 +111,7 @@ LabelSequence loadLabelSequence(const std::string& input, const SequenceParams& 
   const detail::FrameSelection sel = detail::selectFrames(listing, params, input);
   std::vector<LabelFrame> frames = detail::decodeInOrder<LabelFrame>(
       sel.files, progress.sub("decode", 0.0, 0.6), [&params](const SequenceFile& file) {
-        return detail::decodeLabelFrame(file.path, file.frame, params.max_frame_pixels);
+        return detail::decodeLabelFrame(file.path, file.frame, params.max_frame_pixels, file.page);
       });
   checkSameKind(frames, sel.files);
 

@@ -6,6 +6,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -166,12 +167,19 @@ TiffLayout readLayout(const TiffFile& file) {
   return layout;
 }
 
-// The rows of a tiled or planar page, a band of tiles or strips at a time, gathered
-// into contiguous samples. Every block is read once.
+// The rows of a page in contiguous samples, in order. Contiguous strips are read a
+// scanline at a time; tiles and separate planes a band of tiles or strips at a time,
+// gathered, so every block is read once.
 template <typename T>
-class BandReader {
+class RowReader {
  public:
-  BandReader(TiffFile& file, const TiffLayout& layout, int page) : file_(file), layout_(layout), page_(page) {
+  RowReader(TiffFile& file, const TiffLayout& layout, int page) : file_(file), layout_(layout), page_(page) {
+    if (!layout.tiled && !layout.planar) {
+      const std::size_t samples = static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.channels);
+      if (TIFFScanlineSize64(file.get()) != static_cast<std::uint64_t>(samples * sizeof(T))) file.fail("inconsistent row size");
+      band_.resize(samples);
+      return;
+    }
     const std::int64_t block_samples = std::int64_t{layout.block_width} * layout.block_rows *
                                        (layout.planar ? 1 : layout.channels);
     const std::int64_t block_bytes = layout.tiled ? static_cast<std::int64_t>(TIFFTileSize64(file.get()))
@@ -186,6 +194,11 @@ class BandReader {
   }
 
   const T* row(int y) {
+    if (!layout_.tiled && !layout_.planar) {
+      if (TIFFReadScanline(file_.get(), band_.data(), static_cast<std::uint32_t>(y), 0) < 0)
+        file_.fail("row " + std::to_string(y) + " of page " + std::to_string(page_));
+      return band_.data();
+    }
     const std::int64_t rows = layout_.block_rows;
     if (y < band_y0_ || y >= band_end_) readBand(static_cast<std::int64_t>(y) / rows * rows);
     return band_.data() + (y - band_y0_) * std::int64_t{layout_.width} * layout_.channels;
@@ -239,21 +252,21 @@ DecodedFrame decodeRows(TiffFile& file, const TiffLayout& layout, const DecodeOp
   out.channels = layout.channels;
   out.bits = layout.bits;
   out.has_alpha = layout.channels == 2 || layout.channels == 4;
-  const int full = layout.bits == 16 ? 65535 : 255;
-  if (layout.tiled || layout.planar) {
-    BandReader<T> reader(file, layout, options.page);
-    binarizeRows<T>(out, options.mode, options.threshold, full, [&](int y) { return reader.row(y); });
-    return out;
-  }
-  const std::size_t samples = static_cast<std::size_t>(layout.width) * static_cast<std::size_t>(layout.channels);
-  if (TIFFScanlineSize64(file.get()) != static_cast<std::uint64_t>(samples * sizeof(T))) file.fail("inconsistent row size");
-  std::vector<T> row(samples);
-  binarizeRows<T>(out, options.mode, options.threshold, full, [&](int y) {
-    if (TIFFReadScanline(file.get(), row.data(), static_cast<std::uint32_t>(y), 0) < 0)
-      file.fail("row " + std::to_string(y) + " of page " + std::to_string(options.page));
-    return row.data();
-  });
+  RowReader<T> reader(file, layout, options.page);
+  binarizeRows<T>(out, options.mode, options.threshold, layout.bits == 16 ? 65535 : 255, [&](int y) { return reader.row(y); });
   return out;
+}
+
+template <typename T>
+void readGreyRows(TiffFile& file, const TiffLayout& layout, int page,
+                  const std::function<void(int y, const std::uint16_t* values)>& on_row) {
+  RowReader<T> reader(file, layout, page);
+  std::vector<std::uint16_t> values(static_cast<std::size_t>(layout.width));
+  for (int y = 0; y < layout.height; ++y) {
+    const T* row = reader.row(y);
+    std::copy(row, row + layout.width, values.begin());
+    on_row(y, values.data());
+  }
 }
 
 }  // namespace
@@ -286,6 +299,24 @@ int countTiffPages(const ByteSource& source, int limit) {
   }
   file.checkNoError("the directory of page " + std::to_string(pages));
   return pages;
+}
+
+FrameSize readTiffGreyRows(const ByteSource& source, int page, std::int64_t max_pixels,
+                           const std::function<void(int y, const std::uint16_t* values)>& on_row) {
+  TiffFile file(source);
+  file.setPage(page);
+  const FrameSize size = pageSize(file);
+  checkFrameSize(size.width, size.height, max_pixels, source);
+  const TiffLayout layout = readLayout(file);
+  if (layout.channels != 1 || layout.is_float)
+    source.fail("not a label map (" + std::string(layout.is_float ? "a float" : layout.bits == 8 ? "an 8-bit" : "a 16-bit") + " " +
+                (layout.channels == 1 ? "grey" : layout.channels == 2 ? "grey+alpha" : layout.channels == 3 ? "RGB" : "RGBA") +
+                " TIFF; a label map TIFF is 8- or 16-bit grey)");
+  if (layout.bits == 16)
+    readGreyRows<std::uint16_t>(file, layout, page, on_row);
+  else
+    readGreyRows<unsigned char>(file, layout, page, on_row);
+  return size;
 }
 
 FrameSize readTiffSize(const ByteSource& source, int page) {

@@ -6,6 +6,9 @@
 // any row is read. Float samples are on a 0..1 scale.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+
 #include "input/image_bytes.h"
 #include "input/mask_decode.h"
 
@@ -21,6 +24,12 @@ DecodedFrame decodeTiff(const ByteSource& source, const DecodeOptions& options);
 
 // The number of pages (at most `limit`; more throws). Throws like decodeTiff.
 int countTiffPages(const ByteSource& source, int limit);
+
+// Reads page `page` of an 8- or 16-bit grey TIFF as a label map: on_row gets each row's
+// values, in order. Throws like decodeTiff, and "not a label map (...)" for any other
+// page. Returns the page's size.
+FrameSize readTiffGreyRows(const ByteSource& source, int page, std::int64_t max_pixels,
+                           const std::function<void(int y, const std::uint16_t* values)>& on_row);
 
 // The size of `page`, from its directory only.
 FrameSize readTiffSize(const ByteSource& source, int page);
