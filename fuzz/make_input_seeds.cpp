@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
   ExrSpec rgb{kW, kH, 0, 0, 0, 0, false, false, true, {{"B", plane(kW, kH)}, {"G", plane(kW, kH)}, {"R", plane(kW, kH)}}};
   ok &= writeExr((tmp / "rgb_float.exr").string(), rgb);
   seed(tmp / "rgb_float.exr", exr, half_threshold | 2);
+  ExrSpec tiled_zip{kW, kH, 0, 0, 0, 0, true, true, true, {{"A", plane(kW, kH)}}};
+  ok &= writeExr((tmp / "tiled_half_zip.exr").string(), tiled_zip);
+  seed(tmp / "tiled_half_zip.exr", exr, half_threshold);
 
   const fs::path tiff = corpus / "fuzz_tiff_decode";
   ok &= writeTiff((tmp / "grey8_two_pages.tif").string(), {tiffPage(1, 8), tiffPage(1, 8)});
@@ -77,6 +80,14 @@ int main(int argc, char** argv) {
   seed(tmp / "rgba16.tif", tiff, half_threshold);
   ok &= writeTiff((tmp / "grey_alpha_float.tif").string(), {tiffPage(2, 32)});
   seed(tmp / "grey_alpha_float.tif", tiff, half_threshold | 1);
+  TiffPage tiled_planar = tiffPage(3, 8);
+  tiled_planar.tiled = tiled_planar.planar = true;
+  ok &= writeTiff((tmp / "rgb8_tiled_planar.tif").string(), {tiled_planar});
+  seed(tmp / "rgb8_tiled_planar.tif", tiff, half_threshold);
+  TiffPage planar = tiffPage(2, 16);
+  planar.planar = true;
+  ok &= writeTiff((tmp / "grey_alpha16_planar.tif").string(), {planar});
+  seed(tmp / "grey_alpha16_planar.tif", tiff, half_threshold | 1);
 
   const fs::path video = corpus / "fuzz_video_decode";
   std::vector<VideoFrame> frames;

@@ -21,8 +21,8 @@ struct ExrSpec {
   bool half = false;                     // half channels, else float
   bool tiled = false;                    // 16x16 tiles, else scanlines
   bool zip = true;                       // ZIP compression, else none
-  bool piz = false;                      // PIZ compression, over `zip`
   std::vector<ExrChannelData> channels;
+  bool piz = false;                      // PIZ compression, over `zip`
 };
 
 // false if OpenEXR refused (the message in `error`).
