@@ -4,6 +4,7 @@
 #include <libdeflate.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -28,16 +29,10 @@ std::uint64_t readUint64(const unsigned char* p) {
   return v;
 }
 
-// Which samples pass. Halves: the bit patterns of the non-negative values that pass form
-// one range, those of the negative ones another (empty here: the threshold is above 0).
-struct SampleTest {
-  bool half = true;
-  float cut = 0.5f;
-  std::uint16_t half_lo = 1, half_hi = 0;  // passing patterns [lo, hi]; lo > hi: none
-};
+}  // namespace
 
-SampleTest makeTest(bool half, double threshold) {
-  SampleTest test;
+ExrSampleTest exrSampleTest(bool half, double threshold) {
+  ExrSampleTest test;
   test.half = half;
   test.cut = static_cast<float>(threshold);
   // The smallest pattern in [0, +inf] whose value passes; the values grow with the patterns.
@@ -51,8 +46,10 @@ SampleTest makeTest(bool half, double threshold) {
   return test;
 }
 
+namespace {
+
 // Up to 64 samples' test bits, sample i in bit i.
-std::uint64_t testSamples(const SampleTest& test, const unsigned char* p, int count) {
+std::uint64_t testSamples(const ExrSampleTest& test, const unsigned char* p, int count) {
   std::uint64_t bits = 0;
   int i = 0;
   if (test.half) {
@@ -89,8 +86,10 @@ std::uint64_t testSamples(const SampleTest& test, const unsigned char* p, int co
   return bits;
 }
 
-// Tests `count` samples at `p` into mask row `row` from pixel `x` on (the row is clear there).
-void testRun(const SampleTest& test, const unsigned char* p, std::int64_t count, std::uint64_t* row, std::int64_t x) {
+}  // namespace
+
+void testExrSamples(const ExrSampleTest& test, const unsigned char* p, std::int64_t count, std::uint64_t* row,
+                    std::int64_t x) {
   const int sample_bytes = test.half ? 2 : 4;
   for (std::int64_t i = 0; i < count; i += 64) {
     const int n = static_cast<int>(std::min<std::int64_t>(64, count - i));
@@ -102,6 +101,8 @@ void testRun(const SampleTest& test, const unsigned char* p, std::int64_t count,
     if (shift != 0 && shift + n > 64) row[(at >> 6) + 1] |= bits >> (64 - shift);
   }
 }
+
+namespace {
 
 // OpenEXR's ZIP filter undone in place: a running sum of the bytes (each stored as the
 // difference to the previous one, plus 128), then the two halves interleaved (the low
@@ -177,7 +178,7 @@ struct ChunkBox {
 class ChunkDecoder {
  public:
   ChunkDecoder(const ExrHeader& h, std::size_t channel, double threshold, const ByteSource& source, BitMask& mask)
-      : h_(h), reader_(source), mask_(mask), test_(makeTest(h.channels[channel].type == 1, threshold)) {
+      : h_(h), reader_(source), mask_(mask), test_(exrSampleTest(h.channels[channel].type == 1, threshold)) {
     for (std::size_t c = 0; c < channel; ++c) channel_bytes_before_ += h.channels[c].bytes;
     for (const ExrChannel& c : h.channels) pixel_bytes_ += c.bytes;
   }
@@ -236,7 +237,7 @@ class ChunkDecoder {
       const std::int64_t y = box.y0 + r;
       if (y < h_.display.y0 || y > h_.display.y1) continue;
       const unsigned char* line = raw + r * line_bytes + channel_bytes_before_ * box.width;
-      testRun(test_, line + (x_lo - box.x0) * sample_bytes, x_hi - x_lo + 1,
+      testExrSamples(test_, line + (x_lo - box.x0) * sample_bytes, x_hi - x_lo + 1,
               mask_.row(static_cast<int>(y - h_.display.y0)), x_lo - h_.display.x0);
     }
     return true;
@@ -258,7 +259,7 @@ class ChunkDecoder {
   const ExrHeader& h_;
   ChunkReader reader_;
   BitMask& mask_;
-  SampleTest test_;
+  ExrSampleTest test_;
   std::int64_t channel_bytes_before_ = 0, pixel_bytes_ = 0;
   std::vector<std::uint64_t> offsets_;
   std::unique_ptr<libdeflate_decompressor, Decompressor> decompressor_;
@@ -267,11 +268,15 @@ class ChunkDecoder {
 
 }  // namespace
 
-bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold) {
+bool exrSamplesTestable(const ExrHeader& h, std::size_t channel, double threshold) {
+  if (std::endian::native != std::endian::little) return false;  // the samples are read as stored
   if (channel >= h.channels.size() || !(threshold > 0.0) || !std::isfinite(threshold)) return false;
-  const int type = h.channels[channel].type;
+  return h.channels[channel].type == 1 || h.channels[channel].type == 2;
+}
+
+bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold) {
   const bool compression = h.compression == kNone || h.compression == kZips || h.compression == kZip;
-  return (type == 1 || type == 2) && compression && (!h.tiled || h.level_mode == 0);
+  return exrSamplesTestable(h, channel, threshold) && compression && (!h.tiled || h.level_mode == 0);
 }
 
 bool decodeExrChunks(const ExrHeader& h, std::size_t channel, double threshold, const ByteSource& source,

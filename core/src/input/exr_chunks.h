@@ -7,14 +7,34 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "input/exr_header.h"
 #include "tutrace/bitmask.h"
 
 namespace tutrace::detail {
 
-// Whether decodeExrChunks handles channel `channel` of this file at this threshold
-// (above 0, so the pixels outside the data window, 0, stay background).
+// Which samples of a half or float channel pass `value >= threshold`, the threshold
+// above 0. The halves that pass are one range of bit patterns.
+struct ExrSampleTest {
+  bool half = true;
+  float cut = 0.5f;
+  std::uint16_t half_lo = 1, half_hi = 0;  // passing patterns [lo, hi]; lo > hi: none
+};
+
+ExrSampleTest exrSampleTest(bool half, double threshold);
+
+// Tests `count` samples (little-endian halves or floats) into mask row `row` from pixel
+// `x` on; the row is clear there.
+void testExrSamples(const ExrSampleTest& test, const unsigned char* samples, std::int64_t count, std::uint64_t* row,
+                    std::int64_t x);
+
+// Whether channel `channel` can be tested as stored: half or float, on a little-endian
+// machine, the threshold above 0 (so the pixels outside the data window, 0, stay background).
+bool exrSamplesTestable(const ExrHeader& h, std::size_t channel, double threshold);
+
+// Whether decodeExrChunks handles the file: testable, and uncompressed, ZIPS or ZIP
+// scanlines or tiles of one level.
 bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold);
 
 // Sets in `mask` (display window size, all clear) the pixels whose value of channel

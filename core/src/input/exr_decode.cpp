@@ -166,23 +166,63 @@ DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, 
   return out;
 }
 
+// One half or float channel through OpenEXR (PIZ and the other compressions): its
+// samples read as stored and tested where they lie, no float image.
+DecodedFrame decodeSamplesWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, std::size_t channel,
+                                      const ByteSource& source, const DecodeOptions& options) {
+  SourceStream stream(source);
+  Imf::InputFile file(stream, 0);
+  const Imath::Box2i dw = file.header().dataWindow();
+  if (dw.min.x != h.data.x0 || dw.min.y != h.data.y0 || dw.max.x != h.data.x1 || dw.max.y != h.data.y1)
+    source.fail("inconsistent OpenEXR header");
+  const bool half = h.channels[channel].type == 1;
+  const std::size_t sample_bytes = half ? 2 : 4;
+  const std::int64_t data_width = h.data.width();
+  const std::int64_t chunk_rows = h.tiled ? h.tile_height : linesPerChunk(h.compression);
+  const std::int64_t block = std::max<std::int64_t>(1, 128 / chunk_rows) * chunk_rows;
+  std::vector<unsigned char> chunk(static_cast<std::size_t>(data_width * block) * sample_bytes);
+  DecodedFrame out = frameFor(h, choice);
+  out.color = BitMask(out.width, out.height);
+  const ExrSampleTest test = exrSampleTest(half, options.threshold);
+  const std::int64_t x_lo = std::max(h.data.x0, h.display.x0), x_hi = std::min(h.data.x1, h.display.x1);
+  const std::int64_t y_lo = std::max(h.data.y0, h.display.y0), y_hi = std::min(h.data.y1, h.display.y1);
+  if (x_lo > x_hi) return out;
+  for (std::int64_t first = h.data.y0; first <= y_hi; first += block) {
+    const std::int64_t last = std::min(first + block - 1, h.data.y1);
+    if (last < y_lo) continue;
+    Imf::FrameBuffer buffer;
+    const Imath::Box2i window(Imath::V2i(dw.min.x, static_cast<int>(first)), Imath::V2i(dw.max.x, static_cast<int>(last)));
+    buffer.insert(choice.names.front(), Imf::Slice::Make(half ? Imf::HALF : Imf::FLOAT, chunk.data(), window, sample_bytes,
+                                                         sample_bytes * static_cast<std::size_t>(data_width)));
+    file.setFrameBuffer(buffer);
+    file.readPixels(static_cast<int>(first), static_cast<int>(last));
+    for (std::int64_t y = std::max(first, y_lo); y <= std::min(last, y_hi); ++y)
+      testExrSamples(test, chunk.data() + static_cast<std::size_t>((y - first) * data_width + (x_lo - h.data.x0)) * sample_bytes,
+                     x_hi - x_lo + 1, out.color.row(static_cast<int>(y - h.display.y0)), x_lo - h.display.x0);
+  }
+  return out;
+}
+
 }  // namespace
 
 DecodedFrame decodeExr(const ByteSource& source, const DecodeOptions& options) {
   const ExrHeader h = readExrHeader(source);
   checkExrSizes(h, source, options.max_pixels);
   const ChannelChoice choice = chooseChannels(h, options, source);
-  if (choice.names.size() == 1 && choice.mode == ChannelMode::Any) {
-    const auto channel = static_cast<std::size_t>(
+  // One channel tested as it is: straight from the chunks when they are plain or ZIP.
+  std::size_t channel = h.channels.size();
+  if (choice.names.size() == 1 && choice.mode == ChannelMode::Any)
+    channel = static_cast<std::size_t>(
         std::find_if(h.channels.begin(), h.channels.end(), [&](const ExrChannel& c) { return c.name == choice.names[0]; }) -
         h.channels.begin());
-    if (exrChunksFit(h, channel, options.threshold)) {
-      DecodedFrame out = frameFor(h, choice);
-      out.color = BitMask(out.width, out.height);
-      if (decodeExrChunks(h, channel, options.threshold, source, out.color)) return out;
-    }
+  const bool testable = exrSamplesTestable(h, channel, options.threshold);
+  if (testable && exrChunksFit(h, channel, options.threshold)) {
+    DecodedFrame out = frameFor(h, choice);
+    out.color = BitMask(out.width, out.height);
+    if (decodeExrChunks(h, channel, options.threshold, source, out.color)) return out;
   }
   try {
+    if (testable) return decodeSamplesWithOpenExr(h, choice, channel, source, options);
     return decodeWithOpenExr(h, choice, source, options);
   } catch (const Error&) {
     throw;
