@@ -42,16 +42,17 @@ void edit(const std::string& path, const std::function<void(std::string&)>& chan
 
 std::string exrName(int k) { return "m.000" + std::to_string(k) + ".exr"; }
 
+// Frame k's matte, 1 inside a square moving right, row by row.
+std::vector<float> squareMatte(int k) {
+  std::vector<float> v;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) v.push_back(y >= 5 && y < 20 && x >= 5 + k && x < 25 + k ? 1.0f : 0.0f);
+  return v;
+}
+
 void writeExrFrames(const std::string& dir, int count = 3) {
   for (int k = 0; k < count; ++k) {
-    testing::ExrSpec s;
-    s.width = kW;
-    s.height = kH;
-    s.half = true;
-    std::vector<float> a(static_cast<std::size_t>(kW * kH), 0.0f);
-    for (int y = 5; y < 20; ++y)
-      for (int x = 5 + k; x < 25 + k; ++x) a[static_cast<std::size_t>(y * kW + x)] = 1.0f;
-    s.channels.push_back({"A", a});
+    const testing::ExrSpec s{kW, kH, 0, 0, 0, 0, true, false, true, {{"A", squareMatte(k)}}};
     ASSERT_TRUE(testing::writeExr(dir + "/" + exrName(k), s));
   }
 }
@@ -72,11 +73,8 @@ std::string tiffName(int k) { return "m.000" + std::to_string(k) + ".tif"; }
 
 void writeTiffFrames(const std::string& dir, int count = 3) {
   for (int k = 0; k < count; ++k) {
-    testing::TiffPage p;
-    p.width = kW;
-    p.height = kH;
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x) p.samples.push_back(y >= 5 && y < 20 && x >= 5 + k && x < 25 + k ? 255 : 0);
+    testing::TiffPage p{kW, kH, 1, 8, {}};
+    for (const float v : squareMatte(k)) p.samples.push_back(255.0 * v);
     ASSERT_TRUE(testing::writeTiff(dir + "/" + tiffName(k), {p}));
   }
 }
