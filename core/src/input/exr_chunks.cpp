@@ -29,25 +29,6 @@ std::uint64_t readUint64(const unsigned char* p) {
   return v;
 }
 
-}  // namespace
-
-ExrSampleTest exrSampleTest(bool half, double threshold) {
-  ExrSampleTest test;
-  test.half = half;
-  test.cut = static_cast<float>(threshold);
-  // The smallest pattern in [0, +inf] whose value passes; the values grow with the patterns.
-  std::uint32_t lo = 0, hi = 0x7c01;
-  while (lo < hi) {
-    const std::uint32_t mid = (lo + hi) / 2;
-    if (imath_half_to_float(static_cast<imath_half_bits_t>(mid)) >= test.cut) hi = mid;
-    else lo = mid + 1;
-  }
-  if (lo <= 0x7c00) test.half_lo = static_cast<std::uint16_t>(lo), test.half_hi = 0x7c00;
-  return test;
-}
-
-namespace {
-
 // Up to 64 samples' test bits, sample i in bit i.
 std::uint64_t testSamples(const ExrSampleTest& test, const unsigned char* p, int count) {
   std::uint64_t bits = 0;
@@ -87,6 +68,21 @@ std::uint64_t testSamples(const ExrSampleTest& test, const unsigned char* p, int
 }
 
 }  // namespace
+
+ExrSampleTest exrSampleTest(bool half, double threshold) {
+  ExrSampleTest test;
+  test.half = half;
+  test.cut = static_cast<float>(threshold);
+  // The smallest pattern in [0, +inf] whose value passes; the values grow with the patterns.
+  std::uint32_t lo = 0, hi = 0x7c01;
+  while (lo < hi) {
+    const std::uint32_t mid = (lo + hi) / 2;
+    if (imath_half_to_float(static_cast<imath_half_bits_t>(mid)) >= test.cut) hi = mid;
+    else lo = mid + 1;
+  }
+  if (lo <= 0x7c00) test.half_lo = static_cast<std::uint16_t>(lo), test.half_hi = 0x7c00;
+  return test;
+}
 
 void testExrSamples(const ExrSampleTest& test, const unsigned char* p, std::int64_t count, std::uint64_t* row,
                     std::int64_t x) {

@@ -1,8 +1,9 @@
 // Private to tutrace_core: OpenEXR masks (scanline and tiled, half, float and uint
-// channels). The header is read first (exr_header.h). One half or float channel of an
-// uncompressed or ZIP file is read chunk by chunk and thresholded where it lies
-// (exr_chunks.h); everything else OpenEXR decodes as floats. The mask tests
-// `value >= threshold` (1.0 is full scale, as 255 is for an 8-bit PNG).
+// channels). The header is read first (exr_header.h). One half or float channel is
+// tested as stored: read chunk by chunk when uncompressed or ZIP (exr_chunks.h), else
+// decoded by OpenEXR into a half or float buffer; several channels and uint channels
+// OpenEXR decodes as floats. The mask tests `value >= threshold` (1.0 is full scale, as
+// 255 is for an 8-bit PNG).
 //
 // The frame is the display window; pixels outside the data window are 0. Channels:
 // --channel auto picks A, else Y, else R; a channel name (A, matte.R) picks that one; a
