@@ -89,7 +89,10 @@ int runWindow(const WindowOptions& options) {
         const bool last = options.exit_after > 0.0 && glfwGetTime() - start >= options.exit_after;
         // Idle: wait for input or a worker wake-up; poll while anything animates.
         if (editor.animating()) glfwPollEvents(); else glfwWaitEventsTimeout(0.1);
-        if (glfwWindowShouldClose(window)) editor.quit();
+        if (glfwWindowShouldClose(window)) {  // the close button asks about unsaved edits, as Ctrl+Q does
+          glfwSetWindowShouldClose(window, GLFW_FALSE);
+          editor.requestQuit();
+        }
         if (glfwGetWindowAttrib(window, GLFW_ICONIFIED)) continue;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();

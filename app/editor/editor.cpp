@@ -59,6 +59,8 @@ void Editor::draw() {
   drawStatusBar(*this, display.y - kStatusBarHeight, kStatusBarHeight);
 
   browser_.draw(*this);
+  // Save was answered on a never-saved project and the save dialog closed without saving.
+  if (leave_.after_save && !browser_.isOpen()) leave_ = {};
   modals_.draw(*this);
   if (files_.autosaveDue(io.DeltaTime)) autosave();
 }

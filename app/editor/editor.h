@@ -36,6 +36,15 @@ struct EditorConfig {
 // The side panel's tabs, in order.
 constexpr int kLayersTab = 0, kShapesTab = 1, kDiagnosticsTab = 2, kComplexTab = 3, kSideTabCount = 4;
 
+// A quit or an open waiting on the artist's answer about unsaved edits.
+struct PendingLeave {
+  enum class Kind { None, Quit, Open };
+  Kind kind = Kind::None;
+  std::string path;         // Open: a project (.tutrace) or a sequence
+  bool after_save = false;  // Save was answered on a never-saved project: the save dialog is open
+};
+enum class UnsavedAnswer { Save, Discard, Cancel };
+
 struct Notice {
   std::string text;
   bool error = false;
@@ -68,6 +77,15 @@ class Editor {
   // The GLFW drop callback's arguments as they come (main.cpp forwards them here).
   void onDrop(int count, const char** paths);
   void quit();  // autosave, then quitRequested() turns true
+  // What the menus, shortcuts, drops and the window's close button call: with unsaved
+  // edits they wait for answerUnsaved (the Save / Discard / Cancel modal), else they
+  // quit or open at once. `path` is a project when it ends in .tutrace, else a sequence.
+  void requestQuit();
+  void requestOpen(const std::string& path);
+  const PendingLeave& pendingLeave() const { return leave_; }
+  // Save: saves (asking where when never saved), then goes on; Discard: goes on without
+  // saving; Cancel: stays.
+  void answerUnsaved(UnsavedAnswer answer);
   bool quitRequested() const { return quit_requested_; }
   const std::string& projectPath() const { return files_.projectPath(); }
   bool dirty() const { return files_.dirty(); }  // edits since the last save
@@ -190,6 +208,18 @@ class Editor {
   const ShapesPanel& shapesPanel() const { return shapes_panel_; }
   FileBrowser& browser() { return browser_; }
   void showControls() { modals_.show_controls = true; }
+  void showShortcuts() { modals_.show_shortcuts = true; }
+  const Modals& modals() const { return modals_; }
+  bool sidePanelShown() const { return side_panel_shown_; }
+  void toggleSidePanel() { side_panel_shown_ = !side_panel_shown_; }
+  // The UI's scale (a high-DPI screen's content scale): fonts and layout sizes.
+  float uiScale() const { return ui_scale_; }
+  void setUiScale(float scale) { ui_scale_ = scale > 0.0f ? scale : 1.0f; }
+  // Opens the export dialog on `exporter` with the sequence's name proposed.
+  void askWhereToExport(int exporter);
+  // The file name the save and export dialogs propose: the sequence folder's name
+  // with `extension` (e.g. ".tutrace"), "shot" + extension before a sequence is open.
+  std::string defaultFileName(const std::string& extension) const;
   const EditorConfig& config() const { return config_; }
   ViewportRenderer& renderer() { return renderer_; }
 
@@ -243,6 +273,7 @@ class Editor {
   void startDocument(Project project, const std::string& project_path);
   Project projectToSave() const;  // the document with the frame on screen
   void autosave();
+  void leave();  // carries out leave_ and clears it
 
   EditorConfig config_;
   Document doc_;
@@ -285,7 +316,10 @@ class Editor {
 
   std::vector<Notice> notices_;
   bool quit_requested_ = false;
+  PendingLeave leave_;
   int side_tab_ = 0;
+  bool side_panel_shown_ = true;
+  float ui_scale_ = 1.0f;
 };
 
 }  // namespace tutrace::app

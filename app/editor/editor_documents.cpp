@@ -4,6 +4,7 @@
 #include "editor/editor.h"
 
 #include <filesystem>
+#include <utility>
 
 #include "editor/exporters.h"
 #include "tutrace/error.h"
@@ -61,6 +62,7 @@ bool Editor::saveProject(const std::string& path) {
   try {
     files_.save(path, projectToSave());
     notify("Saved " + path);
+    if (leave_.after_save) leave();  // the answer was Save: now go on
     return true;
   } catch (const Error& e) {
     notify(e.what(), true);
@@ -73,7 +75,25 @@ void Editor::saveProjectOrAsk() {
   else saveProject(files_.projectPath());
 }
 
-void Editor::askWhereToSaveProject() { browser_.open(FileBrowser::Mode::SaveProject, "", "shot.tutrace"); }
+void Editor::askWhereToSaveProject() {
+  browser_.open(FileBrowser::Mode::SaveProject, "", defaultFileName(".tutrace"));
+}
+
+void Editor::askWhereToExport(int exporter) {
+  const auto& list = exporters();
+  if (exporter < 0 || exporter >= static_cast<int>(list.size())) return;
+  browser_.open(FileBrowser::Mode::Export, "", defaultFileName(list[exporter].extension));
+  browser_.exporter = exporter;
+}
+
+std::string Editor::defaultFileName(const std::string& extension) const {
+  fs::path input(doc_.project.input);
+  if (!input.has_filename()) input = input.parent_path();  // "shots/walk/" names the folder
+  // A pattern or a single frame ("walk/%04d.png") is named by its folder.
+  if (input.has_extension()) input = input.parent_path();
+  const std::string name = input.filename().string();
+  return (name.empty() || name == "." || name == "..") ? "shot" + extension : name + extension;
+}
 
 bool Editor::exportShape(const std::string& path, int exporter) {
   const auto& list = exporters();
@@ -112,13 +132,8 @@ void Editor::onDrop(const std::vector<std::string>& paths) {
   if (paths.empty()) return;
   const fs::path p(paths.front());
   std::error_code ec;
-  if (p.extension() == ".tutrace") {
-    openProject(p.string());
-  } else if (fs::is_directory(p, ec)) {
-    openSequence(p.string());
-  } else {
-    openSequence(p.parent_path().string());  // a frame of a sequence: its folder
-  }
+  if (p.extension() == ".tutrace" || fs::is_directory(p, ec)) requestOpen(p.string());
+  else requestOpen(p.parent_path().string());  // a frame of a sequence: its folder
 }
 
 void Editor::recoverAutosave() {
@@ -147,6 +162,42 @@ void Editor::autosave() {
 void Editor::quit() {
   if (files_.dirty()) autosave();
   quit_requested_ = true;
+}
+
+void Editor::requestQuit() {
+  leave_ = {PendingLeave::Kind::Quit, "", false};
+  if (!dirty()) leave();
+}
+
+void Editor::requestOpen(const std::string& path) {
+  leave_ = {PendingLeave::Kind::Open, path, false};
+  if (!dirty()) leave();
+}
+
+void Editor::answerUnsaved(UnsavedAnswer answer) {
+  if (leave_.kind == PendingLeave::Kind::None) return;
+  switch (answer) {
+    case UnsavedAnswer::Cancel: leave_ = {}; break;
+    case UnsavedAnswer::Discard: leave(); break;
+    case UnsavedAnswer::Save:
+      leave_.after_save = true;
+      // A never-saved project asks where first; saveProject goes on once it has saved.
+      if (projectPath().empty()) askWhereToSaveProject();
+      else saveProject(projectPath());  // a failed save leaves the question pending
+      break;
+  }
+}
+
+void Editor::leave() {
+  const PendingLeave pending = std::exchange(leave_, {});
+  switch (pending.kind) {
+    case PendingLeave::Kind::None: break;
+    case PendingLeave::Kind::Quit: quit_requested_ = true; break;  // saved or discarded: no autosave
+    case PendingLeave::Kind::Open:
+      if (fs::path(pending.path).extension() == ".tutrace") openProject(pending.path);
+      else openSequence(pending.path);
+      break;
+  }
 }
 
 }  // namespace tutrace::app

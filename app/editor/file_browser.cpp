@@ -103,7 +103,8 @@ void FileBrowser::draw(Editor& editor) {
     open_requested = false;
   }
   ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
-  if (!ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  shown = ImGui::BeginPopupModal(name, nullptr, ImGuiWindowFlags_NoSavedSettings);
+  if (!shown) return;
   if (listed_directory != directory) refresh();
   if (ImGui::Button("Up")) {
     directory = fs::path(directory).parent_path().string();
@@ -168,9 +169,12 @@ void FileBrowser::draw(Editor& editor) {
   if (act) {
     const std::string target = saving ? (fs::path(directory) / file_name).string() : (selected.empty() ? directory : selected);
     switch (mode) {
-      case Mode::OpenSequence: editor.openSequence(target); done = true; break;
+      case Mode::OpenSequence: editor.requestOpen(target); done = true; break;
       case Mode::OpenPlate: editor.setPlate(target); done = true; break;
-      case Mode::OpenProject: done = editor.openProject(target); break;
+      case Mode::OpenProject:  // stays open on a project it cannot read, unless the unsaved edits are asked about first
+        if (editor.dirty()) editor.requestOpen(target), done = true;
+        else done = editor.openProject(target);
+        break;
       case Mode::SaveProject: done = editor.saveProject(target); break;
       case Mode::Export: {
         std::string path = target;

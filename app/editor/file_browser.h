@@ -27,6 +27,9 @@ struct FileBrowser {
   std::vector<Entry> entries;
   std::string listed_directory;
   ImVec2 action_center{-1, -1};  // the Open / Save button of the last draw (for tests)
+  bool shown = false;            // the dialog was drawn in the last frame
+
+  bool isOpen() const { return open_requested || shown; }
 
   void open(Mode m, const std::string& start_directory, const std::string& name = {});
   void draw(Editor& editor);

@@ -8,7 +8,7 @@ namespace tutrace::app::keys {
 
 constexpr int kSpace = 32, kTab = 258, kEnter = 257, kEscape = 256, kBackspace = 259, kInsert = 260, kDelete = 261;
 constexpr int kRight = 262, kLeft = 263, kDown = 264, kUp = 265, kPageUp = 266, kPageDown = 267, kHome = 268,
-              kEnd = 269, kF2 = 291, kKeypadEnter = 335;
+              kEnd = 269, kF1 = 290, kF2 = 291, kKeypadEnter = 335;
 constexpr int letter(char c) { return c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c; }  // GLFW_KEY_A == 'A'
 
 // The KeyMap imgui_impl_glfw installs, for hosts without GLFW.

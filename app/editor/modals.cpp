@@ -1,7 +1,10 @@
-// Recovery offer and controls reference: ImGui popups opened from the editor's state.
+// Recovery offer, the unsaved-edits question, shortcuts and controls: ImGui popups
+// opened from the editor's state.
 #include "editor/modals.h"
 
 #include "editor/editor.h"
+#include "editor/keys.h"
+#include "editor/shortcuts.h"
 #include "editor/theme.h"
 
 namespace tutrace::app {
@@ -35,6 +38,34 @@ void Modals::draw(Editor& editor) {
       editor.discardAutosave();
       ImGui::CloseCurrentPopup();
     }
+    ImGui::EndPopup();
+  }
+  save_button = discard_edits_button = cancel_button = ImVec2(-1, -1);
+  const PendingLeave& leave = editor.pendingLeave();
+  if (leave.kind != PendingLeave::Kind::None && !leave.after_save) ImGui::OpenPopup("Unsaved edits");
+  if (ImGui::BeginPopupModal("Unsaved edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(leave.kind == PendingLeave::Kind::Quit ? "Save the edits to this project before quitting?"
+                                                                 : "Save the edits to this project before opening another?");
+    if (leave.kind == PendingLeave::Kind::Open) ImGui::TextColored(theme::kTextDim, "%s", leave.path.c_str());
+    ImGui::TextColored(theme::kTextDim, "Discarded edits are lost.");
+    ImGui::Spacing();
+    UnsavedAnswer answer = UnsavedAnswer::Cancel;
+    bool answered = false;
+    if (buttonAt("Save", &save_button)) answer = UnsavedAnswer::Save, answered = true;
+    ImGui::SameLine();
+    if (buttonAt("Discard", &discard_edits_button)) answer = UnsavedAnswer::Discard, answered = true;
+    ImGui::SameLine();
+    if (buttonAt("Cancel", &cancel_button) || ImGui::IsKeyPressed(keys::kEscape)) answered = true;
+    if (answered) {
+      ImGui::CloseCurrentPopup();
+      editor.answerUnsaved(answer);
+    }
+    ImGui::EndPopup();
+  }
+  if (show_shortcuts) ImGui::OpenPopup("Keyboard shortcuts");
+  if (ImGui::BeginPopupModal("Keyboard shortcuts", &show_shortcuts, ImGuiWindowFlags_AlwaysAutoResize)) {
+    listed_shortcuts = drawShortcutList();
+    if (ImGui::Button("Close") || ImGui::IsKeyPressed(keys::kEscape)) { show_shortcuts = false; ImGui::CloseCurrentPopup(); }
     ImGui::EndPopup();
   }
   if (show_controls) ImGui::OpenPopup("Controls");

@@ -1,4 +1,4 @@
-// Side panels: parameters, layers with legend, diagnostics, complex debugger.
+// Side panels: layers with legend, diagnostics, complex debugger.
 #include "editor/views.h"
 
 #include <algorithm>
@@ -7,6 +7,7 @@
 
 #include "editor/document.h"
 #include "editor/edit_model.h"
+#include "editor/error_figures.h"
 #include "editor/pipeline_worker.h"
 #include "editor/theme.h"
 #include "tutrace/parameters.h"
@@ -14,44 +15,6 @@
 namespace tutrace::app {
 
 namespace {
-
-// One parameter row of the table: label with unit, slider (Ctrl+click types a value
-// anywhere in the accepted range; NaN and infinities are ignored), tooltip. Pruning
-// parameters re-run live while dragging; upstream ones on release. Each drag or typed
-// edit is one undo entry.
-void parameterRow(EditSink& editor, PipelineParams& params, const Parameter& row, float label_width, float unit_width) {
-  ImGui::PushID(row.key);
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(row.key);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.help);
-  ImGui::SameLine(label_width);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - unit_width);
-  const bool narrower = row.slider.min != 0.0 || row.slider.max != 0.0;
-  const double lo = narrower ? row.slider.min : row.min, hi = narrower ? row.slider.max : row.max;
-  const double before = row.field.get(params);
-  double value = before;
-  bool changed = false;
-  if (row.type == ParameterType::Integer) {
-    int v = static_cast<int>(before);
-    const int v_lo = static_cast<int>(lo), v_hi = static_cast<int>(hi);
-    changed = ImGui::SliderScalar("##v", ImGuiDataType_S32, &v, &v_lo, &v_hi, row.slider.format);
-    value = v;
-  } else {
-    changed = ImGui::SliderScalar("##v", ImGuiDataType_Double, &value, &lo, &hi, row.slider.format);
-  }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s\nCtrl+click to type a value: %s", row.help, describeRange(valueRange(row)).c_str());
-  if (changed && std::isfinite(value)) {
-    row.field.set(params, std::clamp(value, row.min, row.max));
-    editor.parametersChanged(row.stage >= Stage::PruneSpatial);
-  } else if (changed) {
-    row.field.set(params, before);
-  }
-  if (ImGui::IsItemDeactivatedAfterEdit()) editor.commit();
-  ImGui::SameLine();
-  ImGui::TextColored(theme::kTextDim, "%s", row.unit);
-  ImGui::PopID();
-}
 
 void sectionTitle(const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, theme::kTextDim);
@@ -73,75 +36,6 @@ void legendSwatch(ImU32 color, bool square = true) {
 ImU32 toU32(const ImVec4& c) { return ImGui::ColorConvertFloat4ToU32(c); }
 
 }  // namespace
-
-void ParameterPanel::draw(const ViewSnapshot& shown, EditSink& editor) {
-  PipelineParams& p = editor.liveParameters();
-  const PipelineSnapshot* snap = shown.pipeline;
-  // Section title with the stage's state from the last run: cached on every shape, or
-  // the time all shapes spent in it.
-  auto header = [&](const char* title, Stage s) {
-    ImGui::TextColored(theme::kTextDim, "%s", title);
-    if (snap) {
-      const int i = static_cast<int>(s);
-      bool cached = true;
-      double seconds = 0.0;
-      for (const SnapshotShape& shape : snap->shapes) {
-        cached &= shape.result.stage_cached[i];
-        seconds += shape.result.stage_seconds[i];
-      }
-      char badge[32];
-      if (cached) std::snprintf(badge, sizeof badge, "cached");
-      else if (shown.screenshot_mode) std::snprintf(badge, sizeof badge, "ran");
-      else std::snprintf(badge, sizeof badge, "%.2f s", seconds);
-      ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(badge).x);
-      ImGui::TextColored(theme::kTextDim, "%s", badge);
-    }
-    ImGui::Separator();
-  };
-  // The table's rows with a slider, by stage; a section without any is not drawn.
-  struct Section {
-    const char* title;
-    Stage badge;  // the stage whose state the title shows
-    Stage first, last;
-  };
-  static constexpr Section kSections[] = {{"DENSE CONTOUR", Stage::Contour, Stage::Contour, Stage::Contour},
-                                          {"MATCHING", Stage::Match, Stage::Match, Stage::Match},
-                                          {"UNTANGLING", Stage::Untangle, Stage::Untangle, Stage::Untangle},
-                                          {"SPATIAL PRUNING", Stage::PruneSpatial, Stage::PruneSpatial, Stage::Track},
-                                          {"CURVES", Stage::Curve, Stage::Curve, Stage::Curve},
-                                          {"TEMPORAL PRUNING", Stage::PruneTemporal, Stage::PruneTemporal,
-                                           Stage::PruneTemporal}};
-  // Columns as wide as the longest key and unit.
-  float label_width = 96.0f, unit_width = 46.0f;
-  for (const Parameter& row : parameterTable()) {
-    if (!row.slider.shown) continue;
-    label_width = std::max(label_width, ImGui::CalcTextSize(row.key).x + 16.0f);
-    unit_width = std::max(unit_width, ImGui::CalcTextSize(row.unit).x + 12.0f);
-  }
-  bool first = true;
-  for (const Section& section : kSections) {
-    bool started = false;
-    for (const Parameter& row : parameterTable()) {
-      if (!row.slider.shown || row.stage < section.first || row.stage > section.last) continue;
-      if (row.stage == Stage::Curve && p.curve.kind != CurveKind::Bezier) continue;  // a polygon has no curve to tune
-      if (!started) {
-        if (!first) ImGui::Spacing();
-        header(section.title, section.badge);
-        started = true;
-        first = false;
-      }
-      parameterRow(editor, p, row, label_width, unit_width);
-    }
-  }
-  if (snap) {
-    ImGui::Spacing();
-    const AnimatedShape& s = *shown.shape;
-    ImGui::TextColored(theme::kTextDim, "%d points  x  %d keys  =  %d control points", s.vertexCount(),
-                       s.keyframeCount(), s.vertexCount() * s.keyframeCount());
-    ImGui::TextColored(theme::kTextDim, "error %.2f e-4   crossing frames %d", snap->metrics.error_cleaned_e4,
-                       snap->metrics.crossing_frames);
-  }
-}
 
 void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   // The widgets edit copies, sent back as one edit when one changed.
@@ -176,6 +70,14 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   if (l.qc) {
     legendSwatch(toU32(c.added_color)); ImGui::TextUnformatted("QC: shape adds (not in the mask)");
     legendSwatch(toU32(c.missed_color)); ImGui::TextUnformatted("QC: shape misses (mask only)");
+    if (shown.pipeline) {
+      const ErrorFigures here = errorFigures(*shown.pipeline, shown.figures, shown.selected_shape, shown.frame);
+      const ErrorFigures shot = errorFigures(*shown.pipeline, shown.figures, shown.selected_shape);
+      ImGui::TextColored(theme::kTextDim, "QC error, shot: %s", errorText(shot).c_str());
+      if (here.edge_measured)
+        ImGui::TextColored(theme::kTextDim, "this frame: edge %.2f px mean, %.2f px worst", here.edge_mean,
+                           here.edge_worst);
+    }
   }
   if (l.complex) {
     legendSwatch(theme::kFrameColors[0]); ImGui::TextUnformatted("key cycle, previous frame");
@@ -295,16 +197,9 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
                                            : "Edge distance, keys, motion, jumps, half frames: not measured", {});
     } else {
       const MotionMetrics& m = shown.figures->motion[static_cast<std::size_t>(shown.selected_shape)];
-      std::vector<int> worst_edge;
-      double worst = -1.0;
-      for (const FrameEdgeDistance& e : m.edge.frames)
-        if (e.distance.max > worst) {
-          worst = e.distance.max;
-          worst_edge = {e.frame};
-        }
-      std::snprintf(text, sizeof text, "Edge distance to the masks: mean %.2f px, p99 %.2f, max %.2f", m.edge.shot.mean,
-                    m.edge.shot.p99, m.edge.shot.max);
-      line(Severity::Info, text, worst_edge);
+      const ErrorFigures error = errorFigures(*snap, shown.figures, shown.selected_shape);
+      std::snprintf(text, sizeof text, "Error: %s (p99 %.2f px)", errorText(error).c_str(), m.edge.shot.p99);
+      line(Severity::Info, text, error.worst_frame >= 0 ? std::vector<int>{error.worst_frame} : std::vector<int>{});
       std::snprintf(text, sizeof text, "Keys: K/F %.2f (%d of %d frames), transform keys %d", m.keys.keys_per_frame,
                     m.keys.point_keys, m.keys.frames, m.keys.transform_keys);
       line(Severity::Info, text, {});

@@ -1,27 +1,20 @@
-// Key presses read from io.KeysDown[] through the GLFW key codes of keys.h.
+// The shortcut table and its handler. Key presses are read from io.KeysDown[] through
+// the GLFW key codes of keys.h. Layer toggles take Alt: plain letters stay free for
+// the habits artists bring from Nuke and Silhouette (and Q never toggles a layer next
+// to Ctrl+Q's quit).
 #include "editor/shortcuts.h"
+
+#include <cstring>
 
 #include "editor/editor.h"
 #include "editor/keys.h"
+#include "editor/theme.h"
 
 namespace tutrace::app {
 
 namespace {
 
-bool keyPressed(int key) { return ImGui::IsKeyPressed(key, true); }  // repeats while held
-bool keyPressedOnce(int key) { return ImGui::IsKeyPressed(key, false); }
-
-// Ctrl (or Cmd) with a letter: true when one ran.
-bool commandShortcut(Editor& editor, const ImGuiIO& io) {
-  if (keyPressed(keys::letter('Z'))) { io.KeyShift ? editor.redo() : editor.undo(); return true; }
-  if (keyPressed(keys::letter('Y'))) { editor.redo(); return true; }
-  if (keyPressedOnce(keys::letter('Q'))) { editor.quit(); return true; }
-  if (keyPressedOnce(keys::letter('S'))) { editor.saveProjectOrAsk(); return true; }
-  if (keyPressedOnce(keys::letter('O'))) { editor.browser().open(FileBrowser::Mode::OpenSequence, ""); return true; }
-  if (keyPressedOnce(keys::letter('E'))) { editor.browser().open(FileBrowser::Mode::Export, ""); return true; }
-  if (keyPressedOnce(keys::letter('A'))) { editor.selectAllPoints(); return true; }
-  return false;
-}
+using keys::letter;
 
 // Up / Down: the previous / next keyframe of the shape on screen.
 void stepToKeyframe(Editor& editor, bool next) {
@@ -34,39 +27,143 @@ void stepToKeyframe(Editor& editor, bool next) {
   editor.setFrame(target);
 }
 
+std::vector<Shortcut> makeTable() {
+  return {
+      {"open_sequence", letter('O'), kCtrl, false, "File", "open a mask sequence",
+       [](Editor& e) { e.browser().open(FileBrowser::Mode::OpenSequence, ""); }},
+      {"open_project", letter('O'), kCtrl | kShift, false, "File", "open a project",
+       [](Editor& e) { e.browser().open(FileBrowser::Mode::OpenProject, ""); }},
+      {"save", letter('S'), kCtrl, false, "File", "save the project", [](Editor& e) { e.saveProjectOrAsk(); }},
+      {"save_as", letter('S'), kCtrl | kShift, false, "File", "save the project as...",
+       [](Editor& e) { e.askWhereToSaveProject(); }},
+      {"export", letter('E'), kCtrl, false, "File", "export the shapes", [](Editor& e) { e.askWhereToExport(0); }},
+      {"quit", letter('Q'), kCtrl, false, "File", "quit (asks about unsaved edits)",
+       [](Editor& e) { e.requestQuit(); }},
+      {"undo", letter('Z'), kCtrl, true, "Edit", "undo (edits and parameters)", [](Editor& e) { e.undo(); }},
+      {"redo", letter('Z'), kCtrl | kShift, true, "Edit", "redo", [](Editor& e) { e.redo(); }},
+      {"redo_y", letter('Y'), kCtrl, true, "Edit", "redo", [](Editor& e) { e.redo(); }},
+      {"select_all", letter('A'), kCtrl, false, "Edit", "select every point", [](Editor& e) { e.selectAllPoints(); }},
+      {"clear_selection", keys::kEscape, 0, false, "Edit", "clear the selection",
+       [](Editor& e) { e.clearSelection(); }},
+      {"delete_points", keys::kDelete, 0, false, "Edit", "delete the selected points from the shape",
+       [](Editor& e) { e.deleteSelectedPoints(); }},
+      {"unpin", keys::kBackspace, 0, false, "Edit", "remove the selected points' pins on this frame",
+       [](Editor& e) { e.unpinSelectionHere(); }},
+      {"add_key", letter('K'), 0, false, "Edit", "add a keyframe here", [](Editor& e) { e.addKeyframeHere(); }},
+      {"delete_key", letter('K'), kShift, false, "Edit", "delete the keyframe here",
+       [](Editor& e) { e.deleteKeyframeHere(); }},
+      {"smooth", letter('Z'), 0, false, "Edit", "make the selected anchors smooth",
+       [](Editor& e) { e.convertSelection(false); }},
+      {"corner", letter('Z'), kShift, false, "Edit", "make the selected anchors corners",
+       [](Editor& e) { e.convertSelection(true); }},
+      {"rename", keys::kF2, 0, false, "Edit", "rename the selected shape", [](Editor& e) { e.startRenaming(); }},
+      {"play", keys::kSpace, 0, false, "Playback", "play / pause (hold and drag: pan)",
+       [](Editor& e) { if (!e.viewport().space_panned) e.setPlaying(!e.playing()); }, true},
+      {"previous_frame", keys::kLeft, 0, true, "Playback", "previous frame",
+       [](Editor& e) { e.setFrame(e.frame() - 1); }},
+      {"next_frame", keys::kRight, 0, true, "Playback", "next frame", [](Editor& e) { e.setFrame(e.frame() + 1); }},
+      {"first_frame", keys::kHome, 0, false, "Playback", "first frame", [](Editor& e) { e.setFrame(e.firstFrame()); }},
+      {"last_frame", keys::kEnd, 0, false, "Playback", "last frame", [](Editor& e) { e.setFrame(e.lastFrame()); }},
+      {"previous_key", keys::kUp, 0, true, "Playback", "previous keyframe", [](Editor& e) { stepToKeyframe(e, false); }},
+      {"next_key", keys::kDown, 0, true, "Playback", "next keyframe", [](Editor& e) { stepToKeyframe(e, true); }},
+      {"fit", letter('F'), 0, false, "View", "fit the image to the view", [](Editor& e) { e.fitView(); }},
+      {"qc", letter('Q'), kAlt, false, "View", "QC: shape vs mask",
+       [](Editor& e) { e.layers().qc = !e.layers().qc; }},
+      {"complex", letter('C'), kAlt, false, "View", "Tutrace complex (the debugger's layer)",
+       [](Editor& e) { e.layers().complex = !e.layers().complex; }},
+      {"trajectories", letter('T'), kAlt, false, "View", "trajectories",
+       [](Editor& e) { e.layers().trajectories = !e.layers().trajectories; }},
+      {"onion", letter('O'), kAlt, false, "View", "onion skin", [](Editor& e) { e.layers().onion = !e.layers().onion; }},
+      {"contour", letter('D'), kAlt, false, "View", "dense contour",
+       [](Editor& e) { e.layers().contour = !e.layers().contour; }},
+      {"all_handles", letter('H'), kAlt, false, "View", "every anchor's Bezier handles",
+       [](Editor& e) { e.layers().all_handles = !e.layers().all_handles; }},
+      {"point_numbers", letter('N'), kAlt, false, "View", "point numbers (as Diagnostics names them)",
+       [](Editor& e) { e.layers().point_numbers = !e.layers().point_numbers; }},
+      {"side_panel", letter('P'), kAlt, false, "View", "show / hide the side panel",
+       [](Editor& e) { e.toggleSidePanel(); }},
+      {"shortcuts", keys::kF1, 0, false, "Help", "this list", [](Editor& e) { e.showShortcuts(); }},
+  };
+}
+
+int heldModifiers(const ImGuiIO& io) {
+  return (io.KeyCtrl || io.KeySuper ? kCtrl : 0) | (io.KeyShift ? kShift : 0) | (io.KeyAlt ? kAlt : 0);
+}
+
 }  // namespace
+
+const std::vector<Shortcut>& shortcutTable() {
+  static const std::vector<Shortcut> table = makeTable();
+  return table;
+}
+
+std::string keyName(int key) {
+  switch (key) {
+    case keys::kSpace: return "Space";
+    case keys::kEscape: return "Esc";
+    case keys::kDelete: return "Delete";
+    case keys::kBackspace: return "Backspace";
+    case keys::kLeft: return "Left";
+    case keys::kRight: return "Right";
+    case keys::kUp: return "Up";
+    case keys::kDown: return "Down";
+    case keys::kHome: return "Home";
+    case keys::kEnd: return "End";
+    case keys::kF1: return "F1";
+    case keys::kF2: return "F2";
+    default: break;
+  }
+  if (key >= 'A' && key <= 'Z') return std::string(1, static_cast<char>(key));
+  return "key " + std::to_string(key);
+}
+
+std::string shortcutKeys(const Shortcut& s) {
+  std::string text;
+  if (s.modifiers & kCtrl) text += "Ctrl+";
+  if (s.modifiers & kShift) text += "Shift+";
+  if (s.modifiers & kAlt) text += "Alt+";
+  return text + keyName(s.key);
+}
+
+std::string shortcutKeys(const char* id) {
+  for (const Shortcut& s : shortcutTable())
+    if (std::strcmp(s.id, id) == 0) return shortcutKeys(s);
+  return "";
+}
 
 void handleShortcuts(Editor& editor) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-  if (io.KeyCtrl || io.KeySuper) {
-    commandShortcut(editor, io);
-    return;  // Ctrl+letter never doubles as the plain letter's shortcut
+  // A press of Space starts a possible pan; its release toggles play unless it panned.
+  if (ImGui::IsKeyPressed(keys::kSpace, false)) editor.viewport().space_panned = false;
+  const int held = heldModifiers(io);
+  for (const Shortcut& s : shortcutTable()) {
+    if (s.modifiers != held) continue;
+    const bool fired = s.on_release ? ImGui::IsKeyReleased(s.key) : ImGui::IsKeyPressed(s.key, s.repeats);
+    if (fired) s.run(editor);
   }
-  // Space toggles play on release, unless it was held to pan the viewer.
-  ViewportView& viewport = editor.viewport();
-  if (keyPressedOnce(keys::kSpace)) viewport.space_panned = false;
-  if (ImGui::IsKeyReleased(keys::kSpace) && !viewport.space_panned) editor.setPlaying(!editor.playing());
-  if (keyPressed(keys::kLeft)) editor.setFrame(editor.frame() - 1);
-  if (keyPressed(keys::kRight)) editor.setFrame(editor.frame() + 1);
-  if (keyPressed(keys::kHome)) editor.setFrame(editor.firstFrame());
-  if (keyPressed(keys::kEnd)) editor.setFrame(editor.lastFrame());
-  if (keyPressed(keys::kUp) || keyPressed(keys::kDown)) stepToKeyframe(editor, ImGui::IsKeyDown(keys::kDown));
-  if (keyPressedOnce(keys::letter('F'))) editor.fitView();
-  if (keyPressedOnce(keys::kF2)) editor.startRenaming();
-  if (keyPressedOnce(keys::letter('K'))) io.KeyShift ? editor.deleteKeyframeHere() : editor.addKeyframeHere();
-  LayerToggles& layers = editor.layers();
-  if (keyPressedOnce(keys::letter('Q'))) layers.qc = !layers.qc;
-  if (keyPressedOnce(keys::letter('C'))) layers.complex = !layers.complex;
-  if (keyPressedOnce(keys::letter('T'))) layers.trajectories = !layers.trajectories;
-  if (keyPressedOnce(keys::letter('O'))) layers.onion = !layers.onion;
-  if (keyPressedOnce(keys::letter('D'))) layers.contour = !layers.contour;
-  if (keyPressedOnce(keys::letter('H'))) layers.all_handles = !layers.all_handles;
-  if (keyPressedOnce(keys::letter('Z'))) editor.convertSelection(/*corner=*/io.KeyShift);
-  if (keyPressedOnce(keys::kEscape)) editor.clearSelection();
-  // Delete removes the selected points from the shape; Backspace only their pins here.
-  if (keyPressedOnce(keys::kDelete)) editor.deleteSelectedPoints();
-  if (keyPressedOnce(keys::kBackspace)) editor.unpinSelectionHere();
+}
+
+std::vector<std::string> drawShortcutList() {
+  std::vector<std::string> listed;
+  const char* groups[] = {"File", "Edit", "Playback", "View", "Help"};
+  if (!ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return listed;
+  for (const char* group : groups) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(theme::kTextDim, "%s", group);
+    for (const Shortcut& s : shortcutTable()) {
+      if (std::strcmp(s.group, group) != 0) continue;
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextColored(theme::kAccent, "%s", shortcutKeys(s).c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(s.what);
+      listed.push_back(s.id);
+    }
+  }
+  ImGui::EndTable();
+  return listed;
 }
 
 }  // namespace tutrace::app

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "editor/editor.h"
+#include "editor/error_figures.h"
 #include "editor/theme.h"
 
 namespace tutrace::app {
@@ -39,10 +40,11 @@ void drawStatusBar(Editor& editor, float y, float height) {
       if (snapshot->shapes.size() > 1)
         std::snprintf(shapes, sizeof shapes, "%s (%d of %zu):  ", s.name.c_str(), editor.selectedShape() + 1,
                       snapshot->shapes.size());
-      char right[320];
-      std::snprintf(right, sizeof right, "%d x %d   |   %s%d points  %d keys   |   error %.2f e-4   |   frame %d  (file %lld)   |   %.0f%%",
+      const std::string error = errorText(errorFigures(*snapshot, editor.figures(), editor.selectedShape()));
+      char right[400];
+      std::snprintf(right, sizeof right, "%d x %d   |   %s%d points  %d keys   |   %s   |   frame %d  (file %lld)   |   %.0f%%",
                     snapshot->masks->width, snapshot->masks->height, shapes, s.vertexCount(), s.keyframeCount(),
-                    snapshot->metrics.error_cleaned_e4, frame, snapshot->masks->source_first_frame + frame,
+                    error.c_str(), frame, snapshot->masks->source_first_frame + frame,
                     100.0 * editor.viewport().view.zoom);
       const float w = ImGui::CalcTextSize(right).x;
       ImGui::SameLine(io.DisplaySize.x - w - 12);

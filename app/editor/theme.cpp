@@ -117,30 +117,19 @@ void loadFonts() {
 ImFont* monoFont() { return g_mono ? g_mono : ImGui::GetFont(); }
 
 void controlsTable() {
+  // The mouse; the keys are Help > Keyboard Shortcuts' (the shortcut table).
   static const char* rows[][2] = {
       {"Left click", "select a control point (Shift: add, Ctrl: toggle)"},
       {"Left drag on a point", "move the selection: pins it on this frame (a keyframe)"},
       {"Left drag on a handle", "set that tangent here (a smooth anchor's other handle turns with it)"},
       {"Alt + drag on a handle", "break the tangent: the anchor becomes a corner"},
-      {"Z / Shift+Z, right click", "make the selected anchors smooth / corners"},
-      {"H", "show every anchor's handles, not only the selection's"},
+      {"Right click on an anchor", "make the selected anchors smooth / corners"},
       {"Left drag on empty space", "box-select control points"},
       {"Middle drag / Space + drag", "pan"},
       {"Wheel", "zoom at the cursor"},
-      {"F", "fit the image to the view"},
-      {"Left / Right", "previous / next frame"},
-      {"Up / Down", "previous / next keyframe"},
-      {"Home / End", "first / last frame"},
-      {"Space", "play / pause at the sequence fps"},
-      {"K / Shift+K", "add / delete the keyframe at this frame"},
-      {"Delete", "remove the selected points' pins on this frame"},
-      {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo (edits and parameters)"},
-      {"Ctrl+A / Esc", "select all points / clear the selection"},
       {"Click a shape's outline", "edit that shape (the Shapes tab lists them all)"},
-      {"F2, double-click in Shapes", "rename the selected shape"},
-      {"Q  C  T  O  D", "toggle QC, complex, trajectories, onion skin, dense contour"},
-      {"Ctrl+O / Ctrl+S / Ctrl+E", "open sequence / save project / export"},
-      {"Complex layer: click a key vertex", "inspect its temporal edges and animated vertices"},
+      {"Double-click in Shapes", "rename the shape"},
+      {"Complex layer: click a key vertex", "inspect it in the Complex tab (the nearest of a point and a key vertex wins)"},
   };
   if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
     for (const auto& row : rows) {

@@ -1,6 +1,6 @@
 // The editor's look: a dark, low-contrast theme in the manner of compositing tools
 // (neutral greys, one accent), the embedded UI font, the overlay palette, and the
-// controls reference shown in Help > Controls.
+// mouse controls shown in Help > Mouse Controls.
 #pragma once
 
 #include "imgui.h"
@@ -33,6 +33,6 @@ inline constexpr ImU32 kFrameColors[3] = {IM_COL32(255, 110, 90, 220), IM_COL32(
 void apply();      // style colours and metrics
 void loadFonts();  // the embedded font at the UI size (call before the backend builds the atlas)
 ImFont* monoFont();  // monospace font for numbers (may be the UI font)
-void controlsTable();  // mouse and keyboard reference
+void controlsTable();  // the mouse reference
 
 }  // namespace tutrace::app::theme

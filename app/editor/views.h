@@ -36,6 +36,7 @@ struct LayerToggles {
   bool onion = false;
   bool qc = false;
   bool all_handles = false;  // Bezier: every anchor's handles, not only the selection's
+  bool point_numbers = false;  // each control point's index beside it (Diagnostics names points by index)
 };
 
 // A key vertex of the Tutrace complex picked for the complex debugger (frame index

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <set>
@@ -58,6 +59,31 @@ TEST(Parameters, EveryRowIsWellFormed) {
     p.field.set(params, other);
     EXPECT_EQ(p.field.get(params), other);
   }
+}
+
+// The editor names every row for what it does and explains it in a tooltip that
+// gives the paper's symbol (or says it is not the paper's) and the key.
+TEST(Parameters, EveryRowHasAnArtistLabelAndATooltip) {
+  std::set<std::string> labels;
+  for (const Parameter& p : parameterTable()) {
+    SCOPED_TRACE(p.key);
+    const std::string label = p.label;
+    ASSERT_FALSE(label.empty());
+    EXPECT_TRUE(labels.insert(label).second) << "label twice";
+    EXPECT_NE(label, p.key) << "the label is the artist's word, not the key";
+    EXPECT_TRUE(std::isupper(static_cast<unsigned char>(label[0])));
+    const std::string with_unit = parameterLabel(p);
+    const bool numeric = p.type == ParameterType::Real || p.type == ParameterType::Integer;
+    if (numeric && *p.unit) EXPECT_EQ(with_unit, label + " (" + p.unit + ")");
+    else EXPECT_EQ(with_unit, label);
+    const std::string tooltip = parameterTooltip(p);
+    EXPECT_EQ(tooltip.rfind(p.help, 0), 0u) << "starts with the help";
+    EXPECT_NE(tooltip.find(p.key), std::string::npos);
+    EXPECT_NE(tooltip.find(*p.symbol ? "Paper: " + std::string(p.symbol) : std::string("Not in the paper")),
+              std::string::npos);
+  }
+  EXPECT_EQ(parameterLabel(*findParameter("theta_kf")), "Key tolerance (px)");
+  EXPECT_EQ(parameterLabel(*findParameter("corner_angle")), "Corner angle (deg)");
 }
 
 TEST(Parameters, PaperDefaultsAreTheDefaultConstructedParameters) {

@@ -56,15 +56,17 @@ struct Parameter {
   const char* flag;  // command line, e.g. "--theta-kf"
   Stage stage;       // the first stage that re-runs when it changes
   ParameterType type = ParameterType::Real;
+  const char* label = "";  // the editor's name for what it does, e.g. "Key tolerance"
   const char* unit = "";  // "px", "edges", ... ("" = a plain number)
   const char* help = "";  // one line, starting with a capital, no final period
+  const char* symbol = "";  // the paper's symbol and section, e.g. "θ_kf, §7.2" ("" = not in the paper)
   double min = 0.0, max = 0.0;  // accepted range, inclusive (Real and Integer)
   std::vector<ParameterChoice> choices = {};  // Choice: the names of the values 0, 1, ...
   double paper = 0.0;    // the paper preset (paperDefaults())
   double product = 0.0;  // the product preset at 480p and below
   PresetScaling scaling = PresetScaling::None;  // of the product preset
   ParameterSlider slider = {};
-  bool advanced = false;  // rarely needed: marked so in the help and the README
+  bool advanced = false;  // rarely needed: marked so in the help and the README, folded away in the editor
   ParameterField field = {};
 };
 
@@ -107,6 +109,11 @@ ParsedValue parseParameterValue(const Parameter& parameter, std::string_view tex
 
 // The value as text: a number, a choice's name, "on" / "off".
 std::string formatParameterValue(const Parameter& parameter, double value);
+// The editor's label with its unit, e.g. "Key tolerance (px)".
+std::string parameterLabel(const Parameter& parameter);
+// The editor's tooltip: the help, the paper's symbol and section (or that it is not
+// the paper's), the key and flag, and the accepted range.
+std::string parameterTooltip(const Parameter& parameter);
 // Help for the command line: stage, help, unit, range, defaults.
 std::string parameterCommandLineHelp(const Parameter& parameter);
 
