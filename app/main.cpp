@@ -33,6 +33,15 @@ void onDrop(GLFWwindow*, int count, const char** paths) {
   if (g_editor) g_editor->onDrop(count, paths);
 }
 
+// A high-DPI screen's scale: the window's content scale, else its monitor's, within 1 to 4.
+float contentScale(GLFWwindow* window) {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(window, &x, &y);
+  if (x <= 0.0f || y <= 0.0f)
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) glfwGetMonitorContentScale(monitor, &x, &y);
+  return std::clamp(std::max(x, y), 1.0f, 4.0f);
+}
+
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 int runWindow(const WindowOptions& options) {
@@ -62,13 +71,15 @@ int runWindow(const WindowOptions& options) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to persist
-  tutrace::app::theme::apply();
-  tutrace::app::theme::loadFonts();
+  tutrace::app::EditorConfig config;
+  config.ui_scale = contentScale(window);
+  tutrace::app::theme::apply(config.ui_scale);
+  tutrace::app::theme::loadFonts(config.ui_scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   int status = 0;
   {
-    tutrace::app::Editor editor;
+    tutrace::app::Editor editor(config);
     g_editor = &editor;
     editor.worker().setWakeCallback([] { glfwPostEmptyEvent(); });
     glfwSetDropCallback(window, onDrop);

@@ -8,12 +8,14 @@
 #include "editor/menu_bar.h"
 #include "editor/shortcuts.h"
 #include "editor/status_bar.h"
+#include "editor/theme.h"
 
 namespace tutrace::app {
 
 namespace {
 constexpr float kSidePanelWidth = 340.0f;
 constexpr float kStatusBarHeight = 24.0f;
+constexpr float kFoldedPanelWidth = 22.0f;
 constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                           ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                           ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoTitleBar;
@@ -50,13 +52,19 @@ void Editor::draw() {
   const float menu_height = ImGui::GetFrameHeight();
   drawMenuBar(*this);
   const ImVec2 display = io.DisplaySize;
-  const float body_bottom = display.y - kStatusBarHeight - timeline_.height;
-  const float viewer_width = std::max(200.0f, display.x - kSidePanelWidth);
+  // Fixed sizes grow with the UI's scale; the side panel keeps at most 40 % of a small
+  // window, and folds to a strip with the button that unfolds it.
+  const float scale = config_.ui_scale;
+  const float status_height = kStatusBarHeight * scale, timeline_height = timeline_.height * scale;
+  const float side_width = side_panel_shown_ ? std::min(kSidePanelWidth * scale, std::max(0.4f * display.x, 240.0f))
+                                             : kFoldedPanelWidth * scale;
+  const float body_bottom = display.y - status_height - timeline_height;
+  const float viewer_width = std::max(200.0f, display.x - side_width);
   refreshShown();  // after the shortcuts and the menu bar, which change the editor directly
   drawViewer(ImVec2(0, menu_height), ImVec2(viewer_width, body_bottom - menu_height));
   drawInspector(ImVec2(viewer_width, menu_height), ImVec2(display.x - viewer_width, body_bottom - menu_height));
-  drawTimeline(ImVec2(0, body_bottom), ImVec2(display.x, timeline_.height));
-  drawStatusBar(*this, display.y - kStatusBarHeight, kStatusBarHeight);
+  drawTimeline(ImVec2(0, body_bottom), ImVec2(display.x, timeline_height));
+  drawStatusBar(*this, display.y - status_height, status_height);
 
   browser_.draw(*this);
   // Save was answered on a never-saved project and the save dialog closed without saving.
@@ -93,8 +101,31 @@ void Editor::drawViewer(ImVec2 position, ImVec2 size) {
 void Editor::drawInspector(ImVec2 position, ImVec2 size) {
   ImGui::SetNextWindowPos(position);
   ImGui::SetNextWindowSize(size);
+  if (!side_panel_shown_) {
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 6));
+    if (ImGui::Begin("Inspector", nullptr, kFixedWindow | ImGuiWindowFlags_NoScrollbar)) {
+      if (ImGui::SmallButton("<")) side_panel_shown_ = true;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the side panel (%s)", shortcutKeys("side_panel").c_str());
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+    return;
+  }
   if (ImGui::Begin("Inspector", nullptr, kFixedWindow)) {
-    parameters_.draw(shown_, view_edits_);
+    if (ImGui::SmallButton(">")) side_panel_shown_ = false;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Hide the side panel (%s)", shortcutKeys("side_panel").c_str());
+    ImGui::SameLine();
+    ImGui::TextColored(theme::kTextDim, "PARAMETERS");
+    // The parameters scroll in at most half the panel when the window is short, so the
+    // tabs below keep room for their lists.
+    const float room = ImGui::GetContentRegionAvail().y;
+    const float wanted = parameters_height_ > 0.0f ? parameters_height_ + ImGui::GetStyle().WindowPadding.y : 0.5f * room;
+    const float height = wanted + 0.45f * room > room ? std::min(wanted, 0.55f * room) : wanted;
+    if (ImGui::BeginChild("parameters", ImVec2(0, height), false)) {
+      parameters_.draw(shown_, view_edits_);
+      parameters_height_ = ImGui::GetCursorPosY();
+    }
+    ImGui::EndChild();
     ImGui::Spacing();
     if (ImGui::BeginTabBar("side_tabs")) {
       const char* names[kSideTabCount] = {"Layers", "Shapes", "Diagnostics", "Complex"};

@@ -31,6 +31,9 @@ struct EditorConfig {
   // Where recent files and autosaves of unsaved projects go ("" = XDG defaults).
   std::string state_directory;
   double autosave_seconds = 30.0;
+  // The UI's scale on a high-DPI screen (the window's content scale): fonts, style and
+  // the layout's fixed sizes. The host applies it to the fonts and style before the editor exists.
+  float ui_scale = 1.0f;
 };
 
 // The side panel's tabs, in order.
@@ -212,9 +215,7 @@ class Editor {
   const Modals& modals() const { return modals_; }
   bool sidePanelShown() const { return side_panel_shown_; }
   void toggleSidePanel() { side_panel_shown_ = !side_panel_shown_; }
-  // The UI's scale (a high-DPI screen's content scale): fonts and layout sizes.
-  float uiScale() const { return ui_scale_; }
-  void setUiScale(float scale) { ui_scale_ = scale > 0.0f ? scale : 1.0f; }
+  float uiScale() const { return config_.ui_scale; }
   // Opens the export dialog on `exporter` with the sequence's name proposed.
   void askWhereToExport(int exporter);
   // The file name the save and export dialogs propose: the sequence folder's name
@@ -319,7 +320,7 @@ class Editor {
   PendingLeave leave_;
   int side_tab_ = 0;
   bool side_panel_shown_ = true;
-  float ui_scale_ = 1.0f;
+  float parameters_height_ = 0.0f;  // the parameter panel's content, measured in the last frame
 };
 
 }  // namespace tutrace::app

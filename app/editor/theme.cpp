@@ -22,7 +22,7 @@ ImVec4 grey(float v, float a = 1.0f) { return ImVec4(v, v * 1.01f, v * 1.06f, a)
 
 namespace tutrace::app::theme {
 
-void apply() {
+void apply(float scale) {
   ImGuiStyle& s = ImGui::GetStyle();
   s.WindowPadding = ImVec2(10, 8);
   s.FramePadding = ImVec2(7, 4);
@@ -95,9 +95,10 @@ void apply() {
   c[ImGuiCol_TextSelectedBg] = ImVec4(kAccent.x, kAccent.y, kAccent.z, 0.35f);
   c[ImGuiCol_NavHighlight] = kAccent;
   c[ImGuiCol_ModalWindowDimBg] = ImVec4(0, 0, 0, 0.5f);
+  if (scale != 1.0f) s.ScaleAllSizes(scale);
 }
 
-void loadFonts() {
+void loadFonts(float scale) {
   ImGuiIO& io = ImGui::GetIO();
   static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027, 0x2190, 0x21FF,
                                    0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
@@ -107,10 +108,10 @@ void loadFonts() {
   config.OversampleV = 1;
   config.PixelSnapH = true;
   io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(tutrace_font_sans_begin),
-                                 static_cast<int>(tutrace_font_sans_end - tutrace_font_sans_begin), 14.0f, &config,
+                                 static_cast<int>(tutrace_font_sans_end - tutrace_font_sans_begin), 14.0f * scale, &config,
                                  ranges);
   g_mono = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(tutrace_font_mono_begin),
-                                          static_cast<int>(tutrace_font_mono_end - tutrace_font_mono_begin), 13.0f,
+                                          static_cast<int>(tutrace_font_mono_end - tutrace_font_mono_begin), 13.0f * scale,
                                           &config, ranges);
 }
 

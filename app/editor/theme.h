@@ -30,8 +30,10 @@ inline constexpr ImU32 kTemporalEdge = IM_COL32(200, 200, 210, 110);
 inline constexpr ImU32 kFrameColors[3] = {IM_COL32(255, 110, 90, 220), IM_COL32(120, 230, 140, 255),
                                           IM_COL32(90, 170, 255, 220)};
 
-void apply();      // style colours and metrics
-void loadFonts();  // the embedded font at the UI size (call before the backend builds the atlas)
+// Style colours and metrics, sizes times `scale` (a high-DPI screen's content scale).
+void apply(float scale = 1.0f);
+// The embedded fonts at the UI size times `scale` (call before the backend builds the atlas).
+void loadFonts(float scale = 1.0f);
 ImFont* monoFont();  // monospace font for numbers (may be the UI font)
 void controlsTable();  // the mouse reference
 

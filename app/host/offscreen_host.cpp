@@ -41,8 +41,8 @@ bool OffscreenHost::create(int width, int height, EditorConfig config, std::stri
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.BackendPlatformName = "tutrace_offscreen";
   keys::installKeyMap(io);
-  theme::apply();
-  theme::loadFonts();
+  theme::apply(config.ui_scale);
+  theme::loadFonts(config.ui_scale);
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     if (error) *error = "the imgui OpenGL3 backend failed to initialise";
     return false;

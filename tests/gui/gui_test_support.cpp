@@ -90,15 +90,16 @@ void EditorFixture::mouseTo(float x, float y, bool left_down) {
   host_.frame();
 }
 
-void EditorFixture::key(int key_index, bool ctrl, bool shift) {
+void EditorFixture::key(int key_index, bool ctrl, bool shift, bool alt) {
   ImGuiIO& io = ImGui::GetIO();
   io.KeyCtrl = ctrl;
   io.KeyShift = shift;
+  io.KeyAlt = alt;
   io.KeysDown[key_index] = true;
   host_.frame();
   io.KeysDown[key_index] = false;
   host_.frame();
-  io.KeyCtrl = io.KeyShift = false;
+  io.KeyCtrl = io.KeyShift = io.KeyAlt = false;
 }
 
 void EditorFixture::click(ImVec2 at) {

@@ -44,7 +44,7 @@ class EditorFixture {
 
   // Input: each call renders one frame with the given state.
   void mouseTo(float x, float y, bool left_down);
-  void key(int key_index, bool ctrl = false, bool shift = false);  // press and release
+  void key(int key_index, bool ctrl = false, bool shift = false, bool alt = false);  // press and release
   void click(ImVec2 at);  // move there, press, release (three frames)
 
  private:

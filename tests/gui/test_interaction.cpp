@@ -254,7 +254,10 @@ TEST_F(Interaction, KeyboardStepsFramesAndTogglesLayers) {
   fx.key(app::keys::kSpace);
   EXPECT_FALSE(editor().playing());
   const bool qc = editor().layers().qc;
-  fx.key(letter('Q'));
+  fx.key(letter('Q'));  // plain Q, beside Ctrl+Q's quit, toggles nothing
+  EXPECT_EQ(editor().layers().qc, qc);
+  EXPECT_FALSE(editor().quitRequested());
+  fx.key(letter('Q'), false, false, /*alt=*/true);
   EXPECT_NE(editor().layers().qc, qc);
 }
 
