@@ -1,4 +1,4 @@
-// Side panels: layers with legend, diagnostics, complex debugger.
+// Side panels: layers with legend, and diagnostics.
 #include "editor/views.h"
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include "editor/error_figures.h"
 #include "editor/pipeline_worker.h"
 #include "editor/theme.h"
+#include "editor/viewport_draw.h"
 #include "tutrace/parameters.h"
 
 namespace tutrace::app {
@@ -34,6 +35,20 @@ void legendSwatch(ImU32 color, bool square = true) {
 }
 
 ImU32 toU32(const ImVec4& c) { return ImGui::ColorConvertFloat4ToU32(c); }
+
+// A glyph of the viewer's debugging marks, in the legend's column.
+template <class Glyph>
+void legendGlyph(Glyph glyph) {
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight();
+  glyph(ImGui::GetWindowDrawList(), ImVec2(p.x + (h - 4) * 0.5f, p.y + h * 0.5f + 1), h * 0.36f);
+  ImGui::Dummy(ImVec2(h - 2, h));
+  ImGui::SameLine();
+}
+void legendMark(MarkKind kind) {
+  legendGlyph([kind](ImDrawList* dl, ImVec2 c, float r) { drawMark(dl, c, kind, r); });
+}
+void legendCrossing() { legendGlyph(&drawCrossingMark); }
 
 }  // namespace
 
@@ -84,7 +99,11 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
     legendSwatch(theme::kFrameColors[1]); ImGui::TextUnformatted("key cycle, this frame");
     legendSwatch(theme::kFrameColors[2]); ImGui::TextUnformatted("key cycle, next frame");
     legendSwatch(theme::kTemporalEdge, false); ImGui::TextUnformatted("temporal edges");
+    legendMark(MarkKind::Split); ImGui::TextUnformatted("split: a vertex leaves a shared key vertex");
+    legendMark(MarkKind::Retired); ImGui::TextUnformatted("retired vertex (where it would stand)");
+    legendMark(MarkKind::Repaired); ImGui::TextUnformatted("vertex inserted against a crossing");
   }
+  legendCrossing(); ImGui::TextUnformatted("the shape crosses itself here");
   if (l.contour) { legendSwatch(theme::kContour, false); ImGui::TextUnformatted("dense contour"); }
   if (l.trajectories) { legendSwatch(theme::kTrajectory, false); ImGui::TextUnformatted("vertex trajectories"); }
   if (l.onion) {
@@ -219,105 +238,6 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
                     m.half_frames.crossing_frames.size(), m.half_frames.measured, m.half_frames.astray_frames.size(),
                     m.half_frames.worst_excess_px);
       line(half_failed.empty() ? Severity::Info : Severity::Warning, text, half_failed);
-    }
-    ImGui::EndTable();
-  }
-}
-
-void ComplexDebugger::draw(const ViewSnapshot& shown, EditSink& edits) {
-  const SnapshotShape* part = shown.part;  // the selected shape's
-  if (!part || !part->result.complex || !part->result.untangled) return;
-  const PipelineResult& result = part->result;
-  const TutraceComplex& cx = *result.complex;
-  const AnimatedCycle& cycle = result.untangled->cycle;
-  const KeyVertexPick& picked = shown.picked;
-  const std::set<int>& selection = *shown.selection;
-  const int first = part->masks->first_frame;
-  const int f = shown.frame - first;
-  if (f >= 0 && f < cx.frameCount())
-    ImGui::TextColored(theme::kTextDim, "Frame %d: %d key vertices, %d animated vertices", shown.frame,
-                       cx.cycleSize(f), cycle.vertexCount());
-  else
-    ImGui::TextColored(theme::kTextDim, "Frame %d: outside the shape's frames %d - %d", shown.frame, first,
-                       part->masks->lastFrame());
-  if (!shown.layers.complex) {
-    ImGui::TextWrapped("Turn on the complex layer (C) and click a key vertex in the viewer.");
-    if (ImGui::Button("Show complex")) {
-      LayerToggles layers = shown.layers;
-      layers.complex = true;
-      edits.setLayers(layers);
-    }
-  }
-  if (picked.frame < 0 || picked.frame >= cx.frameCount() || picked.key >= cx.cycleSize(picked.frame)) {
-    ImGui::TextColored(theme::kTextDim, "No key vertex picked.");
-  } else {
-    const int pf = picked.frame, pk = picked.key;
-    const Vec2 pos = cx.key_cycles[pf][pk];
-    ImGui::Separator();
-    ImGui::Text("Key vertex %d of frame %d", pk, pf + first);
-    ImGui::TextColored(theme::kTextDim, "at (%.1f, %.1f)", pos.x, pos.y);
-    if (pf + first != shown.frame && ImGui::SmallButton("Go to its frame")) edits.seekFrame(pf + first);
-    if (ImGui::BeginTable("edges", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
-      ImGui::TableSetupColumn("direction");
-      ImGui::TableSetupColumn("frame");
-      ImGui::TableSetupColumn("key vertex");
-      ImGui::TableHeadersRow();
-      if (pf > 0)
-        for (const TemporalEdge& e : cx.temporal[pf - 1])
-          if (e.to == pk) {
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn(); ImGui::TextUnformatted("from");
-            ImGui::TableNextColumn(); ImGui::Text("%d", pf - 1 + first);
-            ImGui::TableNextColumn(); ImGui::Text("%d", e.from);
-          }
-      if (pf + 1 < cx.frameCount())
-        for (auto* e = cx.outBegin(pf, pk); e != cx.outEnd(pf, pk); ++e) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn(); ImGui::TextUnformatted("to");
-          ImGui::TableNextColumn(); ImGui::Text("%d", pf + 1 + first);
-          ImGui::TableNextColumn(); ImGui::Text("%d", e->to);
-        }
-      ImGui::EndTable();
-    }
-    ImGui::Spacing();
-    ImGui::TextUnformatted("Animated vertices through it");
-    const std::vector<int> none;
-    const std::vector<int>& kept = result.spatial ? result.spatial->kept : none;
-    int through = 0;
-    for (int v = 0; v < cycle.vertexCount(); ++v) {
-      if (cycle.at(v, pf) != pk) continue;
-      ++through;
-      const int point = controlPointOf(result, v);
-      ImGui::PushID(v);
-      char label[96];
-      if (point >= 0) std::snprintf(label, sizeof label, "animated %d  ->  control point %d", v, point);
-      else if (std::find(kept.begin(), kept.end(), v) != kept.end())
-        std::snprintf(label, sizeof label, "animated %d  (kept, not an anchor)", v);
-      else std::snprintf(label, sizeof label, "animated %d  (pruned)", v);
-      if (ImGui::Selectable(label, point >= 0 && selection.count(point) > 0) && point >= 0) edits.select({point});
-      ImGui::PopID();
-    }
-    if (through == 0) ImGui::TextColored(theme::kWarning, "none: this key vertex is skipped by the animated cycle");
-  }
-  ImGui::Spacing();
-  ImGui::Separator();
-  ImGui::TextUnformatted("Frame pairs not one-to-one");
-  const std::vector<int> counts = nonOneToOneCounts(cx);
-  if (ImGui::BeginTable("pairs", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
-                        ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y)))) {
-    ImGui::TableSetupColumn("frames");
-    ImGui::TableSetupColumn("vertices");
-    ImGui::TableHeadersRow();
-    for (std::size_t g = 0; g < counts.size(); ++g) {
-      if (counts[g] == 0) continue;
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      char label[32];
-      std::snprintf(label, sizeof label, "%d -> %d", first + static_cast<int>(g), first + static_cast<int>(g) + 1);
-      if (ImGui::Selectable(label, shown.frame == first + static_cast<int>(g), ImGuiSelectableFlags_SpanAllColumns))
-        edits.seekFrame(first + static_cast<int>(g));
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", counts[g]);
     }
     ImGui::EndTable();
   }

@@ -108,34 +108,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
     polyline(dl, view, dense, theme::kContour, 1.0f);
     for (Vec2 p : dense) dl->AddCircleFilled(view.toScreen(p), 2.0f, theme::kContour, 8);
   }
-  if (drawn && layers.complex && result.complex) {
-    const TutraceComplex& cx = *result.complex;
-    // Temporal edges to the neighbouring frames, then the three key cycles.
-    for (int g = std::max(0, f - 1); g <= std::min(f, cx.frameCount() - 2); ++g)
-      for (const TemporalEdge& e : cx.temporal[g])
-        dl->AddLine(view.toScreen(cx.key_cycles[g][e.from]), view.toScreen(cx.key_cycles[g + 1][e.to]),
-                    theme::kTemporalEdge, 1.0f);
-    for (int d = -1; d <= 1; ++d) {
-      const int g = f + d;
-      if (g < 0 || g >= cx.frameCount()) continue;
-      const ImU32 color = theme::kFrameColors[d + 1];
-      polyline(dl, view, cx.key_cycles[g], withAlpha(color, d == 0 ? 1.0f : 0.7f), d == 0 ? 1.4f : 1.0f);
-      for (Vec2 p : cx.key_cycles[g]) dl->AddCircleFilled(view.toScreen(p), d == 0 ? 2.6f : 2.0f, color, 8);
-    }
-    const int picked_frame = shown.picked.frame, picked_key = shown.picked.key;
-    if (picked_frame >= 0 && picked_frame < cx.frameCount() && picked_key >= 0 &&
-        picked_key < cx.cycleSize(picked_frame)) {
-      const ImVec2 p = view.toScreen(cx.key_cycles[picked_frame][picked_key]);
-      if (picked_frame + 1 < cx.frameCount())
-        for (auto* e = cx.outBegin(picked_frame, picked_key); e != cx.outEnd(picked_frame, picked_key); ++e)
-          dl->AddLine(p, view.toScreen(cx.key_cycles[picked_frame + 1][e->to]), IM_COL32(250, 160, 50, 255), 2.0f);
-      if (picked_frame > 0)
-        for (const TemporalEdge& e : cx.temporal[picked_frame - 1])
-          if (e.to == picked_key)
-            dl->AddLine(view.toScreen(cx.key_cycles[picked_frame - 1][e.from]), p, IM_COL32(250, 160, 50, 255), 2.0f);
-      dl->AddCircle(p, 7.0f, IM_COL32(250, 160, 50, 255), 16, 2.0f);
-    }
-  }
+  if (drawn && layers.complex) drawComplex(dl, shown, f);
   if (drawn && layers.trajectories && (result.fitted || result.tracked)) {
     // The shape's points: a Bezier shape's anchors among the tracked vertices.
     const AnimatedPolygon& poly = result.imagePoints();
@@ -165,8 +138,8 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   // Hover pick: the nearest anchor, unless a shown handle is nearer.
   hovered_point = -1;
   hovered_handle = {};
+  float best = kPickRadius * kPickRadius;
   if (hovered && layers.shape) {
-    float best = kPickRadius * kPickRadius;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const float d2 = squaredDistance(view.toScreen(points[i]), io.MousePos);
       if (d2 <= best) { best = d2; hovered_point = static_cast<int>(i); }
@@ -176,8 +149,14 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   }
 
   // Mouse: click selects, drag on a point pins, drag on a handle sets that tangent,
-  // drag on empty space box-selects.
-  if (!space && ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  // drag on empty space box-selects; a key vertex of the complex nearer than the hovered
+  // point is picked for the debugger.
+  const bool press = !space && ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  float key_d2 = 0.0f;
+  const int key_pick = press && drawn && hovered_handle.point < 0 ? pickKeyVertex(shown, f, io.MousePos, &key_d2) : -1;
+  if (press && key_pick >= 0 && (hovered_point < 0 || key_d2 < best)) {
+    edits.inspectKeyVertex(f, key_pick);
+  } else if (press) {
     if (hovered_handle.point >= 0) {
       if (!selection.count(hovered_handle.point)) edits.select({hovered_handle.point});
       if (shown.can_edit) startHandleDrag(shown, hovered_handle, io.MousePos);
@@ -206,21 +185,9 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
           }
       }
     } else {
-      // The nearest key vertex of this frame (complex debugger), else another shape's
-      // outline (it becomes the selected shape), else a box selection.
-      int pick = -1;
-      if (drawn && layers.complex && result.complex && f >= 0 && f < result.complex->frameCount()) {
-        const TutraceComplex& cx = *result.complex;
-        float best = 10.0f * 10.0f;
-        for (int i = 0; i < cx.cycleSize(f); ++i) {
-          const float d2 = squaredDistance(view.toScreen(cx.key_cycles[f][i]), io.MousePos);
-          if (d2 < best) { best = d2; pick = i; }
-        }
-      }
-      const int other = pick >= 0 ? -1 : pickShape(shown, io.MousePos);
-      if (pick >= 0) {
-        edits.inspectKeyVertex(f, pick);
-      } else if (other >= 0 && other != shown.selected_shape) {
+      // Another shape's outline (it becomes the selected shape), else a box selection.
+      const int other = pickShape(shown, io.MousePos);
+      if (other >= 0 && other != shown.selected_shape) {
         edits.selectShape(other);
       } else {
         boxing = true;
@@ -278,6 +245,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
 
   drawOtherShapes(dl, shown);
   drawShape(dl, shown, pinned, on_key);
+  if (drawn) drawPointMarks(dl, shown, points);
   if (shown.stale) {
     const char* text = "stale: showing the previous result";
     dl->AddText(ImVec2(canvas_min.x + 12, canvas_max.y - 22), ImGui::GetColorU32(theme::kWarning), text);

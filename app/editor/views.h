@@ -174,6 +174,14 @@ struct ViewportView {
   void anchorMenu(const ViewSnapshot& shown, EditSink& edits, bool hovered);
   // The selected shape with its points and handles, in its colour.
   void drawShape(ImDrawList* dl, const ViewSnapshot& shown, const std::vector<char>& pinned, bool on_key) const;
+  // The complex debugger's overlay (viewport_debug.cpp): the key cycles of frames f - 1
+  // to f + 1 with their temporal edges, the picked key vertex, and the split, retired and
+  // repaired vertices of frame f marked; the key vertex of frame f nearest `mouse` within
+  // the pick radius (-1 when none), with its squared distance; the point numbers and the
+  // marks where the shape on screen crosses itself.
+  void drawComplex(ImDrawList* dl, const ViewSnapshot& shown, int f) const;
+  int pickKeyVertex(const ViewSnapshot& shown, int f, ImVec2 mouse, float* d2) const;
+  void drawPointMarks(ImDrawList* dl, const ViewSnapshot& shown, const Polygon& points) const;
   // Every other shape drawn on this frame: its outline alone, in its colour (a hole dashed).
   void drawOtherShapes(ImDrawList* dl, const ViewSnapshot& shown) const;
   // The shape drawn on this frame whose outline is nearest the mouse within the pick
@@ -215,7 +223,14 @@ struct DiagnosticsPanel {
   void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 
+// The complex debugger (complex_debugger.cpp): the picked key vertex's edges and
+// animated vertices, a key vertex picked by number, the untangling's marks, and the
+// frame pairs, by default only those with events.
 struct ComplexDebugger {
+  bool events_only = true;
+  int typed_key = 0;
+  // Rows of the frame-pair list in the last draw (tests).
+  int pairs_listed = 0;
   void draw(const ViewSnapshot& shown, EditSink& edits);
 };
 

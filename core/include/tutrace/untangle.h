@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tutrace/complex.h"
 #include "tutrace/progress.h"
@@ -53,6 +54,11 @@ struct UntangleResult {
   int repaired = 0;              // animated vertices inserted to undo a crossing (see repairCrossings)
   std::int64_t path_cap = 0;     // the cap in force
   int reference_vertex = 0;      // index in `cycle` of av_ref (always 0)
+  // Where the cycle was changed, for the editor's debugger: the retired vertices' key
+  // vertices on every frame (AnimatedCycle's layout), and the indices in `cycle` of the
+  // vertices repairCrossings inserted, ascending.
+  AnimatedCycle retired_cycle;
+  std::vector<int> repaired_vertices;
 };
 
 // Saturating count of first-to-last-frame paths (stops growing past `saturate_at`).
@@ -79,7 +85,8 @@ const char* untangleMethodName(UntangleMethod method);
 // crosses, an animated vertex is inserted in the middle (by arc length, on every
 // frame) of each crossing chord's key interval, until no frame crosses. Order is
 // kept, so this never twists; it ends because chords only get shorter, and a chord
-// of one key edge is an edge of the (simple) key cycle. Returns the number inserted.
-int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex);
+// of one key edge is an edge of the (simple) key cycle. Returns the number inserted;
+// `inserted`, when given, gets their indices in the repaired cycle.
+int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex, std::vector<int>* inserted = nullptr);
 
 }  // namespace tutrace

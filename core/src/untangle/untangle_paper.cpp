@@ -213,7 +213,7 @@ UntangleResult untanglePaper(const TutraceComplex& complex, const UntangleParams
 UntangleResult untangle(const TutraceComplex& complex, const UntangleParams& params, const Progress& progress) {
   UntangleResult result = params.method == UntangleMethod::Paper ? untanglePaper(complex, params, progress)
                                                                   : untangleSequential(complex, params, progress);
-  result.repaired = repairCrossings(result.cycle, complex);
+  result.repaired = repairCrossings(result.cycle, complex, &result.repaired_vertices);
   return result;
 }
 

@@ -76,12 +76,21 @@ void markCrossedChords(const Polygon& shape, const std::vector<int>& step, const
 
 }  // namespace detail
 
-int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
+int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex, std::vector<int>* inserted_at) {
   const int frames = cycle.frame_count;
   int inserted = 0;
+  std::vector<char> added(static_cast<std::size_t>(cycle.vertexCount()), 0);  // per vertex: inserted here
+  auto done = [&] {
+    if (inserted_at) {
+      inserted_at->clear();
+      for (std::size_t v = 0; v < added.size(); ++v)
+        if (added[v]) inserted_at->push_back(static_cast<int>(v));
+    }
+    return inserted;
+  };
   for (;;) {
     const int m = cycle.vertexCount();
-    if (m < 2) return inserted;
+    if (m < 2) return done();
     // Chords (edge u -> u+1 of the cycle) that cross on some frame and can be split there.
     std::vector<char> split(m, 0);
     Polygon shape(m);
@@ -98,13 +107,16 @@ int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
       }
       detail::markCrossedChords(shape, step, chords, side, split);
     }
-    if (std::find(split.begin(), split.end(), 1) == split.end()) return inserted;
+    if (std::find(split.begin(), split.end(), 1) == split.end()) return done();
+    std::vector<char> added_next;
     std::vector<int> keys;
     keys.reserve(cycle.key_index.size() + static_cast<std::size_t>(std::count(split.begin(), split.end(), 1)) * frames);
     for (int v = 0; v < m; ++v) {
       keys.insert(keys.end(), cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v) * frames,
                   cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v + 1) * frames);
+      added_next.push_back(added[static_cast<std::size_t>(v)]);
       if (!split[v]) continue;
+      added_next.push_back(1);
       for (int f = 0; f < frames; ++f) {
         const Polygon& kc = complex.key_cycles[f];
         const int n = static_cast<int>(kc.size());
@@ -114,6 +126,7 @@ int repairCrossings(AnimatedCycle& cycle, const TutraceComplex& complex) {
       ++inserted;
     }
     cycle.key_index.swap(keys);
+    added.swap(added_next);
   }
 }
 

@@ -10,7 +10,7 @@
 
 namespace tutrace::detail {
 
-int retireRedundant(AnimatedCycle& cycle, const TutraceComplex& complex, double tolerance) {
+int retireRedundant(AnimatedCycle& cycle, const TutraceComplex& complex, double tolerance, AnimatedCycle* retired_out) {
   const int frames = cycle.frame_count;
   const int count = cycle.vertexCount();
   if (count <= 3 || tolerance < 0.0) return 0;
@@ -44,11 +44,17 @@ int retireRedundant(AnimatedCycle& cycle, const TutraceComplex& complex, double 
       if (const double du = deviation(u); du <= tolerance) heap.emplace(du, u, version[u]);
     }
   }
-  std::vector<int> kept;
-  for (int v = 0; v < count; ++v)
-    if (alive[v]) kept.insert(kept.end(), cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v) * frames,
-                              cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v + 1) * frames);
+  std::vector<int> kept, gone;
+  for (int v = 0; v < count; ++v) {
+    std::vector<int>& to = alive[v] ? kept : gone;
+    to.insert(to.end(), cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v) * frames,
+              cycle.key_index.begin() + static_cast<std::ptrdiff_t>(v + 1) * frames);
+  }
   cycle.key_index.swap(kept);
+  if (retired_out) {
+    retired_out->frame_count = frames;
+    retired_out->key_index.swap(gone);
+  }
   return retired;
 }
 

@@ -542,7 +542,7 @@ UntangleResult untangleSequential(const TutraceComplex& complex, const UntangleP
     }
   }
   result.path_count = count;
-  result.retired = detail::retireRedundant(result.cycle, complex, params.retire_tolerance);
+  result.retired = detail::retireRedundant(result.cycle, complex, params.retire_tolerance, &result.retired_cycle);
   progress.report(1.0);
   return result;
 }
