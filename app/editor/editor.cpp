@@ -16,6 +16,7 @@ namespace {
 constexpr float kSidePanelWidth = 340.0f;
 constexpr float kStatusBarHeight = 24.0f;
 constexpr float kFoldedPanelWidth = 22.0f;
+constexpr float kRoomyPanelHeight = 560.0f;  // a side panel this tall shows its parameters open at first
 constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                           ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                           ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoTitleBar;
@@ -115,17 +116,19 @@ void Editor::drawInspector(ImVec2 position, ImVec2 size) {
     if (ImGui::SmallButton(">")) side_panel_shown_ = false;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Hide the side panel (%s)", shortcutKeys("side_panel").c_str());
     ImGui::SameLine();
-    ImGui::TextColored(theme::kTextDim, "PARAMETERS");
-    // The parameters scroll in at most half the panel when the window is short, so the
-    // tabs below keep room for their lists.
-    const float room = ImGui::GetContentRegionAvail().y;
-    const float wanted = parameters_height_ > 0.0f ? parameters_height_ + ImGui::GetStyle().WindowPadding.y : 0.5f * room;
-    const float height = wanted + 0.45f * room > room ? std::min(wanted, 0.55f * room) : wanted;
-    if (ImGui::BeginChild("parameters", ImVec2(0, height), false)) {
-      parameters_.draw(shown_, view_edits_);
-      parameters_height_ = ImGui::GetCursorPosY();
+    // Folded at first on a short window, so the tabs' lists have the panel; open, the
+    // parameters scroll in at most half of it.
+    ImGui::SetNextItemOpen(size.y >= kRoomyPanelHeight * config_.ui_scale, ImGuiCond_Once);
+    if (ImGui::CollapsingHeader("Parameters")) {
+      const float room = ImGui::GetContentRegionAvail().y;
+      const float wanted = parameters_height_ > 0.0f ? parameters_height_ + ImGui::GetStyle().WindowPadding.y : 0.5f * room;
+      const float height = wanted + 0.45f * room > room ? std::min(wanted, 0.55f * room) : wanted;
+      if (ImGui::BeginChild("parameters", ImVec2(0, height), false)) {
+        parameters_.draw(shown_, view_edits_);
+        parameters_height_ = ImGui::GetCursorPosY();
+      }
+      ImGui::EndChild();
     }
-    ImGui::EndChild();
     ImGui::Spacing();
     if (ImGui::BeginTabBar("side_tabs")) {
       const char* names[kSideTabCount] = {"Layers", "Shapes", "Diagnostics", "Complex"};

@@ -213,6 +213,7 @@ class Editor {
   void showControls() { modals_.show_controls = true; }
   void showShortcuts() { modals_.show_shortcuts = true; }
   const Modals& modals() const { return modals_; }
+  ComplexDebugger& debugger() { return debugger_; }
   bool sidePanelShown() const { return side_panel_shown_; }
   void toggleSidePanel() { side_panel_shown_ = !side_panel_shown_; }
   float uiScale() const { return config_.ui_scale; }

@@ -9,6 +9,7 @@
 #include "editor/edit_model.h"
 #include "editor/error_figures.h"
 #include "editor/pipeline_worker.h"
+#include "editor/shortcuts.h"
 #include "editor/theme.h"
 #include "editor/viewport_draw.h"
 #include "tutrace/parameters.h"
@@ -64,12 +65,20 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
   changed |= ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
-  changed |= ImGui::Checkbox("Dense contour  (D)", &l.contour);
-  changed |= ImGui::Checkbox("Tutrace complex  (C)", &l.complex);
-  changed |= ImGui::Checkbox("Trajectories  (T)", &l.trajectories);
-  changed |= ImGui::Checkbox("Animated shape", &l.shape);
-  changed |= ImGui::Checkbox("Onion skin  (O)", &l.onion);
-  changed |= ImGui::Checkbox("QC: shape vs mask  (Q)", &l.qc);
+  // Two columns, each toggle with its key from the shortcut table.
+  auto toggle = [&](const char* name, const char* shortcut, bool* on, bool right) {
+    if (right) ImGui::SameLine(0.5f * ImGui::GetContentRegionAvail().x + ImGui::GetStyle().ItemSpacing.x);
+    const std::string keys = shortcut ? shortcutKeys(shortcut) : "";
+    changed |= ImGui::Checkbox(name, on);
+    if (!keys.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", keys.c_str());
+  };
+  toggle("Animated shape", nullptr, &l.shape, false);
+  toggle("Point numbers", "point_numbers", &l.point_numbers, true);
+  toggle("Dense contour", "contour", &l.contour, false);
+  toggle("Complex", "complex", &l.complex, true);
+  toggle("Trajectories", "trajectories", &l.trajectories, false);
+  toggle("Onion skin", "onion", &l.onion, true);
+  toggle("QC: shape vs mask", "qc", &l.qc, false);
   if (changed) {
     edits.setLayers(l);
     edits.setComposite(c);

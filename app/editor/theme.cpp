@@ -130,7 +130,8 @@ void controlsTable() {
       {"Wheel", "zoom at the cursor"},
       {"Click a shape's outline", "edit that shape (the Shapes tab lists them all)"},
       {"Double-click in Shapes", "rename the shape"},
-      {"Complex layer: click a key vertex", "inspect it in the Complex tab (the nearest of a point and a key vertex wins)"},
+      {"Complex layer: click a key vertex", "inspect it in the Complex tab (the nearer of a point and a key vertex wins)"},
+      {"Complex layer: Alt + click", "inspect the nearest key vertex, even under a control point"},
   };
   if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
     for (const auto& row : rows) {

@@ -150,11 +150,11 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
 
   // Mouse: click selects, drag on a point pins, drag on a handle sets that tangent,
   // drag on empty space box-selects; a key vertex of the complex nearer than the hovered
-  // point is picked for the debugger.
+  // point, or under it with Alt held, is picked for the debugger.
   const bool press = !space && ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   float key_d2 = 0.0f;
   const int key_pick = press && drawn && hovered_handle.point < 0 ? pickKeyVertex(shown, f, io.MousePos, &key_d2) : -1;
-  if (press && key_pick >= 0 && (hovered_point < 0 || key_d2 < best)) {
+  if (press && key_pick >= 0 && (io.KeyAlt || hovered_point < 0 || key_d2 < best)) {
     edits.inspectKeyVertex(f, key_pick);
   } else if (press) {
     if (hovered_handle.point >= 0) {
