@@ -159,5 +159,20 @@ TEST_F(Unsaved, SidePanelFoldsAwayAndTheViewerTakesItsRoom) {
   EXPECT_GT(editor.viewport().canvas_max.x - editor.viewport().canvas_min.x, with_panel + 200);
 }
 
+// On a high-DPI screen (content scale 2) fonts and the fixed sizes double: the side
+// panel is twice as wide, and text twice as tall.
+TEST(HighDpi, ContentScaleGrowsFontsAndPanels) {
+  app::EditorConfig config;
+  config.screenshot_mode = true;  // no recent-file or autosave I/O
+  config.ui_scale = 2.0f;
+  EditorFixture fx(2560, 1600, config);
+  ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
+  fx.host().frame();
+  const app::ViewportView& viewport = fx.editor().viewport();
+  EXPECT_NEAR(2560.0f - (viewport.canvas_max.x - viewport.canvas_min.x), 2 * 340.0f, 1.0f);
+  EXPECT_NEAR(ImGui::GetFontSize(), 28.0f, 0.5f);
+  EXPECT_NEAR(ImGui::GetStyle().FramePadding.x, 14.0f, 0.5f);
+}
+
 }  // namespace
 }  // namespace tutrace::test
