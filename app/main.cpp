@@ -33,6 +33,15 @@ void onDrop(GLFWwindow*, int count, const char** paths) {
   if (g_editor) g_editor->onDrop(count, paths);
 }
 
+// A high-DPI screen's scale: the window's content scale, else its monitor's, within 1 to 4.
+float contentScale(GLFWwindow* window) {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(window, &x, &y);
+  if (x <= 0.0f || y <= 0.0f)
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) glfwGetMonitorContentScale(monitor, &x, &y);
+  return std::clamp(std::max(x, y), 1.0f, 4.0f);
+}
+
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 int runWindow(const WindowOptions& options) {
@@ -62,13 +71,15 @@ int runWindow(const WindowOptions& options) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to persist
-  tutrace::app::theme::apply();
-  tutrace::app::theme::loadFonts();
+  tutrace::app::EditorConfig config;
+  config.ui_scale = contentScale(window);
+  tutrace::app::theme::apply(config.ui_scale);
+  tutrace::app::theme::loadFonts(config.ui_scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   int status = 0;
   {
-    tutrace::app::Editor editor;
+    tutrace::app::Editor editor(config);
     g_editor = &editor;
     editor.worker().setWakeCallback([] { glfwPostEmptyEvent(); });
     glfwSetDropCallback(window, onDrop);
@@ -89,7 +100,10 @@ int runWindow(const WindowOptions& options) {
         const bool last = options.exit_after > 0.0 && glfwGetTime() - start >= options.exit_after;
         // Idle: wait for input or a worker wake-up; poll while anything animates.
         if (editor.animating()) glfwPollEvents(); else glfwWaitEventsTimeout(0.1);
-        if (glfwWindowShouldClose(window)) editor.quit();
+        if (glfwWindowShouldClose(window)) {  // the close button asks about unsaved edits, as Ctrl+Q does
+          glfwSetWindowShouldClose(window, GLFW_FALSE);
+          editor.requestQuit();
+        }
         if (glfwGetWindowAttrib(window, GLFW_ICONIFIED)) continue;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();

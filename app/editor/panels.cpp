@@ -1,4 +1,4 @@
-// Side panels: parameters, layers with legend, diagnostics, complex debugger.
+// Side panels: layers with legend, and diagnostics.
 #include "editor/views.h"
 
 #include <algorithm>
@@ -7,51 +7,16 @@
 
 #include "editor/document.h"
 #include "editor/edit_model.h"
+#include "editor/error_figures.h"
 #include "editor/pipeline_worker.h"
+#include "editor/shortcuts.h"
 #include "editor/theme.h"
+#include "editor/viewport_draw.h"
 #include "tutrace/parameters.h"
 
 namespace tutrace::app {
 
 namespace {
-
-// One parameter row of the table: label with unit, slider (Ctrl+click types a value
-// anywhere in the accepted range; NaN and infinities are ignored), tooltip. Pruning
-// parameters re-run live while dragging; upstream ones on release. Each drag or typed
-// edit is one undo entry.
-void parameterRow(EditSink& editor, PipelineParams& params, const Parameter& row, float label_width, float unit_width) {
-  ImGui::PushID(row.key);
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(row.key);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.help);
-  ImGui::SameLine(label_width);
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - unit_width);
-  const bool narrower = row.slider.min != 0.0 || row.slider.max != 0.0;
-  const double lo = narrower ? row.slider.min : row.min, hi = narrower ? row.slider.max : row.max;
-  const double before = row.field.get(params);
-  double value = before;
-  bool changed = false;
-  if (row.type == ParameterType::Integer) {
-    int v = static_cast<int>(before);
-    const int v_lo = static_cast<int>(lo), v_hi = static_cast<int>(hi);
-    changed = ImGui::SliderScalar("##v", ImGuiDataType_S32, &v, &v_lo, &v_hi, row.slider.format);
-    value = v;
-  } else {
-    changed = ImGui::SliderScalar("##v", ImGuiDataType_Double, &value, &lo, &hi, row.slider.format);
-  }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s\nCtrl+click to type a value: %s", row.help, describeRange(valueRange(row)).c_str());
-  if (changed && std::isfinite(value)) {
-    row.field.set(params, std::clamp(value, row.min, row.max));
-    editor.parametersChanged(row.stage >= Stage::PruneSpatial);
-  } else if (changed) {
-    row.field.set(params, before);
-  }
-  if (ImGui::IsItemDeactivatedAfterEdit()) editor.commit();
-  ImGui::SameLine();
-  ImGui::TextColored(theme::kTextDim, "%s", row.unit);
-  ImGui::PopID();
-}
 
 void sectionTitle(const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, theme::kTextDim);
@@ -72,76 +37,21 @@ void legendSwatch(ImU32 color, bool square = true) {
 
 ImU32 toU32(const ImVec4& c) { return ImGui::ColorConvertFloat4ToU32(c); }
 
-}  // namespace
-
-void ParameterPanel::draw(const ViewSnapshot& shown, EditSink& editor) {
-  PipelineParams& p = editor.liveParameters();
-  const PipelineSnapshot* snap = shown.pipeline;
-  // Section title with the stage's state from the last run: cached on every shape, or
-  // the time all shapes spent in it.
-  auto header = [&](const char* title, Stage s) {
-    ImGui::TextColored(theme::kTextDim, "%s", title);
-    if (snap) {
-      const int i = static_cast<int>(s);
-      bool cached = true;
-      double seconds = 0.0;
-      for (const SnapshotShape& shape : snap->shapes) {
-        cached &= shape.result.stage_cached[i];
-        seconds += shape.result.stage_seconds[i];
-      }
-      char badge[32];
-      if (cached) std::snprintf(badge, sizeof badge, "cached");
-      else if (shown.screenshot_mode) std::snprintf(badge, sizeof badge, "ran");
-      else std::snprintf(badge, sizeof badge, "%.2f s", seconds);
-      ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(badge).x);
-      ImGui::TextColored(theme::kTextDim, "%s", badge);
-    }
-    ImGui::Separator();
-  };
-  // The table's rows with a slider, by stage; a section without any is not drawn.
-  struct Section {
-    const char* title;
-    Stage badge;  // the stage whose state the title shows
-    Stage first, last;
-  };
-  static constexpr Section kSections[] = {{"DENSE CONTOUR", Stage::Contour, Stage::Contour, Stage::Contour},
-                                          {"MATCHING", Stage::Match, Stage::Match, Stage::Match},
-                                          {"UNTANGLING", Stage::Untangle, Stage::Untangle, Stage::Untangle},
-                                          {"SPATIAL PRUNING", Stage::PruneSpatial, Stage::PruneSpatial, Stage::Track},
-                                          {"CURVES", Stage::Curve, Stage::Curve, Stage::Curve},
-                                          {"TEMPORAL PRUNING", Stage::PruneTemporal, Stage::PruneTemporal,
-                                           Stage::PruneTemporal}};
-  // Columns as wide as the longest key and unit.
-  float label_width = 96.0f, unit_width = 46.0f;
-  for (const Parameter& row : parameterTable()) {
-    if (!row.slider.shown) continue;
-    label_width = std::max(label_width, ImGui::CalcTextSize(row.key).x + 16.0f);
-    unit_width = std::max(unit_width, ImGui::CalcTextSize(row.unit).x + 12.0f);
-  }
-  bool first = true;
-  for (const Section& section : kSections) {
-    bool started = false;
-    for (const Parameter& row : parameterTable()) {
-      if (!row.slider.shown || row.stage < section.first || row.stage > section.last) continue;
-      if (row.stage == Stage::Curve && p.curve.kind != CurveKind::Bezier) continue;  // a polygon has no curve to tune
-      if (!started) {
-        if (!first) ImGui::Spacing();
-        header(section.title, section.badge);
-        started = true;
-        first = false;
-      }
-      parameterRow(editor, p, row, label_width, unit_width);
-    }
-  }
-  if (snap) {
-    ImGui::Spacing();
-    const AnimatedShape& s = *shown.shape;
-    ImGui::TextColored(theme::kTextDim, "%d points  x  %d keys  =  %d control points", s.vertexCount(),
-                       s.keyframeCount(), s.vertexCount() * s.keyframeCount());
-    ImGui::TextColored(theme::kTextDim, "error %.2f e-4   crossing frames %d", snap->metrics.error_cleaned_e4,
-                       snap->metrics.crossing_frames);
-  }
+// A glyph of the viewer's debugging marks, in the legend's column.
+template <class Glyph>
+void legendGlyph(Glyph glyph) {
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight();
+  glyph(ImGui::GetWindowDrawList(), ImVec2(p.x + (h - 4) * 0.5f, p.y + h * 0.5f + 1), h * 0.36f);
+  ImGui::Dummy(ImVec2(h - 2, h));
+  ImGui::SameLine();
 }
+void legendMark(MarkKind kind) {
+  legendGlyph([kind](ImDrawList* dl, ImVec2 c, float r) { drawMark(dl, c, kind, r); });
+}
+void legendCrossing() { legendGlyph(&drawCrossingMark); }
+
+}  // namespace
 
 void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   // The widgets edit copies, sent back as one edit when one changed.
@@ -155,12 +65,20 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
   changed |= ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
-  changed |= ImGui::Checkbox("Dense contour  (D)", &l.contour);
-  changed |= ImGui::Checkbox("Tutrace complex  (C)", &l.complex);
-  changed |= ImGui::Checkbox("Trajectories  (T)", &l.trajectories);
-  changed |= ImGui::Checkbox("Animated shape", &l.shape);
-  changed |= ImGui::Checkbox("Onion skin  (O)", &l.onion);
-  changed |= ImGui::Checkbox("QC: shape vs mask  (Q)", &l.qc);
+  // Two columns, each toggle with its key from the shortcut table.
+  auto toggle = [&](const char* name, const char* shortcut, bool* on, bool right) {
+    if (right) ImGui::SameLine(0.5f * ImGui::GetContentRegionAvail().x + ImGui::GetStyle().ItemSpacing.x);
+    const std::string keys = shortcut ? shortcutKeys(shortcut) : "";
+    changed |= ImGui::Checkbox(name, on);
+    if (!keys.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", keys.c_str());
+  };
+  toggle("Animated shape", nullptr, &l.shape, false);
+  toggle("Point numbers", "point_numbers", &l.point_numbers, true);
+  toggle("Dense contour", "contour", &l.contour, false);
+  toggle("Complex", "complex", &l.complex, true);
+  toggle("Trajectories", "trajectories", &l.trajectories, false);
+  toggle("Onion skin", "onion", &l.onion, true);
+  toggle("QC: shape vs mask", "qc", &l.qc, false);
   if (changed) {
     edits.setLayers(l);
     edits.setComposite(c);
@@ -176,13 +94,25 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   if (l.qc) {
     legendSwatch(toU32(c.added_color)); ImGui::TextUnformatted("QC: shape adds (not in the mask)");
     legendSwatch(toU32(c.missed_color)); ImGui::TextUnformatted("QC: shape misses (mask only)");
+    if (shown.pipeline) {
+      const ErrorFigures here = errorFigures(*shown.pipeline, shown.figures, shown.selected_shape, shown.frame);
+      const ErrorFigures shot = errorFigures(*shown.pipeline, shown.figures, shown.selected_shape);
+      ImGui::TextColored(theme::kTextDim, "QC error, shot: %s", errorText(shot).c_str());
+      if (here.edge_measured)
+        ImGui::TextColored(theme::kTextDim, "this frame: edge %.2f px mean, %.2f px worst", here.edge_mean,
+                           here.edge_worst);
+    }
   }
   if (l.complex) {
     legendSwatch(theme::kFrameColors[0]); ImGui::TextUnformatted("key cycle, previous frame");
     legendSwatch(theme::kFrameColors[1]); ImGui::TextUnformatted("key cycle, this frame");
     legendSwatch(theme::kFrameColors[2]); ImGui::TextUnformatted("key cycle, next frame");
     legendSwatch(theme::kTemporalEdge, false); ImGui::TextUnformatted("temporal edges");
+    legendMark(MarkKind::Split); ImGui::TextUnformatted("split: a vertex leaves a shared key vertex");
+    legendMark(MarkKind::Retired); ImGui::TextUnformatted("retired vertex (where it would stand)");
+    legendMark(MarkKind::Repaired); ImGui::TextUnformatted("vertex inserted against a crossing");
   }
+  legendCrossing(); ImGui::TextUnformatted("the shape crosses itself here");
   if (l.contour) { legendSwatch(theme::kContour, false); ImGui::TextUnformatted("dense contour"); }
   if (l.trajectories) { legendSwatch(theme::kTrajectory, false); ImGui::TextUnformatted("vertex trajectories"); }
   if (l.onion) {
@@ -295,16 +225,9 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
                                            : "Edge distance, keys, motion, jumps, half frames: not measured", {});
     } else {
       const MotionMetrics& m = shown.figures->motion[static_cast<std::size_t>(shown.selected_shape)];
-      std::vector<int> worst_edge;
-      double worst = -1.0;
-      for (const FrameEdgeDistance& e : m.edge.frames)
-        if (e.distance.max > worst) {
-          worst = e.distance.max;
-          worst_edge = {e.frame};
-        }
-      std::snprintf(text, sizeof text, "Edge distance to the masks: mean %.2f px, p99 %.2f, max %.2f", m.edge.shot.mean,
-                    m.edge.shot.p99, m.edge.shot.max);
-      line(Severity::Info, text, worst_edge);
+      const ErrorFigures error = errorFigures(*snap, shown.figures, shown.selected_shape);
+      std::snprintf(text, sizeof text, "Error: %s (p99 %.2f px)", errorText(error).c_str(), m.edge.shot.p99);
+      line(Severity::Info, text, error.worst_frame >= 0 ? std::vector<int>{error.worst_frame} : std::vector<int>{});
       std::snprintf(text, sizeof text, "Keys: K/F %.2f (%d of %d frames), transform keys %d", m.keys.keys_per_frame,
                     m.keys.point_keys, m.keys.frames, m.keys.transform_keys);
       line(Severity::Info, text, {});
@@ -324,105 +247,6 @@ void DiagnosticsPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
                     m.half_frames.crossing_frames.size(), m.half_frames.measured, m.half_frames.astray_frames.size(),
                     m.half_frames.worst_excess_px);
       line(half_failed.empty() ? Severity::Info : Severity::Warning, text, half_failed);
-    }
-    ImGui::EndTable();
-  }
-}
-
-void ComplexDebugger::draw(const ViewSnapshot& shown, EditSink& edits) {
-  const SnapshotShape* part = shown.part;  // the selected shape's
-  if (!part || !part->result.complex || !part->result.untangled) return;
-  const PipelineResult& result = part->result;
-  const TutraceComplex& cx = *result.complex;
-  const AnimatedCycle& cycle = result.untangled->cycle;
-  const KeyVertexPick& picked = shown.picked;
-  const std::set<int>& selection = *shown.selection;
-  const int first = part->masks->first_frame;
-  const int f = shown.frame - first;
-  if (f >= 0 && f < cx.frameCount())
-    ImGui::TextColored(theme::kTextDim, "Frame %d: %d key vertices, %d animated vertices", shown.frame,
-                       cx.cycleSize(f), cycle.vertexCount());
-  else
-    ImGui::TextColored(theme::kTextDim, "Frame %d: outside the shape's frames %d - %d", shown.frame, first,
-                       part->masks->lastFrame());
-  if (!shown.layers.complex) {
-    ImGui::TextWrapped("Turn on the complex layer (C) and click a key vertex in the viewer.");
-    if (ImGui::Button("Show complex")) {
-      LayerToggles layers = shown.layers;
-      layers.complex = true;
-      edits.setLayers(layers);
-    }
-  }
-  if (picked.frame < 0 || picked.frame >= cx.frameCount() || picked.key >= cx.cycleSize(picked.frame)) {
-    ImGui::TextColored(theme::kTextDim, "No key vertex picked.");
-  } else {
-    const int pf = picked.frame, pk = picked.key;
-    const Vec2 pos = cx.key_cycles[pf][pk];
-    ImGui::Separator();
-    ImGui::Text("Key vertex %d of frame %d", pk, pf + first);
-    ImGui::TextColored(theme::kTextDim, "at (%.1f, %.1f)", pos.x, pos.y);
-    if (pf + first != shown.frame && ImGui::SmallButton("Go to its frame")) edits.seekFrame(pf + first);
-    if (ImGui::BeginTable("edges", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
-      ImGui::TableSetupColumn("direction");
-      ImGui::TableSetupColumn("frame");
-      ImGui::TableSetupColumn("key vertex");
-      ImGui::TableHeadersRow();
-      if (pf > 0)
-        for (const TemporalEdge& e : cx.temporal[pf - 1])
-          if (e.to == pk) {
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn(); ImGui::TextUnformatted("from");
-            ImGui::TableNextColumn(); ImGui::Text("%d", pf - 1 + first);
-            ImGui::TableNextColumn(); ImGui::Text("%d", e.from);
-          }
-      if (pf + 1 < cx.frameCount())
-        for (auto* e = cx.outBegin(pf, pk); e != cx.outEnd(pf, pk); ++e) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn(); ImGui::TextUnformatted("to");
-          ImGui::TableNextColumn(); ImGui::Text("%d", pf + 1 + first);
-          ImGui::TableNextColumn(); ImGui::Text("%d", e->to);
-        }
-      ImGui::EndTable();
-    }
-    ImGui::Spacing();
-    ImGui::TextUnformatted("Animated vertices through it");
-    const std::vector<int> none;
-    const std::vector<int>& kept = result.spatial ? result.spatial->kept : none;
-    int through = 0;
-    for (int v = 0; v < cycle.vertexCount(); ++v) {
-      if (cycle.at(v, pf) != pk) continue;
-      ++through;
-      const int point = controlPointOf(result, v);
-      ImGui::PushID(v);
-      char label[96];
-      if (point >= 0) std::snprintf(label, sizeof label, "animated %d  ->  control point %d", v, point);
-      else if (std::find(kept.begin(), kept.end(), v) != kept.end())
-        std::snprintf(label, sizeof label, "animated %d  (kept, not an anchor)", v);
-      else std::snprintf(label, sizeof label, "animated %d  (pruned)", v);
-      if (ImGui::Selectable(label, point >= 0 && selection.count(point) > 0) && point >= 0) edits.select({point});
-      ImGui::PopID();
-    }
-    if (through == 0) ImGui::TextColored(theme::kWarning, "none: this key vertex is skipped by the animated cycle");
-  }
-  ImGui::Spacing();
-  ImGui::Separator();
-  ImGui::TextUnformatted("Frame pairs not one-to-one");
-  const std::vector<int> counts = nonOneToOneCounts(cx);
-  if (ImGui::BeginTable("pairs", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
-                        ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y)))) {
-    ImGui::TableSetupColumn("frames");
-    ImGui::TableSetupColumn("vertices");
-    ImGui::TableHeadersRow();
-    for (std::size_t g = 0; g < counts.size(); ++g) {
-      if (counts[g] == 0) continue;
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      char label[32];
-      std::snprintf(label, sizeof label, "%d -> %d", first + static_cast<int>(g), first + static_cast<int>(g) + 1);
-      if (ImGui::Selectable(label, shown.frame == first + static_cast<int>(g), ImGuiSelectableFlags_SpanAllColumns))
-        edits.seekFrame(first + static_cast<int>(g));
-      ImGui::TableNextColumn();
-      ImGui::Text("%d", counts[g]);
     }
     ImGui::EndTable();
   }

@@ -22,7 +22,7 @@ ImVec4 grey(float v, float a = 1.0f) { return ImVec4(v, v * 1.01f, v * 1.06f, a)
 
 namespace tutrace::app::theme {
 
-void apply() {
+void apply(float scale) {
   ImGuiStyle& s = ImGui::GetStyle();
   s.WindowPadding = ImVec2(10, 8);
   s.FramePadding = ImVec2(7, 4);
@@ -95,9 +95,10 @@ void apply() {
   c[ImGuiCol_TextSelectedBg] = ImVec4(kAccent.x, kAccent.y, kAccent.z, 0.35f);
   c[ImGuiCol_NavHighlight] = kAccent;
   c[ImGuiCol_ModalWindowDimBg] = ImVec4(0, 0, 0, 0.5f);
+  if (scale != 1.0f) s.ScaleAllSizes(scale);
 }
 
-void loadFonts() {
+void loadFonts(float scale) {
   ImGuiIO& io = ImGui::GetIO();
   static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027, 0x2190, 0x21FF,
                                    0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
@@ -107,40 +108,30 @@ void loadFonts() {
   config.OversampleV = 1;
   config.PixelSnapH = true;
   io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(tutrace_font_sans_begin),
-                                 static_cast<int>(tutrace_font_sans_end - tutrace_font_sans_begin), 14.0f, &config,
+                                 static_cast<int>(tutrace_font_sans_end - tutrace_font_sans_begin), 14.0f * scale, &config,
                                  ranges);
   g_mono = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(tutrace_font_mono_begin),
-                                          static_cast<int>(tutrace_font_mono_end - tutrace_font_mono_begin), 13.0f,
+                                          static_cast<int>(tutrace_font_mono_end - tutrace_font_mono_begin), 13.0f * scale,
                                           &config, ranges);
 }
 
 ImFont* monoFont() { return g_mono ? g_mono : ImGui::GetFont(); }
 
 void controlsTable() {
+  // The mouse; the keys are Help > Keyboard Shortcuts' (the shortcut table).
   static const char* rows[][2] = {
       {"Left click", "select a control point (Shift: add, Ctrl: toggle)"},
       {"Left drag on a point", "move the selection: pins it on this frame (a keyframe)"},
       {"Left drag on a handle", "set that tangent here (a smooth anchor's other handle turns with it)"},
       {"Alt + drag on a handle", "break the tangent: the anchor becomes a corner"},
-      {"Z / Shift+Z, right click", "make the selected anchors smooth / corners"},
-      {"H", "show every anchor's handles, not only the selection's"},
+      {"Right click on an anchor", "make the selected anchors smooth / corners"},
       {"Left drag on empty space", "box-select control points"},
       {"Middle drag / Space + drag", "pan"},
       {"Wheel", "zoom at the cursor"},
-      {"F", "fit the image to the view"},
-      {"Left / Right", "previous / next frame"},
-      {"Up / Down", "previous / next keyframe"},
-      {"Home / End", "first / last frame"},
-      {"Space", "play / pause at the sequence fps"},
-      {"K / Shift+K", "add / delete the keyframe at this frame"},
-      {"Delete", "remove the selected points' pins on this frame"},
-      {"Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo (edits and parameters)"},
-      {"Ctrl+A / Esc", "select all points / clear the selection"},
       {"Click a shape's outline", "edit that shape (the Shapes tab lists them all)"},
-      {"F2, double-click in Shapes", "rename the selected shape"},
-      {"Q  C  T  O  D", "toggle QC, complex, trajectories, onion skin, dense contour"},
-      {"Ctrl+O / Ctrl+S / Ctrl+E", "open sequence / save project / export"},
-      {"Complex layer: click a key vertex", "inspect its temporal edges and animated vertices"},
+      {"Double-click in Shapes", "rename the shape"},
+      {"Complex layer: click a key vertex", "inspect it in the Complex tab (the nearer of a point and a key vertex wins)"},
+      {"Complex layer: Alt + click", "inspect the nearest key vertex, even under a control point"},
   };
   if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
     for (const auto& row : rows) {
