@@ -12,8 +12,23 @@ VertexIdSpace idSpaceOf(const PipelineParams& params) {
 void forceEdits(const ShapeEdits& edits, int first_frame, int frame_count, PipelineParams& p) {
   p.spatial.forced.clear();
   p.temporal.forced_keyframes.clear();
+  p.temporal.held_keyframes.clear();
+  p.temporal.open_spans.clear();
+  const auto inShot = [&](int frame) { return frame >= first_frame && frame < first_frame + frame_count; };
+  for (int frame : edits.held_keyframes)
+    if (inShot(frame)) p.temporal.held_keyframes.push_back(frame - first_frame);
+  const std::vector<int>& held = p.temporal.held_keyframes;  // ascending indices
   auto forceFrame = [&](int frame) {
-    if (frame >= first_frame && frame < first_frame + frame_count) p.temporal.forced_keyframes.push_back(frame - first_frame);
+    if (!inShot(frame)) return;
+    const int f = frame - first_frame;
+    p.temporal.forced_keyframes.push_back(f);
+    if (held.empty()) return;
+    // From the held key before the frame to the one after it (the shot's ends past the first and last).
+    const auto after = std::upper_bound(held.begin(), held.end(), f);
+    const auto before = std::lower_bound(held.begin(), held.end(), f);
+    const FrameSpan span{before == held.begin() ? 0 : *(before - 1), after == held.end() ? frame_count - 1 : *after};
+    if (std::find(p.temporal.open_spans.begin(), p.temporal.open_spans.end(), span) == p.temporal.open_spans.end())
+      p.temporal.open_spans.push_back(span);
   };
   for (const Pin& pin : edits.pins) {
     if (pin.orphaned) continue;
@@ -32,6 +47,8 @@ void forceEdits(const ShapeEdits& edits, int first_frame, int frame_count, Pipel
     std::sort(list->begin(), list->end());
     list->erase(std::unique(list->begin(), list->end()), list->end());
   }
+  std::sort(p.temporal.open_spans.begin(), p.temporal.open_spans.end(),
+            [](FrameSpan a, FrameSpan b) { return a.first < b.first || (a.first == b.first && a.last < b.last); });
 }
 
 void UndoStack::push(const Document& doc) {

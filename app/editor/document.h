@@ -27,7 +27,9 @@ VertexIdSpace idSpaceOf(const PipelineParams& params);
 // The parameters of one shape's pipeline: the vertices of its pins and corner edits
 // forced into the spatial circuit, pinned and added frames forced into the temporal
 // pruning. The shape's own `first_frame` converts frame numbers into the pipeline's
-// 0-based frame indices; frames outside its `frame_count` are left out.
+// 0-based frame indices; frames outside its `frame_count` are left out. With held keys,
+// each pinned or added frame opens the span between the held keys around it (a local
+// re-keying); the other held keys stay.
 void forceEdits(const ShapeEdits& edits, int first_frame, int frame_count, PipelineParams& params);
 
 struct Document {
@@ -47,6 +49,7 @@ class UndoStack {
   bool canRedo() const { return cursor_ + 1 < states_.size(); }
   const Document& undo() { if (canUndo()) --cursor_; return states_[cursor_]; }
   const Document& redo() { if (canRedo()) ++cursor_; return states_[cursor_]; }
+  const Document& current() const { return states_[cursor_]; }  // the last one recorded (or undone to)
   std::size_t size() const { return states_.size(); }
   std::size_t cursor() const { return cursor_; }
 

@@ -253,6 +253,11 @@ Vec2 transformedPoint(const SelectionTransform& t, Vec2 pivot, Vec2 point) {
   return pivot + transformedOffset(t, point - pivot) + t.offset;
 }
 
+double rippleWeight(const RippleRange& range, int frame) {
+  const int beyond = frame < range.from ? range.from - frame : frame > range.to ? frame - range.to : 0;
+  return std::max(0.0, 1.0 - static_cast<double>(beyond) / (std::max(range.falloff, 0) + 1));
+}
+
 double remapRadius(const PipelineParams& params) { return std::max(2.0, 0.5 * params.contour.d_max); }
 
 }  // namespace tutrace::app

@@ -85,6 +85,17 @@ Vec2 transformedPoint(const SelectionTransform& transform, Vec2 pivot, Vec2 poin
 // A tangent (an offset from its anchor): rotated and scaled, never moved.
 Vec2 transformedOffset(const SelectionTransform& transform, Vec2 offset);
 
+// A multi-frame (ripple) edit: what the artist does on the current frame applies to
+// every key from `from` to `to` (frame numbers), and to the keys within `falloff`
+// frames beyond either end in part, less the farther they are.
+struct RippleRange {
+  int from = 0, to = 0, falloff = 0;
+  bool operator==(const RippleRange&) const = default;
+};
+// The share of the edit a key on `frame` takes: 1 in the range, 1 - d / (falloff + 1)
+// at d frames beyond it, 0 past the falloff.
+double rippleWeight(const RippleRange& range, int frame);
+
 // Default remap radius: half the densest contour spacing (d_max / 2), at least 2 px.
 double remapRadius(const PipelineParams& params);
 

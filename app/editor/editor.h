@@ -135,8 +135,15 @@ class Editor {
   // Deletes the pins of the selected points on the current frame.
   void unpinSelectionHere();
 
-  // Pins moved on the current frame, live (a drag commits on release).
+  // Pins moved on the current frame, live (a drag commits on release); in ripple mode
+  // the keys of the range move by the same change, weighted (rippleWeight).
   void movePoints(const std::vector<PointMove>& moves);
+  // Ripple mode on (a range) or off (nullopt): a view setting, not an edit.
+  void setRipple(std::optional<RippleRange> range) { ripple_ = range; }
+  const std::optional<RippleRange>& ripple() const { return ripple_; }
+  // Anchor `point`'s in or out handle dragged by `delta` (image px) on the current
+  // frame, the other turning with it on a smooth anchor; one undo entry.
+  std::string dragHandle(int point, bool out_side, Vec2 delta);
   // The selection moved, rotated and scaled on the current frame: one undo entry.
   void transformSelection(const SelectionTransform& transform);
   // Key edits by frame number; each one undo entry. "" when done, else why not.
@@ -147,6 +154,10 @@ class Editor {
 
   // The selected points removed from every key of the shape (at least 3 stay); one undo entry.
   std::string deleteSelectedPoints();
+  // Key edits re-key only the spans around them (the other keys are held): this drops
+  // the held keys of the selected shape, so its whole shot is keyed again with its
+  // edits; one undo entry. "" when done, else why not.
+  std::string rekeyAll();
 
   const std::set<int>& selection() const { return selection_; }
   void select(std::set<int> points) { selection_ = std::move(points); }
@@ -232,6 +243,10 @@ class Editor {
   void drawTimeline(ImVec2 position, ImVec2 size);
   // Edits and results (editor_edits.cpp).
   Pin* pinHere(int point);  // the pin of `point` on the current frame, made when missing; null when none can be
+  // Before an edit that keys a frame: the pipeline's keys held in the selected shape's
+  // edits unless some already are, so the pipeline re-keys only around the edit.
+  void holdKeys();
+  void rippleMoves(const std::vector<PointMove>& moves);  // movePoints in ripple mode
   bool editable() const;     // a result is there and the selected shape is not locked
   bool keyableHere() const;  // and the current frame is in its lifetime
   ShapeEdits* shapeEdits(int shape);  // of shape `shape` of the set in the live document; null when none
@@ -264,6 +279,7 @@ class Editor {
   double play_accumulator_ = 0.0;
   int selected_shape_ = 0;
   std::set<int> selection_;  // selected control points of the selected shape
+  std::optional<RippleRange> ripple_;
   KeyVertexPick picked_;     // shown in the complex debugger
 
   LayerToggles layers_;

@@ -202,6 +202,7 @@ Pin* Editor::pinHere(int point) {
   auto it = std::find_if(pins.begin(), pins.end(),
                          [&](const Pin& p) { return !p.orphaned && p.vertex == vertex && p.frame == frame_; });
   if (it != pins.end()) return &*it;
+  holdKeys();
   Pin pin;
   pin.vertex = vertex;
   pin.frame = frame_;
@@ -269,8 +270,24 @@ bool Editor::keyableHere() const {
   return editable() && frame_ >= part->masks->first_frame && frame_ <= part->masks->lastFrame();
 }
 
+void Editor::holdKeys() {
+  ShapeEdits& edits = selectedEdits();
+  if (!edits.held_keyframes.empty() || !selectedPart()) return;
+  for (const Keyframe& key : selectedPart()->result.shape.keyframes) edits.held_keyframes.push_back(key.frame);
+}
+
+std::string Editor::rekeyAll() {
+  if (!editable()) return "the selected shape cannot be edited";
+  ShapeEdits& edits = selectedEdits();
+  if (edits.held_keyframes.empty()) return "";
+  edits.held_keyframes.clear();
+  commit();
+  return "";
+}
+
 void Editor::addKeyframeHere() {
   if (!keyableHere()) return;
+  holdKeys();
   ShapeEdits& edits = selectedEdits();
   std::erase(edits.deleted_keyframes, frame_);
   if (std::find(edits.added_keyframes.begin(), edits.added_keyframes.end(), frame_) == edits.added_keyframes.end())

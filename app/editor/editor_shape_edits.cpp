@@ -8,10 +8,63 @@
 namespace tutrace::app {
 
 void Editor::movePoints(const std::vector<PointMove>& moves) {
+  if (ripple_ && canEdit()) {
+    rippleMoves(moves);
+    return;
+  }
   for (const PointMove& move : moves) {
     if (move.tangents) pinPoint(move.point, move.position, move.in, move.out);
     else pinPoint(move.point, move.position);
   }
+}
+
+void Editor::rippleMoves(const std::vector<PointMove>& moves) {
+  // The change is against the shape as last recorded: a live drag calls this again and
+  // again, each time from the same start.
+  const SnapshotShape& part = *selectedPart();
+  const AnimatedShape base =
+      composeShape(part.result, *part.masks, undo_.current().project.edits(editsIndex(selected_shape_)));
+  const CurveFrame here = base.evaluateCurve(frame_);
+  const int n = static_cast<int>(here.points.size());
+  const bool bezier = base.isBezier() && static_cast<int>(here.in.size()) == n;
+  const int current = frame_;
+  std::vector<int> frames = {current};
+  for (const Keyframe& key : base.keyframes)
+    if (key.frame != current && rippleWeight(*ripple_, key.frame) > 0.0) frames.push_back(key.frame);
+  for (int frame : frames) {
+    const double w = frame == current ? 1.0 : rippleWeight(*ripple_, frame);
+    const CurveFrame there = base.evaluateCurve(frame);
+    frame_ = frame;
+    for (const PointMove& move : moves) {
+      const int p = move.point;
+      if (p < 0 || p >= n || p >= static_cast<int>(there.points.size())) continue;
+      const Vec2 position = there.points[p] + w * (move.position - here.points[p]);
+      if (move.tangents && bezier && static_cast<int>(there.in.size()) == n)
+        pinPoint(p, position, there.in[p] + w * (move.in - here.in[p]), there.out[p] + w * (move.out - here.out[p]));
+      else
+        pinPoint(p, position);
+    }
+  }
+  frame_ = current;
+}
+
+std::string Editor::dragHandle(int point, bool out_side, Vec2 delta) {
+  if (!canEdit()) return "the selected shape cannot be edited on frame " + std::to_string(frame_);
+  const AnimatedShape& edited = shape();
+  if (!edited.isBezier()) return "the shape has no handles (it is a polygon)";
+  const CurveFrame curve = edited.evaluateCurve(frame_);
+  if (point < 0 || point >= static_cast<int>(curve.points.size()) || curve.in.size() != curve.points.size())
+    return "no anchor " + std::to_string(point);
+  const bool smooth = !(point < static_cast<int>(edited.corner.size()) && edited.corner[point]);
+  const Vec2 tangent = (out_side ? curve.out[point] : curve.in[point]) + delta;
+  const Tangents t = draggedTangents({curve.in[point], curve.out[point]}, out_side, tangent, smooth);
+  PointMove move{point, curve.points[point]};
+  move.tangents = true;
+  move.in = t.in;
+  move.out = t.out;
+  movePoints({move});
+  commit();
+  return "";
 }
 
 void Editor::transformSelection(const SelectionTransform& transform) {

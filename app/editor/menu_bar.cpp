@@ -44,6 +44,9 @@ void editMenu(Editor& editor) {
   ImGui::Separator();
   if (ImGui::MenuItem("Add Keyframe Here", "K", false, editor.canEdit())) editor.addKeyframeHere();
   if (ImGui::MenuItem("Delete Keyframe Here", "Shift+K", false, editor.canEdit())) editor.deleteKeyframeHere();
+  // Key edits re-key only around themselves; this keys the whole shot again with them.
+  const bool held = editor.selectedPart() && !editor.selectedEdits().held_keyframes.empty();
+  if (ImGui::MenuItem("Re-key Whole Shot", nullptr, false, held)) editor.rekeyAll();
   if (ImGui::MenuItem("Select All Points", "Ctrl+A")) editor.selectAllPoints();
   if (ImGui::MenuItem("Rename Shape", "F2", false, editor.snapshot() != nullptr)) editor.startRenaming();
   ImGui::Separator();

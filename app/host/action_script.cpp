@@ -32,6 +32,12 @@ const Syntax kSyntax[] = {
     {"add-point", Action::Kind::AddPoint, 2, 2, 0, "add-point EDGE T"},
     {"key-move", Action::Kind::KeyMove, 2, 2, 0, "key-move FROM TO"},
     {"key-delete", Action::Kind::KeyDelete, 1, 1, 0, "key-delete F"},
+    {"rekey-all", Action::Kind::RekeyAll, 0, 0, 0, "rekey-all"},
+    {"corner", Action::Kind::Corner, 0, -1, 0, "corner [I...]"},
+    {"smooth", Action::Kind::Smooth, 0, -1, 0, "smooth [I...]"},
+    {"handle", Action::Kind::Handle, 3, 3, 0, "handle I in|out DX DY"},
+    {"ripple", Action::Kind::Ripple, 2, 3, 0, "ripple FROM TO [FALLOFF]"},
+    {"ripple-off", Action::Kind::RippleOff, 0, 0, 0, "ripple-off"},
     {"set", Action::Kind::Set, 0, 0, 2, "set KEY VALUE"},
     {"undo", Action::Kind::Undo, 0, 0, 0, "undo"},
     {"redo", Action::Kind::Redo, 0, 0, 0, "redo"},
@@ -69,17 +75,24 @@ ParsedScript parseActionScript(std::string_view text) {
       script.error = onLine(line, "unknown action '" + w[0] + "'");
       return script;
     }
+    std::string side;  // handle's in|out, between its numbers
+    if (syntax->kind == Action::Kind::Handle && w.size() == 5 && (w[2] == "in" || w[2] == "out")) {
+      side = w[2];
+      w.erase(w.begin() + 2);
+    }
+    const bool side_ok = syntax->kind != Action::Kind::Handle || !side.empty();
     const int given = static_cast<int>(w.size()) - 1 - syntax->texts;
     const bool count_ok = given >= syntax->min_numbers && (syntax->max_numbers < 0 || given <= syntax->max_numbers) &&
                           static_cast<int>(w.size()) - 1 >= syntax->texts;
     const bool pivot_pair = syntax->kind != Action::Kind::Transform || given != 3;
-    if (!count_ok || !pivot_pair) {
+    if (!count_ok || !pivot_pair || !side_ok) {
       script.error = onLine(line, std::string("expected '") + syntax->usage + "'");
       return script;
     }
     Action action;
     action.kind = syntax->kind;
     action.line = line;
+    action.key = side;
     if (syntax->texts >= 1) (syntax->texts == 2 ? action.key : action.path) = w[1];
     if (syntax->texts == 2) (action.kind == Action::Kind::Set ? action.value : action.path) = w[2];
     for (std::size_t i = 1 + static_cast<std::size_t>(syntax->texts); i < w.size(); ++i) {
@@ -90,18 +103,20 @@ ParsedScript parseActionScript(std::string_view text) {
       }
       action.numbers.push_back(value);
     }
-    const bool integers = action.kind == Action::Kind::Frame || action.kind == Action::Kind::Select ||
-                          action.kind == Action::Kind::KeyMove || action.kind == Action::Kind::KeyDelete ||
-                          action.kind == Action::Kind::AddPoint;
+    using K = Action::Kind;
+    const K k = action.kind;
+    const bool integers = k == K::Frame || k == K::Select || k == K::KeyMove || k == K::KeyDelete || k == K::AddPoint ||
+                          k == K::Corner || k == K::Smooth || k == K::Handle || k == K::Ripple;
+    const bool indices = k == K::Select || k == K::Corner || k == K::Smooth;  // point indices, never negative
     for (std::size_t i = 0; integers && i < action.numbers.size(); ++i) {
-      const bool t_of_add_point = action.kind == Action::Kind::AddPoint && i == 1;
-      if (t_of_add_point) continue;
-      if (!integral(action.numbers[i]) || (action.kind == Action::Kind::Select && action.numbers[i] < 0)) {
+      const bool real = (k == K::AddPoint && i == 1) || (k == K::Handle && i > 0);  // add-point's T, handle's DX DY
+      if (real) continue;
+      if (!integral(action.numbers[i]) || ((indices || (k == K::Ripple && i == 2)) && action.numbers[i] < 0)) {
         script.error = onLine(line, "'" + w[i + 1] + "' is not a whole number (" + syntax->usage + ")");
         return script;
       }
     }
-    if (action.kind == Action::Kind::Select)
+    if (indices)
       for (double n : action.numbers) action.indices.push_back(static_cast<int>(n));
     script.actions.push_back(std::move(action));
   }
@@ -160,6 +175,31 @@ std::string run(OffscreenHost& host, const Action& a) {
       return editor.moveKeyframe(static_cast<int>(number(0)), static_cast<int>(number(1)));
     case Action::Kind::KeyDelete:
       return editor.deleteKeyframe(static_cast<int>(number(0)));
+    case Action::Kind::RekeyAll:
+      return editor.rekeyAll();
+    case Action::Kind::Corner:
+    case Action::Kind::Smooth: {
+      if (auto why = editable(); !why.empty()) return why;
+      if (!editor.shape().isBezier()) return "the shape has no anchors to convert (it is a polygon)";
+      const int count = editor.shape().vertexCount();
+      for (int point : a.indices)
+        if (point >= count) return "no point " + std::to_string(point) + " (the shape has " + std::to_string(count) + ")";
+      if (!a.indices.empty()) editor.select({a.indices.begin(), a.indices.end()});
+      if (editor.selection().empty()) return "nothing is selected";
+      editor.convertSelection(a.kind == Action::Kind::Corner);
+      return "";
+    }
+    case Action::Kind::Handle:
+      return editor.dragHandle(static_cast<int>(number(0)), a.key == "out", {number(1), number(2)});
+    case Action::Kind::Ripple: {
+      const int from = static_cast<int>(number(0)), to = static_cast<int>(number(1));
+      if (to < from) return "the ripple range ends before it starts";
+      editor.setRipple(RippleRange{from, to, a.numbers.size() > 2 ? static_cast<int>(number(2)) : 0});
+      return "";
+    }
+    case Action::Kind::RippleOff:
+      editor.setRipple(std::nullopt);
+      return "";
     case Action::Kind::Set: {
       const Parameter* parameter = findParameter(a.key);
       if (!parameter) return "no parameter '" + a.key + "'";

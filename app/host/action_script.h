@@ -22,6 +22,12 @@ struct Action {
     AddPoint,      // add-point EDGE T
     KeyMove,       // key-move FROM TO
     KeyDelete,     // key-delete F
+    RekeyAll,      // rekey-all: the whole shot keyed again (key edits re-key only around themselves)
+    Corner,        // corner [I...]: the selected anchors (or these) made corners
+    Smooth,        // smooth [I...]: made smooth, handles aligned on the current frame
+    Handle,        // handle I in|out DX DY: anchor I's handle dragged, image px
+    Ripple,        // ripple FROM TO [FALLOFF]: later drags, transforms and handle drags move every key of the range
+    RippleOff,     // ripple-off
     Set,           // set KEY VALUE: a parameter by its table key
     Undo,
     Redo,
@@ -33,7 +39,7 @@ struct Action {
   int line = 0;                  // 1-based line of the script
   std::vector<double> numbers;   // the numeric arguments, in order
   std::vector<int> indices;      // select's points
-  std::string key, value, path;  // set's KEY and VALUE; export's FORMAT is `key`
+  std::string key, value, path;  // set's KEY and VALUE; export's FORMAT and handle's side are `key`
 };
 
 struct ParsedScript {

@@ -94,7 +94,9 @@ TEST(KeyFit, SelectionMatchesABruteForceSearch) {
   for (int trial = 0; trial < trials; ++trial) {
     const KeyFitProblem problem = randomProblem(rng, 4, frames);
     const detail::FrameDeviation deviation = positionDeviation(problem);
-    const FittedKeyResult selected = detail::selectFittedKeys(problem, deviation, theta, {});
+    TemporalPruneParams params;
+    params.theta_kf = theta;
+    const FittedKeyResult selected = detail::selectFittedKeys(problem, deviation, params);
     // The bound holds with the keys it chose.
     std::vector<Vec2> values;
     for (const Polygon& key : selected.key_points) values.insert(values.end(), key.begin(), key.end());
@@ -123,6 +125,33 @@ TEST(KeyFit, SelectionMatchesABruteForceSearch) {
   // Greedy insertion then removal: never more than one key above the optimum, mostly on it.
   EXPECT_GE(equal, trials * 2 / 3);
   EXPECT_LE(worse_than_copied, trials / 20);
+}
+
+// A local re-keying of fitted keys: the held keys outside the open span stay keys, no
+// frame outside it becomes one.
+TEST(KeyFit, HeldKeysStayOutsideOpenSpans) {
+  std::mt19937 rng(11);
+  const KeyFitProblem problem = randomProblem(rng, 4, 40);
+  const detail::FrameDeviation deviation = positionDeviation(problem);
+  TemporalPruneParams params;
+  params.theta_kf = 0.5;
+  const std::vector<int> all = detail::selectFittedKeys(problem, deviation, params).keyframes;
+  ASSERT_GE(all.size(), 6u);
+  const int a = all[2], b = all[3];
+  ASSERT_GE(b - a, 2);
+  params.held_keyframes = all;
+  params.open_spans = {{a, b}};
+  params.forced_keyframes = {a + 1};
+  const std::vector<int> local = detail::selectFittedKeys(problem, deviation, params).keyframes;
+  for (int k : all) {
+    const bool kept = std::find(local.begin(), local.end(), k) != local.end();
+    EXPECT_TRUE(kept || (k > a && k < b)) << k;
+  }
+  for (int k : local) {
+    const bool held = std::find(all.begin(), all.end(), k) != all.end();
+    EXPECT_TRUE(held || (k > a && k < b)) << k;
+  }
+  EXPECT_NE(std::find(local.begin(), local.end(), a + 1), local.end());
 }
 
 }  // namespace

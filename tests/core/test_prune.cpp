@@ -82,7 +82,7 @@ std::vector<Polygon> boundariesOf(const AnimatedPolygon& p) {
 TEST(PruneTemporal, LinearMotionKeepsOnlyTheEnds) {
   const AnimatedPolygon p = movingSquare(30, 2.0);
   for (TemporalError mode : {TemporalError::Boundary, TemporalError::Position, TemporalError::PaperR2N}) {
-    const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, mode, {}});
+    const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, mode, {}, {}, {}});
     EXPECT_EQ(r.keyframes, (std::vector<int>{0, 29}));
     EXPECT_LT(r.max_deviation, 1e-9);
   }
@@ -93,7 +93,7 @@ TEST(PruneTemporal, AStopKeepsTheTurningFrame) {
   AnimatedPolygon p = movingSquare(21, 0.0);
   for (int f = 0; f < 21; ++f)
     for (int v = 0; v < 4; ++v) p.at(v, f) = p.at(v, f) + Vec2{3.0 * (f <= 10 ? f : 20 - f), 0};
-  const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, TemporalError::Position, {}});
+  const TemporalPruneResult r = pruneTemporal(p, boundariesOf(p), {3.0, TemporalError::Position, {}, {}, {}});
   EXPECT_EQ(r.keyframes, (std::vector<int>{0, 10, 20}));
 }
 
@@ -111,8 +111,8 @@ TEST(PruneTemporal, SlidingAlongTheBoundaryIsFreeWithTheBoundaryError) {
       p.points.push_back(c);
   }
   const std::vector<Polygon> square(11, Polygon{{0, 0}, {20, 0}, {20, 20}, {0, 20}});
-  EXPECT_EQ(pruneTemporal(p, square, {1.0, TemporalError::Boundary, {}}).keyframes, (std::vector<int>{0, 10}));
-  EXPECT_GT(pruneTemporal(p, square, {1.0, TemporalError::Position, {}}).keyframes.size(), 2u);
+  EXPECT_EQ(pruneTemporal(p, square, {1.0, TemporalError::Boundary, {}, {}, {}}).keyframes, (std::vector<int>{0, 10}));
+  EXPECT_GT(pruneTemporal(p, square, {1.0, TemporalError::Position, {}, {}, {}}).keyframes.size(), 2u);
 }
 
 TEST(PruneTemporal, AnEdgeCuttingAcrossAConcavityIsCaught) {
@@ -131,7 +131,7 @@ TEST(PruneTemporal, AnEdgeCuttingAcrossAConcavityIsCaught) {
   }
   // Interpolating frames 0 and 2 puts the 12 px wide slot's bottom at y = 2 on frame 1:
   // vertices on the walls, the bottom edge's midpoint 6 px from the boundary.
-  EXPECT_EQ(pruneTemporal(p, boundaries, {3.0, TemporalError::Boundary, {}}).keyframes, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(pruneTemporal(p, boundaries, {3.0, TemporalError::Boundary, {}, {}, {}}).keyframes, (std::vector<int>{0, 1, 2}));
 }
 
 TEST(PruneTemporal, IndexedBoundariesGiveTheSameResult) {
@@ -149,7 +149,7 @@ TEST(PruneTemporal, IndexedBoundariesGiveTheSameResult) {
       for (int k = 0; k < 10; ++k) dense.push_back(lerp(shape[v], shape[(v + 1) % 8], k / 10.0));
     boundaries.push_back(dense);
   }
-  const TemporalPruneParams params{0.5, TemporalError::Boundary, {}};
+  const TemporalPruneParams params{0.5, TemporalError::Boundary, {}, {}, {}};
   const TemporalPruneResult bare = pruneTemporal(p, boundaries, params);
   const FrameBoundaries indexed(boundaries);
   const TemporalPruneResult shared = pruneTemporal(p, &indexed, params);
@@ -171,7 +171,7 @@ TEST(PruneTemporal, InBetweenCrossingForcesAKey) {
                                        {{1, 10}, {7, 6}, {8, 4}, {8, 7}, {8.5, 7.5}}};
   ASSERT_FALSE(isSimple(Polygon{{2, 6}, {5.5, 6}, {8, 3}, {4, 8.5}, {5.75, 5.75}}));
   for (const auto& f : frames) p.points.insert(p.points.end(), f.begin(), f.end());
-  const TemporalPruneResult r = pruneTemporal(p, {}, {1000.0, TemporalError::Position, {}});
+  const TemporalPruneResult r = pruneTemporal(p, {}, {1000.0, TemporalError::Position, {}, {}, {}});
   EXPECT_EQ(r.keyframes, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(r.added_for_crossing, (std::vector<int>{1}));
 }
@@ -212,6 +212,50 @@ TEST(PruneTemporal, ForcedKeyframesStay) {
   EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, (std::vector<int>{0, 19}));
   params.forced_keyframes = {7, 12};
   EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, (std::vector<int>{0, 7, 12, 19}));
+}
+
+// A local re-keying: the held keys stay outside the open span, a forced frame inside it
+// is keyed with whatever its two sides need, and nothing outside moves.
+TEST(PruneTemporal, HeldKeysStayOutsideOpenSpans) {
+  AnimatedPolygon p;
+  p.vertex_count = 3;
+  p.frame_count = 60;
+  for (int f = 0; f < p.frame_count; ++f) {
+    const Vec2 shift{20.0 * std::sin(0.35 * f), 6.0 * std::cos(0.2 * f)};
+    for (Vec2 c : {Vec2{0, 0}, Vec2{10, 0}, Vec2{5, 8}}) p.points.push_back(c + shift);
+  }
+  TemporalPruneParams params;
+  params.error = TemporalError::Position;
+  params.theta_kf = 1.0;
+  const std::vector<int> all = pruneTemporal(p, {}, params).keyframes;
+  ASSERT_GE(all.size(), 8u);
+  // An edit on the frame after a key in the middle: the span is from that key to the next.
+  std::size_t k = 2;
+  while (k + 2 < all.size() && all[k + 1] - all[k] < 3) ++k;
+  const int a = all[k], b = all[k + 1];
+  ASSERT_GE(b - a, 3);
+  params.held_keyframes = all;
+  params.open_spans = {{a, b}};
+  params.forced_keyframes = {a + 1};
+  const std::vector<int> local = pruneTemporal(p, {}, params).keyframes;
+  for (int k : all) {
+    const bool kept = std::find(local.begin(), local.end(), k) != local.end();
+    EXPECT_TRUE(kept || (k > a && k < b)) << k;
+  }
+  for (int k : local) {
+    const bool held = std::find(all.begin(), all.end(), k) != all.end();
+    EXPECT_TRUE(held || (k > a && k < b)) << k;
+  }
+  EXPECT_NE(std::find(local.begin(), local.end(), a + 1), local.end());
+  // Nothing open and nothing forced: the held keys as they were.
+  params.open_spans.clear();
+  params.forced_keyframes.clear();
+  EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, all);
+  // A forced key in a held span without an open one is a key all the same.
+  params.forced_keyframes = {a + 1};
+  std::vector<int> with_forced = all;
+  with_forced.insert(std::upper_bound(with_forced.begin(), with_forced.end(), a + 1), a + 1);
+  EXPECT_EQ(pruneTemporal(p, {}, params).keyframes, with_forced);
 }
 
 // Temporal pruning with the boundary error, written the plain way: every deviation

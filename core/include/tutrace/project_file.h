@@ -61,6 +61,10 @@ struct ShapeEdits {
   std::vector<PointDeletion> deleted_points;  // at most one per vertex
   std::vector<int> added_keyframes;    // frames made keys by hand
   std::vector<int> deleted_keyframes;  // frames whose key was removed by hand
+  // The pipeline's keys (frames, ascending) when the artist first edited the keys: they
+  // stay, and only the spans between the held keys around each edited frame are keyed
+  // afresh. Empty: the whole shot is keyed (again).
+  std::vector<int> held_keyframes;
   bool operator==(const ShapeEdits&) const = default;
   bool empty() const { return *this == ShapeEdits{}; }
 };

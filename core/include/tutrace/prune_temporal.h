@@ -27,10 +27,23 @@ enum class TemporalError {
   PaperR2N,
 };
 
+// Frames `first` to `last` (indices, inclusive) of a local re-keying.
+struct FrameSpan {
+  int first = 0, last = 0;
+  bool operator==(const FrameSpan&) const = default;
+};
+
 struct TemporalPruneParams {
   double theta_kf = 3.0;  // px
   TemporalError error = TemporalError::Boundary;
   std::vector<int> forced_keyframes;  // frame indices that must stay keys (e.g. pinned edits)
+  // Local re-keying, as an artist's edit expects it: when `held_keyframes` (the keys of
+  // an earlier run, frame indices) is not empty, they are the keys everywhere but inside
+  // the open spans, whose ends stay keys and whose inner frames are keyed afresh (the
+  // forced keys among them kept). Overlapping spans count as one. Empty: the whole shot
+  // is keyed.
+  std::vector<int> held_keyframes;
+  std::vector<FrameSpan> open_spans;
   bool operator==(const TemporalPruneParams&) const = default;
 };
 

@@ -82,10 +82,11 @@ double pairedStray(int samples, SampleDeviation&& deviation) {
 // The fewest keys found such that, with the keys fitted, every frame's deviation is
 // at most theta: the worst frame becomes a key (its neighbours refitted) until all are
 // within, then each key is dropped where its neighbours, refitted, still keep every
-// frame within. Forced keys stay. Keys or in-betweens that cross themselves are
-// fixed as in pruneTemporal (a key takes its own tracked position).
-FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviation& deviation, double theta,
-                                 const std::vector<int>& forced, const Progress& progress = {});
+// frame within (theta_kf). Forced keys stay. Keys or in-betweens that cross themselves
+// are fixed as in pruneTemporal (a key takes its own tracked position). Held keys
+// (a local re-keying) stay too, and only frames of the open spans become keys.
+FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviation& deviation,
+                                 const TemporalPruneParams& params, const Progress& progress = {});
 
 // The local in-between (shape coordinates) at frame f.
 Polygon fittedInBetween(const KeyFitProblem& problem, const std::vector<int>& keys, const std::vector<Vec2>& values,

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "prune/key_fit.h"
+#include "prune/key_hold.h"
 #include "support/parallel.h"
 #include "support/segment_grid.h"
 #include "tutrace/prune_temporal.h"
@@ -40,17 +41,27 @@ Polygon fittedInBetween(const detail::KeyFitProblem& problem, const std::vector<
   return shape;
 }
 
-FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviation& deviation, double theta,
-                                 const std::vector<int>& forced, const Progress& progress) {
+FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviation& deviation,
+                                 const TemporalPruneParams& params, const Progress& progress) {
   const int frames = problem.frames(), n = problem.vertices();
+  const double theta = params.theta_kf;
+  const std::vector<int>& forced = params.forced_keyframes;
   FittedKeyResult result;
   if (frames == 0) return result;
+  const KeyHold hold = keyHold(params, frames);
   KeySet set;
   for (int f = 0; f < frames; ++f)
-    if (f == 0 || f == frames - 1 || std::find(forced.begin(), forced.end(), f) != forced.end()) {
+    if (hold.is_key[f]) {
       set.keys.push_back(f);
       set.locked.push_back(0);
     }
+  // The first frame open to re-keying where `value` is largest, as std::max_element; -1 when none is.
+  auto worstOpen = [&](const auto& value) {
+    int worst = -1;
+    for (int f = 0; f < frames; ++f)
+      if (hold.open[f] && (worst < 0 || value[worst] < value[f])) worst = f;
+    return worst;
+  };
   auto keyCount = [&] { return static_cast<int>(set.keys.size()); };
   auto isForced = [&](int frame) { return std::find(forced.begin(), forced.end(), frame) != forced.end(); };
   auto inBetween = [&](int f) {
@@ -112,8 +123,8 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   auto insertUntilWithin = [&] {
     for (;;) {
       if (progress.cancelled()) throw Cancelled{};
-      const int worst = static_cast<int>(std::max_element(dev.begin(), dev.end()) - dev.begin());
-      if (!(dev[worst] > theta)) return;
+      const int worst = worstOpen(dev);
+      if (worst < 0 || !(dev[worst] > theta)) return;
       const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), worst);
       if (at != set.keys.end() && *at == worst) {
         const int j = static_cast<int>(at - set.keys.begin());
@@ -132,7 +143,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       removed = false;
       for (int j = 1; j + 1 < keyCount();) {
         if (progress.cancelled()) throw Cancelled{};
-        if (set.locked[j] || isForced(set.keys[j])) { ++j; continue; }
+        if (set.locked[j] || isForced(set.keys[j]) || !hold.open[set.keys[j]]) { ++j; continue; }
         // What the trial may change: keys j - 2 .. j + 1 and the frames they touch.
         const int first = std::max(j - 2, 0), last = std::min(j + 2, keyCount() - 1);
         const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
@@ -199,8 +210,8 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     recount(0, frames - 1);
     for (;;) {
       if (progress.cancelled()) throw Cancelled{};
-      const int worst = static_cast<int>(std::max_element(crossings.begin(), crossings.end()) - crossings.begin());
-      if (crossings[worst] == 0) return changed;
+      const int worst = worstOpen(crossings);
+      if (worst < 0 || crossings[worst] == 0) return changed;
       changed = true;
       // The frame itself, or (it is already a locked key, the crossing is at its half
       // frame) the frame after it, becomes a locked key.
@@ -262,7 +273,7 @@ FittedKeyResult pruneTemporalFitted(const TrackResult& track, const FrameBoundar
       return grids[f].distanceTo(sample, floor + o) - o;
     });
   };
-  return detail::selectFittedKeys(problem, deviation, params.theta_kf, params.forced_keyframes, progress);
+  return detail::selectFittedKeys(problem, deviation, params, progress);
 }
 
 }  // namespace tutrace

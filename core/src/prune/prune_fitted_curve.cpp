@@ -139,7 +139,7 @@ FittedKeyResult pruneTemporalCurve(const CurveResult& curve, const TransformTrac
       return grids[f].distanceTo(sample, floor + o) - o;
     });
   };
-  return detail::selectFittedKeys(problem, deviation, params.theta_kf, params.forced_keyframes, progress);
+  return detail::selectFittedKeys(problem, deviation, params, progress);
 }
 
 }  // namespace tutrace

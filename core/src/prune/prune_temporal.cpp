@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "prune/key_hold.h"
 #include "support/parallel.h"
 #include "support/segment_grid.h"
 
@@ -279,16 +280,19 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBou
       measureExactly(s, worst_frame);
     }
   };
-  std::vector<char> is_key(frames, 0);
-  is_key[0] = is_key[frames - 1] = 1;
-  for (int f : params.forced_keyframes)
-    if (f >= 0 && f < frames) is_key[f] = 1;
+  const detail::KeyHold hold = detail::keyHold(params, frames);
+  std::vector<char> is_key = hold.is_key;
+  // Held spans (a local re-keying's keys outside its open spans) stay as they are.
+  auto keyed_afresh = [&](int a, int b) { return b - a < 2 || hold.open[a + 1]; };
   // RDP inside each span between consecutive forced keys, one level of the recursion
   // at a time: the spans of a level are independent, so their frames are measured in
   // one parallel pass, and the keys found do not depend on the order of the spans.
   std::vector<Span> level, next;
   for (int a = 0, b = 1; b < frames; ++b)
-    if (is_key[b]) { level.push_back({a, b}); a = b; }
+    if (is_key[b]) {
+      if (keyed_afresh(a, b)) level.push_back({a, b});
+      a = b;
+    }
   std::vector<Span> measured_in(frames, Span{0, 0});  // the span that accepted each frame
   std::vector<int> span_of, todo;
   int visited = 0;
@@ -335,7 +339,10 @@ TemporalPruneResult pruneTemporal(const AnimatedPolygon& polygon, const FrameBou
   };
   std::vector<Span> spans;
   for (int a = 0, b = 1; b < frames; ++b)
-    if (is_key[b]) { spans.push_back({a, b}); a = b; }
+    if (is_key[b]) {
+      if (keyed_afresh(a, b)) spans.push_back({a, b});
+      a = b;
+    }
   recount(spans);
   for (;;) {
     if (progress.cancelled()) throw Cancelled{};

@@ -130,6 +130,7 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
                          {"orphaned", d.orphaned}});
     out["deleted_points"] = std::move(deleted);
   }
+  if (!e.held_keyframes.empty()) out["held_keyframes"] = e.held_keyframes;
   return out;
 }
 
@@ -204,6 +205,10 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
   });
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
   out.deleted_keyframes = r.frames(list("deleted_keyframes"), at + "deleted_keyframes");
+  if (auto it = e.find("held_keyframes"); !version1 && it != e.end()) {
+    out.held_keyframes = r.frames(*it, at + "held_keyframes");
+    std::sort(out.held_keyframes.begin(), out.held_keyframes.end());
+  }
   return out;
 }
 
