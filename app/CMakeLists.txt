@@ -36,7 +36,7 @@ add_library(tutrace_editor STATIC
   editor/menu_bar.cpp editor/modals.cpp editor/status_bar.cpp editor/shortcuts.cpp
   editor/viewport_view.cpp editor/viewport_shape.cpp editor/timeline_view.cpp editor/panels.cpp editor/shapes_panel.cpp
   editor/shape_style.cpp editor/file_browser.cpp
-  editor/exporters.cpp editor/theme.cpp editor/plate_image.cpp
+  editor/exporters.cpp editor/theme.cpp editor/plate_image.cpp editor/point_edits.cpp
   render/viewport_renderer.cpp gl/offscreen_context.cpp host/offscreen_host.cpp host/headless.cpp host/action_script.cpp
   ${TUTRACE_SHADER_HEADER})
 target_include_directories(tutrace_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -41,6 +41,8 @@ void forceEdits(const ShapeEdits& edits, int first_frame, int frame_count, Pipel
   // A deleted point stays in the pipeline's shape, so its id holds: composing removes it.
   for (const PointDeletion& deletion : edits.deleted_points)
     if (!deletion.orphaned) p.spatial.forced.push_back(deletion.vertex);
+  // An inserted point's edge is not forced: forcing its first point would re-run the
+  // pipeline, which moves the shape the insertion must leave where it was.
   for (int f : edits.added_keyframes) forceFrame(f);
   // Canonical order so equal edit sets hit the pipeline cache.
   for (auto* list : {&p.spatial.forced, &p.temporal.forced_keyframes}) {

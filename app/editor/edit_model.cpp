@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "editor/point_edits.h"
 #include "tutrace/complex.h"
 
 namespace tutrace::app {
@@ -54,16 +55,60 @@ std::vector<int> deletedPoints(const PipelineResult& result, const ShapeEdits& e
 
 }  // namespace
 
+namespace {
+
+// The parameters of the points inserted on each pipeline point's edge, ascending, with
+// their indices in edits.inserted_points ([controlPointCount]; none on a deleted point).
+std::vector<std::vector<std::pair<double, int>>> insertionsByEdge(const PipelineResult& result, const ShapeEdits& edits,
+                                                                  const std::vector<int>& deleted) {
+  std::vector<std::vector<std::pair<double, int>>> on(static_cast<std::size_t>(controlPointCount(result)));
+  for (std::size_t i = 0; i < edits.inserted_points.size(); ++i) {
+    const PointInsertion& insertion = edits.inserted_points[i];
+    const int point = insertion.orphaned ? -1 : controlPointOf(result, insertion.vertex);
+    if (point < 0 || std::binary_search(deleted.begin(), deleted.end(), point)) continue;
+    if (!(insertion.t > 0.0 && insertion.t < 1.0)) continue;
+    auto& list = on[static_cast<std::size_t>(point)];
+    if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.first == insertion.t; }))
+      list.push_back({insertion.t, static_cast<int>(i)});
+  }
+  for (auto& list : on) std::sort(list.begin(), list.end());
+  return on;
+}
+
+}  // namespace
+
+std::vector<ShownPoint> shownPoints(const PipelineResult& result, const ShapeEdits& edits) {
+  const std::vector<int> deleted = deletedPoints(result, edits);
+  const auto inserted = insertionsByEdge(result, edits, deleted);
+  std::vector<ShownPoint> shown;
+  for (int p = 0; p < controlPointCount(result); ++p) {
+    if (std::binary_search(deleted.begin(), deleted.end(), p)) continue;
+    shown.push_back({p, -1, 0.0});
+    for (const auto& [t, index] : inserted[static_cast<std::size_t>(p)]) shown.push_back({-1, index, t});
+  }
+  return shown;
+}
+
 int pipelinePointOf(const PipelineResult& result, const ShapeEdits& edits, int shown) {
   if (shown < 0) return -1;
-  int point = shown;
-  for (int deleted : deletedPoints(result, edits))  // ascending: each one at or before shifts it on
-    if (deleted <= point) ++point;
-  return point < controlPointCount(result) ? point : -1;
+  if (edits.inserted_points.empty()) {
+    int point = shown;
+    for (int deleted : deletedPoints(result, edits))  // ascending: each one at or before shifts it on
+      if (deleted <= point) ++point;
+    return point < controlPointCount(result) ? point : -1;
+  }
+  const std::vector<ShownPoint> list = shownPoints(result, edits);
+  return shown < static_cast<int>(list.size()) ? list[static_cast<std::size_t>(shown)].point : -1;
 }
 
 int shownPointOf(const PipelineResult& result, const ShapeEdits& edits, int point) {
   if (point < 0 || point >= controlPointCount(result)) return -1;
+  if (!edits.inserted_points.empty()) {
+    const std::vector<ShownPoint> list = shownPoints(result, edits);
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list[i].point == point) return static_cast<int>(i);
+    return -1;
+  }
   int shown = point;
   for (int deleted : deletedPoints(result, edits)) {
     if (deleted == point) return -1;
@@ -184,19 +229,26 @@ AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& mas
       if (!edit.orphaned && point >= 0 && point < n) shape.corner[static_cast<std::size_t>(point)] = edit.corner;
     }
   }
-  const std::vector<int> deleted = controlPointCount(result) == n ? deletedPoints(result, edits) : std::vector<int>{};
+  if (controlPointCount(result) != n) return shape;
+  const std::vector<int> deleted = deletedPoints(result, edits);
   if (!deleted.empty()) {
-    // From the last, so earlier indices stay valid; a Bezier anchor goes with its tangents.
-    auto erase = [&](auto& list) {
-      for (auto it = deleted.rbegin(); it != deleted.rend(); ++it)
-        if (*it < static_cast<int>(list.size())) list.erase(list.begin() + *it);
-    };
-    for (Keyframe& key : shape.keyframes) {
-      erase(key.points);
-      erase(key.in);
-      erase(key.out);
-    }
-    erase(shape.corner);
+    for (Keyframe& key : shape.keyframes) removePoints(key, deleted);
+    // From the last, so earlier indices stay valid.
+    for (auto it = deleted.rbegin(); it != deleted.rend(); ++it)
+      if (*it < static_cast<int>(shape.corner.size())) shape.corner.erase(shape.corner.begin() + *it);
+  }
+  if (edits.inserted_points.empty()) return shape;
+  // Each edge's points from the last edge back, so the earlier edges keep their indices.
+  const auto inserted = insertionsByEdge(result, edits, deleted);
+  for (int p = n - 1; p >= 0; --p) {
+    const auto& on = inserted[static_cast<std::size_t>(p)];
+    if (on.empty()) continue;
+    // p's index in the keys: the points kept before it (the edges before it have none inserted yet).
+    const int edge = p - static_cast<int>(std::lower_bound(deleted.begin(), deleted.end(), p) - deleted.begin());
+    std::vector<double> ts;
+    for (const auto& entry : on) ts.push_back(entry.first);
+    for (Keyframe& key : shape.keyframes) insertOnEdge(key, edge, ts);
+    if (shape.isBezier()) shape.corner.insert(shape.corner.begin() + edge + 1, ts.size(), 0);
   }
   return shape;
 }
@@ -214,6 +266,11 @@ std::vector<CornerEdit> remapCorners(const std::vector<CornerEdit>& corners, con
 std::vector<PointDeletion> remapDeletions(const std::vector<PointDeletion>& deletions, const PipelineResult& result,
                                           int first_frame, double radius) {
   return remapEdits(deletions, result, first_frame, radius);
+}
+
+std::vector<PointInsertion> remapInsertions(const std::vector<PointInsertion>& insertions,
+                                            const PipelineResult& result, int first_frame, double radius) {
+  return remapEdits(insertions, result, first_frame, radius);
 }
 
 namespace {

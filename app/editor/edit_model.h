@@ -26,7 +26,14 @@ int animatedVertexOf(const PipelineResult& result, int point);
 int controlPointOf(const PipelineResult& result, int vertex);
 
 // The shape's points as shown (composed) against the pipeline's control points: deleted
-// points leave the shown list. The pipeline's control point of shown point `shown`, or -1.
+// points leave the shown list, inserted ones follow the point their edge starts from.
+struct ShownPoint {
+  int point = -1;      // the pipeline's control point, or -1 for an inserted one
+  int insertion = -1;  // else its index in edits.inserted_points
+  double t = 0.0;      // and its place on the pipeline's edge
+};
+std::vector<ShownPoint> shownPoints(const PipelineResult& result, const ShapeEdits& edits);
+// The pipeline's control point of shown point `shown`, or -1 (none, or an inserted one).
 int pipelinePointOf(const PipelineResult& result, const ShapeEdits& edits, int shown);
 // The shown index of the pipeline's control point `point`, or -1 when it was deleted.
 int shownPointOf(const PipelineResult& result, const ShapeEdits& edits, int point);
@@ -37,7 +44,8 @@ Vec2 pipelinePosition(const PipelineResult& result, int first_frame, int point, 
 // The edited shape: a pinned frame becomes a key for every control point (the
 // unpinned ones at the pipeline's exact positions there), each pin overrides its
 // point, added frames become keys, deleted keys go (unless pinned; one key is
-// always left), deleted points leave every key (while at least 3 stay). Pins whose
+// always left), deleted points leave every key (while at least 3 stay; a Bezier key's
+// outline re-fitted around them), inserted points join every key on their edge. Pins whose
 // vertex is not kept (a result older than the pin) wait.
 // Pins and the pipeline's positions are image positions: on a shape with a transform
 // track they become key points through the inverse of the transform on their frame.
@@ -55,9 +63,11 @@ std::vector<Pin> remapPins(const std::vector<Pin>& pins, const PipelineResult& r
 // The same for corner edits, each found again near its anchor on the frame it was made.
 std::vector<CornerEdit> remapCorners(const std::vector<CornerEdit>& corners, const PipelineResult& result,
                                      int first_frame, double radius);
-// The same for point deletions.
+// The same for point deletions and insertions.
 std::vector<PointDeletion> remapDeletions(const std::vector<PointDeletion>& deletions, const PipelineResult& result,
                                           int first_frame, double radius);
+std::vector<PointInsertion> remapInsertions(const std::vector<PointInsertion>& insertions,
+                                            const PipelineResult& result, int first_frame, double radius);
 
 // One anchor's tangents (offsets from it), as a handle drag edits them.
 struct Tangents {

@@ -218,6 +218,11 @@ void Editor::ViewEdits::deleteKeyframeHere() {
   editor_.refreshShown();
 }
 
+void Editor::ViewEdits::addPoint(int edge, double t) {
+  if (const std::string why = editor_.addPoint(edge, t); !why.empty()) editor_.notify(why, true);
+  editor_.refreshShown();
+}
+
 void Editor::ViewEdits::deletePin(std::size_t index) {
   editor_.deletePin(index);
   editor_.refreshShown();

@@ -154,6 +154,9 @@ class Editor {
 
   // The selected points removed from every key of the shape (at least 3 stay); one undo entry.
   std::string deleteSelectedPoints();
+  // A point inserted on the edge from point `edge` to the next, at `t` in (0, 1) of it,
+  // on every key, so the shape does not move (selected after); one undo entry.
+  std::string addPoint(int edge, double t);
   // Key edits re-key only the spans around them (the other keys are held): this drops
   // the held keys of the selected shape, so its whole shot is keyed again with its
   // edits; one undo entry. "" when done, else why not.
@@ -224,6 +227,7 @@ class Editor {
     void commit() override;
     void addKeyframeHere() override;
     void deleteKeyframeHere() override;
+    void addPoint(int edge, double t) override;
     void deletePin(std::size_t index) override;
     void reattachOrphan(std::size_t index) override;
     void selectShape(int shape) override;

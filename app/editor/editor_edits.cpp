@@ -62,7 +62,10 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
   const bool first = !snapshot_ || snapshot_->masks != snapshot->masks;
   snapshot_ = std::move(snapshot);
   const bool no_edits = std::all_of(doc_.project.shapes.begin(), doc_.project.shapes.end(),
-                                    [](const ShapeEdits& e) { return e.pins.empty() && e.corners.empty() && e.deleted_points.empty(); });
+                                    [](const ShapeEdits& e) {
+                                      return e.pins.empty() && e.corners.empty() && e.deleted_points.empty() &&
+                                             e.inserted_points.empty();
+                                    });
   if (snapshot_->generation == doc_.generation && (snapshot_->pins_remapped || no_edits)) {
     // The worker remapped the pins into the new vertex ids: the document follows,
     // in place of its undo entry (undo restores the old parameters and ids).
@@ -71,6 +74,7 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
         doc_.project.edits(shape.edits).pins = shape.pins;
         doc_.project.edits(shape.edits).corners = shape.corners;
         doc_.project.edits(shape.edits).deleted_points = shape.deleted_points;
+        doc_.project.edits(shape.edits).inserted_points = shape.inserted_points;
       }
     doc_.pin_space = snapshot_->pin_space;
     undo_.amend(doc_);

@@ -94,21 +94,57 @@ void Editor::transformSelection(const SelectionTransform& transform) {
   commit();
 }
 
+std::string Editor::addPoint(int edge, double t) {
+  if (!canEdit()) return "the selected shape cannot be edited on frame " + std::to_string(frame_);
+  if (!(t > 0.0 && t < 1.0)) return "T is between 0 and 1 (both left out)";
+  const PipelineResult& result = selectedPart()->result;
+  ShapeEdits& edits = selectedEdits();
+  const std::vector<ShownPoint> shown = shownPoints(result, edits);
+  const int n = static_cast<int>(shown.size());
+  if (n != shape().vertexCount()) return "the shape's points are not the pipeline's (a re-run is pending)";
+  if (edge < 0 || edge >= n) return "no edge " + std::to_string(edge) + " (the shape has " + std::to_string(n) + ")";
+  // The pipeline's edge the shown one is part of: from the pipeline point before it,
+  // between the places of the points inserted there already (exact on a Bezier segment
+  // too: de Casteljau's parts are the curve over a linear change of parameter).
+  int start = edge;
+  while (shown[static_cast<std::size_t>(start)].point < 0) --start;  // the first shown point is the pipeline's
+  const double from = start == edge ? 0.0 : shown[static_cast<std::size_t>(edge)].t;
+  const ShownPoint& next = shown[static_cast<std::size_t>((edge + 1) % n)];
+  const double to = next.point < 0 ? next.t : 1.0;
+  const int point = shown[static_cast<std::size_t>(start)].point;
+  const int vertex = animatedVertexOf(result, point);
+  if (vertex < 0) return "no edge " + std::to_string(edge);
+  const double at = from + t * (to - from);
+  if (!(at > from && at < to)) return "the edge is too short to split there";
+  edits.inserted_points.push_back({vertex, at, frame_, pipelinePosition(result, shapeFirstFrame(), point, frame_), false});
+  selection_ = {edge + 1};
+  commit();
+  return "";
+}
+
 std::string Editor::deleteSelectedPoints() {
   if (!canEdit()) return "the selected shape cannot be edited on frame " + std::to_string(frame_);
   if (selection_.empty()) return "nothing is selected";
   const PipelineResult& result = selectedPart()->result;
   ShapeEdits& edits = selectedEdits();
   const int n = shape().vertexCount();
+  const std::vector<ShownPoint> shown = shownPoints(result, edits);
   std::vector<PointDeletion> deletions;
-  for (int shown : selection_) {
-    const int point = shown < n ? pipelinePointOf(result, edits, shown) : -1;
+  std::vector<int> insertions;  // inserted points deleted: their insertions go
+  for (int s : selection_) {
+    if (s < n && s < static_cast<int>(shown.size()) && shown[static_cast<std::size_t>(s)].insertion >= 0) {
+      insertions.push_back(shown[static_cast<std::size_t>(s)].insertion);
+      continue;
+    }
+    const int point = s < n ? pipelinePointOf(result, edits, s) : -1;
     const int vertex = animatedVertexOf(result, point);
     if (vertex < 0) continue;
     deletions.push_back({vertex, frame_, pipelinePosition(result, shapeFirstFrame(), point, frame_), false});
   }
-  if (deletions.empty()) return "nothing is selected";
-  if (n - static_cast<int>(deletions.size()) < 3) return "a shape keeps at least 3 points";
+  if (deletions.empty() && insertions.empty()) return "nothing is selected";
+  if (n - static_cast<int>(deletions.size() + insertions.size()) < 3) return "a shape keeps at least 3 points";
+  std::sort(insertions.rbegin(), insertions.rend());  // from the last, so earlier indices stay valid
+  for (int i : insertions) edits.inserted_points.erase(edits.inserted_points.begin() + i);
   for (const PointDeletion& d : deletions) {
     // The point's own edits go with it (undo brings them back).
     std::erase_if(edits.pins, [&](const Pin& p) { return !p.orphaned && p.vertex == d.vertex; });

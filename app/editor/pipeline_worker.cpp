@@ -120,7 +120,9 @@ namespace {
 
 bool anyPinsOrCorners(const Project& project) {
   return std::any_of(project.shapes.begin(), project.shapes.end(),
-                     [](const ShapeEdits& e) { return !e.pins.empty() || !e.corners.empty() || !e.deleted_points.empty(); });
+                     [](const ShapeEdits& e) {
+                       return !e.pins.empty() || !e.corners.empty() || !e.deleted_points.empty() || !e.inserted_points.empty();
+                     });
 }
 
 // The parameters every shape shares: the forced lists come from each shape's edits.
@@ -197,6 +199,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
       edits.pins.clear();
       edits.corners.clear();
       edits.deleted_points.clear();
+      edits.inserted_points.clear();
       forceEdits(edits, masks.first_frame, masks.frameCount(), p);
     };
     const ShapeSetResult probe = pipeline_->run(snapshot->params, bare, progress);
@@ -206,6 +209,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
       edits.pins = remapPins(edits.pins, source.result, source.masks->first_frame, radius);
       edits.corners = remapCorners(edits.corners, source.result, source.masks->first_frame, radius);
       edits.deleted_points = remapDeletions(edits.deleted_points, source.result, source.masks->first_frame, radius);
+      edits.inserted_points = remapInsertions(edits.inserted_points, source.result, source.masks->first_frame, radius);
     }
     snapshot->pins_remapped = true;
   }
@@ -235,6 +239,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::runJob(const PipelineReq
     shape.pins = doc.project.edits(source.part).pins;
     shape.corners = doc.project.edits(source.part).corners;
     shape.deleted_points = doc.project.edits(source.part).deleted_points;
+    shape.inserted_points = doc.project.edits(source.part).inserted_points;
     for (int s = 0; s < kStageCount; ++s) {
       shape.run_count[s] = pipeline_->runCount(source.part, static_cast<Stage>(s));
       snapshot->run_count[s] += shape.run_count[s];

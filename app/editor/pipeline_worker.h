@@ -44,6 +44,7 @@ struct SnapshotShape {
   std::vector<Pin> pins;            // the request's pins of this shape, remapped when the ids changed
   std::vector<CornerEdit> corners;  // its corner edits, likewise
   std::vector<PointDeletion> deleted_points;  // its deleted points, likewise
+  std::vector<PointInsertion> inserted_points;  // its inserted points, likewise
   ShapeMetrics metrics;             // of its edited shape against `masks`
   int run_count[kStageCount] = {};  // its pipeline's runCount after this run
 };

@@ -59,6 +59,29 @@ HandlePick ViewportView::pickHandle(const ViewSnapshot& shown, ImVec2 mouse, flo
   return pick;
 }
 
+EdgePick ViewportView::pickEdge(const ViewSnapshot& shown, ImVec2 mouse) const {
+  EdgePick pick;
+  const AnimatedShape& shape = *shown.shape;
+  if (!shown.layers.shape || shape.vertexCount() < 2 || !shapeDrawn(shown, shown.selected_shape, shown.frame)) return pick;
+  const CurveFrame curve = shape.evaluateCurve(shown.frame);
+  const int n = static_cast<int>(curve.points.size());
+  const bool bezier = shape.isBezier() && static_cast<int>(curve.in.size()) == n;
+  constexpr int kSamples = 48;  // per edge; the ends are left out (a click there is on a point)
+  float best = kPickRadius * kPickRadius;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const Vec2 p0 = curve.points[i], p3 = curve.points[j];
+    const Vec2 p1 = bezier ? p0 + curve.out[i] : p0, p2 = bezier ? p3 + curve.in[j] : p3;
+    for (int k = 1; k < kSamples; ++k) {
+      const double t = static_cast<double>(k) / kSamples, u = 1.0 - t;
+      const Vec2 at = (u * u * u) * p0 + (3 * u * u * t) * p1 + (3 * u * t * t) * p2 + (t * t * t) * p3;
+      const float d2 = squaredDistance(view.toScreen(at), mouse);
+      if (d2 < best) { best = d2; pick = {i, t}; }
+    }
+  }
+  return pick;
+}
+
 void ViewportView::startHandleDrag(const ViewSnapshot& shown, HandlePick handle, ImVec2 mouse) {
   const CurveFrame curve = shown.shape->evaluateCurve(shown.frame);
   if (handle.point < 0 || handle.point >= static_cast<int>(curve.points.size())) return;

@@ -205,6 +205,9 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
             drag_start_out.push_back(curve.out[p]);
           }
       }
+    } else if (const EdgePick edge = io.KeyCtrl && shown.can_edit ? pickEdge(shown, io.MousePos) : EdgePick{};
+               edge.edge >= 0) {
+      edits.addPoint(edge.edge, edge.t);  // Ctrl+click on an edge inserts a point, as in Silhouette and Nuke
     } else {
       // The nearest key vertex of this frame (complex debugger), else another shape's
       // outline (it becomes the selected shape), else a box selection.

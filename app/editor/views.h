@@ -105,7 +105,10 @@ class EditSink {
   // Records the live document as one undo entry and asks for a re-run.
   virtual void commit() = 0;
   virtual void addKeyframeHere() = 0;
-  virtual void deleteKeyframeHere() = 0;  // and its pins
+  virtual void deleteKeyframeHere() = 0;
+  // A point inserted on the edge from point `edge` to the next at `t` (Ctrl+click on it).
+  virtual void addPoint(int edge, double t) = 0;
+ // and its pins
   virtual void deletePin(std::size_t index) = 0;
   virtual void reattachOrphan(std::size_t index) = 0;  // to the nearest animated vertex, whatever the distance
   // Shapes of the set (indices of ViewSnapshot::set): the one the views work on, and
@@ -134,6 +137,11 @@ struct ViewTransform {
 struct HandlePick {
   int point = -1;
   bool out = false;  // the out handle (anchor + out), else the in handle
+};
+
+struct EdgePick {
+  int edge = -1;  // the edge from point `edge` to the next
+  double t = 0.0;  // where on it, in (0, 1)
 };
 
 struct ViewportView {
@@ -178,6 +186,8 @@ struct ViewportView {
   // The shape drawn on this frame whose outline is nearest the mouse within the pick
   // radius, the selected one first on a tie; -1 when none is.
   int pickShape(const ViewSnapshot& shown, ImVec2 mouse) const;
+  // The selected shape's edge nearest the mouse within the pick radius (Ctrl+click adds a point there).
+  EdgePick pickEdge(const ViewSnapshot& shown, ImVec2 mouse) const;
 };
 
 struct TimelineView {

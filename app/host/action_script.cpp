@@ -170,7 +170,7 @@ std::string run(OffscreenHost& host, const Action& a) {
       return editor.deleteSelectedPoints();
     case Action::Kind::AddPoint:
       if (auto why = editable(); !why.empty()) return why;
-      return "add-point is not available yet";
+      return editor.addPoint(static_cast<int>(number(0)), number(1));
     case Action::Kind::KeyMove:
       return editor.moveKeyframe(static_cast<int>(number(0)), static_cast<int>(number(1)));
     case Action::Kind::KeyDelete:

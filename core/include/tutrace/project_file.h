@@ -51,6 +51,19 @@ struct PointDeletion {
   bool operator==(const PointDeletion&) const = default;
 };
 
+// A point the artist inserted on an edge of the shape, on every key, where the edge
+// ran (the shape does not move). The edge is the one from the point of `vertex` to the
+// next point the pipeline keeps; inserted points on one edge go in the order of `t`.
+// Found again after an upstream re-run as a pin is: near `anchor` on `frame`.
+struct PointInsertion {
+  int vertex = 0;    // the edge's first point: id in the untangled cycle
+  double t = 0.5;    // where on that edge, in (0, 1)
+  int frame = 0;     // where it was inserted
+  Vec2 anchor;       // where the pipeline had the vertex then
+  bool orphaned = false;
+  bool operator==(const PointInsertion&) const = default;
+};
+
 // One shape's edits and its state in the editor.
 struct ShapeEdits {
   std::string name;    // the artist's name for the shape ("" = the pipeline's); exported
@@ -59,6 +72,7 @@ struct ShapeEdits {
   std::vector<Pin> pins;
   std::vector<CornerEdit> corners;     // at most one per vertex
   std::vector<PointDeletion> deleted_points;  // at most one per vertex
+  std::vector<PointInsertion> inserted_points;
   std::vector<int> added_keyframes;    // frames made keys by hand
   std::vector<int> deleted_keyframes;  // frames whose key was removed by hand
   // The pipeline's keys (frames, ascending) when the artist first edited the keys: they

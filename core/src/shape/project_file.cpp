@@ -130,6 +130,16 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
                          {"orphaned", d.orphaned}});
     out["deleted_points"] = std::move(deleted);
   }
+  if (!e.inserted_points.empty()) {
+    json inserted = json::array();
+    for (const PointInsertion& i : e.inserted_points)
+      inserted.push_back({{"vertex", i.vertex},
+                          {"t", i.t},
+                          {"frame", i.frame},
+                          {"anchor", {i.anchor.x, i.anchor.y}},
+                          {"orphaned", i.orphaned}});
+    out["inserted_points"] = std::move(inserted);
+  }
   if (!e.held_keyframes.empty()) out["held_keyframes"] = e.held_keyframes;
   return out;
 }
@@ -202,6 +212,15 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     deletion.anchor = r.point(r.member(d, "anchor", in), in + "anchor");
     deletion.orphaned = r.boolean(r.member(d, "orphaned", in), in + "orphaned");
     out.deleted_points.push_back(deletion);
+  });
+  readOptionalObjects(r, e, at, "inserted_points", [&](const json& i, const std::string& in) {
+    PointInsertion insertion;
+    insertion.vertex = r.integer(r.member(i, "vertex", in), in + "vertex", 0, 1 << 30);
+    insertion.t = r.number(r.member(i, "t", in), in + "t", 0.0, 1.0);
+    insertion.frame = r.integer(r.member(i, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+    insertion.anchor = r.point(r.member(i, "anchor", in), in + "anchor");
+    insertion.orphaned = r.boolean(r.member(i, "orphaned", in), in + "orphaned");
+    out.inserted_points.push_back(insertion);
   });
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
   out.deleted_keyframes = r.frames(list("deleted_keyframes"), at + "deleted_keyframes");
