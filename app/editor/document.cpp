@@ -44,6 +44,8 @@ void forceEdits(const ShapeEdits& edits, int first_frame, int frame_count, Pipel
   // An inserted point's edge is not forced: forcing its first point would re-run the
   // pipeline, which moves the shape the insertion must leave where it was.
   for (int f : edits.added_keyframes) forceFrame(f);
+  for (const PointInsertion& insertion : edits.inserted_points)
+    for (const InsertedPin& pin : insertion.pins) forceFrame(pin.frame);
   // Canonical order so equal edit sets hit the pipeline cache.
   for (auto* list : {&p.spatial.forced, &p.temporal.forced_keyframes}) {
     std::sort(list->begin(), list->end());

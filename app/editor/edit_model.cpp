@@ -205,6 +205,9 @@ AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& mas
   std::vector<int> pinned_frames;
   for (int frame : edits.added_keyframes)
     if (frame >= first && frame <= last) keyAt(shape, result, first, frame);
+  for (const PointInsertion& insertion : edits.inserted_points)
+    for (const InsertedPin& pin : insertion.pins)
+      if (pin.frame >= first && pin.frame <= last) keyAt(shape, result, first, pin.frame);
   for (const Pin& pin : edits.pins) {
     if (pin.orphaned || pin.frame < first || pin.frame > last) continue;
     const int point = controlPointOf(result, pin.vertex);
@@ -249,6 +252,20 @@ AnimatedShape composeShape(const PipelineResult& result, const MaskSequence& mas
     for (const auto& entry : on) ts.push_back(entry.first);
     for (Keyframe& key : shape.keyframes) insertOnEdge(key, edge, ts);
     if (shape.isBezier()) shape.corner.insert(shape.corner.begin() + edge + 1, ts.size(), 0);
+  }
+  // Where the artist moved inserted points, over the split.
+  const std::vector<ShownPoint> shown = shownPoints(result, edits);
+  for (std::size_t s = 0; s < shown.size(); ++s) {
+    if (shown[s].insertion < 0) continue;
+    for (const InsertedPin& pin : edits.inserted_points[static_cast<std::size_t>(shown[s].insertion)].pins) {
+      auto key = std::find_if(shape.keyframes.begin(), shape.keyframes.end(), [&](const Keyframe& k) { return k.frame == pin.frame; });
+      if (key == shape.keyframes.end() || s >= key->points.size()) continue;
+      key->points[s] = toLocal(shape, pin.frame, pin.position);
+      if (pin.tangents && key->in.size() == key->points.size() && key->out.size() == key->points.size()) {
+        key->in[s] = toLocalOffset(shape, pin.frame, pin.in);
+        key->out[s] = toLocalOffset(shape, pin.frame, pin.out);
+      }
+    }
   }
   return shape;
 }

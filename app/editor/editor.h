@@ -247,6 +247,7 @@ class Editor {
   void drawTimeline(ImVec2 position, ImVec2 size);
   // Edits and results (editor_edits.cpp).
   Pin* pinHere(int point);  // the pin of `point` on the current frame, made when missing; null when none can be
+  InsertedPin* insertedPinHere(int point);  // the same for an inserted point; null for any other
   // Before an edit that keys a frame: the pipeline's keys held in the selected shape's
   // edits unless some already are, so the pipeline re-keys only around the edit.
   void holdKeys();

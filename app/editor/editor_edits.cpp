@@ -215,7 +215,27 @@ Pin* Editor::pinHere(int point) {
   return &pins.back();
 }
 
+InsertedPin* Editor::insertedPinHere(int point) {
+  if (!canEdit()) return nullptr;
+  ShapeEdits& edits = selectedEdits();
+  if (edits.inserted_points.empty()) return nullptr;
+  const std::vector<ShownPoint> shown = shownPoints(selectedPart()->result, edits);
+  if (point < 0 || point >= static_cast<int>(shown.size()) || shown[static_cast<std::size_t>(point)].insertion < 0)
+    return nullptr;
+  auto& pins = edits.inserted_points[static_cast<std::size_t>(shown[static_cast<std::size_t>(point)].insertion)].pins;
+  auto it = std::find_if(pins.begin(), pins.end(), [&](const InsertedPin& p) { return p.frame == frame_; });
+  if (it != pins.end()) return &*it;
+  holdKeys();
+  pins.push_back({frame_, {}, false, {}, {}});
+  return &pins.back();
+}
+
 void Editor::pinPoint(int point, Vec2 position) {
+  if (InsertedPin* inserted = insertedPinHere(point)) {
+    inserted->position = position;
+    touch();
+    return;
+  }
   Pin* pin = pinHere(point);
   if (!pin) return;
   pin->position = position;
@@ -223,6 +243,11 @@ void Editor::pinPoint(int point, Vec2 position) {
 }
 
 void Editor::pinPoint(int point, Vec2 position, Vec2 in, Vec2 out) {
+  if (InsertedPin* inserted = insertedPinHere(point)) {
+    *inserted = {frame_, position, true, in, out};
+    touch();
+    return;
+  }
   Pin* pin = pinHere(point);
   if (!pin) return;
   pin->position = position;
@@ -304,6 +329,8 @@ void Editor::deleteKeyframeHere() {
   ShapeEdits& edits = selectedEdits();
   std::erase(edits.added_keyframes, frame_);
   std::erase_if(edits.pins, [&](const Pin& p) { return p.frame == frame_; });
+  for (PointInsertion& insertion : edits.inserted_points)
+    std::erase_if(insertion.pins, [&](const InsertedPin& p) { return p.frame == frame_; });
   if (std::find(edits.deleted_keyframes.begin(), edits.deleted_keyframes.end(), frame_) == edits.deleted_keyframes.end())
     edits.deleted_keyframes.push_back(frame_);
   commit();

@@ -116,7 +116,7 @@ std::string Editor::addPoint(int edge, double t) {
   if (vertex < 0) return "no edge " + std::to_string(edge);
   const double at = from + t * (to - from);
   if (!(at > from && at < to)) return "the edge is too short to split there";
-  edits.inserted_points.push_back({vertex, at, frame_, pipelinePosition(result, shapeFirstFrame(), point, frame_), false});
+  edits.inserted_points.push_back({vertex, at, frame_, pipelinePosition(result, shapeFirstFrame(), point, frame_), false, {}});
   selection_ = {edge + 1};
   commit();
   return "";
@@ -186,6 +186,8 @@ std::string Editor::moveKeyframe(int from, int to) {
   const bool bezier = shape().isBezier() && curve.in.size() == curve.points.size();
   ShapeEdits& edits = selectedEdits();
   std::erase_if(edits.pins, [&](const Pin& p) { return p.frame == from || p.frame == to; });
+  for (PointInsertion& insertion : edits.inserted_points)
+    std::erase_if(insertion.pins, [&](const InsertedPin& p) { return p.frame == from || p.frame == to; });
   std::erase(edits.added_keyframes, from);
   std::erase(edits.deleted_keyframes, to);
   if (std::find(edits.deleted_keyframes.begin(), edits.deleted_keyframes.end(), from) == edits.deleted_keyframes.end())

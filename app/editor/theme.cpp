@@ -122,6 +122,7 @@ void controlsTable() {
       {"Left drag on a point", "move the selection: pins it on this frame (a keyframe)"},
       {"Left drag on a handle", "set that tangent here (a smooth anchor's other handle turns with it)"},
       {"Alt + drag on a handle", "break the tangent: the anchor becomes a corner"},
+      {"Ctrl + click on an edge", "insert a point there on every key (the shape does not move)"},
       {"Z / Shift+Z, right click", "make the selected anchors smooth / corners"},
       {"H", "show every anchor's handles, not only the selection's"},
       {"Left drag on empty space", "box-select control points"},

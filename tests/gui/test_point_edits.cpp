@@ -146,6 +146,12 @@ TEST_F(PointEdits, AddPointOnAPolygonLeavesTheOutlineWhereItWas) {
   EXPECT_NEAR(norm(twice[4] - lerp(was[2], was[3], 0.625)), 0.0, 1e-9);
   ASSERT_EQ(run(fx, "select 4\ndelete-points\n"), "");
   EXPECT_EQ(editor().shape().vertexCount(), n + 1);
+  // The inserted point dragged like any other: it moves on this frame only.
+  const Polygon here = editor().shape().evaluate(6);
+  ASSERT_EQ(run(fx, "select 3\ndrag 3 2\n"), "");
+  EXPECT_NEAR(norm(editor().shape().evaluate(6)[3] - (here[3] + Vec2{3, 2})), 0.0, 1e-9);
+  EXPECT_NEAR(norm(editor().shape().evaluate(6)[2] - here[2]), 0.0, 1e-9);
+  EXPECT_NE(keyOn(editor().shape(), 6), nullptr);
   // Saved and opened again: the same shape.
   testing::TempDir dir;
   const std::string saved = shapeJson();

@@ -51,6 +51,15 @@ struct PointDeletion {
   bool operator==(const PointDeletion&) const = default;
 };
 
+// An inserted point moved on one frame (a pin of a point the pipeline does not have).
+struct InsertedPin {
+  int frame = 0;
+  Vec2 position;
+  bool tangents = false;  // Bezier shapes: the anchor's tangents set too (image-space offsets)
+  Vec2 in = {}, out = {};
+  bool operator==(const InsertedPin&) const = default;
+};
+
 // A point the artist inserted on an edge of the shape, on every key, where the edge
 // ran (the shape does not move). The edge is the one from the point of `vertex` to the
 // next point the pipeline keeps; inserted points on one edge go in the order of `t`.
@@ -61,6 +70,7 @@ struct PointInsertion {
   int frame = 0;     // where it was inserted
   Vec2 anchor;       // where the pipeline had the vertex then
   bool orphaned = false;
+  std::vector<InsertedPin> pins;  // where the artist moved it, at most one a frame
   bool operator==(const PointInsertion&) const = default;
 };
 

@@ -132,12 +132,26 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
   }
   if (!e.inserted_points.empty()) {
     json inserted = json::array();
-    for (const PointInsertion& i : e.inserted_points)
-      inserted.push_back({{"vertex", i.vertex},
-                          {"t", i.t},
-                          {"frame", i.frame},
-                          {"anchor", {i.anchor.x, i.anchor.y}},
-                          {"orphaned", i.orphaned}});
+    for (const PointInsertion& i : e.inserted_points) {
+      json one = {{"vertex", i.vertex},
+                  {"t", i.t},
+                  {"frame", i.frame},
+                  {"anchor", {i.anchor.x, i.anchor.y}},
+                  {"orphaned", i.orphaned}};
+      if (!i.pins.empty()) {
+        json pins = json::array();
+        for (const InsertedPin& pin : i.pins) {
+          json moved = {{"frame", pin.frame}, {"position", {pin.position.x, pin.position.y}}};
+          if (pin.tangents) {
+            moved["in"] = {pin.in.x, pin.in.y};
+            moved["out"] = {pin.out.x, pin.out.y};
+          }
+          pins.push_back(std::move(moved));
+        }
+        one["pins"] = std::move(pins);
+      }
+      inserted.push_back(std::move(one));
+    }
     out["inserted_points"] = std::move(inserted);
   }
   if (!e.held_keyframes.empty()) out["held_keyframes"] = e.held_keyframes;
@@ -220,6 +234,17 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     insertion.frame = r.integer(r.member(i, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
     insertion.anchor = r.point(r.member(i, "anchor", in), in + "anchor");
     insertion.orphaned = r.boolean(r.member(i, "orphaned", in), in + "orphaned");
+    readOptionalObjects(r, i, in, "pins", [&](const json& p, const std::string& at_pin) {
+      InsertedPin pin;
+      pin.frame = r.integer(r.member(p, "frame", at_pin), at_pin + "frame", -(1LL << 30), 1LL << 30);
+      pin.position = r.point(r.member(p, "position", at_pin), at_pin + "position");
+      if (p.contains("in") || p.contains("out")) {
+        pin.tangents = true;
+        pin.in = r.point(r.member(p, "in", at_pin), at_pin + "in");
+        pin.out = r.point(r.member(p, "out", at_pin), at_pin + "out");
+      }
+      insertion.pins.push_back(pin);
+    });
     out.inserted_points.push_back(insertion);
   });
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
