@@ -29,11 +29,20 @@ Project sampleProject() {
   e.corners = {{6, true, 10, {21, 31}, false}, {8, false, 2, {5, 6}, true}};
   e.added_keyframes = {5, 7};
   e.deleted_keyframes = {12};
+  p.current_frame = 10;
+  return p;
+}
+
+TEST(ProjectFile, RoundTripsHeldKeysAndInsertedPoints) {
+  Project p = sampleProject();
+  ShapeEdits& e = p.edits(0);
   e.held_keyframes = {0, 4, 9, 15};
   e.inserted_points = {{3, 0.25, 10, {7, 8}, false, {}},
                        {5, 0.5, 4, {9, 1}, true, {{6, {1.5, 2}, false, {}, {}}, {9, {3, 4}, true, {-1, 0}, {1, 0.5}}}}};
-  p.current_frame = 10;
-  return p;
+  EXPECT_EQ(projectFromJson(projectToJson(p)).shapes, p.shapes);
+  // Without them (files written before): none.
+  EXPECT_EQ(projectToJson(sampleProject()).find("inserted_points"), std::string::npos);
+  EXPECT_EQ(projectToJson(sampleProject()).find("held_keyframes"), std::string::npos);
 }
 
 TEST(ProjectFile, RoundTripsEveryField) {
