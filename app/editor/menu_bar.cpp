@@ -47,6 +47,11 @@ void editMenu(Editor& editor) {
   // Key edits re-key only around themselves; this keys the whole shot again with them.
   const bool held = editor.selectedPart() && !editor.selectedEdits().held_keyframes.empty();
   if (ImGui::MenuItem("Re-key Whole Shot", nullptr, false, held)) editor.rekeyAll();
+  // Ripple edit over the whole shot: a drag moves every key by the same change.
+  bool ripple = editor.ripple().has_value();
+  if (ImGui::MenuItem("Ripple Edit All Keys", nullptr, &ripple, editor.snapshot() != nullptr))
+    editor.setRipple(ripple ? std::optional<RippleRange>(RippleRange{editor.firstFrame(), editor.lastFrame(), 0})
+                            : std::nullopt);
   if (ImGui::MenuItem("Select All Points", "Ctrl+A")) editor.selectAllPoints();
   if (ImGui::MenuItem("Rename Shape", "F2", false, editor.snapshot() != nullptr)) editor.startRenaming();
   ImGui::Separator();

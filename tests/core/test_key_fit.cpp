@@ -143,14 +143,11 @@ TEST(KeyFit, HeldKeysStayOutsideOpenSpans) {
   params.open_spans = {{a, b}};
   params.forced_keyframes = {a + 1};
   const std::vector<int> local = detail::selectFittedKeys(problem, deviation, params).keyframes;
-  for (int k : all) {
-    const bool kept = std::find(local.begin(), local.end(), k) != local.end();
-    EXPECT_TRUE(kept || (k > a && k < b)) << k;
-  }
-  for (int k : local) {
-    const bool held = std::find(all.begin(), all.end(), k) != all.end();
-    EXPECT_TRUE(held || (k > a && k < b)) << k;
-  }
+  const auto outside = [&](std::vector<int> keys) {
+    std::erase_if(keys, [&](int k) { return k > a && k < b; });
+    return keys;
+  };
+  EXPECT_EQ(outside(local), outside(all));
   EXPECT_NE(std::find(local.begin(), local.end(), a + 1), local.end());
 }
 

@@ -173,6 +173,19 @@ void readOptionalObjects(const Reader& r, const json& e, const std::string& at, 
   }
 }
 
+// A pin's frame and position, and its tangents, which come as a pair or not at all (of
+// a Pin or an InsertedPin, under the field prefix `in`).
+template <class AnyPin>
+void readPinPlace(const Reader& r, const json& p, const std::string& in, AnyPin& pin) {
+  pin.frame = r.integer(r.member(p, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+  pin.position = r.point(r.member(p, "position", in), in + "position");
+  if (p.contains("in") || p.contains("out")) {
+    pin.tangents = true;
+    pin.in = r.point(r.member(p, "in", in), in + "in");
+    pin.out = r.point(r.member(p, "out", in), in + "out");
+  }
+}
+
 // The edits of one shape from `e`, field names under `at` ("" for a version 1 file's top level).
 // `pins`, `added_keyframes` and `deleted_keyframes` are required at the top level of version 1.
 ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at, bool version1) {
@@ -197,16 +210,9 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     if (!p.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
     Pin pin;
     pin.vertex = r.integer(r.member(p, "vertex", in), in + "vertex", 0, 1 << 30);
-    pin.frame = r.integer(r.member(p, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
-    pin.position = r.point(r.member(p, "position", in), in + "position");
+    readPinPlace(r, p, in, pin);
     pin.anchor = r.point(r.member(p, "anchor", in), in + "anchor");
     pin.orphaned = r.boolean(r.member(p, "orphaned", in), in + "orphaned");
-    // Tangents come as a pair or not at all.
-    if (p.contains("in") || p.contains("out")) {
-      pin.tangents = true;
-      pin.in = r.point(r.member(p, "in", in), in + "in");
-      pin.out = r.point(r.member(p, "out", in), in + "out");
-    }
     out.pins.push_back(pin);
   }
   // Optional: files written before corner edits (or point deletions) existed have none.
@@ -236,13 +242,7 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     insertion.orphaned = r.boolean(r.member(i, "orphaned", in), in + "orphaned");
     readOptionalObjects(r, i, in, "pins", [&](const json& p, const std::string& at_pin) {
       InsertedPin pin;
-      pin.frame = r.integer(r.member(p, "frame", at_pin), at_pin + "frame", -(1LL << 30), 1LL << 30);
-      pin.position = r.point(r.member(p, "position", at_pin), at_pin + "position");
-      if (p.contains("in") || p.contains("out")) {
-        pin.tangents = true;
-        pin.in = r.point(r.member(p, "in", at_pin), at_pin + "in");
-        pin.out = r.point(r.member(p, "out", at_pin), at_pin + "out");
-      }
+      readPinPlace(r, p, at_pin, pin);
       insertion.pins.push_back(pin);
     });
     out.inserted_points.push_back(insertion);
