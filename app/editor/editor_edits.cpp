@@ -62,7 +62,10 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
   const bool first = !snapshot_ || snapshot_->masks != snapshot->masks;
   snapshot_ = std::move(snapshot);
   const bool no_edits = std::all_of(doc_.project.shapes.begin(), doc_.project.shapes.end(),
-                                    [](const ShapeEdits& e) { return e.pins.empty() && e.corners.empty() && e.deleted_points.empty(); });
+                                    [](const ShapeEdits& e) {
+                                      return e.pins.empty() && e.corners.empty() && e.deleted_points.empty() &&
+                                             e.inserted_points.empty();
+                                    });
   if (snapshot_->generation == doc_.generation && (snapshot_->pins_remapped || no_edits)) {
     // The worker remapped the pins into the new vertex ids: the document follows,
     // in place of its undo entry (undo restores the old parameters and ids).
@@ -71,6 +74,7 @@ void Editor::adoptSnapshot(std::shared_ptr<const PipelineSnapshot> snapshot) {
         doc_.project.edits(shape.edits).pins = shape.pins;
         doc_.project.edits(shape.edits).corners = shape.corners;
         doc_.project.edits(shape.edits).deleted_points = shape.deleted_points;
+        doc_.project.edits(shape.edits).inserted_points = shape.inserted_points;
       }
     doc_.pin_space = snapshot_->pin_space;
     undo_.amend(doc_);
@@ -202,6 +206,7 @@ Pin* Editor::pinHere(int point) {
   auto it = std::find_if(pins.begin(), pins.end(),
                          [&](const Pin& p) { return !p.orphaned && p.vertex == vertex && p.frame == frame_; });
   if (it != pins.end()) return &*it;
+  holdKeys();
   Pin pin;
   pin.vertex = vertex;
   pin.frame = frame_;
@@ -210,7 +215,27 @@ Pin* Editor::pinHere(int point) {
   return &pins.back();
 }
 
+InsertedPin* Editor::insertedPinHere(int point) {
+  if (!canEdit()) return nullptr;
+  ShapeEdits& edits = selectedEdits();
+  if (edits.inserted_points.empty()) return nullptr;
+  const std::vector<ShownPoint> shown = shownPoints(selectedPart()->result, edits);
+  if (point < 0 || point >= static_cast<int>(shown.size()) || shown[static_cast<std::size_t>(point)].insertion < 0)
+    return nullptr;
+  auto& pins = edits.inserted_points[static_cast<std::size_t>(shown[static_cast<std::size_t>(point)].insertion)].pins;
+  auto it = std::find_if(pins.begin(), pins.end(), [&](const InsertedPin& p) { return p.frame == frame_; });
+  if (it != pins.end()) return &*it;
+  holdKeys();
+  pins.push_back({frame_, {}, false, {}, {}});
+  return &pins.back();
+}
+
 void Editor::pinPoint(int point, Vec2 position) {
+  if (InsertedPin* inserted = insertedPinHere(point)) {
+    inserted->position = position;
+    touch();
+    return;
+  }
   Pin* pin = pinHere(point);
   if (!pin) return;
   pin->position = position;
@@ -218,6 +243,11 @@ void Editor::pinPoint(int point, Vec2 position) {
 }
 
 void Editor::pinPoint(int point, Vec2 position, Vec2 in, Vec2 out) {
+  if (InsertedPin* inserted = insertedPinHere(point)) {
+    *inserted = {frame_, position, true, in, out};
+    touch();
+    return;
+  }
   Pin* pin = pinHere(point);
   if (!pin) return;
   pin->position = position;
@@ -269,8 +299,24 @@ bool Editor::keyableHere() const {
   return editable() && frame_ >= part->masks->first_frame && frame_ <= part->masks->lastFrame();
 }
 
+void Editor::holdKeys() {
+  ShapeEdits& edits = selectedEdits();
+  if (!edits.held_keyframes.empty() || !selectedPart()) return;
+  for (const Keyframe& key : selectedPart()->result.shape.keyframes) edits.held_keyframes.push_back(key.frame);
+}
+
+std::string Editor::rekeyAll() {
+  if (!editable()) return "the selected shape cannot be edited";
+  ShapeEdits& edits = selectedEdits();
+  if (edits.held_keyframes.empty()) return "";
+  edits.held_keyframes.clear();
+  commit();
+  return "";
+}
+
 void Editor::addKeyframeHere() {
   if (!keyableHere()) return;
+  holdKeys();
   ShapeEdits& edits = selectedEdits();
   std::erase(edits.deleted_keyframes, frame_);
   if (std::find(edits.added_keyframes.begin(), edits.added_keyframes.end(), frame_) == edits.added_keyframes.end())
@@ -283,6 +329,8 @@ void Editor::deleteKeyframeHere() {
   ShapeEdits& edits = selectedEdits();
   std::erase(edits.added_keyframes, frame_);
   std::erase_if(edits.pins, [&](const Pin& p) { return p.frame == frame_; });
+  for (PointInsertion& insertion : edits.inserted_points)
+    std::erase_if(insertion.pins, [&](const InsertedPin& p) { return p.frame == frame_; });
   if (std::find(edits.deleted_keyframes.begin(), edits.deleted_keyframes.end(), frame_) == edits.deleted_keyframes.end())
     edits.deleted_keyframes.push_back(frame_);
   commit();

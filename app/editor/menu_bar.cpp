@@ -55,6 +55,14 @@ void editMenu(Editor& editor) {
   ImGui::Separator();
   if (ImGui::MenuItem("Add Keyframe Here", keys("add_key"), false, editor.canEdit())) editor.addKeyframeHere();
   if (ImGui::MenuItem("Delete Keyframe Here", keys("delete_key"), false, editor.canEdit())) editor.deleteKeyframeHere();
+  // Key edits re-key only around themselves; this keys the whole shot again with them.
+  const bool held = editor.selectedPart() && !editor.selectedEdits().held_keyframes.empty();
+  if (ImGui::MenuItem("Re-key Whole Shot", nullptr, false, held)) editor.rekeyAll();
+  // Ripple edit over the whole shot: a drag moves every key by the same change.
+  bool ripple = editor.ripple().has_value();
+  if (ImGui::MenuItem("Ripple Edit All Keys", nullptr, &ripple, editor.snapshot() != nullptr))
+    editor.setRipple(ripple ? std::optional<RippleRange>(RippleRange{editor.firstFrame(), editor.lastFrame(), 0})
+                            : std::nullopt);
   if (ImGui::MenuItem("Select All Points", keys("select_all"))) editor.selectAllPoints();
   const bool points = editor.canEdit() && !editor.selection().empty();
   if (ImGui::MenuItem("Delete Selected Points", keys("delete_points"), false, points)) editor.deleteSelectedPoints();

@@ -51,6 +51,29 @@ struct PointDeletion {
   bool operator==(const PointDeletion&) const = default;
 };
 
+// An inserted point moved on one frame (a pin of a point the pipeline does not have).
+struct InsertedPin {
+  int frame = 0;
+  Vec2 position;
+  bool tangents = false;  // Bezier shapes: the anchor's tangents set too (image-space offsets)
+  Vec2 in = {}, out = {};
+  bool operator==(const InsertedPin&) const = default;
+};
+
+// A point the artist inserted on an edge of the shape, on every key, where the edge
+// ran (the shape does not move). The edge is the one from the point of `vertex` to the
+// next point the pipeline keeps; inserted points on one edge go in the order of `t`.
+// Found again after an upstream re-run as a pin is: near `anchor` on `frame`.
+struct PointInsertion {
+  int vertex = 0;    // the edge's first point: id in the untangled cycle
+  double t = 0.5;    // where on that edge, in (0, 1)
+  int frame = 0;     // where it was inserted
+  Vec2 anchor;       // where the pipeline had the vertex then
+  bool orphaned = false;
+  std::vector<InsertedPin> pins;  // where the artist moved it, at most one a frame
+  bool operator==(const PointInsertion&) const = default;
+};
+
 // One shape's edits and its state in the editor.
 struct ShapeEdits {
   std::string name;    // the artist's name for the shape ("" = the pipeline's); exported
@@ -59,8 +82,13 @@ struct ShapeEdits {
   std::vector<Pin> pins;
   std::vector<CornerEdit> corners;     // at most one per vertex
   std::vector<PointDeletion> deleted_points;  // at most one per vertex
+  std::vector<PointInsertion> inserted_points;
   std::vector<int> added_keyframes;    // frames made keys by hand
   std::vector<int> deleted_keyframes;  // frames whose key was removed by hand
+  // The pipeline's keys (frames, ascending) when the artist first edited the keys: they
+  // stay, and only the spans between the held keys around each edited frame are keyed
+  // afresh. Empty: the whole shot is keyed (again).
+  std::vector<int> held_keyframes;
   bool operator==(const ShapeEdits&) const = default;
   bool empty() const { return *this == ShapeEdits{}; }
 };

@@ -130,6 +130,31 @@ json shapeEditsJson(int index, const ShapeEdits& e) {
                          {"orphaned", d.orphaned}});
     out["deleted_points"] = std::move(deleted);
   }
+  if (!e.inserted_points.empty()) {
+    json inserted = json::array();
+    for (const PointInsertion& i : e.inserted_points) {
+      json one = {{"vertex", i.vertex},
+                  {"t", i.t},
+                  {"frame", i.frame},
+                  {"anchor", {i.anchor.x, i.anchor.y}},
+                  {"orphaned", i.orphaned}};
+      if (!i.pins.empty()) {
+        json pins = json::array();
+        for (const InsertedPin& pin : i.pins) {
+          json moved = {{"frame", pin.frame}, {"position", {pin.position.x, pin.position.y}}};
+          if (pin.tangents) {
+            moved["in"] = {pin.in.x, pin.in.y};
+            moved["out"] = {pin.out.x, pin.out.y};
+          }
+          pins.push_back(std::move(moved));
+        }
+        one["pins"] = std::move(pins);
+      }
+      inserted.push_back(std::move(one));
+    }
+    out["inserted_points"] = std::move(inserted);
+  }
+  if (!e.held_keyframes.empty()) out["held_keyframes"] = e.held_keyframes;
   return out;
 }
 
@@ -145,6 +170,19 @@ void readOptionalObjects(const Reader& r, const json& e, const std::string& at, 
     const json& object = (*it)[i];
     if (!object.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
     read(object, in);
+  }
+}
+
+// A pin's frame and position, and its tangents, which come as a pair or not at all (of
+// a Pin or an InsertedPin, under the field prefix `in`).
+template <class AnyPin>
+void readPinPlace(const Reader& r, const json& p, const std::string& in, AnyPin& pin) {
+  pin.frame = r.integer(r.member(p, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+  pin.position = r.point(r.member(p, "position", in), in + "position");
+  if (p.contains("in") || p.contains("out")) {
+    pin.tangents = true;
+    pin.in = r.point(r.member(p, "in", in), in + "in");
+    pin.out = r.point(r.member(p, "out", in), in + "out");
   }
 }
 
@@ -172,16 +210,9 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     if (!p.is_object()) r.fail(in.substr(0, in.size() - 1), "is not an object");
     Pin pin;
     pin.vertex = r.integer(r.member(p, "vertex", in), in + "vertex", 0, 1 << 30);
-    pin.frame = r.integer(r.member(p, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
-    pin.position = r.point(r.member(p, "position", in), in + "position");
+    readPinPlace(r, p, in, pin);
     pin.anchor = r.point(r.member(p, "anchor", in), in + "anchor");
     pin.orphaned = r.boolean(r.member(p, "orphaned", in), in + "orphaned");
-    // Tangents come as a pair or not at all.
-    if (p.contains("in") || p.contains("out")) {
-      pin.tangents = true;
-      pin.in = r.point(r.member(p, "in", in), in + "in");
-      pin.out = r.point(r.member(p, "out", in), in + "out");
-    }
     out.pins.push_back(pin);
   }
   // Optional: files written before corner edits (or point deletions) existed have none.
@@ -202,8 +233,26 @@ ShapeEdits readShapeEdits(const Reader& r, const json& e, const std::string& at,
     deletion.orphaned = r.boolean(r.member(d, "orphaned", in), in + "orphaned");
     out.deleted_points.push_back(deletion);
   });
+  readOptionalObjects(r, e, at, "inserted_points", [&](const json& i, const std::string& in) {
+    PointInsertion insertion;
+    insertion.vertex = r.integer(r.member(i, "vertex", in), in + "vertex", 0, 1 << 30);
+    insertion.t = r.number(r.member(i, "t", in), in + "t", 0.0, 1.0);
+    insertion.frame = r.integer(r.member(i, "frame", in), in + "frame", -(1LL << 30), 1LL << 30);
+    insertion.anchor = r.point(r.member(i, "anchor", in), in + "anchor");
+    insertion.orphaned = r.boolean(r.member(i, "orphaned", in), in + "orphaned");
+    readOptionalObjects(r, i, in, "pins", [&](const json& p, const std::string& at_pin) {
+      InsertedPin pin;
+      readPinPlace(r, p, at_pin, pin);
+      insertion.pins.push_back(pin);
+    });
+    out.inserted_points.push_back(insertion);
+  });
   out.added_keyframes = r.frames(list("added_keyframes"), at + "added_keyframes");
   out.deleted_keyframes = r.frames(list("deleted_keyframes"), at + "deleted_keyframes");
+  if (auto it = e.find("held_keyframes"); !version1 && it != e.end()) {
+    out.held_keyframes = r.frames(*it, at + "held_keyframes");
+    std::sort(out.held_keyframes.begin(), out.held_keyframes.end());
+  }
   return out;
 }
 
