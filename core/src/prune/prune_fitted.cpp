@@ -18,6 +18,11 @@ Affine2 lerpAffine(const Affine2& a, const Affine2& b) {
   return {0.5 * (a.a + b.a), 0.5 * (a.b + b.b), 0.5 * (a.c + b.c), 0.5 * (a.d + b.d), lerp(a.translate, b.translate, 0.5)};
 }
 
+// How a key holds its frame's own shape: held while it strays on its own frame (it may
+// still be dropped when its neighbours cover its frames), pinned for good (a forced key,
+// or one that keeps a crossing away).
+constexpr char kHeld = 1, kPinned = 2;
+
 // Keys by frame index with their fitted values.
 struct KeySet {
   std::vector<int> keys;
@@ -89,10 +94,10 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     }
     measure(set.keys[std::max(first - 1, 0)], set.keys[std::min(last + 1, keyCount() - 1)]);
   };
-  // Key j takes its own frame's tracked shape for good.
+  // Key j takes its own frame's tracked shape.
   const AnimatedPolygon& own = problem.own.points.empty() ? problem.local : problem.own;
-  auto lock = [&](int j) {
-    set.locked[j] = 1;
+  auto lock = [&](int j, char how) {
+    set.locked[j] = how;
     for (int i = 0; i < n; ++i) set.values[static_cast<std::size_t>(j) * n + i] = own.at(i, set.keys[j]);
   };
   auto insert = [&](int frame) {
@@ -105,7 +110,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   set.values.resize(static_cast<std::size_t>(keyCount()) * n);
   // A forced key is where the artist edits: it holds that frame's own shape.
   for (int j = 0; j < keyCount(); ++j)
-    if (isForced(set.keys[j])) lock(j);
+    if (isForced(set.keys[j])) lock(j, kPinned);
   refit(0, keyCount() - 1);
   // The worst frame becomes a key until every frame is within theta; a key that strays
   // on its own frame is locked to that frame's shape instead.
@@ -117,7 +122,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), worst);
       if (at != set.keys.end() && *at == worst) {
         const int j = static_cast<int>(at - set.keys.begin());
-        lock(j);
+        lock(j, kHeld);
         measure(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
         continue;
       }
@@ -132,11 +137,12 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       removed = false;
       for (int j = 1; j + 1 < keyCount();) {
         if (progress.cancelled()) throw Cancelled{};
-        if (set.locked[j] || isForced(set.keys[j])) { ++j; continue; }
+        if (set.locked[j] == kPinned || isForced(set.keys[j])) { ++j; continue; }
         // What the trial may change: keys j - 2 .. j + 1 and the frames they touch.
         const int first = std::max(j - 2, 0), last = std::min(j + 2, keyCount() - 1);
         const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
         const int removed_frame = set.keys[j];
+        const char removed_lock = set.locked[j];
         const std::vector<Vec2> saved_values(set.values.begin() + static_cast<std::ptrdiff_t>(first) * n,
                                              set.values.begin() + static_cast<std::ptrdiff_t>(last + 1) * n);
         const std::vector<double> saved_dev(dev.begin() + lo, dev.begin() + hi + 1);
@@ -149,7 +155,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
         for (int f = lo; f <= hi && within; ++f) within = !(dev[f] > theta);
         if (within) { removed = true; continue; }  // the next key moved to index j
         set.keys.insert(set.keys.begin() + j, removed_frame);
-        set.locked.insert(set.locked.begin() + j, 0);
+        set.locked.insert(set.locked.begin() + j, removed_lock);
         set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
         std::copy(saved_values.begin(), saved_values.end(), set.values.begin() + static_cast<std::ptrdiff_t>(first) * n);
         std::copy(saved_dev.begin(), saved_dev.end(), dev.begin() + lo);
@@ -212,13 +218,14 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
         j = insert(frame);
         result.added_for_crossing.push_back(frame);
       }
-      lock(j);
+      lock(j, kPinned);
       const int lo = set.keys[std::max(j - 1, 0)], hi = set.keys[std::min(j + 1, keyCount() - 1)];
       recount(std::max(lo - 1, 0), hi);
       measure(lo, hi);
     }
   };
-  // Locks and inserted keys only grow, so this ends (at worst with every frame a locked key).
+  // Pins and the keys inserted for crossings only grow, so this ends (at worst with every
+  // frame a pinned key).
   do {
     insertUntilWithin();
     removeWhileWithin();
