@@ -71,7 +71,7 @@ void interpolate(const std::vector<int>& keys, const std::vector<Vec2>& values, 
 }
 
 void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int first_free, int last_free,
-             std::vector<Vec2>& values) {
+             std::vector<Vec2>& values, const double* frame_weight) {
   const int n = problem.vertices();
   const int key_count = static_cast<int>(keys.size());
   values.resize(static_cast<std::size_t>(key_count) * n);
@@ -125,7 +125,8 @@ void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int fir
       for (int f = a; f <= end; ++f) {
         const double t = static_cast<double>(f - a) / (b - a);
         const double* w = &problem.weight[(static_cast<std::size_t>(f) * n + i) * 3];
-        add(j, 1.0 - t, j + 1, t, Mat2{w[0], w[1], w[1], w[2]}, problem.local.at(i, f));
+        const double s = frame_weight ? frame_weight[f] : 1.0;
+        add(j, 1.0 - t, j + 1, t, Mat2{s * w[0], s * w[1], s * w[1], s * w[2]}, problem.local.at(i, f));
       }
     }
     // Block Thomas: forward elimination, then back substitution (the matrix is

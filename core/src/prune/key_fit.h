@@ -50,7 +50,7 @@ constexpr double kTangentialWeight = 0.05;
 // last F - 1). Keys outside [first_free, last_free] keep the values in `values`
 // (which must then be sized); values is resized and filled for the free ones.
 void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int first_free, int last_free,
-             std::vector<Vec2>& values);
+             std::vector<Vec2>& values, const double* frame_weight = nullptr);
 
 // The interpolated local polygon at frame f between keys j and j + 1.
 void interpolate(const std::vector<int>& keys, const std::vector<Vec2>& values, int n, int j, int f, Vec2* out);

@@ -23,6 +23,11 @@ Affine2 lerpAffine(const Affine2& a, const Affine2& b) {
 // or one that keeps a crossing away).
 constexpr char kHeld = 1, kPinned = 2;
 
+// Rounds of reweighting a fit towards its worst frames, and the largest factor a round
+// applies to a frame's weight.
+constexpr int kMinimaxRounds = 3;
+constexpr double kMaxWeightStep = 16.0;
+
 // Keys by frame index with their fitted values.
 struct KeySet {
   std::vector<int> keys;
@@ -81,18 +86,33 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   };
   // Refits keys [first, last] but the locked ones (each run between them on its own:
   // a fixed key decouples the two sides), then measures every frame they touch.
+  std::vector<double> frame_weight(frames, 1.0);
   auto refit = [&](int first, int last) {
     first = std::max(first, 0), last = std::min(last, keyCount() - 1);
-    for (int j = first; j <= last;) {
-      if (set.locked[j]) { ++j; continue; }
-      int end = j;
-      while (end + 1 <= last && !set.locked[end + 1]) ++end;
-      detail::fitKeys(problem, set.keys, j, end, set.values);
-      if (problem.constrain)
-        for (int k = j; k <= end; ++k) problem.constrain(&set.values[static_cast<std::size_t>(k) * n]);
-      j = end + 1;
+    const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
+    std::fill(frame_weight.begin() + lo, frame_weight.begin() + hi + 1, 1.0);
+    for (int round = 0;; ++round) {
+      for (int j = first; j <= last;) {
+        if (set.locked[j]) { ++j; continue; }
+        int end = j;
+        while (end + 1 <= last && !set.locked[end + 1]) ++end;
+        detail::fitKeys(problem, set.keys, j, end, set.values, frame_weight.data());
+        if (problem.constrain)
+          for (int k = j; k <= end; ++k) problem.constrain(&set.values[static_cast<std::size_t>(k) * n]);
+        j = end + 1;
+      }
+      measure(lo, hi);
+      // The least squares spreads the error; the bound is on the worst frame. Frames
+      // over it weigh more in the next round (towards the fit that minimises the worst).
+      if (round == kMinimaxRounds) break;
+      bool over = false;
+      for (int f = lo; f <= hi; ++f)
+        if (dev[f] > theta) {
+          over = true;
+          frame_weight[f] *= std::min(kMaxWeightStep, (dev[f] / theta) * (dev[f] / theta));
+        }
+      if (!over) break;
     }
-    measure(set.keys[std::max(first - 1, 0)], set.keys[std::min(last + 1, keyCount() - 1)]);
   };
   // Key j takes its own frame's tracked shape.
   const AnimatedPolygon& own = problem.own.points.empty() ? problem.local : problem.own;

@@ -114,6 +114,16 @@ FittedKeyResult pruneTemporalCurve(const CurveResult& curve, const TransformTrac
     for (int f = 0; f < curve.local.frame_count; ++f) frame_transform.push_back(transform.at(f));
   detail::KeyFitProblem problem = detail::KeyFitProblem::make(curve.local, curve.image, frame_transform);
   problem.center = transform.center;
+  // A handle's error bends its segment whichever way it goes: it weighs fully in every
+  // direction (the tangential discount is for points sliding along the outline).
+  for (int f = 0; f < problem.frames(); ++f) {
+    const Affine2 m = frame_transform.empty() ? Affine2{} : frame_transform[f];
+    for (int i = 0; i < problem.vertices(); ++i) {
+      if (i % 3 == 1) continue;
+      double* w = &problem.weight[(static_cast<std::size_t>(f) * problem.vertices() + i) * 3];
+      w[0] = m.a * m.a + m.b * m.b, w[1] = m.a * m.c + m.b * m.d, w[2] = m.c * m.c + m.d * m.d;
+    }
+  }
   problem.own = ownShapes(curve.local, transform);
   problem.constrain = [&curve](Vec2* values) { alignSmoothHandles(values, curve.corner); };
   // The control polygon and the curve, each simple as drawn.
