@@ -205,9 +205,11 @@ MaskSequence outOfFrame(int frames, int width, int height) {
   return assembleShot(std::move(out));
 }
 
-MaskSequence noisyBoundary(int frames, int width, int height, unsigned seed) {
+namespace {
+
+// The blob of noisyBoundary, each frame passed through `finish`.
+MaskSequence deformingBlob(int frames, int width, int height, const std::function<BitMask(const BitMask&)>& finish) {
   std::vector<BitMask> out;
-  std::mt19937 rng(seed);
   for (int f = 0; f < frames; ++f) {
     const double t = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0.0;
     const double k = height / 240.0;
@@ -216,9 +218,20 @@ MaskSequence noisyBoundary(int frames, int width, int height, unsigned seed) {
       const double a = std::atan2(y - cy, x - cx);
       return std::hypot(x - cx, y - cy) <= k * (70 + 12 * std::sin(2 * a + kPi * t) + 5 * std::sin(5 * a - 2 * kPi * t));
     });
-    out.push_back(withBoundaryNoise(clean, rng));
+    out.push_back(finish(clean));
   }
   return assembleShot(std::move(out));
+}
+
+}  // namespace
+
+MaskSequence noisyBoundary(int frames, int width, int height, unsigned seed) {
+  std::mt19937 rng(seed);
+  return deformingBlob(frames, width, height, [&](const BitMask& clean) { return withBoundaryNoise(clean, rng); });
+}
+
+MaskSequence cleanBoundary(int frames, int width, int height) {
+  return deformingBlob(frames, width, height, [](const BitMask& clean) { return clean; });
 }
 
 void writePngSequence(const MaskSequence& masks, const std::string& dir) {

@@ -33,6 +33,8 @@ MaskSequence outOfFrame(int frames = 40, int width = 854, int height = 480);
 
 // A slowly deforming blob whose boundary pixels flip at random (1 px noise) every frame.
 MaskSequence noisyBoundary(int frames = 40, int width = 854, int height = 480, unsigned seed = 7);
+// The same blob without the noise.
+MaskSequence cleanBoundary(int frames = 40, int width = 854, int height = 480);
 
 // The frames as raw masks, each cleaned like real input (with the previous cleaned
 // frame as the loader does).

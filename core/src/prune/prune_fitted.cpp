@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "prune/copied_keys.h"
 #include "prune/key_fit.h"
+#include "prune/key_targets.h"
 #include "support/parallel.h"
 #include "support/segment_grid.h"
 #include "tutrace/prune_temporal.h"
@@ -87,21 +89,47 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   // Refits keys [first, last] but the locked ones (each run between them on its own:
   // a fixed key decouples the two sides), then measures every frame they touch.
   std::vector<double> frame_weight(frames, 1.0);
+  detail::KeyFitTargets aim;
+  if (problem.retarget) aim = {problem.local.points, problem.weight};
   auto refit = [&](int first, int last) {
     first = std::max(first, 0), last = std::min(last, keyCount() - 1);
     const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
     std::fill(frame_weight.begin() + lo, frame_weight.begin() + hi + 1, 1.0);
+    double best_worst = 0.0;
+    std::ptrdiff_t best_over = 0;
+    std::vector<Vec2> best_values;
+    std::vector<double> best_dev;
     for (int round = 0;; ++round) {
+      // After the first round the fit aims where the last in-betweens met the boundary.
+      const bool aimed = round > 0 && problem.retarget;
+      if (aimed)
+        detail::parallelFor(hi - lo + 1, [&](int k) {
+          const int f = lo + k;
+          const Polygon shape = fittedInBetween(problem, set.keys, set.values, f);
+          problem.retarget(f, shape.data(), &aim.target[static_cast<std::size_t>(f) * n],
+                           &aim.weight[static_cast<std::size_t>(f) * n * 3]);
+        });
       for (int j = first; j <= last;) {
         if (set.locked[j]) { ++j; continue; }
         int end = j;
         while (end + 1 <= last && !set.locked[end + 1]) ++end;
-        detail::fitKeys(problem, set.keys, j, end, set.values, frame_weight.data());
+        detail::fitKeys(problem, set.keys, j, end, set.values, frame_weight.data(), aimed ? &aim : nullptr);
         if (problem.constrain)
           for (int k = j; k <= end; ++k) problem.constrain(&set.values[static_cast<std::size_t>(k) * n]);
         j = end + 1;
       }
       measure(lo, hi);
+      // A round is kept only where it leaves fewer frames over the bound, or as many and
+      // a lower worst one: a refit is never worse than the plain fit to the tracked
+      // positions.
+      const double worst = *std::max_element(dev.begin() + lo, dev.begin() + hi + 1);
+      const auto over_count = std::count_if(dev.begin() + lo, dev.begin() + hi + 1, [&](double d) { return d > theta; });
+      if (round == 0 || over_count < best_over || (over_count == best_over && worst < best_worst)) {
+        best_worst = worst, best_over = over_count;
+        best_values.assign(set.values.begin() + static_cast<std::ptrdiff_t>(first) * n,
+                           set.values.begin() + static_cast<std::ptrdiff_t>(last + 1) * n);
+        best_dev.assign(dev.begin() + lo, dev.begin() + hi + 1);
+      }
       // The least squares spreads the error; the bound is on the worst frame. Frames
       // over it weigh more in the next round (towards the fit that minimises the worst).
       if (round == kMinimaxRounds) break;
@@ -113,6 +141,8 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
         }
       if (!over) break;
     }
+    std::copy(best_values.begin(), best_values.end(), set.values.begin() + static_cast<std::ptrdiff_t>(first) * n);
+    std::copy(best_dev.begin(), best_dev.end(), dev.begin() + lo);
   };
   // Key j takes its own frame's tracked shape.
   const AnimatedPolygon& own = problem.own.points.empty() ? problem.local : problem.own;
@@ -246,10 +276,32 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   };
   // Pins and the keys inserted for crossings only grow, so this ends (at worst with every
   // frame a pinned key).
-  do {
-    insertUntilWithin();
-    removeWhileWithin();
-  } while (repairCrossings());
+  auto settle = [&] {
+    do {
+      insertUntilWithin();
+      removeWhileWithin();
+    } while (repairCrossings());
+  };
+  settle();
+  // The greedy choice depends on the order it meets the frames in; the fewest copied
+  // keys are exact. Where those are fewer, they are the start instead: held (so still
+  // refitted or dropped where their neighbours allow), and settled alike.
+  const std::vector<int> copied = detail::fewestCopiedKeys(problem, own, deviation, theta, forced);
+  if (copied.size() < set.keys.size()) {
+    KeySet greedy = std::move(set);
+    const std::vector<double> greedy_dev = dev;
+    const std::vector<int> greedy_added = result.added_for_crossing;
+    set = KeySet{copied, std::vector<Vec2>(copied.size() * static_cast<std::size_t>(n)), std::vector<char>(copied.size(), 0)};
+    result.added_for_crossing.clear();
+    for (int j = 0; j < keyCount(); ++j) lock(j, isForced(set.keys[j]) ? kPinned : kHeld);
+    measure(0, frames - 1);
+    settle();
+    if (set.keys.size() > greedy.keys.size()) {
+      set = std::move(greedy);
+      dev = greedy_dev;
+      result.added_for_crossing = greedy_added;
+    }
+  }
   result.keyframes = set.keys;
   for (std::size_t j = 0; j < set.keys.size(); ++j)
     result.key_points.emplace_back(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n,
@@ -289,6 +341,7 @@ FittedKeyResult pruneTemporalFitted(const TrackResult& track, const FrameBoundar
       return grids[f].distanceTo(sample, floor + o) - o;
     });
   };
+  detail::aimAtBoundaries(problem, track.image, boundaries, std::vector<int>(n, -1));
   return detail::selectFittedKeys(problem, deviation, params.theta_kf, params.forced_keyframes, progress);
 }
 
