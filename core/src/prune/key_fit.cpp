@@ -71,7 +71,7 @@ void interpolate(const std::vector<int>& keys, const std::vector<Vec2>& values, 
 }
 
 void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int first_free, int last_free,
-             std::vector<Vec2>& values, const double* frame_weight, const KeyFitTargets* aim) {
+             std::vector<Vec2>& values, const double* frame_weight) {
   const int n = problem.vertices();
   const int key_count = static_cast<int>(keys.size());
   values.resize(static_cast<std::size_t>(key_count) * n);
@@ -124,10 +124,9 @@ void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int fir
       const int end = j + 1 == key_count - 1 ? b : b - 1;
       for (int f = a; f <= end; ++f) {
         const double t = static_cast<double>(f - a) / (b - a);
-        const std::size_t at = static_cast<std::size_t>(f) * n + i;
-        const double* w = aim ? &aim->weight[at * 3] : &problem.weight[at * 3];
+        const double* w = &problem.weight[(static_cast<std::size_t>(f) * n + i) * 3];
         const double s = frame_weight ? frame_weight[f] : 1.0;
-        add(j, 1.0 - t, j + 1, t, Mat2{s * w[0], s * w[1], s * w[1], s * w[2]}, aim ? aim->target[at] : problem.local.at(i, f));
+        add(j, 1.0 - t, j + 1, t, Mat2{s * w[0], s * w[1], s * w[1], s * w[2]}, problem.local.at(i, f));
       }
     }
     // Block Thomas: forward elimination, then back substitution (the matrix is

@@ -36,10 +36,6 @@ struct KeyFitProblem {
   // crossings as a polygon, through the frame's transform (at a half frame the mean of
   // its two frames').
   std::function<std::size_t(int from_key, const Vec2* from, int to_key, const Vec2* to, double frame)> drawn_crossings;
-  // Re-aims the fit at frame f's traced boundary, from the in-between there (values
-  // [N], shape coordinates): writes that frame's targets [N] and weights [3 N] (as
-  // `weight`). Unset: the fit aims at the tracked positions only.
-  std::function<void(int f, const Vec2* in_between, Vec2* target, double* weight)> retarget;
 
   // Weights from the image positions' normals (each vertex's neighbours) and the transforms.
   static KeyFitProblem make(const AnimatedPolygon& local, const AnimatedPolygon& image,
@@ -50,18 +46,11 @@ struct KeyFitProblem {
 
 constexpr double kTangentialWeight = 0.05;
 
-// Where a fit aims other than at the tracked positions: [F * N] targets and [F * N * 3]
-// weights, laid out as KeyFitProblem's `local` and `weight`.
-struct KeyFitTargets {
-  std::vector<Vec2> target;
-  std::vector<double> weight;
-};
-
 // Key values [keys.size() x N] for the given keys (sorted frame indices, first 0 and
 // last F - 1). Keys outside [first_free, last_free] keep the values in `values`
 // (which must then be sized); values is resized and filled for the free ones.
 void fitKeys(const KeyFitProblem& problem, const std::vector<int>& keys, int first_free, int last_free,
-             std::vector<Vec2>& values, const double* frame_weight = nullptr, const KeyFitTargets* aim = nullptr);
+             std::vector<Vec2>& values, const double* frame_weight = nullptr);
 
 // The interpolated local polygon at frame f between keys j and j + 1.
 void interpolate(const std::vector<int>& keys, const std::vector<Vec2>& values, int n, int j, int f, Vec2* out);

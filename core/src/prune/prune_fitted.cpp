@@ -3,7 +3,6 @@
 
 #include "prune/copied_keys.h"
 #include "prune/key_fit.h"
-#include "prune/key_targets.h"
 #include "support/parallel.h"
 #include "support/segment_grid.h"
 #include "tutrace/prune_temporal.h"
@@ -89,8 +88,6 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   // Refits keys [first, last] but the locked ones (each run between them on its own:
   // a fixed key decouples the two sides), then measures every frame they touch.
   std::vector<double> frame_weight(frames, 1.0);
-  detail::KeyFitTargets aim;
-  if (problem.retarget) aim = {problem.local.points, problem.weight};
   auto refit = [&](int first, int last) {
     first = std::max(first, 0), last = std::min(last, keyCount() - 1);
     const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
@@ -100,28 +97,18 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     std::vector<Vec2> best_values;
     std::vector<double> best_dev;
     for (int round = 0;; ++round) {
-      // After the first round the fit aims where the last in-betweens met the boundary.
-      const bool aimed = round > 0 && problem.retarget;
-      if (aimed)
-        detail::parallelFor(hi - lo + 1, [&](int k) {
-          const int f = lo + k;
-          const Polygon shape = fittedInBetween(problem, set.keys, set.values, f);
-          problem.retarget(f, shape.data(), &aim.target[static_cast<std::size_t>(f) * n],
-                           &aim.weight[static_cast<std::size_t>(f) * n * 3]);
-        });
       for (int j = first; j <= last;) {
         if (set.locked[j]) { ++j; continue; }
         int end = j;
         while (end + 1 <= last && !set.locked[end + 1]) ++end;
-        detail::fitKeys(problem, set.keys, j, end, set.values, frame_weight.data(), aimed ? &aim : nullptr);
+        detail::fitKeys(problem, set.keys, j, end, set.values, frame_weight.data());
         if (problem.constrain)
           for (int k = j; k <= end; ++k) problem.constrain(&set.values[static_cast<std::size_t>(k) * n]);
         j = end + 1;
       }
       measure(lo, hi);
       // A round is kept only where it leaves fewer frames over the bound, or as many and
-      // a lower worst one: a refit is never worse than the plain fit to the tracked
-      // positions.
+      // a lower worst one: a refit is never worse than the plain least squares.
       const double worst = *std::max_element(dev.begin() + lo, dev.begin() + hi + 1);
       const auto over_count = std::count_if(dev.begin() + lo, dev.begin() + hi + 1, [&](double d) { return d > theta; });
       if (round == 0 || over_count < best_over || (over_count == best_over && worst < best_worst)) {
@@ -341,7 +328,6 @@ FittedKeyResult pruneTemporalFitted(const TrackResult& track, const FrameBoundar
       return grids[f].distanceTo(sample, floor + o) - o;
     });
   };
-  detail::aimAtBoundaries(problem, track.image, boundaries, std::vector<int>(n, -1));
   return detail::selectFittedKeys(problem, deviation, params.theta_kf, params.forced_keyframes, progress);
 }
 

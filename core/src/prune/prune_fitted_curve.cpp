@@ -5,7 +5,6 @@
 #include "curve/bezier_fit.h"
 #include "curve/curve_crossings.h"
 #include "prune/key_fit.h"
-#include "prune/key_targets.h"
 #include "support/parallel.h"
 #include "support/segment_grid.h"
 #include "tutrace/curve.h"
@@ -150,10 +149,6 @@ FittedKeyResult pruneTemporalCurve(const CurveResult& curve, const TransformTrac
       return grids[f].distanceTo(sample, floor + o) - o;
     });
   };
-  // Anchors aim at the boundary; each handle moves with its anchor.
-  std::vector<int> follows(count, -1);
-  for (int i = 0; i < m; ++i) follows[3 * i] = follows[3 * i + 2] = 3 * i + 1;
-  detail::aimAtBoundaries(problem, curve.image, boundaries, std::move(follows));
   return detail::selectFittedKeys(problem, deviation, params.theta_kf, params.forced_keyframes, progress);
 }
 
