@@ -1,9 +1,11 @@
-// Fitted keys: the least-squares key fit and the key selection, against a brute-force
-// search over every key set of short random trajectories.
+// Fitted keys: the least-squares key fit, the fewest copied keys and the key selection,
+// against a brute-force search over every key set of short random trajectories.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
+#include "prune/copied_keys.h"
 #include "prune/key_fit.h"
 
 namespace tutrace {
@@ -86,6 +88,39 @@ TEST(KeyFit, FittedKeysAreNeverWorseThanCopiedOnes) {
   }
 }
 
+TEST(KeyFit, FewestCopiedKeysMatchABruteForceSearch) {
+  std::mt19937 rng(3);
+  const int frames = 11;
+  for (int trial = 0; trial < 40; ++trial) {
+    const KeyFitProblem problem = randomProblem(rng, 4, frames);
+    const detail::FrameDeviation deviation = positionDeviation(problem);
+    const double theta = 0.5 + 0.25 * (trial % 4);
+    // A forced frame on every other trial: no span may pass over it.
+    const std::vector<int> forced = trial % 2 == 0 ? std::vector<int>{} : std::vector<int>{1 + trial % (frames - 2)};
+    const std::vector<int> keys = detail::fewestCopiedKeys(problem, problem.local, deviation, theta, forced);
+    ASSERT_GE(keys.size(), 2u);
+    EXPECT_EQ(keys.front(), 0);
+    EXPECT_EQ(keys.back(), frames - 1);
+    for (int f : forced) EXPECT_TRUE(std::binary_search(keys.begin(), keys.end(), f)) << "trial " << trial;
+    EXPECT_LE(worstDeviation(problem, keys, copiedValues(problem, keys)), theta + 1e-9) << "trial " << trial;
+    int best = frames;
+    for (unsigned mask = 0; mask < (1u << (frames - 2)); ++mask) {
+      std::vector<int> candidate{0};
+      for (int f = 1; f < frames - 1; ++f)
+        if (mask & (1u << (f - 1))) candidate.push_back(f);
+      candidate.push_back(frames - 1);
+      const int count = static_cast<int>(candidate.size());
+      if (count >= best) continue;
+      bool holds_forced = true;
+      for (int f : forced) holds_forced = holds_forced && std::binary_search(candidate.begin(), candidate.end(), f);
+      if (holds_forced && worstDeviation(problem, candidate, copiedValues(problem, candidate)) <= theta) best = count;
+    }
+    // Exact unless a span holds again after failing kSpanFailures times in a row, which
+    // these smooth walks do not.
+    EXPECT_EQ(static_cast<int>(keys.size()), best) << "trial " << trial;
+  }
+}
+
 TEST(KeyFit, SelectionMatchesABruteForceSearch) {
   std::mt19937 rng(5);
   const int frames = 10, trials = 60;
@@ -120,9 +155,10 @@ TEST(KeyFit, SelectionMatchesABruteForceSearch) {
   }
   std::printf("fitted key selection: the brute-force minimum on %d of %d trajectories, more keys than copied keys' minimum on %d\n",
               equal, trials, worse_than_copied);
-  // Greedy insertion then removal: never more than one key above the optimum, mostly on it.
+  // Greedy insertion then removal: never more than one key above the optimum, mostly on
+  // it; never more than the fewest copied keys, which are its start where fewer.
   EXPECT_GE(equal, trials * 2 / 3);
-  EXPECT_LE(worse_than_copied, trials / 20);
+  EXPECT_EQ(worse_than_copied, 0);
 }
 
 }  // namespace
