@@ -74,6 +74,16 @@ std::vector<Vec2> copiedValues(const KeyFitProblem& problem, const std::vector<i
   return values;
 }
 
+// The key set of brute-force candidate `mask`: the first and last frames, and frame f
+// where bit f - 1 is set.
+std::vector<int> keysOfMask(unsigned mask, int frames) {
+  std::vector<int> keys{0};
+  for (int f = 1; f < frames - 1; ++f)
+    if (mask & (1u << (f - 1))) keys.push_back(f);
+  keys.push_back(frames - 1);
+  return keys;
+}
+
 TEST(KeyFit, FittedKeysAreNeverWorseThanCopiedOnes) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 40; ++trial) {
@@ -105,10 +115,7 @@ TEST(KeyFit, FewestCopiedKeysMatchABruteForceSearch) {
     EXPECT_LE(worstDeviation(problem, keys, copiedValues(problem, keys)), theta + 1e-9) << "trial " << trial;
     int best = frames;
     for (unsigned mask = 0; mask < (1u << (frames - 2)); ++mask) {
-      std::vector<int> candidate{0};
-      for (int f = 1; f < frames - 1; ++f)
-        if (mask & (1u << (f - 1))) candidate.push_back(f);
-      candidate.push_back(frames - 1);
+      const std::vector<int> candidate = keysOfMask(mask, frames);
       const int count = static_cast<int>(candidate.size());
       if (count >= best) continue;
       bool holds_forced = true;
@@ -137,10 +144,7 @@ TEST(KeyFit, SelectionMatchesABruteForceSearch) {
     // Every key set holding the first and last frames, fitted and copied.
     int best_fitted = frames, best_copied = frames;
     for (unsigned mask = 0; mask < (1u << (frames - 2)); ++mask) {
-      std::vector<int> keys{0};
-      for (int f = 1; f < frames - 1; ++f)
-        if (mask & (1u << (f - 1))) keys.push_back(f);
-      keys.push_back(frames - 1);
+      const std::vector<int> keys = keysOfMask(mask, frames);
       const int count = static_cast<int>(keys.size());
       if (count >= best_fitted && count >= best_copied) continue;
       std::vector<Vec2> fitted;

@@ -92,6 +92,11 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     first = std::max(first, 0), last = std::min(last, keyCount() - 1);
     const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
     std::fill(frame_weight.begin() + lo, frame_weight.begin() + hi + 1, 1.0);
+    // Nothing free (every key held or pinned): the frames are only measured.
+    if (std::all_of(set.locked.begin() + first, set.locked.begin() + last + 1, [](char held) { return held != 0; })) {
+      measure(lo, hi);
+      return;
+    }
     double best_worst = 0.0;
     std::ptrdiff_t best_over = 0;
     std::vector<Vec2> best_values;
