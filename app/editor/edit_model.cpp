@@ -82,9 +82,25 @@ namespace {
 
 // Image positions (pins, the pipeline's fitted polygon) in the shape's own
 // coordinates on `frame`: the inverse of its transform there.
+// The inverse map rounds, so its result is nudged by a few ulps where one maps back to
+// exactly `image`: a pinned point is drawn exactly where the artist put it.
 Vec2 toLocal(const AnimatedShape& shape, int frame, Vec2 image) {
   if (shape.transform.isIdentity()) return image;
-  return shape.transform.at(frame).applyInverse(image, shape.transform.center);
+  const Affine2 map = shape.transform.at(frame);
+  const Vec2 center = shape.transform.center, local = map.applyInverse(image, center);
+  if (map.apply(local, center) == image) return local;
+  constexpr int kUlps = 2;
+  auto step = [](double v, int ulps) {
+    for (; ulps > 0; --ulps) v = std::nextafter(v, std::numeric_limits<double>::infinity());
+    for (; ulps < 0; ++ulps) v = std::nextafter(v, -std::numeric_limits<double>::infinity());
+    return v;
+  };
+  for (int dy = -kUlps; dy <= kUlps; ++dy)
+    for (int dx = -kUlps; dx <= kUlps; ++dx) {
+      const Vec2 nudged{step(local.x, dx), step(local.y, dy)};
+      if (map.apply(nudged, center) == image) return nudged;
+    }
+  return local;
 }
 
 // An image-space offset (a pin's tangent) through the inverse of the transform's linear part.
