@@ -1,9 +1,11 @@
-// Fitted keys: the least-squares key fit and the key selection, against a brute-force
-// search over every key set of short random trajectories.
+// Fitted keys: the least-squares key fit, the fewest copied keys and the key selection,
+// against a brute-force search over every key set of short random trajectories.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
+#include "prune/copied_keys.h"
 #include "prune/key_fit.h"
 
 namespace tutrace {
@@ -72,6 +74,16 @@ std::vector<Vec2> copiedValues(const KeyFitProblem& problem, const std::vector<i
   return values;
 }
 
+// The key set of brute-force candidate `mask`: the first and last frames, and frame f
+// where bit f - 1 is set.
+std::vector<int> keysOfMask(unsigned mask, int frames) {
+  std::vector<int> keys{0};
+  for (int f = 1; f < frames - 1; ++f)
+    if (mask & (1u << (f - 1))) keys.push_back(f);
+  keys.push_back(frames - 1);
+  return keys;
+}
+
 TEST(KeyFit, FittedKeysAreNeverWorseThanCopiedOnes) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 40; ++trial) {
@@ -83,6 +95,36 @@ TEST(KeyFit, FittedKeysAreNeverWorseThanCopiedOnes) {
     std::vector<Vec2> fitted;
     detail::fitKeys(problem, keys, 0, static_cast<int>(keys.size()) - 1, fitted);
     EXPECT_LE(fitObjective(problem, keys, fitted), fitObjective(problem, keys, copiedValues(problem, keys)) + 1e-9);
+  }
+}
+
+TEST(KeyFit, FewestCopiedKeysMatchABruteForceSearch) {
+  std::mt19937 rng(3);
+  const int frames = 11;
+  for (int trial = 0; trial < 40; ++trial) {
+    const KeyFitProblem problem = randomProblem(rng, 4, frames);
+    const detail::FrameDeviation deviation = positionDeviation(problem);
+    const double theta = 0.5 + 0.25 * (trial % 4);
+    // A forced frame on every other trial: no span may pass over it.
+    const std::vector<int> forced = trial % 2 == 0 ? std::vector<int>{} : std::vector<int>{1 + trial % (frames - 2)};
+    const std::vector<int> keys = detail::fewestCopiedKeys(problem, problem.local, deviation, theta, forced);
+    ASSERT_GE(keys.size(), 2u);
+    EXPECT_EQ(keys.front(), 0);
+    EXPECT_EQ(keys.back(), frames - 1);
+    for (int f : forced) EXPECT_TRUE(std::binary_search(keys.begin(), keys.end(), f)) << "trial " << trial;
+    EXPECT_LE(worstDeviation(problem, keys, copiedValues(problem, keys)), theta + 1e-9) << "trial " << trial;
+    int best = frames;
+    for (unsigned mask = 0; mask < (1u << (frames - 2)); ++mask) {
+      const std::vector<int> candidate = keysOfMask(mask, frames);
+      const int count = static_cast<int>(candidate.size());
+      if (count >= best) continue;
+      bool holds_forced = true;
+      for (int f : forced) holds_forced = holds_forced && std::binary_search(candidate.begin(), candidate.end(), f);
+      if (holds_forced && worstDeviation(problem, candidate, copiedValues(problem, candidate)) <= theta) best = count;
+    }
+    // Exact unless a span holds again after failing kSpanFailures times in a row, which
+    // these smooth walks do not.
+    EXPECT_EQ(static_cast<int>(keys.size()), best) << "trial " << trial;
   }
 }
 
@@ -104,10 +146,7 @@ TEST(KeyFit, SelectionMatchesABruteForceSearch) {
     // Every key set holding the first and last frames, fitted and copied.
     int best_fitted = frames, best_copied = frames;
     for (unsigned mask = 0; mask < (1u << (frames - 2)); ++mask) {
-      std::vector<int> keys{0};
-      for (int f = 1; f < frames - 1; ++f)
-        if (mask & (1u << (f - 1))) keys.push_back(f);
-      keys.push_back(frames - 1);
+      const std::vector<int> keys = keysOfMask(mask, frames);
       const int count = static_cast<int>(keys.size());
       if (count >= best_fitted && count >= best_copied) continue;
       std::vector<Vec2> fitted;
@@ -122,9 +161,10 @@ TEST(KeyFit, SelectionMatchesABruteForceSearch) {
   }
   std::printf("fitted key selection: the brute-force minimum on %d of %d trajectories, more keys than copied keys' minimum on %d\n",
               equal, trials, worse_than_copied);
-  // Greedy insertion then removal: never more than one key above the optimum, mostly on it.
+  // Greedy insertion then removal: never more than one key above the optimum, mostly on
+  // it; never more than the fewest copied keys, which are its start where fewer.
   EXPECT_GE(equal, trials * 2 / 3);
-  EXPECT_LE(worse_than_copied, trials / 20);
+  EXPECT_EQ(worse_than_copied, 0);
 }
 
 // A local re-keying of fitted keys: the held keys outside the open span stay keys, no

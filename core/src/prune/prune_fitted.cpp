@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "prune/copied_keys.h"
 #include "prune/key_fit.h"
 #include "prune/key_hold.h"
 #include "support/parallel.h"
@@ -18,6 +19,16 @@ namespace {
 Affine2 lerpAffine(const Affine2& a, const Affine2& b) {
   return {0.5 * (a.a + b.a), 0.5 * (a.b + b.b), 0.5 * (a.c + b.c), 0.5 * (a.d + b.d), lerp(a.translate, b.translate, 0.5)};
 }
+
+// How a key holds its frame's own shape: held while it strays on its own frame (it may
+// still be dropped when its neighbours cover its frames), pinned for good (a forced key,
+// or one that keeps a crossing away).
+constexpr char kHeld = 1, kPinned = 2;
+
+// Rounds of reweighting a fit towards its worst frames, and the largest factor a round
+// applies to a frame's weight.
+constexpr int kMinimaxRounds = 3;
+constexpr double kMaxWeightStep = 16.0;
 
 // Keys by frame index with their fitted values.
 struct KeySet {
@@ -87,23 +98,59 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   };
   // Refits keys [first, last] but the locked ones (each run between them on its own:
   // a fixed key decouples the two sides), then measures every frame they touch.
+  std::vector<double> frame_weight(frames, 1.0);
   auto refit = [&](int first, int last) {
     first = std::max(first, 0), last = std::min(last, keyCount() - 1);
-    for (int j = first; j <= last;) {
-      if (set.locked[j]) { ++j; continue; }
-      int end = j;
-      while (end + 1 <= last && !set.locked[end + 1]) ++end;
-      detail::fitKeys(problem, set.keys, j, end, set.values);
-      if (problem.constrain)
-        for (int k = j; k <= end; ++k) problem.constrain(&set.values[static_cast<std::size_t>(k) * n]);
-      j = end + 1;
+    const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
+    std::fill(frame_weight.begin() + lo, frame_weight.begin() + hi + 1, 1.0);
+    // Nothing free (every key held or pinned): the frames are only measured.
+    if (std::all_of(set.locked.begin() + first, set.locked.begin() + last + 1, [](char held) { return held != 0; })) {
+      measure(lo, hi);
+      return;
     }
-    measure(set.keys[std::max(first - 1, 0)], set.keys[std::min(last + 1, keyCount() - 1)]);
+    double best_worst = 0.0;
+    std::ptrdiff_t best_over = 0;
+    std::vector<Vec2> best_values;
+    std::vector<double> best_dev;
+    for (int round = 0;; ++round) {
+      for (int j = first; j <= last;) {
+        if (set.locked[j]) { ++j; continue; }
+        int end = j;
+        while (end + 1 <= last && !set.locked[end + 1]) ++end;
+        detail::fitKeys(problem, set.keys, j, end, set.values, frame_weight.data());
+        if (problem.constrain)
+          for (int k = j; k <= end; ++k) problem.constrain(&set.values[static_cast<std::size_t>(k) * n]);
+        j = end + 1;
+      }
+      measure(lo, hi);
+      // A round is kept only where it leaves fewer frames over the bound, or as many and
+      // a lower worst one: a refit is never worse than the plain least squares.
+      const double worst = *std::max_element(dev.begin() + lo, dev.begin() + hi + 1);
+      const auto over_count = std::count_if(dev.begin() + lo, dev.begin() + hi + 1, [&](double d) { return d > theta; });
+      if (round == 0 || over_count < best_over || (over_count == best_over && worst < best_worst)) {
+        best_worst = worst, best_over = over_count;
+        best_values.assign(set.values.begin() + static_cast<std::ptrdiff_t>(first) * n,
+                           set.values.begin() + static_cast<std::ptrdiff_t>(last + 1) * n);
+        best_dev.assign(dev.begin() + lo, dev.begin() + hi + 1);
+      }
+      // The least squares spreads the error; the bound is on the worst frame. Frames
+      // over it weigh more in the next round (towards the fit that minimises the worst).
+      if (round == kMinimaxRounds) break;
+      bool over = false;
+      for (int f = lo; f <= hi; ++f)
+        if (dev[f] > theta) {
+          over = true;
+          frame_weight[f] *= std::min(kMaxWeightStep, (dev[f] / theta) * (dev[f] / theta));
+        }
+      if (!over) break;
+    }
+    std::copy(best_values.begin(), best_values.end(), set.values.begin() + static_cast<std::ptrdiff_t>(first) * n);
+    std::copy(best_dev.begin(), best_dev.end(), dev.begin() + lo);
   };
-  // Key j takes its own frame's tracked shape for good.
+  // Key j takes its own frame's tracked shape.
   const AnimatedPolygon& own = problem.own.points.empty() ? problem.local : problem.own;
-  auto lock = [&](int j) {
-    set.locked[j] = 1;
+  auto lock = [&](int j, char how) {
+    set.locked[j] = how;
     for (int i = 0; i < n; ++i) set.values[static_cast<std::size_t>(j) * n + i] = own.at(i, set.keys[j]);
   };
   auto insert = [&](int frame) {
@@ -116,7 +163,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   set.values.resize(static_cast<std::size_t>(keyCount()) * n);
   // A forced key is where the artist edits: it holds that frame's own shape.
   for (int j = 0; j < keyCount(); ++j)
-    if (isForced(set.keys[j])) lock(j);
+    if (isForced(set.keys[j])) lock(j, kPinned);
   refit(0, keyCount() - 1);
   // The worst frame becomes a key until every frame is within theta; a key that strays
   // on its own frame is locked to that frame's shape instead.
@@ -128,7 +175,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       const auto at = std::lower_bound(set.keys.begin(), set.keys.end(), worst);
       if (at != set.keys.end() && *at == worst) {
         const int j = static_cast<int>(at - set.keys.begin());
-        lock(j);
+        lock(j, kHeld);
         measure(set.keys[std::max(j - 1, 0)], set.keys[std::min(j + 1, keyCount() - 1)]);
         continue;
       }
@@ -143,11 +190,12 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       removed = false;
       for (int j = 1; j + 1 < keyCount();) {
         if (progress.cancelled()) throw Cancelled{};
-        if (set.locked[j] || isForced(set.keys[j]) || !hold.open[set.keys[j]]) { ++j; continue; }
+        if (set.locked[j] == kPinned || isForced(set.keys[j]) || !hold.open[set.keys[j]]) { ++j; continue; }
         // What the trial may change: keys j - 2 .. j + 1 and the frames they touch.
         const int first = std::max(j - 2, 0), last = std::min(j + 2, keyCount() - 1);
         const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
         const int removed_frame = set.keys[j];
+        const char removed_lock = set.locked[j];
         const std::vector<Vec2> saved_values(set.values.begin() + static_cast<std::ptrdiff_t>(first) * n,
                                              set.values.begin() + static_cast<std::ptrdiff_t>(last + 1) * n);
         const std::vector<double> saved_dev(dev.begin() + lo, dev.begin() + hi + 1);
@@ -160,7 +208,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
         for (int f = lo; f <= hi && within; ++f) within = !(dev[f] > theta);
         if (within) { removed = true; continue; }  // the next key moved to index j
         set.keys.insert(set.keys.begin() + j, removed_frame);
-        set.locked.insert(set.locked.begin() + j, 0);
+        set.locked.insert(set.locked.begin() + j, removed_lock);
         set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
         std::copy(saved_values.begin(), saved_values.end(), set.values.begin() + static_cast<std::ptrdiff_t>(first) * n);
         std::copy(saved_dev.begin(), saved_dev.end(), dev.begin() + lo);
@@ -223,17 +271,40 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
         j = insert(frame);
         result.added_for_crossing.push_back(frame);
       }
-      lock(j);
+      lock(j, kPinned);
       const int lo = set.keys[std::max(j - 1, 0)], hi = set.keys[std::min(j + 1, keyCount() - 1)];
       recount(std::max(lo - 1, 0), hi);
       measure(lo, hi);
     }
   };
-  // Locks and inserted keys only grow, so this ends (at worst with every frame a locked key).
-  do {
-    insertUntilWithin();
-    removeWhileWithin();
-  } while (repairCrossings());
+  // Pins and the keys inserted for crossings only grow, so this ends (at worst with every
+  // frame a pinned key).
+  auto settle = [&] {
+    do {
+      insertUntilWithin();
+      removeWhileWithin();
+    } while (repairCrossings());
+  };
+  settle();
+  // The greedy choice depends on the order it meets the frames in; the fewest copied
+  // keys are exact. Where those are fewer, they are the start instead: held (so still
+  // refitted or dropped where their neighbours allow), and settled alike.
+  const std::vector<int> copied = detail::fewestCopiedKeys(problem, own, deviation, theta, forced);
+  if (copied.size() < set.keys.size()) {
+    KeySet greedy = std::move(set);
+    const std::vector<double> greedy_dev = dev;
+    const std::vector<int> greedy_added = result.added_for_crossing;
+    set = KeySet{copied, std::vector<Vec2>(copied.size() * static_cast<std::size_t>(n)), std::vector<char>(copied.size(), 0)};
+    result.added_for_crossing.clear();
+    for (int j = 0; j < keyCount(); ++j) lock(j, isForced(set.keys[j]) ? kPinned : kHeld);
+    measure(0, frames - 1);
+    settle();
+    if (set.keys.size() > greedy.keys.size()) {
+      set = std::move(greedy);
+      dev = greedy_dev;
+      result.added_for_crossing = greedy_added;
+    }
+  }
   result.keyframes = set.keys;
   for (std::size_t j = 0; j < set.keys.size(); ++j)
     result.key_points.emplace_back(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n,
