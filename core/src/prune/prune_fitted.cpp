@@ -288,9 +288,12 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
   settle();
   // The greedy choice depends on the order it meets the frames in; the fewest copied
   // keys are exact. Where those are fewer, they are the start instead: held (so still
-  // refitted or dropped where their neighbours allow), and settled alike.
-  const std::vector<int> copied = detail::fewestCopiedKeys(problem, own, deviation, theta, forced);
-  if (copied.size() < set.keys.size()) {
+  // refitted or dropped where their neighbours allow), and settled alike. A local
+  // re-keying keeps its held keys, so it has no other start.
+  const bool whole_shot = params.held_keyframes.empty();
+  const std::vector<int> copied =
+      whole_shot ? detail::fewestCopiedKeys(problem, own, deviation, theta, forced) : std::vector<int>{};
+  if (whole_shot && copied.size() < set.keys.size()) {
     KeySet greedy = std::move(set);
     const std::vector<double> greedy_dev = dev;
     const std::vector<int> greedy_added = result.added_for_crossing;
