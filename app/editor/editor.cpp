@@ -135,6 +135,9 @@ void Editor::refreshShown() {
   shown_.edits = &std::as_const(*this).selectedEdits();  // reading: the list stays as it is
   shown_.shape = &shape();
   shown_.selection = &selection_;
+  shown_.key_selection = &key_selection_;
+  shown_.can_paste = clipboard_.has_value();
+  shown_.plate_loaded = renderer_.hasPlate() || plateLoading();
   shown_.last_error = last_error_ ? &*last_error_ : nullptr;
   shown_.picked = picked_;
   shown_.layers = layers_;

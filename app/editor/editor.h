@@ -148,6 +148,22 @@ class Editor {
   // The selected points removed from every key of the shape (at least 3 stay); one undo entry.
   std::string deleteSelectedPoints();
 
+  // Keys of the timeline (editor_key_edits.cpp), each one undo entry. "" when done, else why not.
+  // The keys on `frames` moved by `delta` frames together; refused when one would land on
+  // a key that stays or outside the shape's lifetime. The key selection follows them.
+  std::string moveKeyframes(const std::set<int>& frames, int delta);
+  std::string deleteKeyframes(const std::set<int>& frames);  // at least one key stays
+  // The shape on the current frame kept, and pasted as a key on the current frame.
+  std::string copyShapeHere();
+  std::string pasteShapeHere();
+  bool canPaste() const { return clipboard_.has_value(); }
+  // Selected keys by frame; those without a key are ignored.
+  const std::set<int>& keySelection() const { return key_selection_; }
+  void selectKeys(std::set<int> frames) { key_selection_ = std::move(frames); }
+  // Commits between these make one undo entry (and one re-run), made at the outermost end.
+  void beginEditGroup() { ++group_depth_; }
+  void endEditGroup();
+
   const std::set<int>& selection() const { return selection_; }
   void select(std::set<int> points) { selection_ = std::move(points); }
   void selectAllPoints();
@@ -169,6 +185,7 @@ class Editor {
   PipelineWorker& worker() { return *worker_; }
   const std::optional<std::string>& lastError() const { return last_error_; }
   void notify(std::string text, bool error = false);
+  void notifyRefusal(const std::string& why) { if (!why.empty()) notify(why, true); }
   const Notice* latestNotice() const { return notices_.empty() ? nullptr : &notices_.back(); }
 
   // --- playback and views -------------------------------------------------------------
@@ -219,6 +236,11 @@ class Editor {
     void setShapeHidden(int shape, bool hidden) override;
     void setShapeLocked(int shape, bool locked) override;
     void renameShape(int shape, const std::string& name) override;
+    void selectKeys(std::set<int> frames) override;
+    void moveKeyframes(const std::set<int>& frames, int delta) override;
+    void deleteKeyframes(const std::set<int>& frames) override;
+    void copyShapeHere() override;
+    void pasteShapeHere() override;
 
    private:
     Editor& editor_;
@@ -265,6 +287,10 @@ class Editor {
   int selected_shape_ = 0;
   std::set<int> selection_;  // selected control points of the selected shape
   KeyVertexPick picked_;     // shown in the complex debugger
+  std::set<int> key_selection_;         // frames of selected keys of the selected shape
+  std::optional<CurveFrame> clipboard_;  // a shape copied from a frame
+  int group_depth_ = 0;
+  bool group_changed_ = false;  // a commit happened inside the group
 
   LayerToggles layers_;
   CompositeSettings composite_;

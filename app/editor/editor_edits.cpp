@@ -23,6 +23,11 @@ void Editor::requestRun() {
 }
 
 void Editor::commit() {
+  if (group_depth_ > 0) {  // the group's end commits once; the shape is recomposed meanwhile
+    group_changed_ = true;
+    touch();
+    return;
+  }
   requestRun();
   undo_.push(doc_);
   files_.markDirty();

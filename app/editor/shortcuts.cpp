@@ -20,6 +20,8 @@ bool commandShortcut(Editor& editor, const ImGuiIO& io) {
   if (keyPressedOnce(keys::letter('O'))) { editor.browser().open(FileBrowser::Mode::OpenSequence, ""); return true; }
   if (keyPressedOnce(keys::letter('E'))) { editor.browser().open(FileBrowser::Mode::Export, ""); return true; }
   if (keyPressedOnce(keys::letter('A'))) { editor.selectAllPoints(); return true; }
+  if (keyPressedOnce(keys::letter('C'))) { editor.notifyRefusal(editor.copyShapeHere()); return true; }
+  if (keyPressedOnce(keys::letter('V'))) { editor.notifyRefusal(editor.pasteShapeHere()); return true; }
   return false;
 }
 
@@ -65,7 +67,11 @@ void handleShortcuts(Editor& editor) {
   if (keyPressedOnce(keys::letter('Z'))) editor.convertSelection(/*corner=*/io.KeyShift);
   if (keyPressedOnce(keys::kEscape)) editor.clearSelection();
   // Delete removes the selected points from the shape; Backspace only their pins here.
-  if (keyPressedOnce(keys::kDelete)) editor.deleteSelectedPoints();
+  // Over the timeline, Delete removes the selected keys.
+  if (keyPressedOnce(keys::kDelete)) {
+    if (editor.timeline().hovered) editor.notifyRefusal(editor.deleteKeyframes(editor.keySelection()));
+    else editor.deleteSelectedPoints();
+  }
   if (keyPressedOnce(keys::kBackspace)) editor.unpinSelectionHere();
 }
 

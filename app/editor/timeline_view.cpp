@@ -1,6 +1,7 @@
-// The timeline: transport, scrubbing, the selected shape's lifetime, keyframe markers
-// and the pins of its selected points, its matching flags and the input's warnings,
-// and the set's per-frame error curve with jump-to-worst.
+// The timeline: transport, scrubbing, the selected shape's lifetime, its keys (drawn
+// and edited by timeline_keys.cpp) and the pins of its selected points, the flags that
+// need attention (matching that stands out, the input's warnings), the set's per-frame
+// error curve with jump-to-worst, and the scrollbar of the frames in view.
 #include "editor/views.h"
 
 #include <algorithm>
@@ -14,12 +15,6 @@
 namespace tutrace::app {
 
 namespace {
-
-void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline) {
-  const ImVec2 pts[4] = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
-  dl->AddConvexPolyFilled(pts, 4, fill);
-  dl->AddPolyline(pts, 4, outline, ImDrawFlags_Closed, 1.0f);
-}
 
 // Transport button drawn as an icon (no icon font needed).
 bool iconButton(const char* id, int icon, bool active = false) {
@@ -94,7 +89,10 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Jump to the frame with the largest shape-vs-mask error");
   if (snap && shown.shape->vertexCount() > 0) {
     ImGui::SameLine(0, 20);
-    ImGui::TextColored(theme::kTextDim, "%s", keyReadout(*shown.shape, frame).c_str());
+    const std::size_t chosen = shown.key_selection->size();
+    std::string readout = keyReadout(*shown.shape, frame);
+    if (chosen > 0) readout += "   " + std::to_string(chosen) + " selected";
+    ImGui::TextColored(theme::kTextDim, "%s", readout.c_str());
   }
 
   // Tracks.
@@ -102,21 +100,36 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   const float label_w = 84.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float ruler_h = 18, key_h = 18, sel_h = 17, flag_h = 15;
-  const float curve_h = std::max(20.0f, avail.y - ruler_h - key_h - sel_h - flag_h - 6);
+  const float ruler_h = 18, key_h = 18, sel_h = 17, flag_h = 15, scroll_h = 7;
+  const float curve_h = std::max(20.0f, avail.y - ruler_h - key_h - sel_h - flag_h - scroll_h - 8);
   const ImVec2 track_min(origin.x + label_w, origin.y);
-  const ImVec2 track_max(origin.x + avail.x - 8, origin.y + avail.y - 2);
+  const ImVec2 track_max(origin.x + avail.x - 8, origin.y + avail.y - scroll_h - 4);
   dl->AddRectFilled(ImVec2(origin.x, origin.y), ImVec2(origin.x + avail.x, origin.y + avail.y),
                     IM_COL32(26, 27, 30, 255), 3.0f);
-  ImGui::InvisibleButton("tracks", avail);
+  ImGui::InvisibleButton("tracks", avail, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                              ImGuiButtonFlags_MouseButtonMiddle);
+  hovered = ImGui::IsWindowHovered();
   if (!snap || last < first) return;
-  const int span = std::max(1, last - first);
+  const bool activated = ImGui::IsItemActivated();
+  track_x0 = track_min.x;
+  track_x1 = track_max.x;
+  zoomAndPan(first, last);
+  track_first = first;
+  track_last = last;
+  contextMenu(shown, edits);
   const float width = track_max.x - track_min.x;
-  auto xOf = [&](double f) { return track_min.x + static_cast<float>((f - first) / span) * width; };
-  if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+  const float per_frame = width / static_cast<float>(view_last - view_first);
+  auto xOf = [&](double f) { return this->xOf(f); };
+  const float my = ImGui::GetIO().MousePos.y;
+  const float keys_top = origin.y + ruler_h, scroll_top = track_max.y + 2;
+  if (activated && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    scrollbar_dragging = my >= scroll_top;
+    scrubbing = my < keys_top || my >= keys_top + key_h;
+    scrubbing = scrubbing && !scrollbar_dragging;
+  }
+  if (scrubbing && ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     const float mx = ImGui::GetIO().MousePos.x;
-    edits.seekFrame(first + static_cast<int>(std::lround((mx - track_min.x) / width * span)));
-    scrubbing = true;
+    edits.seekFrame(static_cast<int>(std::lround(frameAt(std::clamp(mx, track_min.x, track_max.x)))));
   } else {
     scrubbing = false;
   }
@@ -126,14 +139,17 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   auto label = [&](const char* text, float row_y, float row_h) {
     dl->AddText(ImVec2(origin.x + 8, row_y + (row_h - ImGui::GetFontSize()) * 0.5f), dim, text);
   };
+  dl->PushClipRect(ImVec2(track_min.x - 7, origin.y), ImVec2(track_max.x + 7, origin.y + avail.y), true);
   // Ruler: a tick per frame when there is room, labels every `step` frames.
   int step = 1;
   for (int s : {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000})
-    if (width / span * s >= 42.0f) { step = s; break; }
-  for (int f = first; f <= last; ++f) {
+    if (per_frame * s >= 42.0f) { step = s; break; }
+  const int shown_first = std::max(first, static_cast<int>(std::floor(view_first)));
+  const int shown_last = std::min(last, static_cast<int>(std::ceil(view_last)));
+  for (int f = shown_first; f <= shown_last; ++f) {
     const float x = xOf(f);
     const bool major = (f - first) % step == 0;
-    if (width / span >= 4.0f || major)
+    if (per_frame >= 4.0f || major)
       dl->AddLine(ImVec2(x, y + ruler_h - (major ? 7 : 3)), ImVec2(x, y + ruler_h), IM_COL32(90, 92, 98, 255));
     if (major) {
       char t[16];
@@ -144,13 +160,8 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   y += ruler_h;
   dl->AddLine(ImVec2(track_min.x, y), ImVec2(track_max.x, y), IM_COL32(50, 52, 56, 255));
 
-  // Keyframes (pipeline keys, hand-added keys, pinned frames).
-  label("Keys", y, key_h);
-  track_x0 = track_min.x;
-  track_x1 = track_max.x;
+  // Keyframes (pipeline keys, hand-added keys, pinned frames, the selected ones).
   keys_y = y + key_h * 0.5f;
-  track_first = first;
-  track_last = last;
   const AnimatedShape& shape = *shown.shape;
   const ShapeEdits& shape_edits = *shown.edits;
   // Outside the selected shape's lifetime the key rows are dimmed.
@@ -160,33 +171,28 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
     if (shape.first_frame > first) dl->AddRectFilled(ImVec2(track_min.x, y), ImVec2(xOf(shape.first_frame - 0.5), y1), outside);
     if (shape.last_frame < last) dl->AddRectFilled(ImVec2(xOf(shape.last_frame + 0.5), y), ImVec2(track_max.x, y1), outside);
   }
-  for (const Keyframe& k : shape.keyframes) {
-    const bool pinned = std::any_of(shape_edits.pins.begin(), shape_edits.pins.end(),
-                                    [&](const Pin& p) { return !p.orphaned && p.frame == k.frame; });
-    const bool added = std::find(shape_edits.added_keyframes.begin(), shape_edits.added_keyframes.end(), k.frame) !=
-                       shape_edits.added_keyframes.end();
-    diamond(dl, ImVec2(xOf(k.frame), y + key_h * 0.5f), 5.0f,
-            pinned ? theme::kPinned : added ? IM_COL32(255, 236, 150, 255) : theme::kKeyPoint, IM_COL32(0, 0, 0, 200));
-  }
+  keyRow(shown, edits, dl, y, key_h, activated);
   y += key_h;
   // Selected points: their own pins.
-  label("Selection", y, sel_h);
   const std::set<int>& selection = *shown.selection;
   for (const Pin& p : shape_edits.pins) {
     if (p.orphaned || !shown.part) continue;
     const int point = shownPointOf(shown.part->result, shape_edits, controlPointOf(shown.part->result, p.vertex));
-    if (point >= 0 && selection.count(point))
-      diamond(dl, ImVec2(xOf(p.frame), y + sel_h * 0.5f), 4.0f, theme::kSelected, IM_COL32(0, 0, 0, 200));
+    if (point >= 0 && selection.count(point)) {
+      const ImVec2 c(xOf(p.frame), y + sel_h * 0.5f);
+      dl->AddCircleFilled(c, per_frame < 8.0f ? 2.0f : 3.5f, theme::kSelected, 8);
+    }
   }
   y += sel_h;
   // Flags: frame pairs whose matching stands out (between frames) and input warnings (on frames).
-  label("Flags", y, flag_h);
   const ImU32 matching_colour = IM_COL32(160, 120, 255, 200), input_colour = IM_COL32(240, 200, 80, 230);
+  int matching_flags = 0, input_flags = 0;
   if (shown.part && shown.part->result.complex) {
     const std::vector<char> flagged = attentionPairs(nonOneToOneCounts(*shown.part->result.complex));
     const double shape_first = shown.part->masks->first_frame;
     for (std::size_t g = 0; g < flagged.size(); ++g)
       if (flagged[g]) {
+        ++matching_flags;
         const float x0 = xOf(shape_first + static_cast<double>(g)), x1 = xOf(shape_first + static_cast<double>(g) + 1);
         dl->AddRectFilled(ImVec2(x0 + 1, y + 2), ImVec2(std::max(x0 + 2, x1 - 1), y + flag_h * 0.5f),
                           matching_colour);
@@ -198,28 +204,45 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
     for (const Diagnostic& d : *report)
       if (d.severity != Severity::Info)
         for (int f : d.frames) {
+          ++input_flags;
           const float x = xOf(f);
           dl->AddRectFilled(ImVec2(x - 1.5f, y + flag_h * 0.5f + 1), ImVec2(x + 1.5f, y + flag_h),
                             input_colour);
         }
   }
-  // The legend, right-aligned on the row: what each mark says.
+  dl->PopClipRect();
+  label("Keys", y - key_h - sel_h, key_h);
+  label("Selection", y - sel_h, sel_h);
+  label("Flags", y, flag_h);
+  // The legend, right-aligned on the row: what each mark present says, with its count.
   {
-    const char* match_text = "matching stands out";
-    const char* input_text = "input warning";
+    char match_text[48], input_text[48];
+    std::snprintf(match_text, sizeof match_text, "matching stands out (%d)", matching_flags);
+    std::snprintf(input_text, sizeof input_text, "input warning (%d)", input_flags);
     const float gap = 14.0f, box = 9.0f, text_y = y + (flag_h - ImGui::GetFontSize()) * 0.5f;
-    float lx = track_max.x - ImGui::CalcTextSize(input_text).x - 4;
-    dl->AddText(ImVec2(lx, text_y), dim, input_text);
-    lx -= 3 + 4;
-    dl->AddRectFilled(ImVec2(lx, y + 3), ImVec2(lx + 3, y + flag_h - 3), input_colour);
-    lx -= gap + ImGui::CalcTextSize(match_text).x;
-    dl->AddText(ImVec2(lx, text_y), dim, match_text);
-    lx -= box + 4;
-    dl->AddRectFilled(ImVec2(lx, y + 4), ImVec2(lx + box, y + flag_h * 0.5f + 1), matching_colour);
+    float lx = track_max.x - 4;
+    if (matching_flags == 0 && input_flags == 0) {
+      const char* none = "no flags: nothing needs attention";
+      dl->AddText(ImVec2(lx - ImGui::CalcTextSize(none).x, text_y), dim, none);
+    }
+    if (input_flags > 0) {
+      lx -= ImGui::CalcTextSize(input_text).x;
+      dl->AddText(ImVec2(lx, text_y), dim, input_text);
+      lx -= 3 + 4;
+      dl->AddRectFilled(ImVec2(lx, y + 3), ImVec2(lx + 3, y + flag_h - 3), input_colour);
+      lx -= gap;
+    }
+    if (matching_flags > 0) {
+      lx -= ImGui::CalcTextSize(match_text).x;
+      dl->AddText(ImVec2(lx, text_y), dim, match_text);
+      lx -= box + 4;
+      dl->AddRectFilled(ImVec2(lx, y + 4), ImVec2(lx + box, y + flag_h * 0.5f + 1), matching_colour);
+    }
   }
   y += flag_h + 2;
   // Error curve: pixels differing from the cleaned mask, per frame.
   label("Error", y, curve_h);
+  dl->PushClipRect(ImVec2(track_min.x - 4, origin.y), ImVec2(track_max.x + 4, origin.y + avail.y), true);
   const auto& frames = snap->metrics.frames;
   long long max_error = 1;
   for (const FrameMetrics& m : frames) max_error = std::max(max_error, m.error_pixels_cleaned);
@@ -247,6 +270,14 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   dl->AddLine(ImVec2(px, origin.y), ImVec2(px, track_max.y), ImGui::GetColorU32(theme::kAccent), 1.5f);
   dl->AddTriangleFilled(ImVec2(px - 5, origin.y), ImVec2(px + 5, origin.y), ImVec2(px, origin.y + 7),
                         ImGui::GetColorU32(theme::kAccent));
+  dl->PopClipRect();
+  // Scrollbar: the frames in view within the sequence.
+  const float full = static_cast<float>(std::max(1, last - first));
+  const float t0 = static_cast<float>(view_first - first) / full, t1 = static_cast<float>(view_last - first) / full;
+  dl->AddRectFilled(ImVec2(track_min.x, scroll_top), ImVec2(track_max.x, scroll_top + scroll_h),
+                    IM_COL32(38, 40, 44, 255), 3.0f);
+  dl->AddRectFilled(ImVec2(track_min.x + t0 * width, scroll_top), ImVec2(track_min.x + t1 * width, scroll_top + scroll_h),
+                    scrollbar_dragging ? IM_COL32(130, 134, 142, 255) : IM_COL32(92, 96, 104, 255), 3.0f);
 }
 
 }  // namespace tutrace::app

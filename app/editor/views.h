@@ -60,6 +60,9 @@ struct ViewSnapshot {
   const ShapeEdits* edits = nullptr;           // the selected shape's edits
   const AnimatedShape* shape = nullptr;        // the selected shape with its edits (empty before a result)
   const std::set<int>* selection = nullptr;    // selected control points
+  const std::set<int>* key_selection = nullptr;  // frames of selected keys
+  bool can_paste = false;                      // a shape was copied
+  bool plate_loaded = false;                   // a plate sequence is listed
   const std::string* last_error = nullptr;     // the last run's failure; null when it succeeded
   KeyVertexPick picked;
   LayerToggles layers;
@@ -114,6 +117,13 @@ class EditSink {
   virtual void setShapeHidden(int shape, bool hidden) = 0;
   virtual void setShapeLocked(int shape, bool locked) = 0;
   virtual void renameShape(int shape, const std::string& name) = 0;  // "": the pipeline's name
+  // Keys of the selected shape by frame (see Editor::moveKeyframes and the next ones);
+  // each one undo entry, a refusal a notice.
+  virtual void selectKeys(std::set<int> frames) = 0;
+  virtual void moveKeyframes(const std::set<int>& frames, int delta) = 0;
+  virtual void deleteKeyframes(const std::set<int>& frames) = 0;
+  virtual void copyShapeHere() = 0;
+  virtual void pasteShapeHere() = 0;
 
  protected:
   ~EditSink() = default;
@@ -180,13 +190,36 @@ struct ViewportView {
   int pickShape(const ViewSnapshot& shown, ImVec2 mouse) const;
 };
 
+// The timeline (timeline_view.cpp, its key row timeline_keys.cpp): transport, ruler,
+// the selected shape's keys (select, box-select, drag in time, context menu), pins,
+// flags and the error curve, zoomed with the wheel and panned with a middle drag or
+// its scrollbar.
 struct TimelineView {
   float height = 168.0f;
   bool scrubbing = false;
+  bool hovered = false;  // the mouse was over the timeline in the last draw (Delete deletes keys)
   // Geometry of the last draw (screen px), for tests: x of a frame, y of the key row.
   float track_x0 = 0, track_x1 = 0, keys_y = 0;
-  int track_first = 0, track_last = 0;
+  int track_first = 0, track_last = 0;  // the sequence's frames
+  // The frames in view (fractional); both 0 before the first draw: the whole sequence.
+  double view_first = 0, view_last = 0;
+  // A press in the key row: on a key it drags the selected keys, elsewhere it draws a box.
+  bool key_dragging = false, key_boxing = false;
+  float press_x = 0;
+  int drag_delta = 0;    // whole frames, the last one the keys can go to
+  bool press_shift = false;  // Shift or Ctrl: the box adds to the selection
+  int pressed_key = -1;      // the key the press was on, or -1
+  bool scrollbar_dragging = false;
+  int menu_frame = 0;    // where the context menu was opened
+  float xOf(double frame) const;
+  double frameAt(float x) const;
   void draw(const ViewSnapshot& shown, EditSink& edits);
+  // The key row (timeline_keys.cpp): its markers and its mouse and keyboard handling,
+  // `row_y` its top, `activated` whether the tracks were pressed this frame; true while
+  // the key row has the mouse (no scrubbing then).
+  bool keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList* dl, float row_y, float row_h, bool activated);
+  void contextMenu(const ViewSnapshot& shown, EditSink& edits);
+  void zoomAndPan(int first, int last);  // after the tracks' item, before track_first/last are set
 };
 
 struct ParameterPanel {

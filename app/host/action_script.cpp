@@ -2,6 +2,7 @@
 // editor's public edit calls (the ones its views' handlers make).
 #include "host/action_script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -32,6 +33,11 @@ const Syntax kSyntax[] = {
     {"add-point", Action::Kind::AddPoint, 2, 2, 0, "add-point EDGE T"},
     {"key-move", Action::Kind::KeyMove, 2, 2, 0, "key-move FROM TO"},
     {"key-delete", Action::Kind::KeyDelete, 1, 1, 0, "key-delete F"},
+    {"key-select", Action::Kind::KeySelect, 0, -1, 0, "key-select [F...]"},
+    {"key-shift", Action::Kind::KeyShift, 1, 1, 0, "key-shift DT"},
+    {"keys-delete", Action::Kind::KeysDelete, 0, 0, 0, "keys-delete"},
+    {"copy", Action::Kind::Copy, 0, 0, 0, "copy"},
+    {"paste", Action::Kind::Paste, 1, 1, 0, "paste F"},
     {"set", Action::Kind::Set, 0, 0, 2, "set KEY VALUE"},
     {"undo", Action::Kind::Undo, 0, 0, 0, "undo"},
     {"redo", Action::Kind::Redo, 0, 0, 0, "redo"},
@@ -92,7 +98,8 @@ ParsedScript parseActionScript(std::string_view text) {
     }
     const bool integers = action.kind == Action::Kind::Frame || action.kind == Action::Kind::Select ||
                           action.kind == Action::Kind::KeyMove || action.kind == Action::Kind::KeyDelete ||
-                          action.kind == Action::Kind::AddPoint;
+                          action.kind == Action::Kind::AddPoint || action.kind == Action::Kind::KeySelect ||
+                          action.kind == Action::Kind::KeyShift || action.kind == Action::Kind::Paste;
     for (std::size_t i = 0; integers && i < action.numbers.size(); ++i) {
       const bool t_of_add_point = action.kind == Action::Kind::AddPoint && i == 1;
       if (t_of_add_point) continue;
@@ -101,7 +108,7 @@ ParsedScript parseActionScript(std::string_view text) {
         return script;
       }
     }
-    if (action.kind == Action::Kind::Select)
+    if (action.kind == Action::Kind::Select || action.kind == Action::Kind::KeySelect)
       for (double n : action.numbers) action.indices.push_back(static_cast<int>(n));
     script.actions.push_back(std::move(action));
   }
@@ -160,6 +167,27 @@ std::string run(OffscreenHost& host, const Action& a) {
       return editor.moveKeyframe(static_cast<int>(number(0)), static_cast<int>(number(1)));
     case Action::Kind::KeyDelete:
       return editor.deleteKeyframe(static_cast<int>(number(0)));
+    case Action::Kind::KeySelect: {
+      for (int f : a.indices)
+        if (std::none_of(editor.shape().keyframes.begin(), editor.shape().keyframes.end(),
+                         [&](const Keyframe& k) { return k.frame == f; }))
+          return "no key on frame " + std::to_string(f);
+      editor.selectKeys({a.indices.begin(), a.indices.end()});
+      return "";
+    }
+    case Action::Kind::KeyShift:
+      return editor.moveKeyframes(editor.keySelection(), static_cast<int>(number(0)));
+    case Action::Kind::KeysDelete:
+      return editor.deleteKeyframes(editor.keySelection());
+    case Action::Kind::Copy:
+      return editor.copyShapeHere();
+    case Action::Kind::Paste: {
+      const int frame = static_cast<int>(number(0));
+      if (frame < editor.firstFrame() || frame > editor.lastFrame())
+        return "frame " + std::to_string(frame) + " is outside the shot";
+      editor.setFrame(frame);
+      return editor.pasteShapeHere();
+    }
     case Action::Kind::Set: {
       const Parameter* parameter = findParameter(a.key);
       if (!parameter) return "no parameter '" + a.key + "'";

@@ -22,6 +22,11 @@ struct Action {
     AddPoint,      // add-point EDGE T
     KeyMove,       // key-move FROM TO
     KeyDelete,     // key-delete F
+    KeySelect,     // key-select [F...]: the timeline's key selection (none: cleared)
+    KeyShift,      // key-shift DT: the selected keys moved by DT frames
+    KeysDelete,    // keys-delete: the selected keys deleted
+    Copy,          // copy: the shape on the current frame
+    Paste,         // paste F: the copied shape as a key on frame F
     Set,           // set KEY VALUE: a parameter by its table key
     Undo,
     Redo,
@@ -32,7 +37,7 @@ struct Action {
   Kind kind = Kind::Frame;
   int line = 0;                  // 1-based line of the script
   std::vector<double> numbers;   // the numeric arguments, in order
-  std::vector<int> indices;      // select's points
+  std::vector<int> indices;      // select's points, key-select's frames
   std::string key, value, path;  // set's KEY and VALUE; export's FORMAT is `key`
 };
 

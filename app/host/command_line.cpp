@@ -13,8 +13,9 @@ const char* kUsage =
     "       tutrace-gui --headless [--size 1280x800] [--frame N] [--layers shape,complex,qc,...]\n"
     "                   [--zoom Z] [--plate PLATE_SEQUENCE] [--bench N] [--actions SCRIPT]\n"
     "                   [--screenshot out.png] SEQUENCE\n"
-    "--actions runs a script of edits (frame, select, drag, transform, key-move, key-delete, set,\n"
-    "undo, redo, export, screenshot, save; one a line) before the screenshot.\n"
+    "--actions runs a script of edits (frame, select, drag, transform, key-move, key-delete,\n"
+    "key-select, key-shift, keys-delete, copy, paste, set, undo, redo, export, screenshot, save;\n"
+    "one a line) before the screenshot.\n"
     "Window smoke test: --exit-after SECONDS [--screenshot out.png] grabs the window and quits.\n"
     "SEQUENCE is a folder of mask images or a printf pattern (shots/a.%04d.png).\n";
 
