@@ -143,6 +143,30 @@ void ParameterPanel::draw(const ViewSnapshot& shown, EditSink& editor) {
   }
 }
 
+namespace {
+
+// The matte's style; Automatic says what it gives now.
+bool matteStyleCombo(const ViewSnapshot& shown, LayerToggles& l) {
+  const bool outline = shown.plate_loaded && l.plate;
+  const char* automatic = outline ? "Matte: auto (outline over the plate)" : "Matte: auto (overlay)";
+  const char* names[] = {automatic, "Matte: overlay", "Matte: outline"};
+  int style = static_cast<int>(l.matte);
+  ImGui::SetNextItemWidth(-1);
+  if (!ImGui::Combo("##matte_style", &style, names, 3)) return false;
+  l.matte = static_cast<MatteStyle>(style);
+  return true;
+}
+
+bool framesSlider(const char* id, int* frames, int least, const char* format) {
+  ImGui::Indent(28);
+  ImGui::SetNextItemWidth(-1);
+  const bool changed = ImGui::SliderInt(id, frames, least, 50, format);
+  ImGui::Unindent(28);
+  return changed;
+}
+
+}  // namespace
+
 void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   // The widgets edit copies, sent back as one edit when one changed.
   LayerToggles l = shown.layers;
@@ -151,15 +175,27 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
   changed |= ImGui::SliderFloat("##mask_opacity", &c.mask_opacity, 0.0f, 1.0f, "opacity %.2f");
-  changed |= ImGui::Checkbox("Plate", &l.plate);
+  changed |= matteStyleCombo(shown, l);
+  // Without a plate its row is off and disabled: it shows what is drawn.
+  ImGui::BeginDisabled(!shown.plate_loaded);
+  bool plate = l.plate && shown.plate_loaded;
+  if (ImGui::Checkbox("Plate", &plate)) l.plate = plate, changed = true;
+  if (!shown.plate_loaded && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("No plate loaded (File > Load Plate)");
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
   changed |= ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
+  ImGui::EndDisabled();
   changed |= ImGui::Checkbox("Dense contour  (D)", &l.contour);
   changed |= ImGui::Checkbox("Tutrace complex  (C)", &l.complex);
   changed |= ImGui::Checkbox("Trajectories  (T)", &l.trajectories);
+  if (l.trajectories) changed |= framesSlider("##trajectory_frames", &l.trajectory_frames, 1, "+-%d frames");
   changed |= ImGui::Checkbox("Animated shape", &l.shape);
   changed |= ImGui::Checkbox("Onion skin  (O)", &l.onion);
+  if (l.onion) {
+    changed |= framesSlider("##onion_before", &l.onion_before, 0, "%d before");
+    changed |= framesSlider("##onion_after", &l.onion_after, 0, "%d after");
+  }
   changed |= ImGui::Checkbox("QC: shape vs mask  (Q)", &l.qc);
   if (changed) {
     edits.setLayers(l);
@@ -184,7 +220,10 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
     legendSwatch(theme::kTemporalEdge, false); ImGui::TextUnformatted("temporal edges");
   }
   if (l.contour) { legendSwatch(theme::kContour, false); ImGui::TextUnformatted("dense contour"); }
-  if (l.trajectories) { legendSwatch(theme::kTrajectory, false); ImGui::TextUnformatted("vertex trajectories"); }
+  if (l.trajectories) {
+    legendSwatch(theme::kOnionPrev, false); ImGui::TextUnformatted("trajectory: past frames (dot: a frame, large: a key)");
+    legendSwatch(theme::kOnionNext, false); ImGui::TextUnformatted("trajectory: next frames");
+  }
   if (l.onion) {
     legendSwatch(theme::kOnionPrev, false); ImGui::TextUnformatted("onion: previous frames");
     legendSwatch(theme::kOnionNext, false); ImGui::TextUnformatted("onion: next frames");

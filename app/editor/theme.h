@@ -22,9 +22,9 @@ inline constexpr ImU32 kPinned = IM_COL32(250, 128, 40, 255);
 inline constexpr ImU32 kSelected = IM_COL32(90, 200, 255, 255);
 inline constexpr ImU32 kHandle = IM_COL32(225, 232, 240, 235);       // Bezier tangent handles
 inline constexpr ImU32 kContour = IM_COL32(120, 230, 140, 230);
-inline constexpr ImU32 kTrajectory = IM_COL32(180, 140, 255, 150);
-inline constexpr ImU32 kOnionPrev = IM_COL32(255, 110, 90, 120);
-inline constexpr ImU32 kOnionNext = IM_COL32(90, 170, 255, 120);
+inline constexpr ImU32 kTrajectory = IM_COL32(180, 140, 255, 210);
+inline constexpr ImU32 kOnionPrev = IM_COL32(255, 110, 90, 235);
+inline constexpr ImU32 kOnionNext = IM_COL32(90, 170, 255, 235);
 inline constexpr ImU32 kTemporalEdge = IM_COL32(200, 200, 210, 110);
 // Key cycles of frames f-1, f, f+1.
 inline constexpr ImU32 kFrameColors[3] = {IM_COL32(255, 110, 90, 220), IM_COL32(120, 230, 140, 255),

@@ -80,7 +80,9 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   const LayerToggles& layers = shown.layers;
   CompositeSettings composite = shown.composite;
   if (!layers.mask) composite.mask_opacity = 0.0f;
-  if (!layers.plate) composite.plate_opacity = 0.0f;
+  if (!layers.plate || !shown.plate_loaded) composite.plate_opacity = 0.0f;
+  composite.mask_outline = layers.matte == MatteStyle::Outline ||
+                           (layers.matte == MatteStyle::Automatic && shown.plate_loaded && layers.plate);
   composite.qc = layers.qc;
   image.draw(dl, image_min, image_max, composite);
 
@@ -94,15 +96,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   const int f = frame - (shown.part ? shown.part->masks->first_frame : masks.first_frame);
   const bool drawn = shown.part && shapeDrawn(shown, shown.selected_shape, frame);
 
-  if (drawn && layers.onion && shape.vertexCount() > 0) {
-    for (int d = 2; d >= 1; --d) {
-      const float fade = d == 1 ? 1.0f : 0.5f;
-      if (frame - d >= shape.first_frame)
-        polyline(dl, view, shape.outline(frame - d), withAlpha(theme::kOnionPrev, fade), 1.2f);
-      if (frame + d <= shape.last_frame)
-        polyline(dl, view, shape.outline(frame + d), withAlpha(theme::kOnionNext, fade), 1.2f);
-    }
-  }
+  if (drawn && layers.onion) drawOnionSkin(dl, shown);
   if (drawn && layers.contour && result.contours && f < static_cast<int>(result.contours->size())) {
     const Polygon& dense = (*result.contours)[f].vertices;
     polyline(dl, view, dense, theme::kContour, 1.0f);
@@ -136,18 +130,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
       dl->AddCircle(p, 7.0f, IM_COL32(250, 160, 50, 255), 16, 2.0f);
     }
   }
-  if (drawn && layers.trajectories && (result.fitted || result.tracked)) {
-    // The shape's points: a Bezier shape's anchors among the tracked vertices.
-    const AnimatedPolygon& poly = result.imagePoints();
-    std::vector<ImVec2> track(static_cast<std::size_t>(poly.frame_count));
-    for (int point = 0; point < controlPointCount(result); ++point) {
-      const int v = trackedVertexOf(result, point);
-      for (int g = 0; g < poly.frame_count; ++g) track[g] = view.toScreen(poly.at(v, g));
-      const bool selected = selection.count(shownPointOf(result, *shown.edits, point)) > 0;
-      dl->AddPolyline(track.data(), poly.frame_count, selected ? theme::kSelected : theme::kTrajectory, 0,
-                      selected ? 1.6f : 1.0f);
-    }
-  }
+  if (drawn && layers.trajectories) drawTrajectories(dl, shown);
 
   // The animated shape at this frame, with edits.
   CurveFrame curve;

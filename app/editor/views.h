@@ -26,8 +26,13 @@ struct PipelineSnapshot;
 struct SnapshotFigures;
 struct SnapshotShape;
 
+// How the matte (the cleaned mask) is drawn: a tint over the image or its outline;
+// Automatic outlines it over a plate, so the plate stays visible, and tints it without.
+enum class MatteStyle { Automatic, Overlay, Outline };
+
 struct LayerToggles {
   bool mask = true;
+  MatteStyle matte = MatteStyle::Automatic;
   bool plate = true;
   bool contour = false;
   bool complex = false;
@@ -36,6 +41,8 @@ struct LayerToggles {
   bool onion = false;
   bool qc = false;
   bool all_handles = false;  // Bezier: every anchor's handles, not only the selection's
+  int trajectory_frames = 12;           // trajectories span this many frames either side
+  int onion_before = 2, onion_after = 2;  // onion skins before and after the current frame
 };
 
 // A key vertex of the Tutrace complex picked for the complex debugger (frame index
@@ -183,6 +190,10 @@ struct ViewportView {
   void anchorMenu(const ViewSnapshot& shown, EditSink& edits, bool hovered);
   // The selected shape with its points and handles, in its colour.
   void drawShape(ImDrawList* dl, const ViewSnapshot& shown, const std::vector<char>& pinned, bool on_key) const;
+  // The edited shape on the frames around this one (viewport_motion.cpp): onion skins,
+  // and the trajectories of the selected points (of every point when none is).
+  void drawOnionSkin(ImDrawList* dl, const ViewSnapshot& shown) const;
+  void drawTrajectories(ImDrawList* dl, const ViewSnapshot& shown) const;
   // Every other shape drawn on this frame: its outline alone, in its colour (a hole dashed).
   void drawOtherShapes(ImDrawList* dl, const ViewSnapshot& shown) const;
   // The shape drawn on this frame whose outline is nearest the mouse within the pick

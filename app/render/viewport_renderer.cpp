@@ -137,11 +137,13 @@ void ViewportRenderer::render() {
   glUniform1f(glGetUniformLocation(program_, "u_plate_opacity"), settings_.plate_opacity);
   glUniform1f(glGetUniformLocation(program_, "u_mask_opacity"), settings_.mask_opacity);
   glUniform1i(glGetUniformLocation(program_, "u_qc"), settings_.qc ? 1 : 0);
+  glUniform1i(glGetUniformLocation(program_, "u_mask_outline"), settings_.mask_outline ? 1 : 0);
   glUniform1f(glGetUniformLocation(program_, "u_qc_opacity"), settings_.qc_opacity);
   auto rgb = [&](const char* name, const ImVec4& c) {
     glUniform4f(glGetUniformLocation(program_, name), c.x, c.y, c.z, 1.f);
   };
   rgb("u_mask_color", settings_.mask_color);
+  rgb("u_outline_color", settings_.outline_color);
   rgb("u_cleaned_color", settings_.cleaned_color);
   rgb("u_added_color", settings_.added_color);
   rgb("u_missed_color", settings_.missed_color);

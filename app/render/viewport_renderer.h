@@ -15,6 +15,8 @@ namespace tutrace::app {
 
 struct CompositeSettings {
   float mask_opacity = 0.55f;
+  bool mask_outline = false;  // the cleaned mask's edge in outline_color, not a tint
+  ImVec4 outline_color{0.35f, 0.95f, 0.45f, 1.0f};
   float plate_opacity = 1.0f;
   bool qc = false;
   float qc_opacity = 0.85f;
