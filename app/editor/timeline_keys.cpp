@@ -115,8 +115,13 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
     }
   }
   if (key_dragging) {
+    // The nearest frame to the mouse the keys can go to, from where they are going now.
     const int wanted = static_cast<int>(std::lround((mx - press_x) / per_frame));
-    if (wanted != drag_delta && canShift(shown, selected, wanted)) drag_delta = wanted;
+    for (int d = wanted; d != drag_delta; d += wanted > drag_delta ? -1 : 1)
+      if (canShift(shown, selected, d)) {
+        drag_delta = d;
+        break;
+      }
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       key_dragging = false;
       if (drag_delta != 0) edits.moveKeyframes(selected, drag_delta);
@@ -147,6 +152,13 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
   // ones in the selection's colour (where they are going while dragged).
   const bool ticks = per_frame < kDiamondSpacing;
   const float tick_w = per_frame >= 3.0f ? 2.0f : 1.0f;
+  // Under the selected ticks, a band the height of the row: they read among dense keys.
+  if (ticks)
+    for (int f : selected) {
+      if (!hasKey(shape, f)) continue;  // the selection may name keys an undo took away
+      const float x = xOf(f + (key_dragging ? drag_delta : 0));
+      dl->AddRectFilled(ImVec2(x - 2.5f, row_y), ImVec2(x + 2.5f, row_y + row_h), IM_COL32(90, 200, 255, 90));
+    }
   const ImU32 outline = IM_COL32(0, 0, 0, 200);
   for (const Keyframe& k : shape.keyframes) {
     const bool is_selected = selected.count(k.frame) > 0;
@@ -166,8 +178,8 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
       dl->AddLine(ImVec2(from, cy - 4), ImVec2(from, cy + 4), IM_COL32(90, 200, 255, 110), tick_w);
     }
     if (ticks) {
-      const float h = is_selected ? row_h * 0.5f - 1 : row_h * 0.32f;
-      dl->AddRectFilled(ImVec2(x - tick_w * 0.5f, cy - h), ImVec2(x + tick_w * 0.5f, cy + h), fill);
+      const float h = is_selected ? row_h * 0.5f - 1 : row_h * 0.32f, w = is_selected ? tick_w + 1 : tick_w;
+      dl->AddRectFilled(ImVec2(x - w * 0.5f, cy - h), ImVec2(x + w * 0.5f, cy + h), fill);
     } else {
       diamond(dl, ImVec2(x, cy), is_selected ? 6.0f : 5.0f, fill, is_selected ? IM_COL32(255, 255, 255, 230) : outline);
     }

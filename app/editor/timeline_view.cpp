@@ -44,6 +44,60 @@ bool iconButton(const char* id, int icon, bool active = false) {
   return pressed;
 }
 
+// What the flags row marks: frame pairs whose matching stands out (by the pair's first
+// frame) and frames with an input warning.
+struct FlagMarks {
+  std::vector<int> matching, input;
+};
+
+FlagMarks collectFlags(const ViewSnapshot& shown) {
+  FlagMarks marks;
+  const PipelineSnapshot& snap = *shown.pipeline;
+  if (shown.part && shown.part->result.complex) {
+    const std::vector<char> flagged = attentionPairs(nonOneToOneCounts(*shown.part->result.complex));
+    for (std::size_t g = 0; g < flagged.size(); ++g)
+      if (flagged[g]) marks.matching.push_back(shown.part->masks->first_frame + static_cast<int>(g));
+  }
+  const bool one_shape = snap.params.shapes.mode == ShapesMode::Largest;  // cleaning's news then
+  for (const auto* report : {&snap.masks->report, &snap.masks->cleaning_report}) {
+    if (report == &snap.masks->cleaning_report && !one_shape) continue;
+    for (const Diagnostic& d : *report)
+      if (d.severity != Severity::Info) marks.input.insert(marks.input.end(), d.frames.begin(), d.frames.end());
+  }
+  return marks;
+}
+
+constexpr ImU32 kMatchingFlag = IM_COL32(160, 120, 255, 200), kInputFlag = IM_COL32(240, 200, 80, 230);
+
+// The flags' legend, right-aligned at `right` on the row at `y` of height `h`: what
+// each mark present says, with its count.
+void flagLegend(ImDrawList* dl, const FlagMarks& marks, float right, float y, float h) {
+  const ImU32 dim = ImGui::GetColorU32(theme::kTextDim);
+  const float text_y = y + (h - ImGui::GetFontSize()) * 0.5f, box = 9.0f;
+  float x = right;
+  if (marks.matching.empty() && marks.input.empty()) {
+    const char* none = "no flags";
+    dl->AddText(ImVec2(x - ImGui::CalcTextSize(none).x, text_y), dim, none);
+    return;
+  }
+  char text[48];
+  if (!marks.input.empty()) {
+    std::snprintf(text, sizeof text, "input warning (%zu)", marks.input.size());
+    x -= ImGui::CalcTextSize(text).x;
+    dl->AddText(ImVec2(x, text_y), dim, text);
+    x -= 7;
+    dl->AddRectFilled(ImVec2(x, y + h * 0.5f - 5), ImVec2(x + 3, y + h * 0.5f + 5), kInputFlag);
+    x -= 14;
+  }
+  if (!marks.matching.empty()) {
+    std::snprintf(text, sizeof text, "matching stands out (%zu)", marks.matching.size());
+    x -= ImGui::CalcTextSize(text).x;
+    dl->AddText(ImVec2(x, text_y), dim, text);
+    x -= box + 4;
+    dl->AddRectFilled(ImVec2(x, y + h * 0.5f - 4), ImVec2(x + box, y + h * 0.5f + 1), kMatchingFlag);
+  }
+}
+
 }  // namespace
 
 void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
@@ -93,6 +147,12 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
     std::string readout = keyReadout(*shown.shape, frame);
     if (chosen > 0) readout += "   " + std::to_string(chosen) + " selected";
     ImGui::TextColored(theme::kTextDim, "%s", readout.c_str());
+  }
+  const FlagMarks marks = snap ? collectFlags(shown) : FlagMarks{};
+  if (snap) {
+    const float row_y = ImGui::GetItemRectMin().y, row_h = ImGui::GetItemRectSize().y;
+    flagLegend(ImGui::GetWindowDrawList(), marks, ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - 8,
+               row_y, row_h);
   }
 
   // Tracks.
@@ -185,60 +245,18 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   }
   y += sel_h;
   // Flags: frame pairs whose matching stands out (between frames) and input warnings (on frames).
-  const ImU32 matching_colour = IM_COL32(160, 120, 255, 200), input_colour = IM_COL32(240, 200, 80, 230);
-  int matching_flags = 0, input_flags = 0;
-  if (shown.part && shown.part->result.complex) {
-    const std::vector<char> flagged = attentionPairs(nonOneToOneCounts(*shown.part->result.complex));
-    const double shape_first = shown.part->masks->first_frame;
-    for (std::size_t g = 0; g < flagged.size(); ++g)
-      if (flagged[g]) {
-        ++matching_flags;
-        const float x0 = xOf(shape_first + static_cast<double>(g)), x1 = xOf(shape_first + static_cast<double>(g) + 1);
-        dl->AddRectFilled(ImVec2(x0 + 1, y + 2), ImVec2(std::max(x0 + 2, x1 - 1), y + flag_h * 0.5f),
-                          matching_colour);
-      }
+  for (int f : marks.matching) {
+    const float x0 = xOf(f), x1 = xOf(f + 1);
+    dl->AddRectFilled(ImVec2(x0 + 1, y + 2), ImVec2(std::max(x0 + 2, x1 - 1), y + flag_h * 0.5f), kMatchingFlag);
   }
-  const bool one_shape = snap->params.shapes.mode == ShapesMode::Largest;  // cleaning's news then
-  for (const auto* report : {&snap->masks->report, &snap->masks->cleaning_report}) {
-    if (report == &snap->masks->cleaning_report && !one_shape) continue;
-    for (const Diagnostic& d : *report)
-      if (d.severity != Severity::Info)
-        for (int f : d.frames) {
-          ++input_flags;
-          const float x = xOf(f);
-          dl->AddRectFilled(ImVec2(x - 1.5f, y + flag_h * 0.5f + 1), ImVec2(x + 1.5f, y + flag_h),
-                            input_colour);
-        }
+  for (int f : marks.input) {
+    const float x = xOf(f);
+    dl->AddRectFilled(ImVec2(x - 1.5f, y + flag_h * 0.5f + 1), ImVec2(x + 1.5f, y + flag_h), kInputFlag);
   }
   dl->PopClipRect();
   label("Keys", y - key_h - sel_h, key_h);
   label("Selection", y - sel_h, sel_h);
   label("Flags", y, flag_h);
-  // The legend, right-aligned on the row: what each mark present says, with its count.
-  {
-    char match_text[48], input_text[48];
-    std::snprintf(match_text, sizeof match_text, "matching stands out (%d)", matching_flags);
-    std::snprintf(input_text, sizeof input_text, "input warning (%d)", input_flags);
-    const float gap = 14.0f, box = 9.0f, text_y = y + (flag_h - ImGui::GetFontSize()) * 0.5f;
-    float lx = track_max.x - 4;
-    if (matching_flags == 0 && input_flags == 0) {
-      const char* none = "no flags: nothing needs attention";
-      dl->AddText(ImVec2(lx - ImGui::CalcTextSize(none).x, text_y), dim, none);
-    }
-    if (input_flags > 0) {
-      lx -= ImGui::CalcTextSize(input_text).x;
-      dl->AddText(ImVec2(lx, text_y), dim, input_text);
-      lx -= 3 + 4;
-      dl->AddRectFilled(ImVec2(lx, y + 3), ImVec2(lx + 3, y + flag_h - 3), input_colour);
-      lx -= gap;
-    }
-    if (matching_flags > 0) {
-      lx -= ImGui::CalcTextSize(match_text).x;
-      dl->AddText(ImVec2(lx, text_y), dim, match_text);
-      lx -= box + 4;
-      dl->AddRectFilled(ImVec2(lx, y + 4), ImVec2(lx + box, y + flag_h * 0.5f + 1), matching_colour);
-    }
-  }
   y += flag_h + 2;
   // Error curve: pixels differing from the cleaned mask, per frame.
   label("Error", y, curve_h);
