@@ -64,8 +64,10 @@ int runHeadless(const HeadlessOptions& o) {
       else if (l == "onion") layers.onion = true;
       else if (l == "mask") layers.mask = true;
       else if (l == "handles") layers.all_handles = true;
+      else if (l == "outline") layers.matte = MatteStyle::Outline;  // the matte's style, not a layer
+      else if (l == "overlay") layers.matte = MatteStyle::Overlay;
       else {
-        std::fprintf(stderr, "tutrace-gui: unknown layer '%s' (shape, complex, qc, contour, trajectories, onion, mask, handles)\n",
+        std::fprintf(stderr, "tutrace-gui: unknown layer '%s' (shape, complex, qc, contour, trajectories, onion, mask, handles, outline, overlay)\n",
                      l.c_str());
         return 2;
       }

@@ -36,3 +36,8 @@ if(NOT TUTRACE_SANITIZE)
                    "the window test gui_window_under_xvfb is skipped")
   endif()
 endif()
+
+# The UI thread while scrubbing a 1080p shot with every layer on (bench/ui_scrub.cpp):
+# built here, beside the editor it drives; run by hand only.
+add_executable(tutrace-bench-ui ${PROJECT_SOURCE_DIR}/bench/ui_scrub.cpp)
+target_link_libraries(tutrace-bench-ui PRIVATE tutrace_editor tutrace_synthetic tutrace_warnings)
