@@ -1,5 +1,5 @@
 // tutrace-bench-ui [FRAMES]: the editor's UI thread while an artist scrubs, the
-// heaviest interactive path. A generated 1080p shot (the crawling worm) is traced, its
+// heaviest interactive path. A generated 1080p shot (the fast mover) is traced, its
 // masks loaded again as the plate, every layer turned on with every point selected
 // (trajectories and handles of all of them), then each frame is shown once in the
 // offscreen host. Prints the UI thread's work per frame (editor draw, texture uploads,
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   std::printf("tutrace-bench-ui: writing %d frames of 1920x1080 to %s\n", frames, dir.c_str());
   std::fflush(stdout);
-  synthetic::writePngSequence(synthetic::crawlingWorm(frames, 1920, 1080), dir.string());
+  synthetic::writePngSequence(synthetic::fastMover(frames, 1920, 1080), dir.string());
 
   app::EditorConfig config;
   config.screenshot_mode = true;  // no recent-file or autosave I/O

@@ -100,14 +100,7 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
       if (const float d = std::abs(xOf(k.frame) - mx); d <= best) best = d, hit = k.frame;
     pressed_key = hit;
     if (hit >= 0) {
-      std::set<int> next = selected;
-      if (io.KeyCtrl) {
-        if (!next.erase(hit)) next.insert(hit);
-      } else if (io.KeyShift) {
-        next.insert(hit);
-      } else if (!next.count(hit)) {
-        next = {hit};
-      }
+      std::set<int> next = clickedSelection(selected, hit);
       key_dragging = next.count(hit) > 0 && shown.can_edit;
       edits.selectKeys(std::move(next));
     } else {

@@ -165,15 +165,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
       if (!selection.count(hovered_handle.point)) edits.select({hovered_handle.point});
       if (shown.can_edit) startHandleDrag(shown, hovered_handle, io.MousePos);
     } else if (hovered_point >= 0) {
-      std::set<int> chosen = selection;
-      if (io.KeyCtrl) {
-        if (!chosen.erase(hovered_point)) chosen.insert(hovered_point);
-      } else if (io.KeyShift) {
-        chosen.insert(hovered_point);
-      } else if (!chosen.count(hovered_point)) {
-        chosen = {hovered_point};
-      }
-      edits.select(std::move(chosen));
+      edits.select(clickedSelection(selection, hovered_point));
       if (shown.can_edit && selection.count(hovered_point)) {
         dragging = true;
         drag_moved = false;

@@ -136,6 +136,21 @@ class EditSink {
   ~EditSink() = default;
 };
 
+// A click on `item` with the keyboard's modifiers, as every view selects: Ctrl toggles
+// it, Shift adds it, a plain click on an unselected item picks it alone (on a selected
+// one it keeps the selection, which a drag then moves).
+inline std::set<int> clickedSelection(std::set<int> selection, int item) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.KeyCtrl) {
+    if (!selection.erase(item)) selection.insert(item);
+  } else if (io.KeyShift) {
+    selection.insert(item);
+  } else if (!selection.count(item)) {
+    selection = {item};
+  }
+  return selection;
+}
+
 // Image <-> screen mapping of the viewport: screen = origin + pan + image * zoom.
 struct ViewTransform {
   ImVec2 origin{0, 0};

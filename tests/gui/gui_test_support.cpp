@@ -7,6 +7,8 @@
 
 #include <stb_image.h>
 
+#include "host/action_script.h"
+
 namespace tutrace::test {
 
 Image Image::crop(int x, int y, int w, int h) const {
@@ -112,6 +114,17 @@ std::string freshDirectory(const std::string& name) {
   std::filesystem::remove_all(path);
   std::filesystem::create_directories(path);
   return path;
+}
+
+std::string runScript(EditorFixture& fx, const std::string& text) {
+  const app::ParsedScript script = app::parseActionScript(text);
+  return script.error.empty() ? app::runActionScript(fx.host(), script.actions) : script.error;
+}
+
+std::vector<int> keyFramesOf(const AnimatedShape& shape) {
+  std::vector<int> frames(shape.keyframes.size());
+  std::transform(shape.keyframes.begin(), shape.keyframes.end(), frames.begin(), [](const Keyframe& k) { return k.frame; });
+  return frames;
 }
 
 std::string sourcePath(const std::string& relative) { return std::string(TUTRACE_SOURCE_DIR) + "/" + relative; }

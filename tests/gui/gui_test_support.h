@@ -59,6 +59,12 @@ inline int animatedVertexOfPoint(const PipelineResult& result, int point) {
   return result.spatial->kept[result.curves ? result.curves->anchors[point] : point];
 }
 
+// An action script (host/action_script.h) run on the fixture's editor: "" when every
+// line ran, else the parser's or the runner's refusal.
+std::string runScript(EditorFixture& fx, const std::string& text);
+// The frames of the shape's keys, in order.
+std::vector<int> keyFramesOf(const AnimatedShape& shape);
+
 std::string sourcePath(const std::string& relative);
 std::string artifactPath(const std::string& name);  // created on demand
 // A fresh empty folder under the artifacts (removed first if it exists).

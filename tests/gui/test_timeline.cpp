@@ -28,16 +28,8 @@ class Timeline : public ::testing::Test {
   app::Editor& editor() { return fx.editor(); }
   const app::TimelineView& timeline() { return editor().timeline(); }
   std::string shapeJson() { return shapeToJson(editor().shape()); }
-  std::string run(const std::string& text) {
-    const app::ParsedScript s = app::parseActionScript(text);
-    if (!s.error.empty()) return s.error;
-    return app::runActionScript(fx.host(), s.actions);
-  }
-  std::vector<int> keyFrames() {
-    std::vector<int> frames;
-    for (const Keyframe& k : editor().shape().keyframes) frames.push_back(k.frame);
-    return frames;
-  }
+  std::string run(const std::string& text) { return runScript(fx, text); }
+  std::vector<int> keyFrames() { return keyFramesOf(editor().shape()); }
   bool isKey(int frame) { return std::count(keys.begin(), keys.end(), frame) > 0; }
   // A key of the sample whose next `room` frames have no key, after the first key.
   int keyWithRoom(int room) {
