@@ -26,6 +26,7 @@ void Editor::startDocument(Project project, const std::string& project_path) {
   viewport_.fit_pending = true;
   selected_shape_ = 0;
   selection_.clear();
+  key_selection_.clear();
   picked_ = {};
   textures_.invalidateLayers();
   touch();

@@ -149,6 +149,7 @@ void Editor::selectShape(int shape) {
   if (shape < 0 || shape >= count || shape == selected_shape_) return;
   selected_shape_ = shape;
   selection_.clear();  // point indices belong to the shape they were picked on
+  key_selection_.clear();
   picked_ = {};
 }
 
