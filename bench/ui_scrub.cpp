@@ -80,7 +80,9 @@ int main(int argc, char** argv) {
               w.p95, w.slowest);
   std::printf("  UI thread, CPU:  mean %.2f ms, median %.2f ms, p95 %.2f ms, slowest %.2f ms\n", c.mean, c.median,
               c.p95, c.slowest);
-  std::printf("  target: 8 ms a frame: %s (median wall time)\n", w.median <= 8.0 ? "met" : "missed");
+  // On a loaded machine the wall time counts the waits for a core; the CPU time does not.
+  std::printf("  target 8 ms a frame: median wall time %s, median CPU time %s\n", w.median <= 8.0 ? "met" : "missed",
+              c.median <= 8.0 ? "met" : "missed");
   std::filesystem::remove_all(dir);
   return 0;
 }
