@@ -23,6 +23,11 @@ void Editor::requestRun() {
 }
 
 void Editor::commit() {
+  if (group_depth_ > 0) {  // the group's end commits once; the shape is recomposed meanwhile
+    group_changed_ = true;
+    touch();
+    return;
+  }
   requestRun();
   undo_.push(doc_);
   files_.markDirty();
@@ -148,6 +153,7 @@ void Editor::selectShape(int shape) {
   if (shape < 0 || shape >= count || shape == selected_shape_) return;
   selected_shape_ = shape;
   selection_.clear();  // point indices belong to the shape they were picked on
+  key_selection_.clear();
   picked_ = {};
 }
 

@@ -53,6 +53,30 @@ void legendCrossing() { legendGlyph(&drawCrossingMark); }
 
 }  // namespace
 
+namespace {
+
+// The matte's style; Automatic says what it gives now.
+bool matteStyleCombo(const ViewSnapshot& shown, LayerToggles& l) {
+  const bool outline = shown.plate_loaded && l.plate;
+  const char* automatic = outline ? "Matte: auto (outline over the plate)" : "Matte: auto (overlay)";
+  const char* names[] = {automatic, "Matte: overlay", "Matte: outline"};
+  int style = static_cast<int>(l.matte);
+  ImGui::SetNextItemWidth(-1);
+  if (!ImGui::Combo("##matte_style", &style, names, 3)) return false;
+  l.matte = static_cast<MatteStyle>(style);
+  return true;
+}
+
+bool framesSlider(const char* id, int* frames, int least, const char* format) {
+  ImGui::Indent(28);
+  ImGui::SetNextItemWidth(-1);
+  const bool changed = ImGui::SliderInt(id, frames, least, 50, format);
+  ImGui::Unindent(28);
+  return changed;
+}
+
+}  // namespace
+
 void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   // The widgets edit copies, sent back as one edit when one changed.
   LayerToggles l = shown.layers;
@@ -61,10 +85,17 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
   changed |= ImGui::SliderFloat("##mask_opacity", &c.mask_opacity, 0.0f, 1.0f, "opacity %.2f");
-  changed |= ImGui::Checkbox("Plate", &l.plate);
+  changed |= matteStyleCombo(shown, l);
+  // Without a plate its row is off and disabled: it shows what is drawn.
+  ImGui::BeginDisabled(!shown.plate_loaded);
+  bool plate = l.plate && shown.plate_loaded;
+  if (ImGui::Checkbox("Plate", &plate)) l.plate = plate, changed = true;
+  if (!shown.plate_loaded && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("No plate loaded (File > Load Plate)");
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
   changed |= ImGui::SliderFloat("##plate_opacity", &c.plate_opacity, 0.0f, 1.0f, "opacity %.2f");
+  ImGui::EndDisabled();
   // Two columns, each toggle with its key from the shortcut table.
   auto toggle = [&](const char* name, const char* shortcut, bool* on, bool right) {
     if (right) ImGui::SameLine(0.5f * ImGui::GetContentRegionAvail().x + ImGui::GetStyle().ItemSpacing.x);
@@ -79,6 +110,11 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   toggle("Trajectories", "trajectories", &l.trajectories, false);
   toggle("Onion skin", "onion", &l.onion, true);
   toggle("QC: shape vs mask", "qc", &l.qc, false);
+  if (l.trajectories) changed |= framesSlider("##trajectory_frames", &l.trajectory_frames, 1, "trajectories +-%d frames");
+  if (l.onion) {
+    changed |= framesSlider("##onion_before", &l.onion_before, 0, "onion: %d before");
+    changed |= framesSlider("##onion_after", &l.onion_after, 0, "onion: %d after");
+  }
   if (changed) {
     edits.setLayers(l);
     edits.setComposite(c);
@@ -114,7 +150,10 @@ void LayersPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
   }
   legendCrossing(); ImGui::TextUnformatted("the shape crosses itself here");
   if (l.contour) { legendSwatch(theme::kContour, false); ImGui::TextUnformatted("dense contour"); }
-  if (l.trajectories) { legendSwatch(theme::kTrajectory, false); ImGui::TextUnformatted("vertex trajectories"); }
+  if (l.trajectories) {
+    legendSwatch(theme::kOnionPrev, false); ImGui::TextUnformatted("trajectory: past frames (dot: a frame, large: a key)");
+    legendSwatch(theme::kOnionNext, false); ImGui::TextUnformatted("trajectory: next frames");
+  }
   if (l.onion) {
     legendSwatch(theme::kOnionPrev, false); ImGui::TextUnformatted("onion: previous frames");
     legendSwatch(theme::kOnionNext, false); ImGui::TextUnformatted("onion: next frames");

@@ -45,8 +45,16 @@ std::vector<Shortcut> makeTable() {
       {"select_all", letter('A'), kCtrl, false, "Edit", "select every point", [](Editor& e) { e.selectAllPoints(); }},
       {"clear_selection", keys::kEscape, 0, false, "Edit", "clear the selection",
        [](Editor& e) { e.clearSelection(); }},
-      {"delete_points", keys::kDelete, 0, false, "Edit", "delete the selected points from the shape",
-       [](Editor& e) { e.deleteSelectedPoints(); }},
+      {"delete_points", keys::kDelete, 0, false, "Edit", "delete the selected points (over the timeline: the selected keys)",
+       [](Editor& e) {
+         // Over the timeline, Delete removes the selected keys instead.
+         if (e.timeline().hovered) e.notifyRefusal(e.deleteKeyframes(e.keySelection()));
+         else e.deleteSelectedPoints();
+       }},
+      {"copy_shape", letter('C'), kCtrl, false, "Edit", "copy the shape on this frame",
+       [](Editor& e) { e.notifyRefusal(e.copyShapeHere()); }},
+      {"paste_shape", letter('V'), kCtrl, false, "Edit", "paste the copied shape as a key here",
+       [](Editor& e) { e.notifyRefusal(e.pasteShapeHere()); }},
       {"unpin", keys::kBackspace, 0, false, "Edit", "remove the selected points' pins on this frame",
        [](Editor& e) { e.unpinSelectionHere(); }},
       {"add_key", letter('K'), 0, false, "Edit", "add a keyframe here", [](Editor& e) { e.addKeyframeHere(); }},

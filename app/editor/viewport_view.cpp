@@ -80,7 +80,9 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   const LayerToggles& layers = shown.layers;
   CompositeSettings composite = shown.composite;
   if (!layers.mask) composite.mask_opacity = 0.0f;
-  if (!layers.plate) composite.plate_opacity = 0.0f;
+  if (!layers.plate || !shown.plate_loaded) composite.plate_opacity = 0.0f;
+  composite.mask_outline = layers.matte == MatteStyle::Outline ||
+                           (layers.matte == MatteStyle::Automatic && shown.plate_loaded && layers.plate);
   composite.qc = layers.qc;
   image.draw(dl, image_min, image_max, composite);
 
@@ -94,33 +96,14 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   const int f = frame - (shown.part ? shown.part->masks->first_frame : masks.first_frame);
   const bool drawn = shown.part && shapeDrawn(shown, shown.selected_shape, frame);
 
-  if (drawn && layers.onion && shape.vertexCount() > 0) {
-    for (int d = 2; d >= 1; --d) {
-      const float fade = d == 1 ? 1.0f : 0.5f;
-      if (frame - d >= shape.first_frame)
-        polyline(dl, view, shape.outline(frame - d), withAlpha(theme::kOnionPrev, fade), 1.2f);
-      if (frame + d <= shape.last_frame)
-        polyline(dl, view, shape.outline(frame + d), withAlpha(theme::kOnionNext, fade), 1.2f);
-    }
-  }
+  if (drawn && layers.onion) drawOnionSkin(dl, shown);
   if (drawn && layers.contour && result.contours && f < static_cast<int>(result.contours->size())) {
     const Polygon& dense = (*result.contours)[f].vertices;
     polyline(dl, view, dense, theme::kContour, 1.0f);
     for (Vec2 p : dense) dl->AddCircleFilled(view.toScreen(p), 2.0f, theme::kContour, 8);
   }
   if (drawn && layers.complex) drawComplex(dl, shown, f);
-  if (drawn && layers.trajectories && (result.fitted || result.tracked)) {
-    // The shape's points: a Bezier shape's anchors among the tracked vertices.
-    const AnimatedPolygon& poly = result.imagePoints();
-    std::vector<ImVec2> track(static_cast<std::size_t>(poly.frame_count));
-    for (int point = 0; point < controlPointCount(result); ++point) {
-      const int v = trackedVertexOf(result, point);
-      for (int g = 0; g < poly.frame_count; ++g) track[g] = view.toScreen(poly.at(v, g));
-      const bool selected = selection.count(shownPointOf(result, *shown.edits, point)) > 0;
-      dl->AddPolyline(track.data(), poly.frame_count, selected ? theme::kSelected : theme::kTrajectory, 0,
-                      selected ? 1.6f : 1.0f);
-    }
-  }
+  if (drawn && layers.trajectories) drawTrajectories(dl, shown);
 
   // The animated shape at this frame, with edits.
   CurveFrame curve;
@@ -161,15 +144,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
       if (!selection.count(hovered_handle.point)) edits.select({hovered_handle.point});
       if (shown.can_edit) startHandleDrag(shown, hovered_handle, io.MousePos);
     } else if (hovered_point >= 0) {
-      std::set<int> chosen = selection;
-      if (io.KeyCtrl) {
-        if (!chosen.erase(hovered_point)) chosen.insert(hovered_point);
-      } else if (io.KeyShift) {
-        chosen.insert(hovered_point);
-      } else if (!chosen.count(hovered_point)) {
-        chosen = {hovered_point};
-      }
-      edits.select(std::move(chosen));
+      edits.select(clickedSelection(selection, hovered_point));
       if (shown.can_edit && selection.count(hovered_point)) {
         dragging = true;
         drag_moved = false;

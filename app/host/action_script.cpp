@@ -2,6 +2,7 @@
 // editor's public edit calls (the ones its views' handlers make).
 #include "host/action_script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -38,6 +39,11 @@ const Syntax kSyntax[] = {
     {"handle", Action::Kind::Handle, 3, 3, 0, "handle I in|out DX DY"},
     {"ripple", Action::Kind::Ripple, 2, 3, 0, "ripple FROM TO [FALLOFF]"},
     {"ripple-off", Action::Kind::RippleOff, 0, 0, 0, "ripple-off"},
+    {"key-select", Action::Kind::KeySelect, 0, -1, 0, "key-select [F...]"},
+    {"key-shift", Action::Kind::KeyShift, 1, 1, 0, "key-shift DT"},
+    {"keys-delete", Action::Kind::KeysDelete, 0, 0, 0, "keys-delete"},
+    {"copy", Action::Kind::Copy, 0, 0, 0, "copy"},
+    {"paste", Action::Kind::Paste, 1, 1, 0, "paste F"},
     {"set", Action::Kind::Set, 0, 0, 2, "set KEY VALUE"},
     {"undo", Action::Kind::Undo, 0, 0, 0, "undo"},
     {"redo", Action::Kind::Redo, 0, 0, 0, "redo"},
@@ -106,8 +112,9 @@ ParsedScript parseActionScript(std::string_view text) {
     using K = Action::Kind;
     const K k = action.kind;
     const bool integers = k == K::Frame || k == K::Select || k == K::KeyMove || k == K::KeyDelete || k == K::AddPoint ||
-                          k == K::Corner || k == K::Smooth || k == K::Handle || k == K::Ripple;
-    const bool indices = k == K::Select || k == K::Corner || k == K::Smooth;  // point indices, never negative
+                          k == K::Corner || k == K::Smooth || k == K::Handle || k == K::Ripple ||
+                          k == K::KeySelect || k == K::KeyShift || k == K::Paste;
+    const bool indices = k == K::Select || k == K::Corner || k == K::Smooth || k == K::KeySelect;  // point indices or frames, never negative
     for (std::size_t i = 0; integers && i < action.numbers.size(); ++i) {
       const bool real = (k == K::AddPoint && i == 1) || (k == K::Handle && i > 0);  // add-point's T, handle's DX DY
       if (real) continue;
@@ -200,6 +207,27 @@ std::string run(OffscreenHost& host, const Action& a) {
     case Action::Kind::RippleOff:
       editor.setRipple(std::nullopt);
       return "";
+    case Action::Kind::KeySelect: {
+      for (int f : a.indices)
+        if (std::none_of(editor.shape().keyframes.begin(), editor.shape().keyframes.end(),
+                         [&](const Keyframe& k) { return k.frame == f; }))
+          return "no key on frame " + std::to_string(f);
+      editor.selectKeys({a.indices.begin(), a.indices.end()});
+      return "";
+    }
+    case Action::Kind::KeyShift:
+      return editor.moveKeyframes(editor.keySelection(), static_cast<int>(number(0)));
+    case Action::Kind::KeysDelete:
+      return editor.deleteKeyframes(editor.keySelection());
+    case Action::Kind::Copy:
+      return editor.copyShapeHere();
+    case Action::Kind::Paste: {
+      const int frame = static_cast<int>(number(0));
+      if (frame < editor.firstFrame() || frame > editor.lastFrame())
+        return "frame " + std::to_string(frame) + " is outside the shot";
+      editor.setFrame(frame);
+      return editor.pasteShapeHere();
+    }
     case Action::Kind::Set: {
       const Parameter* parameter = findParameter(a.key);
       if (!parameter) return "no parameter '" + a.key + "'";

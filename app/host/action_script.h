@@ -28,6 +28,11 @@ struct Action {
     Handle,        // handle I in|out DX DY: anchor I's handle dragged, image px
     Ripple,        // ripple FROM TO [FALLOFF]: later drags, transforms and handle drags move every key of the range
     RippleOff,     // ripple-off
+    KeySelect,     // key-select [F...]: the timeline's key selection (none: cleared)
+    KeyShift,      // key-shift DT: the selected keys moved by DT frames
+    KeysDelete,    // keys-delete: the selected keys deleted
+    Copy,          // copy: the shape on the current frame
+    Paste,         // paste F: the copied shape as a key on frame F
     Set,           // set KEY VALUE: a parameter by its table key
     Undo,
     Redo,
@@ -38,7 +43,7 @@ struct Action {
   Kind kind = Kind::Frame;
   int line = 0;                  // 1-based line of the script
   std::vector<double> numbers;   // the numeric arguments, in order
-  std::vector<int> indices;      // select's points
+  std::vector<int> indices;      // select's points, key-select's frames
   std::string key, value, path;  // set's KEY and VALUE; export's FORMAT and handle's side are `key`
 };
 

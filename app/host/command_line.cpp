@@ -14,8 +14,9 @@ const char* kUsage =
     "                   [--zoom Z] [--plate PLATE_SEQUENCE] [--bench N] [--actions SCRIPT]\n"
     "                   [--screenshot out.png] SEQUENCE\n"
     "--actions runs a script of edits (frame, select, drag, transform, delete-points, add-point,\n"
-    "key-move, key-delete, rekey-all, corner, smooth, handle, ripple, ripple-off, set, undo, redo,\n"
-    "export, screenshot, save; one a line, see the README) before the screenshot.\n"
+    "key-move, key-delete, rekey-all, corner, smooth, handle, ripple, ripple-off, key-select,\n"
+    "key-shift, keys-delete, copy, paste, set, undo, redo, export, screenshot, save; one a line,\n"
+    "see the README) before the screenshot.\n"
     "Window smoke test: --exit-after SECONDS [--screenshot out.png] grabs the window and quits.\n"
     "SEQUENCE is a folder of mask images or a printf pattern (shots/a.%04d.png).\n";
 
