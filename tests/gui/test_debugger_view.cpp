@@ -5,6 +5,8 @@
 // 1024 x 640 (the side panel's lists unclipped).
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "editor/complex_marks.h"
 #include "gui_test_support.h"
 #include "screenshot_support.h"
@@ -53,11 +55,14 @@ TEST_F(Debugger, KeyVertexIsPickedUnderAControlPoint) {
   app::Editor& editor = fx.editor();
   const Polygon points = editor.shape().evaluate(editor.frame());
   const Polygon& keys = result().complex->key_cycles[static_cast<std::size_t>(shapeFrame())];
+  // The control point nearest a key vertex: fitted keys need not sit on one exactly.
   int point = -1, key = -1;
-  for (std::size_t k = 0; k < keys.size() && point < 0; ++k)
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < keys.size(); ++k)
     for (std::size_t i = 0; i < points.size(); ++i)
-      if (distance(keys[k], points[i]) < 0.5) point = static_cast<int>(i), key = static_cast<int>(k);
-  ASSERT_GE(point, 0) << "a control point on a key vertex";
+      if (const double d = distance(keys[k], points[i]); d < nearest)
+        nearest = d, point = static_cast<int>(i), key = static_cast<int>(k);
+  ASSERT_LT(nearest * editor.viewport().view.zoom, 5.0) << "a control point over a key vertex (within the 7 px pick radius)";
   const ImVec2 at = editor.viewport().view.toScreen(points[static_cast<std::size_t>(point)]);
   fx.click(at);  // on the point: it is as near as any key vertex
   EXPECT_EQ(editor.selection(), std::set<int>{point});

@@ -205,10 +205,11 @@ TEST_F(Timeline, DeleteOverTheTimelineAndCtrlCCtrlV) {
   const int from = keys[1], to = keyWithRoom(3) + 2;
   editor().setFrame(from);
   fx.key(app::keys::letter('C'), /*ctrl=*/true);
+  const Polygon copied = editor().shape().evaluate(from);
   editor().setFrame(to);
   fx.key(app::keys::letter('V'), /*ctrl=*/true);
   fx.host().settle(2);
-  const Polygon pasted = editor().shape().evaluate(to), copied = editor().shape().evaluate(from);
+  const Polygon pasted = editor().shape().evaluate(to);
   for (std::size_t i = 0; i < pasted.size(); ++i) EXPECT_NEAR(pasted[i].y, copied[i].y, 1e-6) << i;
   expectExactUndoRedo(shapeJson());
 }
