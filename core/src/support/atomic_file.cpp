@@ -1,6 +1,8 @@
 #include "tutrace/atomic_file.h"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -99,19 +101,27 @@ class Temporary {
     const std::string stem = (fs::path(folderOf(file)) / ("." + target.filename().string() + ".tmp-")).string();
     std::random_device random;
     static constexpr char kAlphabet[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    // A terminating signal between creating the file and registering it would leave it
+    // behind: the signals a caller ends on wait until it is registered.
+    sigset_t ending, previous;
+    sigemptyset(&ending);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&ending, sig);
+    pthread_sigmask(SIG_BLOCK, &ending, &previous);
+    int error = 0;
     for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
       name_ = stem;
       for (int i = 0; i < 8; ++i) name_ += kAlphabet[random() % (sizeof kAlphabet - 1)];
       // 0666: the kernel applies the umask, as for any new file.
       fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-      if (fd_ < 0 && errno != EEXIST) break;
+      error = errno;
+      if (fd_ < 0 && error != EEXIST) break;
     }
+    if (fd_ >= 0) slot_ = registerInProgress(name_.c_str());
+    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
     if (fd_ < 0) {
-      const int error = errno;
       name_.clear();
       cannot(path, "cannot create a temporary file in the folder " + folderOf(file) + ": " + std::strerror(error));
     }
-    slot_ = registerInProgress(name_.c_str());
   }
   ~Temporary() {
     releaseInProgress(slot_);
