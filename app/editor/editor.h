@@ -288,6 +288,7 @@ class Editor {
     void deleteKeyframes(const std::set<int>& frames) override;
     void copyShapeHere() override;
     void pasteShapeHere() override;
+    void rekeyWholeShot() override;
 
    private:
     Editor& editor_;

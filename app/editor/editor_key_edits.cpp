@@ -136,6 +136,11 @@ void Editor::ViewEdits::copyShapeHere() {
   editor_.refreshShown();
 }
 
+void Editor::ViewEdits::rekeyWholeShot() {
+  editor_.notifyRefusal(editor_.rekeyAll());
+  editor_.refreshShown();
+}
+
 void Editor::ViewEdits::pasteShapeHere() {
   editor_.notifyRefusal(editor_.pasteShapeHere());
   editor_.refreshShown();

@@ -139,6 +139,15 @@ void ParameterPanel::draw(const ViewSnapshot& shown, EditSink& editor) {
       }
       parameterRow(editor, p, row, label_width);
     }
+    // Edits hold the keys: the key parameters apply inside edited spans only until the
+    // artist asks for the whole shot again.
+    if (section.first == Stage::PruneTemporal && started && shown.edits && !shown.edits->held_keyframes.empty()) {
+      ImGui::TextColored(theme::kTextDim, "Keys held by your edits");
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Re-key Whole Shot")) editor.rekeyWholeShot();
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Key the whole shot again with these parameters, keeping your edits");
+    }
   }
   ImGui::Spacing();
   if (ImGui::CollapsingHeader("Advanced")) {

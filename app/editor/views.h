@@ -135,6 +135,8 @@ class EditSink {
   virtual void deleteKeyframes(const std::set<int>& frames) = 0;
   virtual void copyShapeHere() = 0;
   virtual void pasteShapeHere() = 0;
+  // Keys the whole shot again with the edits (key edits otherwise re-key only around themselves).
+  virtual void rekeyWholeShot() = 0;
 
  protected:
   ~EditSink() = default;

@@ -71,7 +71,7 @@ std::vector<Parameter> makeTable() {
        .slider = {.shown = true, .min = 0.1, .max = 10.0},
        .field = member<&P::contour, &ContourParams::err_max>()},
       {.key = "n_iter", .flag = "--n-iter", .stage = Stage::Match, .type = ParameterType::Integer,
-       .label = "Match iterations", .unit = "iterations",
+       .label = "Matching effort", .unit = "iterations",
        .help = "ICP iterations between consecutive contours (paper 5 n_iter)", .symbol = "n_iter, §5",
        .min = 1, .max = 1000, .paper = 20, .product = 20,
        .slider = {.shown = true, .min = 1, .max = 100, .format = "%d"},
