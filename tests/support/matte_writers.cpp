@@ -105,10 +105,17 @@ bool writeTiff(const std::string& path, const std::vector<TiffPage>& pages) {
                                          static_cast<std::size_t>(p + c);
                 const double v = page.samples[from];
                 unsigned char* to = block.data() + static_cast<std::size_t>(((r * block_width + x) * per_pixel + c) * bytes);
-                const auto u8 = static_cast<unsigned char>(v);
-                const auto u16 = static_cast<std::uint16_t>(v);
-                const auto f = static_cast<float>(v);
-                std::memcpy(to, bytes == 1 ? static_cast<const void*>(&u8) : bytes == 2 ? static_cast<const void*>(&u16) : &f, bytes);
+                // Only the sample's own type: a 16-bit value does not fit the 8-bit one.
+                if (bytes == 1) {
+                  const auto u8 = static_cast<unsigned char>(v);
+                  std::memcpy(to, &u8, 1);
+                } else if (bytes == 2) {
+                  const auto u16 = static_cast<std::uint16_t>(v);
+                  std::memcpy(to, &u16, 2);
+                } else {
+                  const auto f = static_cast<float>(v);
+                  std::memcpy(to, &f, 4);
+                }
               }
           const auto plane = static_cast<std::uint16_t>(p);
           ok = page.tiled ? TIFFWriteTile(tiff, block.data(), static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(y0), 0, plane) >= 0
