@@ -147,9 +147,17 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     std::copy(best_values.begin(), best_values.end(), set.values.begin() + static_cast<std::ptrdiff_t>(first) * n);
     std::copy(best_dev.begin(), best_dev.end(), dev.begin() + lo);
   };
+  // A key whose removal failed stays a key while nothing its trial reads has changed:
+  // the frames, locks and end values of keys j - 3 .. j + 3 (the trial refits j - 2 ..
+  // j + 2 between them), so a later pass does not repeat it. By frame, as indices shift.
+  std::vector<char> removal_failed(frames, 0);
+  auto unsettle = [&](int first, int last) {  // keys [first, last] changed
+    for (int k = std::max(first - 3, 0); k <= std::min(last + 3, keyCount() - 1); ++k) removal_failed[set.keys[k]] = 0;
+  };
   // Key j takes its own frame's tracked shape.
   const AnimatedPolygon& own = problem.own.points.empty() ? problem.local : problem.own;
   auto lock = [&](int j, char how) {
+    unsettle(j, j);
     set.locked[j] = how;
     for (int i = 0; i < n; ++i) set.values[static_cast<std::size_t>(j) * n + i] = own.at(i, set.keys[j]);
   };
@@ -158,6 +166,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     set.keys.insert(set.keys.begin() + j, frame);
     set.locked.insert(set.locked.begin() + j, 0);
     set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
+    unsettle(j - 1, j + 1);  // and the refit of its neighbours that follows
     return j;
   };
   set.values.resize(static_cast<std::size_t>(keyCount()) * n);
@@ -190,7 +199,10 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       removed = false;
       for (int j = 1; j + 1 < keyCount();) {
         if (progress.cancelled()) throw Cancelled{};
-        if (set.locked[j] == kPinned || isForced(set.keys[j]) || !hold.open[set.keys[j]]) { ++j; continue; }
+        if (set.locked[j] == kPinned || isForced(set.keys[j]) || !hold.open[set.keys[j]] || removal_failed[set.keys[j]]) {
+          ++j;
+          continue;
+        }
         // What the trial may change: keys j - 2 .. j + 1 and the frames they touch.
         const int first = std::max(j - 2, 0), last = std::min(j + 2, keyCount() - 1);
         const int lo = set.keys[std::max(first - 1, 0)], hi = set.keys[std::min(last + 1, keyCount() - 1)];
@@ -206,7 +218,13 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
         refit(j - 2, j + 1);
         bool within = true;
         for (int f = lo; f <= hi && within; ++f) within = !(dev[f] > theta);
-        if (within) { removed = true; continue; }  // the next key moved to index j
+        if (within) {  // the next key moved to index j
+          removal_failed[removed_frame] = 0;
+          unsettle(j - 2, j + 1);
+          removed = true;
+          continue;
+        }
+        removal_failed[removed_frame] = 1;
         set.keys.insert(set.keys.begin() + j, removed_frame);
         set.locked.insert(set.locked.begin() + j, removed_lock);
         set.values.insert(set.values.begin() + static_cast<std::ptrdiff_t>(j) * n, n, Vec2{});
@@ -299,6 +317,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     const std::vector<int> greedy_added = result.added_for_crossing;
     set = KeySet{copied, std::vector<Vec2>(copied.size() * static_cast<std::size_t>(n)), std::vector<char>(copied.size(), 0)};
     result.added_for_crossing.clear();
+    std::fill(removal_failed.begin(), removal_failed.end(), 0);
     for (int j = 0; j < keyCount(); ++j) lock(j, isForced(set.keys[j]) ? kPinned : kHeld);
     measure(0, frames - 1);
     settle();
