@@ -26,6 +26,13 @@ constexpr double kLostPx = 8.0;
 constexpr double kPointGapPx = 0.6;
 // Every how many traced boundary points of frame 0 the transform is aligned with.
 constexpr std::size_t kBoundaryStride = 2;
+// Smoothings (Gaussian sigma in frames, 0: each frame's own fit) the transform track is
+// chosen among: the one that leaves the points' own trajectories straightest, by at
+// least kSmoothingGain of the bending. A rigid object is followed exactly; on a
+// deforming one the fit's jitter is smoothed away where it clearly dominates (a
+// smoother track lets the keys drift further from each frame's fit, up to the bound).
+constexpr double kTransformSmoothings[] = {0.0, 2.0};
+constexpr double kSmoothingGain = 0.8;
 
 Affine2 affineOf(const RigidTransform& motion) {
   const double c = motion.scale * std::cos(motion.angle), s = motion.scale * std::sin(motion.angle);
@@ -189,6 +196,15 @@ TrackResult trackShape(const AnimatedPolygon& polygon, const std::vector<FrameMa
       const detail::BoundaryPath path(boundaries[f]);
       fitted[f] = f == 0 ? guess : detail::alignToBoundary(params.transform, source, center, path, grids[f], guess, 5, 2.0);
     });
+    double straightest = 0.0;
+    std::vector<Affine2> chosen = fitted;
+    for (double sigma : kTransformSmoothings) {
+      std::vector<Affine2> candidate = detail::smoothTransforms(params.transform, fitted, sigma);
+      const double bending = detail::localBending(candidate, result.image, center);
+      if (sigma == kTransformSmoothings[0] || bending < kSmoothingGain * straightest)
+        straightest = bending, chosen = std::move(candidate);
+    }
+    fitted = std::move(chosen);
     std::vector<int> reverted_after_transform(frames, 0);
     std::vector<std::vector<Vec2>> local_points(frames);
     for (int f = 0; f < frames; ++f) {

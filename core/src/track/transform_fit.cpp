@@ -205,4 +205,56 @@ TransformTrack keyTransformTrack(TransformKind kind, Vec2 center, const std::vec
   return track;
 }
 
+std::vector<Affine2> smoothTransforms(TransformKind kind, const std::vector<Affine2>& maps, double sigma) {
+  const int frames = static_cast<int>(maps.size());
+  if (kind == TransformKind::None || !(sigma > 0.0) || frames < 3) return maps;
+  std::vector<TransformKey> keys(frames);
+  for (int f = 0; f < frames; ++f) keys[f] = keyOf(kind, f, maps[f], f > 0 ? keys[f - 1].rotate : 0.0);
+  const int reach = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<Affine2> smoothed(frames);
+  for (int f = 0; f < frames; ++f) {
+    double total = 0.0, rotate = 0.0, log_scale = 0.0;
+    Affine2 sum{0, 0, 0, 0, {0, 0}};
+    for (int g = std::max(0, f - reach); g <= std::min(frames - 1, f + reach); ++g) {
+      const double w = std::exp(-0.5 * (g - f) * (g - f) / (sigma * sigma));
+      total += w;
+      rotate += w * keys[g].rotate;
+      log_scale += w * std::log(std::max(keys[g].scale, 1e-12));
+      sum = {sum.a + w * maps[g].a, sum.b + w * maps[g].b, sum.c + w * maps[g].c, sum.d + w * maps[g].d,
+             sum.translate + w * maps[g].translate};
+    }
+    const Vec2 translate = (1.0 / total) * sum.translate;
+    if (kind == TransformKind::Similarity) {
+      const double radians = rotate / total * std::numbers::pi / 180.0, scale = std::exp(log_scale / total);
+      const double c = scale * std::cos(radians), s = scale * std::sin(radians);
+      smoothed[f] = {c, s, -s, c, translate};
+    } else {
+      smoothed[f] = {sum.a / total, sum.b / total, sum.c / total, sum.d / total, translate};
+    }
+  }
+  return smoothed;
+}
+
+double localBending(const std::vector<Affine2>& maps, const AnimatedPolygon& image, Vec2 center) {
+  const int frames = image.frame_count, n = image.vertex_count;
+  if (frames < 3 || n == 0) return 0.0;
+  double total = 0.0;
+  std::vector<Vec2> before(n), here(n), after(n);
+  for (int i = 0; i < n; ++i) {
+    before[i] = maps[0].applyInverse(image.at(i, 0), center);
+    here[i] = maps[1].applyInverse(image.at(i, 1), center);
+  }
+  for (int f = 1; f + 1 < frames; ++f) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      after[i] = maps[f + 1].applyInverse(image.at(i, f + 1), center);
+      sum += norm(before[i] - 2.0 * here[i] + after[i]);
+    }
+    total += sum / n;
+    std::swap(before, here);
+    std::swap(here, after);
+  }
+  return total;
+}
+
 }  // namespace tutrace::detail

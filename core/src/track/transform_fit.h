@@ -6,6 +6,7 @@
 
 #include "support/boundary_path.h"
 #include "tutrace/animated_shape.h"
+#include "tutrace/complex.h"
 
 namespace tutrace::detail {
 
@@ -34,5 +35,17 @@ TransformKey keyOf(TransformKind kind, int frame, const Affine2& map, double pre
 // produced) by at most `tolerance` from maps[f]; RDP over the frames.
 TransformTrack keyTransformTrack(TransformKind kind, Vec2 center, const std::vector<Affine2>& maps,
                                  const std::vector<std::vector<Vec2>>& local_points, double tolerance);
+
+// `maps` smoothed over time by a Gaussian of `sigma` frames (truncated and renormalised
+// at the ends): a similarity's rotation, log scale and translation apart, an affine
+// map's entries. A transform fitted to a deforming shape jitters from frame to frame;
+// each jitter moves every point in the shape's own coordinates and costs point keys.
+std::vector<Affine2> smoothTransforms(TransformKind kind, const std::vector<Affine2>& maps, double sigma);
+
+// How far the points' trajectories in the shape's own coordinates (image positions
+// `image` mapped back by `maps`) are from straight: the mean over the points of the
+// length of each frame's second difference, summed over the frames. Linear keys follow
+// a straight trajectory for free.
+double localBending(const std::vector<Affine2>& maps, const AnimatedPolygon& image, Vec2 center);
 
 }  // namespace tutrace::detail
