@@ -1,22 +1,22 @@
 #include "input/exr_chunks.h"
 
 #include <Imath/half.h>
-#include <libdeflate.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <vector>
 
+#include "input/exr_piz.h"
+#include "input/exr_zip.h"
 #include "support/simd.h"
 
 namespace tutrace::detail {
 namespace {
 
-constexpr int kNone = 0, kZips = 2, kZip = 3;
+constexpr int kNone = 0, kZips = 2, kZip = 3, kPiz = 4;
 
 std::int32_t readInt32(const unsigned char* p) {
   return static_cast<std::int32_t>(std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
@@ -100,46 +100,6 @@ void testExrSamples(const ExrSampleTest& test, const unsigned char* p, std::int6
 
 namespace {
 
-// OpenEXR's ZIP filter undone in place: a running sum of the bytes (each stored as the
-// difference to the previous one, plus 128), then the two halves interleaved (the low
-// bytes of the samples first, then the high ones).
-void unpredict(unsigned char* t, std::size_t size) {
-  std::size_t i = 1;
-  unsigned char last = size > 0 ? t[0] : 0;
-#if TUTRACE_SSE2
-  const __m128i bias = _mm_set1_epi8(static_cast<char>(0x80));
-  for (; i + 16 <= size; i += 16) {
-    __m128i v = _mm_sub_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(t + i)), bias);
-    v = _mm_add_epi8(v, _mm_slli_si128(v, 1));
-    v = _mm_add_epi8(v, _mm_slli_si128(v, 2));
-    v = _mm_add_epi8(v, _mm_slli_si128(v, 4));
-    v = _mm_add_epi8(v, _mm_slli_si128(v, 8));
-    v = _mm_add_epi8(v, _mm_set1_epi8(static_cast<char>(last)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(t + i), v);
-    last = t[i + 15];
-  }
-#endif
-  for (; i < size; ++i) last = t[i] = static_cast<unsigned char>(last + t[i] - 128);
-}
-
-void interleave(const unsigned char* t, std::size_t size, unsigned char* out) {
-  const unsigned char* first = t;
-  const unsigned char* second = t + (size + 1) / 2;
-  std::size_t i = 0;
-#if TUTRACE_SSE2
-  for (; 2 * i + 32 <= size; i += 16) {
-    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(first + i));
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(second + i));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 2 * i), _mm_unpacklo_epi8(a, b));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 2 * i + 16), _mm_unpackhi_epi8(a, b));
-  }
-#endif
-  for (; 2 * i < size; ++i) {
-    out[2 * i] = first[i];
-    if (2 * i + 1 < size) out[2 * i + 1] = second[i];
-  }
-}
-
 // Reads the file in windows: the offset table and the chunks are many small reads.
 class ChunkReader {
  public:
@@ -162,14 +122,61 @@ class ChunkReader {
   std::int64_t start_ = 0;
 };
 
-struct Decompressor {
-  void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
-};
-
 // One chunk's pixels: `rows` lines of `width` pixels from (x0, y0) of the data window.
 struct ChunkBox {
   std::int64_t x0 = 0, y0 = 0, width = 0, rows = 0;
 };
+
+// A chunk's test bits: row after row, ceil(width / 64) words a row, sample i of a row in
+// bit i % 64 of word i / 64.
+struct ChunkBits {
+  std::vector<unsigned char> packed;  // the stored chunk they came from
+  std::int64_t width = 0, rows = 0;
+  std::vector<std::uint64_t> bits;
+};
+
+// The bits of recent chunks by their stored bytes: mattes repeat whole chunks (tiles
+// of 0 or of 1 above all), and the same bytes of a chunk of the same size decode to the
+// same samples, so a repeated chunk costs a compare instead of a decode.
+class ChunkBitsCache {
+ public:
+  static constexpr std::size_t kMaxPackedBytes = 2048;  // bigger chunks hardly repeat
+  const ChunkBits* find(const unsigned char* packed, std::size_t bytes, const ChunkBox& box) const {
+    for (const ChunkBits& c : entries_)
+      if (c.width == box.width && c.rows == box.rows && c.packed.size() == bytes &&
+          std::memcmp(c.packed.data(), packed, bytes) == 0)
+        return &c;
+    return nullptr;
+  }
+  // The entry to fill next, the oldest one.
+  ChunkBits& next(const unsigned char* packed, std::size_t bytes, const ChunkBox& box) {
+    if (entries_.size() < kEntries) entries_.emplace_back();
+    ChunkBits& c = entries_[next_++ % kEntries];
+    c.packed.assign(packed, packed + bytes);
+    c.width = box.width;
+    c.rows = box.rows;
+    return c;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 8;
+  std::vector<ChunkBits> entries_;
+  std::size_t next_ = 0;
+};
+
+// ORs `bits` into a mask row with bit 0 at pixel `x` (maybe left of the row); the bits
+// set are all inside the row.
+void orBits(std::uint64_t* row, std::int64_t x, std::uint64_t bits) {
+  if (bits == 0) return;
+  if (x < 0) {
+    if (x <= -64) return;
+    bits >>= -x;
+    x = 0;
+  }
+  const int shift = static_cast<int>(x & 63);
+  row[x >> 6] |= bits << shift;
+  if (shift != 0 && (bits >> (64 - shift)) != 0) row[(x >> 6) + 1] |= bits >> (64 - shift);
+}
 
 class ChunkDecoder {
  public:
@@ -215,51 +222,71 @@ class ChunkDecoder {
     const std::int32_t packed_bytes = readInt32(head + head_bytes - 4);
     const auto raw_bytes = static_cast<std::size_t>(box.rows * box.width * pixel_bytes_);
     if (packed_bytes <= 0 || static_cast<std::size_t>(packed_bytes) > raw_bytes) return false;
-    const unsigned char* packed =
-        reader_.read(static_cast<std::int64_t>(offset + head_bytes), static_cast<std::size_t>(packed_bytes));
+    const auto bytes = static_cast<std::size_t>(packed_bytes);
+    const unsigned char* packed = reader_.read(static_cast<std::int64_t>(offset + head_bytes), bytes);
     if (!packed) return false;
-    const unsigned char* raw = packed;
-    // A chunk that would not shrink is stored as it is, whatever the compression.
-    if (static_cast<std::size_t>(packed_bytes) < raw_bytes) {
-      if (h_.compression == kNone) return false;
-      if (!inflate(packed, static_cast<std::size_t>(packed_bytes), raw_bytes)) return false;
-      raw = raw_.data();
-    }
-    const int sample_bytes = test_.half ? 2 : 4;
-    const std::int64_t line_bytes = box.width * pixel_bytes_;
-    const std::int64_t x_lo = std::max(box.x0, h_.display.x0), x_hi = std::min(box.x0 + box.width - 1, h_.display.x1);
-    if (x_lo > x_hi) return true;
-    for (std::int64_t r = 0; r < box.rows; ++r) {
-      const std::int64_t y = box.y0 + r;
-      if (y < h_.display.y0 || y > h_.display.y1) continue;
-      const unsigned char* line = raw + r * line_bytes + channel_bytes_before_ * box.width;
-      testExrSamples(test_, line + (x_lo - box.x0) * sample_bytes, x_hi - x_lo + 1,
-              mask_.row(static_cast<int>(y - h_.display.y0)), x_lo - h_.display.x0);
-    }
+    const bool cached = bytes <= ChunkBitsCache::kMaxPackedBytes;
+    if (cached)
+      if (const ChunkBits* hit = cache_.find(packed, bytes, box)) return place(*hit, box), true;
+    const unsigned char* lines = samples(packed, bytes, raw_bytes, box);
+    if (!lines) return false;
+    ChunkBits& bits = cached ? cache_.next(packed, bytes, box) : bits_;
+    const std::int64_t words = (box.width + 63) / 64;
+    bits.bits.assign(static_cast<std::size_t>(box.rows * words), 0);
+    for (std::int64_t r = 0; r < box.rows; ++r)
+      testExrSamples(test_, lines + r * line_stride_, box.width, bits.bits.data() + r * words, 0);
+    place(bits, box);
     return true;
   }
 
-  bool inflate(const unsigned char* packed, std::size_t packed_bytes, std::size_t raw_bytes) {
-    if (!decompressor_) decompressor_.reset(libdeflate_alloc_decompressor());
-    if (!decompressor_) return false;
-    scratch_.resize(raw_bytes);
-    raw_.resize(raw_bytes);
-    if (libdeflate_zlib_decompress(decompressor_.get(), packed, packed_bytes, scratch_.data(), raw_bytes, nullptr) !=
-        LIBDEFLATE_SUCCESS)
-      return false;
-    unpredict(scratch_.data(), raw_bytes);
-    interleave(scratch_.data(), raw_bytes, raw_.data());
-    return true;
+  // The channel's samples of the chunk, row r at `line_stride_ * r`; nullptr on data that
+  // does not decode.
+  const unsigned char* samples(const unsigned char* packed, std::size_t bytes, std::size_t raw_bytes,
+                               const ChunkBox& box) {
+    line_stride_ = box.width * pixel_bytes_;
+    const std::int64_t before = channel_bytes_before_ * box.width;
+    // A chunk that would not shrink is stored as it is, whatever the compression.
+    if (bytes == raw_bytes) return packed + before;
+    if (h_.compression == kZips || h_.compression == kZip) {
+      const unsigned char* raw = zip_.inflate(packed, bytes, raw_bytes);
+      return raw ? raw + before : nullptr;
+    }
+    if (h_.compression != kPiz) return nullptr;
+    const int sample_bytes = test_.half ? 2 : 4;
+    line_stride_ = box.width * sample_bytes;
+    return piz_.decode(packed, bytes, box.width, box.rows, {sample_bytes / 2, channel_bytes_before_ / 2, pixel_bytes_ / 2});
+  }
+
+  // ORs a chunk's bits into the mask, inside the display window.
+  void place(const ChunkBits& chunk, const ChunkBox& box) {
+    const std::int64_t first = std::max<std::int64_t>(0, h_.display.x0 - box.x0);
+    const std::int64_t last = std::min(box.width - 1, h_.display.x1 - box.x0);
+    if (first > last) return;
+    const std::int64_t words = (box.width + 63) / 64, x = box.x0 - h_.display.x0;
+    for (std::int64_t r = 0; r < box.rows; ++r) {
+      const std::int64_t y = box.y0 + r;
+      if (y < h_.display.y0 || y > h_.display.y1) continue;
+      std::uint64_t* row = mask_.row(static_cast<int>(y - h_.display.y0));
+      const std::uint64_t* bits = chunk.bits.data() + r * words;
+      for (std::int64_t k = first / 64; k <= last / 64; ++k) {
+        std::uint64_t b = bits[k];
+        if (k == first / 64) b &= ~std::uint64_t{0} << (first % 64);
+        if (k == last / 64) b &= ~std::uint64_t{0} >> (63 - last % 64);
+        orBits(row, x + 64 * k, b);
+      }
+    }
   }
 
   const ExrHeader& h_;
   ChunkReader reader_;
   BitMask& mask_;
   ExrSampleTest test_;
-  std::int64_t channel_bytes_before_ = 0, pixel_bytes_ = 0;
+  std::int64_t channel_bytes_before_ = 0, pixel_bytes_ = 0, line_stride_ = 0;
   std::vector<std::uint64_t> offsets_;
-  std::unique_ptr<libdeflate_decompressor, Decompressor> decompressor_;
-  std::vector<unsigned char> scratch_, raw_;
+  ZipChunkInflater zip_;
+  PizChunkDecoder piz_;
+  ChunkBitsCache cache_;
+  ChunkBits bits_;
 };
 
 }  // namespace
@@ -271,8 +298,13 @@ bool exrSamplesTestable(const ExrHeader& h, std::size_t channel, double threshol
 }
 
 bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold) {
-  const bool compression = h.compression == kNone || h.compression == kZips || h.compression == kZip;
-  return exrSamplesTestable(h, channel, threshold) && compression && (!h.tiled || h.level_mode == 0);
+  const bool compression = h.compression == kNone || h.compression == kZips || h.compression == kZip || h.compression == kPiz;
+  // The chunks hold the channels sorted by name, as OpenEXR lists them; a file whose
+  // list is not sorted (or names a channel twice) is left to OpenEXR.
+  const bool sorted = std::adjacent_find(h.channels.begin(), h.channels.end(), [](const ExrChannel& a, const ExrChannel& b) {
+                        return a.name >= b.name;
+                      }) == h.channels.end();
+  return exrSamplesTestable(h, channel, threshold) && compression && sorted && (!h.tiled || h.level_mode == 0);
 }
 
 bool decodeExrChunks(const ExrHeader& h, std::size_t channel, double threshold, const ByteSource& source,

@@ -1,9 +1,11 @@
 // Private to tutrace_core: the direct path for the usual OpenEXR matte, one half or
-// float channel of an uncompressed, ZIPS or ZIP file (scanlines, or tiles of one level).
-// Each chunk is read, inflated with libdeflate and un-predicted in place, and the one
-// channel's samples are thresholded straight into the mask rows: no float image, no
-// frame buffer. Halves are compared as their bit patterns, which order like the values
-// they stand for, so the mask is the one `float(value) >= threshold` gives.
+// float channel of an uncompressed, ZIPS, ZIP or PIZ file (scanlines, or tiles of one
+// level). Each chunk is read and decoded (exr_zip.h, exr_piz.h), and the one channel's
+// samples are thresholded into the chunk's bits, then into the mask rows: no float
+// image, no frame buffer. Recent chunks' bits are kept by their stored bytes, so the
+// many identical chunks of a matte (empty and full tiles) decode once. Halves are
+// compared as their bit patterns, which order like the values they stand for, so the
+// mask is the one `float(value) >= threshold` gives.
 #pragma once
 
 #include <cstddef>
@@ -33,13 +35,13 @@ void testExrSamples(const ExrSampleTest& test, const unsigned char* samples, std
 // machine, the threshold above 0 (so the pixels outside the data window, 0, stay background).
 bool exrSamplesTestable(const ExrHeader& h, std::size_t channel, double threshold);
 
-// Whether decodeExrChunks handles the file: testable, and uncompressed, ZIPS or ZIP
-// scanlines or tiles of one level.
+// Whether decodeExrChunks handles the file: testable, the channels sorted by name, and
+// uncompressed, ZIPS, ZIP or PIZ scanlines or tiles of one level.
 bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold);
 
 // Sets in `mask` (display window size, all clear) the pixels whose value of channel
 // `channel` is >= threshold. false, without throwing, on a chunk that does not read as
-// the header says (a bad offset, a chunk of another line, data that does not inflate):
+// the header says (a bad offset, a chunk of another line, data that does not decode):
 // then OpenEXR decodes the file and reports the problem in its own words. A read error
 // throws Error(BadInput) naming the file and frame.
 bool decodeExrChunks(const ExrHeader& h, std::size_t channel, double threshold, const ByteSource& source,

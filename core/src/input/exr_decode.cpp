@@ -166,8 +166,9 @@ DecodedFrame decodeWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, 
   return out;
 }
 
-// One half or float channel through OpenEXR (PIZ and the other compressions): its
-// samples read as stored and tested where they lie, no float image.
+// One half or float channel through OpenEXR (the other compressions, or chunks the
+// direct path does not read): its samples read as stored and tested where they lie, no
+// float image.
 DecodedFrame decodeSamplesWithOpenExr(const ExrHeader& h, const ChannelChoice& choice, std::size_t channel,
                                       const ByteSource& source, const DecodeOptions& options) {
   SourceStream stream(source);
@@ -209,7 +210,7 @@ DecodedFrame decodeExr(const ByteSource& source, const DecodeOptions& options) {
   const ExrHeader h = readExrHeader(source);
   checkExrSizes(h, source, options.max_pixels);
   const ChannelChoice choice = chooseChannels(h, options, source);
-  // One channel tested as it is: straight from the chunks when they are plain or ZIP.
+  // One channel tested as it is: straight from the chunks when they are plain, ZIP or PIZ.
   std::size_t channel = h.channels.size();
   if (choice.names.size() == 1 && choice.mode == ChannelMode::Any)
     channel = static_cast<std::size_t>(

@@ -1,6 +1,6 @@
 // Private to tutrace_core: OpenEXR masks (scanline and tiled, half, float and uint
 // channels). The header is read first (exr_header.h). One half or float channel is
-// tested as stored: read chunk by chunk when uncompressed or ZIP (exr_chunks.h), else
+// tested as stored: read chunk by chunk when uncompressed, ZIP or PIZ (exr_chunks.h), else
 // decoded by OpenEXR into a half or float buffer; several channels and uint channels
 // OpenEXR decodes as floats. The mask tests `value >= threshold` (1.0 is full scale, as
 // 255 is for an 8-bit PNG).

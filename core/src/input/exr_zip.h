@@ -1,0 +1,32 @@
+// Private to tutrace_core: OpenEXR's ZIP and ZIPS chunks undone (zlib, then the byte
+// predictor and the split of the bytes into two halves), with libdeflate.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+struct libdeflate_decompressor;
+
+namespace tutrace::detail {
+
+class ZipChunkInflater {
+ public:
+  ZipChunkInflater();
+  ~ZipChunkInflater();
+  ZipChunkInflater(const ZipChunkInflater&) = delete;
+  ZipChunkInflater& operator=(const ZipChunkInflater&) = delete;
+
+  // The chunk's `raw_bytes` bytes as OpenEXR stores them uncompressed, or nullptr when
+  // the data does not inflate to exactly that size. Valid until the next call.
+  const unsigned char* inflate(const unsigned char* packed, std::size_t packed_bytes, std::size_t raw_bytes);
+
+ private:
+  libdeflate_decompressor* decompressor_ = nullptr;
+  std::vector<unsigned char> scratch_, raw_;
+};
+
+// The predictor and the split undone in one pass: `t` (inflated, `size` bytes) into `out`.
+void unpredictInterleaved(const unsigned char* t, std::size_t size, unsigned char* out);
+
+}  // namespace tutrace::detail
