@@ -72,6 +72,12 @@ int main(int argc, char** argv) {
   ExrSpec tiled_zip{kW, kH, 0, 0, 0, 0, true, true, true, {{"A", plane(kW, kH)}}};
   ok &= writeExr((tmp / "tiled_half_zip.exr").string(), tiled_zip);
   seed(tmp / "tiled_half_zip.exr", exr, half_threshold);
+  ExrSpec piz{kW, kH, 0, 0, 0, 0, true, false, false, {{"A", plane(kW, kH)}}, true};
+  ok &= writeExr((tmp / "scanline_half_piz.exr").string(), piz);
+  seed(tmp / "scanline_half_piz.exr", exr, half_threshold);
+  ExrSpec tiled_piz{kW, kH, 1, 2, 12, 9, false, true, false, {{"A", plane(12, 9)}, {"B", plane(12, 9)}}, true};
+  ok &= writeExr((tmp / "tiled_float_piz.exr").string(), tiled_piz);
+  seed(tmp / "tiled_float_piz.exr", exr, half_threshold);
 
   const fs::path tiff = corpus / "fuzz_tiff_decode";
   ok &= writeTiff((tmp / "grey8_two_pages.tif").string(), {tiffPage(1, 8), tiffPage(1, 8)});

@@ -109,7 +109,11 @@ const unsigned char* PizChunkDecoder::decode(const unsigned char* packed, std::s
   // OpenEXR writes nothing after the stream.
   if (stream_bytes != packed_bytes - at) return nullptr;
   const auto pixels = static_cast<std::size_t>(width * rows);
-  words_.resize(pixels * static_cast<std::size_t>(channel.pixel_words));
+  // A value costs at least a bit of the stream, a run of up to 255 values 9: a chunk that
+  // claims far more than its stream can hold is refused before its buffer is allocated.
+  const std::size_t count = pixels * static_cast<std::size_t>(channel.pixel_words);
+  if (count / 32 > std::size_t{stream_bytes} * 8) return nullptr;
+  words_.resize(count);
   if (!huffman_.decode(packed + at, stream_bytes, words_.data(), words_.size())) return nullptr;
   std::uint16_t* const mine = words_.data() + pixels * static_cast<std::size_t>(channel.words_before);
   for (int j = 0; j < channel.words; ++j) {
@@ -121,8 +125,8 @@ const unsigned char* PizChunkDecoder::decode(const unsigned char* packed, std::s
   // Ranks past the last one (only in a corrupt chunk) stand for 0, as in OpenEXR.
   const std::uint16_t* const values = values_.data();
   const std::uint32_t max_rank = max_rank_;
-  const std::size_t count = pixels * static_cast<std::size_t>(channel.words);
-  for (std::size_t i = 0; i < count; ++i) mine[i] = mine[i] <= max_rank ? values[mine[i]] : 0;
+  const std::size_t mine_count = pixels * static_cast<std::size_t>(channel.words);
+  for (std::size_t i = 0; i < mine_count; ++i) mine[i] = mine[i] <= max_rank ? values[mine[i]] : 0;
   return reinterpret_cast<const unsigned char*>(mine);
 }
 
