@@ -12,6 +12,7 @@ namespace {
 // libdeflate's fast loop may write this far past the data it has produced; with the room
 // it runs to the end of small chunks (tiles) too, instead of its byte-by-byte tail.
 constexpr std::size_t kInflateSlack = 320;
+constexpr std::size_t kPaddedInputBytes = 4096;
 
 #if TUTRACE_SSE2
 // Running byte sums within the 16 lanes of `v`, plus `carry` (its byte in every lane).
@@ -89,10 +90,20 @@ const unsigned char* ZipChunkInflater::inflate(const unsigned char* packed, std:
   if (!decompressor_) return nullptr;
   if (scratch_.size() < raw_bytes + kInflateSlack) scratch_.resize(raw_bytes + kInflateSlack);
   if (raw_.size() < raw_bytes) raw_.resize(raw_bytes);
-  std::size_t inflated = 0;
-  if (libdeflate_zlib_decompress(decompressor_, packed, packed_bytes, scratch_.data(), raw_bytes + kInflateSlack,
-                                 &inflated) != LIBDEFLATE_SUCCESS ||
-      inflated != raw_bytes)
+  // The same for the input: a short stream is copied with room after it, and must
+  // still end within its own bytes.
+  const unsigned char* in = packed;
+  std::size_t in_bytes = packed_bytes;
+  if (packed_bytes < kPaddedInputBytes) {
+    padded_.assign(packed, packed + packed_bytes);
+    padded_.resize(packed_bytes + kInflateSlack);
+    in = padded_.data();
+    in_bytes = padded_.size();
+  }
+  std::size_t inflated = 0, read = 0;
+  if (libdeflate_zlib_decompress_ex(decompressor_, in, in_bytes, scratch_.data(), raw_bytes + kInflateSlack, &read,
+                                    &inflated) != LIBDEFLATE_SUCCESS ||
+      read > packed_bytes || inflated != raw_bytes)
     return nullptr;
   unpredictInterleaved(scratch_.data(), raw_bytes, raw_.data());
   return raw_.data();

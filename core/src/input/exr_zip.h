@@ -23,7 +23,7 @@ class ZipChunkInflater {
 
  private:
   libdeflate_decompressor* decompressor_ = nullptr;
-  std::vector<unsigned char> scratch_, raw_;
+  std::vector<unsigned char> padded_, scratch_, raw_;
 };
 
 // The predictor and the split undone in one pass: `t` (inflated, `size` bytes) into `out`.
