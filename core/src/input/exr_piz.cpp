@@ -82,11 +82,11 @@ bool PizChunkDecoder::readBitmap(const unsigned char* packed, std::size_t packed
   at = 4;
   if (last >= kBitmapBytes) return false;
   const unsigned char* const bitmap = packed + at;  // bytes first..last of the whole bitmap
-  std::uint32_t ranks = 1;                          // 0 always occurs
+  std::uint32_t ranks = 1;                          // 0 always occurs; at most 8 more a byte
   if (first <= last) {
     if (last - first + 1 > packed_bytes - at) return false;
     at += last - first + 1;
-    for (std::uint32_t i = first; i <= last; ++i) ranks += static_cast<std::uint32_t>(std::popcount(bitmap[i - first]));
+    ranks += 8 * (last - first + 1);
   }
   if (values_.size() < ranks) values_.resize(ranks);
   values_[0] = 0;
