@@ -3,12 +3,9 @@
 // odd sizes and tiles, data windows off the origin, several channels of mixed types),
 // read back by OpenEXR and thresholded, must give the direct path's mask bit for bit;
 // and a damaged chunk either decodes as OpenEXR decodes it or fails as OpenEXR fails.
-#include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
-#include <ImfOutputFile.h>
-#include <ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 #include <half.h>
 
@@ -25,6 +22,7 @@
 #include "input/exr_header.h"
 #include "input/mask_decode.h"
 #include "mask_test_support.h"
+#include "matte_writers.h"
 #include "tutrace/error.h"
 
 namespace tutrace {
@@ -76,35 +74,21 @@ std::vector<float> randomValues(int w, int h, double noise, std::mt19937& rng) {
 
 // Writes the file; every channel gets its own random values.
 void writeLayout(const std::string& path, const Layout& l, double noise, std::mt19937& rng) {
-  const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(l.width - 1, l.height - 1));
-  const Imath::Box2i data(Imath::V2i(l.data_x0, l.data_y0), Imath::V2i(l.data_x0 + l.data_w - 1, l.data_y0 + l.data_h - 1));
-  Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y, l.compression);
-  std::vector<std::vector<half>> halves;
-  std::vector<std::vector<float>> floats;
-  Imf::FrameBuffer buffer;
+  testing::ExrSpec spec;
+  spec.width = l.width, spec.height = l.height;
+  spec.data_x0 = l.data_x0, spec.data_y0 = l.data_y0, spec.data_width = l.data_w, spec.data_height = l.data_h;
+  spec.tiled = l.tile_w > 0;
+  spec.tile_width = l.tile_w, spec.tile_height = l.tile_h;
+  spec.compression = l.compression;
   for (const auto& [name, is_half] : l.channels) {
-    header.channels().insert(name, Imf::Channel(is_half ? Imf::HALF : Imf::FLOAT));
-    floats.push_back(randomValues(l.data_w, l.data_h, noise, rng));
+    std::vector<float> values = randomValues(l.data_w, l.data_h, noise, rng);
     if (l.ramp)
       for (int i = 0; i < l.data_w * l.data_h; ++i)
-        floats.back()[static_cast<std::size_t>(i)] = rampValue(i % l.data_w, i / l.data_w, is_half);
-    if (is_half) {
-      halves.emplace_back(floats.back().begin(), floats.back().end());
-      buffer.insert(name, Imf::Slice::Make(Imf::HALF, halves.back().data(), data, sizeof(half), sizeof(half) * l.data_w));
-    } else {
-      buffer.insert(name, Imf::Slice::Make(Imf::FLOAT, floats.back().data(), data, sizeof(float), sizeof(float) * l.data_w));
-    }
+        values[static_cast<std::size_t>(i)] = rampValue(i % l.data_w, i / l.data_w, is_half);
+    spec.channels.push_back({name, std::move(values), is_half ? 1 : 0});
   }
-  if (l.tile_w > 0) {
-    header.setTileDescription(Imf::TileDescription(l.tile_w, l.tile_h, Imf::ONE_LEVEL));
-    Imf::TiledOutputFile file(path.c_str(), header);
-    file.setFrameBuffer(buffer);
-    file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);
-  } else {
-    Imf::OutputFile file(path.c_str(), header);
-    file.setFrameBuffer(buffer);
-    file.writePixels(l.data_h);
-  }
+  std::string error;
+  ASSERT_TRUE(testing::writeExr(path, spec, &error)) << error;
 }
 
 // OpenEXR's decode of one channel, as floats over the data window.
@@ -202,7 +186,7 @@ TEST(ExrChunks, DirectPathMatchesOpenExrPixelForPixel) {
   for (const Layout& l : layouts()) {
     for (const double noise : {0.0, 0.3, 1.0}) {
       const std::string path = dir.file("m.exr");
-      writeLayout(path, l, noise, rng);
+      ASSERT_NO_FATAL_FAILURE(writeLayout(path, l, noise, rng));
       for (const auto& channel : l.channels) {
         const std::optional<OpenExrPlane> plane = openExrPlane(path, channel.first);
         ASSERT_TRUE(plane) << describe(l);
@@ -233,7 +217,7 @@ TEST(ExrChunks, DamagedChunksDecodeOrFailAsOpenExrDoes) {
   int damaged = 0, decoded = 0;
   for (const Layout& l : cases) {
     const std::string clean = dir.file("clean.exr");
-    writeLayout(clean, l, 0.3, rng);
+    ASSERT_NO_FATAL_FAILURE(writeLayout(clean, l, 0.3, rng));
     const std::string bytes = testing::readFile(clean);
     const std::size_t header_end = chunksStart(clean, bytes);
     for (int trial = 0; trial < 150; ++trial) {

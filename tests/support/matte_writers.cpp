@@ -30,14 +30,18 @@ bool writeExr(const std::string& path, const ExrSpec& spec, std::string* error) 
     const Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(spec.width - 1, spec.height - 1));
     const Imath::Box2i data(Imath::V2i(spec.data_x0, spec.data_y0),
                             Imath::V2i(spec.data_x0 + dw - 1, spec.data_y0 + dh - 1));
-    Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
-                       spec.piz ? Imf::PIZ_COMPRESSION : spec.zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION);
-    const Imf::PixelType type = spec.half ? Imf::HALF : Imf::FLOAT;
-    for (const ExrChannelData& c : spec.channels) header.channels().insert(c.name, Imf::Channel(type));
+    const Imf::Compression compression = spec.compression >= 0 ? static_cast<Imf::Compression>(spec.compression)
+                                         : spec.piz                ? Imf::PIZ_COMPRESSION
+                                         : spec.zip                ? Imf::ZIP_COMPRESSION
+                                                                   : Imf::NO_COMPRESSION;
+    Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y, compression);
+    const auto isHalf = [&spec](const ExrChannelData& c) { return c.half < 0 ? spec.half : c.half == 1; };
+    for (const ExrChannelData& c : spec.channels)
+      header.channels().insert(c.name, Imf::Channel(isHalf(c) ? Imf::HALF : Imf::FLOAT));
     std::vector<std::vector<half>> halves;
     Imf::FrameBuffer buffer;
     for (const ExrChannelData& c : spec.channels) {
-      if (spec.half) {
+      if (isHalf(c)) {
         halves.emplace_back(c.values.begin(), c.values.end());
         buffer.insert(c.name, Imf::Slice::Make(Imf::HALF, halves.back().data(), data, sizeof(half), sizeof(half) * dw));
       } else {
@@ -45,7 +49,7 @@ bool writeExr(const std::string& path, const ExrSpec& spec, std::string* error) 
       }
     }
     if (spec.tiled) {
-      header.setTileDescription(Imf::TileDescription(16, 16, Imf::ONE_LEVEL));
+      header.setTileDescription(Imf::TileDescription(spec.tile_width, spec.tile_height, Imf::ONE_LEVEL));
       Imf::TiledOutputFile file(path.c_str(), header);
       file.setFrameBuffer(buffer);
       file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);

@@ -12,6 +12,7 @@ namespace tutrace::testing {
 struct ExrChannelData {
   std::string name;
   std::vector<float> values;
+  int half = -1;  // 1 half, 0 float, -1 as ExrSpec::half
 };
 
 struct ExrSpec {
@@ -19,10 +20,12 @@ struct ExrSpec {
   int data_x0 = 0, data_y0 = 0;          // the data window; data_width 0: the display window
   int data_width = 0, data_height = 0;
   bool half = false;                     // half channels, else float
-  bool tiled = false;                    // 16x16 tiles, else scanlines
+  bool tiled = false;                    // tiles (16x16 unless tile_width says), else scanlines
   bool zip = true;                       // ZIP compression, else none
   std::vector<ExrChannelData> channels;
   bool piz = false;                      // PIZ compression, over `zip`
+  int tile_width = 16, tile_height = 16;
+  int compression = -1;                  // an Imf::Compression over `piz` and `zip`; -1: from them
 };
 
 // false if OpenEXR refused (the message in `error`).

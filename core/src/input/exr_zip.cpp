@@ -78,15 +78,11 @@ void unpredictInterleaved(const unsigned char* t, std::size_t size, unsigned cha
   }
 }
 
-ZipChunkInflater::ZipChunkInflater() = default;
-
-ZipChunkInflater::~ZipChunkInflater() {
-  if (decompressor_) libdeflate_free_decompressor(decompressor_);
-}
+void ZipChunkInflater::FreeDecompressor::operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
 
 const unsigned char* ZipChunkInflater::inflate(const unsigned char* packed, std::size_t packed_bytes,
                                                std::size_t raw_bytes) {
-  if (!decompressor_) decompressor_ = libdeflate_alloc_decompressor();
+  if (!decompressor_) decompressor_.reset(libdeflate_alloc_decompressor());
   if (!decompressor_) return nullptr;
   if (scratch_.size() < raw_bytes + kInflateSlack) scratch_.resize(raw_bytes + kInflateSlack);
   if (raw_.size() < raw_bytes) raw_.resize(raw_bytes);
@@ -101,7 +97,7 @@ const unsigned char* ZipChunkInflater::inflate(const unsigned char* packed, std:
     in_bytes = padded_.size();
   }
   std::size_t inflated = 0, read = 0;
-  if (libdeflate_zlib_decompress_ex(decompressor_, in, in_bytes, scratch_.data(), raw_bytes + kInflateSlack, &read,
+  if (libdeflate_zlib_decompress_ex(decompressor_.get(), in, in_bytes, scratch_.data(), raw_bytes + kInflateSlack, &read,
                                     &inflated) != LIBDEFLATE_SUCCESS ||
       read > packed_bytes || inflated != raw_bytes)
     return nullptr;

@@ -12,17 +12,15 @@ namespace tutrace::detail {
 
 class ZipChunkInflater {
  public:
-  ZipChunkInflater();
-  ~ZipChunkInflater();
-  ZipChunkInflater(const ZipChunkInflater&) = delete;
-  ZipChunkInflater& operator=(const ZipChunkInflater&) = delete;
-
   // The chunk's `raw_bytes` bytes as OpenEXR stores them uncompressed, or nullptr when
   // the data does not inflate to exactly that size. Valid until the next call.
   const unsigned char* inflate(const unsigned char* packed, std::size_t packed_bytes, std::size_t raw_bytes);
 
  private:
-  libdeflate_decompressor* decompressor_ = nullptr;
+  struct FreeDecompressor {
+    void operator()(libdeflate_decompressor* d) const;
+  };
+  std::unique_ptr<libdeflate_decompressor, FreeDecompressor> decompressor_;  // made at the first chunk
   std::vector<unsigned char> padded_, scratch_, raw_;
 };
 
