@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "support/uniform_grid.h"
-
 namespace tutrace::detail {
 
 namespace {
@@ -23,65 +21,154 @@ double segmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                              pointSegmentDistanceSquared(c, a, b), pointSegmentDistanceSquared(d, a, b)}));
 }
 
+// Edges whose boxes are farther apart than this cannot be within kContactPx, however
+// their distance rounds.
+constexpr double kApart = 2.0 * kContactPx;
+// The reach of the candidate search: above kApart by far more than any rounding of
+// coordinates under kFarthestControl, so it finds every pair the exact test passes.
+constexpr double kSearchReach = 2.0 * kApart;
+
+// A run of consecutive edges along which neither coordinate turns back: in its own
+// order (or reversed) the edges' extents along either axis are sorted, each ending
+// where the next begins.
+struct MonotoneRun {
+  int first = 0, last = 0;  // positions in the edge list, inclusive
+  int x_sign = 0, y_sign = 0;
+  Box box;
+};
+
+// The pairs of edges from runs a and b (b == a: each pair of its edges once) whose
+// extents along the axis come within kSearchReach, as positions in the edge list:
+// two sorted lists of touching intervals merged in one pass, over the stretch where
+// the runs' own extents meet.
+template <class Extent, class Pair>
+void forEachNearPair(const MonotoneRun& a, const MonotoneRun& b, bool along_x, Extent&& extent, Pair&& pair) {
+  const int a_count = a.last - a.first + 1, b_count = b.last - b.first + 1;
+  auto position = [&](const MonotoneRun& run, int k) {
+    return (along_x ? run.x_sign : run.y_sign) < 0 ? run.last - k : run.first + k;
+  };
+  auto low = [&](const MonotoneRun& run, int k) {
+    double lo, hi;
+    extent(position(run, k), along_x, lo, hi);
+    return lo;
+  };
+  auto high = [&](const MonotoneRun& run, int k) {
+    double lo, hi;
+    extent(position(run, k), along_x, lo, hi);
+    return hi;
+  };
+  // The first of a run's sorted edges whose extent ends at or after `from`.
+  auto firstFrom = [&](const MonotoneRun& run, int count, double from) {
+    int lo = 0, hi = count;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (high(run, mid) >= from) hi = mid;
+      else lo = mid + 1;
+    }
+    return lo;
+  };
+  if (&a == &b) {
+    // Within a run each edge starts where the one before ends, so it meets that one
+    // only at their shared point (neither crossing there nor counted as touching):
+    // the pairs start two edges on.
+    for (int i = 0; i + 2 < a_count; ++i) {
+      const double u_hi = high(a, i);
+      for (int j = i + 2; j < a_count && low(a, j) <= u_hi + kSearchReach; ++j) pair(position(a, i), position(a, j));
+    }
+    return;
+  }
+  const double b_from = along_x ? b.box.min_x : b.box.min_y, b_to = along_x ? b.box.max_x : b.box.max_y;
+  int i = firstFrom(a, a_count, b_from - kSearchReach);
+  // Skipped: b's edges that end farther than the reach before a's current edge
+  // starts, which stay behind for a's later edges (their extents are sorted too).
+  int window = i < a_count ? firstFrom(b, b_count, low(a, i) - kSearchReach) : 0;
+  for (; i < a_count; ++i) {
+    const double u_lo = low(a, i), u_hi = high(a, i);
+    if (u_lo > b_to + kSearchReach) break;
+    while (window < b_count && high(b, window) < u_lo - kSearchReach) ++window;
+    for (int j = window; j < b_count && low(b, j) <= u_hi + kSearchReach; ++j)
+      pair(position(a, i), position(b, j));
+  }
+}
+
 // Calls cross(i, j) for the pairs of non-adjacent edges of `flat` that cross properly
 // (as findProperCrossings reports them), and touch(i, j) for those within kContactPx
-// of each other of which one at least is `curved`, each pair once or more. For
-// touching, edges joined through a run of zero-length ones (stacked anchors) count as
-// adjacent: they share their point. One grid over the edges of positive length finds
-// both: a zero-length edge crosses nothing.
+// of each other of which one at least is `curved`, each pair once. For touching,
+// edges joined through a run of zero-length ones (stacked anchors) count as adjacent:
+// they share their point. Only edges of positive length are searched (a zero-length
+// one crosses nothing), near pairs found between monotone runs whose boxes meet: a
+// flattened curve has a few runs per segment, and any search that finds every pair
+// within reach finds the same ones.
 template <class Cross, class Touch>
-void forEachCrossingOrContact(const Polygon& flat, const std::vector<char>& curved, Cross&& cross, Touch&& touch) {
+void forEachCrossingOrContact(const Polygon& flat, const std::vector<char>& curved, std::vector<int>& edges,
+                              std::vector<MonotoneRun>& runs, Cross&& cross, Touch&& touch) {
   // The edges of positive length, each by its index in `flat`.
-  std::vector<int> edges;
+  edges.clear();
   const int count = static_cast<int>(flat.size());
   for (int e = 0; e < count; ++e)
     if (!(flat[e] == flat[(e + 1) % count])) edges.push_back(e);
   const int n = static_cast<int>(edges.size());
   if (n < 2) return;
   const bool crossings = count >= 4, contacts = n >= 4;  // below, neither query reports anything
-  const Box box = boundingBox(flat);
-  double length = 0.0;
-  for (int e : edges) length += distance(flat[e], flat[(e + 1) % count]);
-  const double width = box.max_x - box.min_x, height = box.max_y - box.min_y;
-  const double span = std::max(width, height);
-  const GridLayout grid(box.min_x - kContactPx, box.min_y - kContactPx, box.max_x + kContactPx, box.max_y + kContactPx,
-                        // no smaller than the reach, or a collapsed candidate's edges would each
-                        // cover millions of cells; nor than gives some 8 cells an edge, mostly
-                        // empty ones where the curve is flattened into short edges (any grid
-                        // finds the same pairs)
-                        std::max({2.0 * length / n, span / 1024.0, kContactPx, std::sqrt(width * height / (8.0 * n))}));
-  const Vec2 reach{kContactPx, kContactPx};
-  auto cellsOf = [&](int k, auto&& add) {
-    const Vec2 a = flat[edges[k]], b = flat[(edges[k] + 1) % count];
-    const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)}, hi{std::max(a.x, b.x), std::max(a.y, b.y)};
-    grid.anyCellUnder(lo - reach, hi + reach, [&](int cell) {
-      add(static_cast<std::size_t>(cell));
-      return false;
-    });
+  auto ends = [&](int k, Vec2& a, Vec2& b) {
+    a = flat[edges[k]], b = flat[(edges[k] + 1) % count];
   };
-  CellBuckets cells;
-  cells.fill(grid.cellCount(), n, cellsOf);
-  // Edges whose boxes are farther apart than this cannot be within kContactPx, however
-  // their distance rounds.
-  constexpr double kApart = 2.0 * kContactPx;
-  const std::size_t cell_count = grid.cellCount();
-  for (std::size_t c = 0; c < cell_count; ++c)
-    for (int u = cells.start[c], last = cells.start[c + 1]; u < last; ++u)
-      for (int v = u + 1; v < last; ++v) {
-        const int i = cells.items[static_cast<std::size_t>(u)], j = cells.items[static_cast<std::size_t>(v)];
-        const int e = edges[i], f = edges[j];
-        const Vec2 a = flat[e], b = flat[(e + 1) % count], p = flat[f], q = flat[(f + 1) % count];
-        // Most pairs sharing a cell are neighbours along the curve whose boxes are
-        // apart: they neither cross (segmentsCrossProperly wants the boxes to meet)
-        // nor touch.
-        if (std::min(p.x, q.x) - std::max(a.x, b.x) > kApart || std::min(a.x, b.x) - std::max(p.x, q.x) > kApart ||
-            std::min(p.y, q.y) - std::max(a.y, b.y) > kApart || std::min(a.y, b.y) - std::max(p.y, q.y) > kApart)
-          continue;
-        if (crossings && f != e + 1 && !(e == 0 && f == count - 1) && segmentsCrossProperly(a, b, p, q)) cross(e, f);
-        if (!contacts || j == i + 1 || (i == 0 && j == n - 1)) continue;
-        if (!curved[e] && !curved[f]) continue;
-        if (segmentDistance(a, b, p, q) < kContactPx) touch(e, f);
-      }
+  runs.clear();
+  for (int k = 0; k < n; ++k) {
+    Vec2 a, b;
+    ends(k, a, b);
+    const int x_sign = (b.x > a.x) - (b.x < a.x), y_sign = (b.y > a.y) - (b.y < a.y);
+    MonotoneRun* run = runs.empty() ? nullptr : &runs.back();
+    if (run && (x_sign == 0 || run->x_sign == 0 || x_sign == run->x_sign) &&
+        (y_sign == 0 || run->y_sign == 0 || y_sign == run->y_sign)) {
+      run->last = k;
+      if (run->x_sign == 0) run->x_sign = x_sign;
+      if (run->y_sign == 0) run->y_sign = y_sign;
+      run->box = {std::min(run->box.min_x, b.x), std::min(run->box.min_y, b.y), std::max(run->box.max_x, b.x),
+                  std::max(run->box.max_y, b.y)};
+      continue;
+    }
+    runs.push_back({k, k, x_sign, y_sign, {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)}});
+  }
+  auto extent = [&](int k, bool along_x, double& lo, double& hi) {
+    Vec2 a, b;
+    ends(k, a, b);
+    lo = along_x ? std::min(a.x, b.x) : std::min(a.y, b.y);
+    hi = along_x ? std::max(a.x, b.x) : std::max(a.y, b.y);
+  };
+  auto test = [&](int i, int j) {
+    if (i > j) std::swap(i, j);
+    const int e = edges[i], f = edges[j];
+    const Vec2 a = flat[e], b = flat[(e + 1) % count], p = flat[f], q = flat[(f + 1) % count];
+    // Most near pairs are neighbours along the curve whose boxes are apart: they
+    // neither cross (segmentsCrossProperly wants the boxes to meet) nor touch.
+    if (std::min(p.x, q.x) - std::max(a.x, b.x) > kApart || std::min(a.x, b.x) - std::max(p.x, q.x) > kApart ||
+        std::min(p.y, q.y) - std::max(a.y, b.y) > kApart || std::min(a.y, b.y) - std::max(p.y, q.y) > kApart)
+      return;
+    if (crossings && f != e + 1 && !(e == 0 && f == count - 1) && segmentsCrossProperly(a, b, p, q)) cross(e, f);
+    if (!contacts || j == i + 1 || (i == 0 && j == n - 1)) return;
+    if (!curved[e] && !curved[f]) return;
+    if (segmentDistance(a, b, p, q) < kContactPx) touch(e, f);
+  };
+  auto join = [&](const MonotoneRun& a, const MonotoneRun& b) {
+    // Along the axis the two runs spread over more: a run straight along the other
+    // axis has all its extents alike along this one.
+    const double spread_x = (a.box.max_x - a.box.min_x) + (b.box.max_x - b.box.min_x);
+    const double spread_y = (a.box.max_y - a.box.min_y) + (b.box.max_y - b.box.min_y);
+    forEachNearPair(a, b, spread_x >= spread_y, extent, test);
+  };
+  const int run_count = static_cast<int>(runs.size());
+  for (int r = 0; r < run_count; ++r) {
+    join(runs[r], runs[r]);
+    for (int s = r + 1; s < run_count; ++s) {
+      const Box& x = runs[r].box;
+      const Box& y = runs[s].box;
+      if (y.min_x - x.max_x > kSearchReach || x.min_x - y.max_x > kSearchReach || y.min_y - x.max_y > kSearchReach ||
+          x.min_y - y.max_y > kSearchReach)
+        continue;
+      join(runs[r], runs[s]);
+    }
+  }
 }
 
 // Farther than any frame is wide (px).
@@ -104,9 +191,13 @@ std::vector<int> crossingSegments(const Polygon& controls) {
   }
   for (const Crossing& c : findProperCrossings(controls))
     for (int edge : {c.edge_a, c.edge_b}) segments.push_back(edge % 3 == 0 ? (edge / 3 + m - 1) % m : edge / 3);
-  Polygon flat;
-  std::vector<int> segment_of;  // of each flattened edge
-  std::vector<char> curved;     // the edge's segment has handles
+  // Buffers kept per thread: the keying checks a candidate by the thousand.
+  thread_local Polygon flat;
+  thread_local std::vector<int> segment_of;  // of each flattened edge
+  thread_local std::vector<char> curved;     // the edge's segment has handles
+  thread_local std::vector<int> edges;
+  thread_local std::vector<MonotoneRun> runs;
+  flat.clear(), segment_of.clear(), curved.clear();
   const int count = 3 * m;
   for (int i = 0; i < m; ++i) {
     const Vec2 p0 = controls[3 * i + 1], p1 = controls[3 * i + 2];
@@ -116,7 +207,7 @@ std::vector<int> crossingSegments(const Polygon& controls) {
     curved.resize(flat.size(), !(p1 == p0 && p2 == p3));
   }
   forEachCrossingOrContact(
-      flat, curved,
+      flat, curved, edges, runs,
       [&](int e, int f) {
         for (int edge : {e, f}) segments.push_back(segment_of[edge]);
       },
