@@ -9,7 +9,11 @@ target_include_directories(tutrace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(tutrace_core
   PUBLIC Threads::Threads
   PRIVATE tutrace_warnings tutrace_stb JPEG::JPEG ZLIB::ZLIB nlohmann_json::nlohmann_json
-    PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::DEFLATE PkgConfig::FFMPEG)
+    PkgConfig::OPENEXR PkgConfig::TIFF PkgConfig::DEFLATE ${CMAKE_DL_LIBS})
+# FFmpeg's headers only: its libraries are opened when a video is read
+# (src/input/video_library.h), not loaded with every program.
+target_include_directories(tutrace_core SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::FFMPEG,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(tutrace_core PRIVATE $<TARGET_PROPERTY:PkgConfig::FFMPEG,INTERFACE_COMPILE_OPTIONS>)
 # Linked into the Python extension module (python/) as well as the executables. Position-
 # independent code would otherwise let every exported function be interposed, and so
 # never be inlined: 30 % more CPU on the pipeline.

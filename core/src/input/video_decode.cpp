@@ -1,13 +1,5 @@
 #include "input/video_decode.h"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/imgutils.h>
-#include <libavutil/pixdesc.h>
-#include <libswscale/swscale.h>
-}
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -22,21 +14,29 @@ extern "C" {
 
 #include "input/image_header.h"
 #include "input/row_binarize.h"
+#include "input/video_library.h"
 #include "tutrace/error.h"
 
 namespace tutrace::detail {
 namespace {
 
+// FFmpeg's functions, opened by the first VideoFile (which names its file when they
+// cannot be).
+const VideoLibrary& av() {
+  static const std::string unnamed;
+  return videoLibrary(unnamed);
+}
+
 std::string avError(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
+  av().av_strerror(code, text, sizeof text);
   return text;
 }
 
 // FFmpeg's log is process-wide; a library must not print into its caller's terminal.
 void quietLog() {
   static std::once_flag once;
-  std::call_once(once, [] { av_log_set_level(AV_LOG_QUIET); });
+  std::call_once(once, [] { av().av_log_set_level(AV_LOG_QUIET); });
 }
 
 // libavformat is C: nothing may throw through it, so a read error is kept for later.
@@ -71,35 +71,36 @@ std::int64_t avSeek(void* opaque, std::int64_t offset, int whence) {
 
 struct FreeIo {
   void operator()(AVIOContext* io) const {
-    av_freep(&io->buffer);
-    avio_context_free(&io);
+    av().av_freep(&io->buffer);
+    av().avio_context_free(&io);
   }
 };
-struct CloseFormat { void operator()(AVFormatContext* f) const { avformat_close_input(&f); } };
-struct FreeCodec { void operator()(AVCodecContext* c) const { avcodec_free_context(&c); } };
+struct CloseFormat { void operator()(AVFormatContext* f) const { av().avformat_close_input(&f); } };
+struct FreeCodec { void operator()(AVCodecContext* c) const { av().avcodec_free_context(&c); } };
 
 // An opened container with its first video stream's decoder. Every resource is held by
 // a member, so a constructor that throws frees what it opened.
 class VideoFile {
  public:
   explicit VideoFile(const ByteSource& source) {
+    videoLibrary(source.path());
     quietLog();
     stream_.source = &source;
     constexpr int kBufferBytes = 64 * 1024;
-    auto* buffer = static_cast<unsigned char*>(av_malloc(kBufferBytes));
+    auto* buffer = static_cast<unsigned char*>(av().av_malloc(kBufferBytes));
     if (!buffer) throw std::bad_alloc();
-    io_.reset(avio_alloc_context(buffer, kBufferBytes, 0, &stream_, avRead, nullptr, avSeek));
+    io_.reset(av().avio_alloc_context(buffer, kBufferBytes, 0, &stream_, avRead, nullptr, avSeek));
     if (!io_) {
-      av_free(buffer);
+      av().av_free(buffer);
       throw std::bad_alloc();
     }
-    AVFormatContext* format = avformat_alloc_context();
+    AVFormatContext* format = av().avformat_alloc_context();
     if (!format) throw std::bad_alloc();
     format->pb = io_.get();
     format->flags |= AVFMT_FLAG_CUSTOM_IO;
     format->max_streams = 64;
     // On failure avformat_open_input frees the context itself.
-    int err = avformat_open_input(&format, source.path().c_str(), nullptr, nullptr);
+    int err = av().avformat_open_input(&format, source.path().c_str(), nullptr, nullptr);
     // Matroska without a single frame ends inside what the demuxer reads to open it.
     if (err == AVERROR_EOF) fail("not a readable video (it ends before its first frame)");
     if (err < 0) fail("not a readable video (" + avError(err) + ")");
@@ -107,11 +108,11 @@ class VideoFile {
     // The decoders opened to find the streams' parameters refuse huge frames too (the
     // caller checks the stream's size against its own limit).
     std::vector<AVDictionary*> stream_options(format_->nb_streams, nullptr);
-    for (AVDictionary*& d : stream_options) av_dict_set_int(&d, "max_pixels", SequenceParams{}.max_frame_pixels, 0);
-    err = avformat_find_stream_info(format_.get(), stream_options.empty() ? nullptr : stream_options.data());
-    for (AVDictionary*& d : stream_options) av_dict_free(&d);
+    for (AVDictionary*& d : stream_options) av().av_dict_set_int(&d, "max_pixels", SequenceParams{}.max_frame_pixels, 0);
+    err = av().avformat_find_stream_info(format_.get(), stream_options.empty() ? nullptr : stream_options.data());
+    for (AVDictionary*& d : stream_options) av().av_dict_free(&d);
     if (err < 0) fail("corrupt video (" + avError(err) + ")");
-    index_ = av_find_best_stream(format_.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    index_ = av().av_find_best_stream(format_.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
     if (index_ < 0) fail("no video stream");
   }
 
@@ -124,14 +125,14 @@ class VideoFile {
   int index() const { return index_; }
 
   AVCodecContext* openDecoder(std::int64_t max_pixels) {
-    const AVCodec* decoder = avcodec_find_decoder(stream()->codecpar->codec_id);
-    if (!decoder) fail(std::string("no decoder for the video's codec ") + avcodec_get_name(stream()->codecpar->codec_id));
-    codec_.reset(avcodec_alloc_context3(decoder));
-    if (!codec_ || avcodec_parameters_to_context(codec_.get(), stream()->codecpar) < 0) throw std::bad_alloc();
+    const AVCodec* decoder = av().avcodec_find_decoder(stream()->codecpar->codec_id);
+    if (!decoder) fail(std::string("no decoder for the video's codec ") + av().avcodec_get_name(stream()->codecpar->codec_id));
+    codec_.reset(av().avcodec_alloc_context3(decoder));
+    if (!codec_ || av().avcodec_parameters_to_context(codec_.get(), stream()->codecpar) < 0) throw std::bad_alloc();
     codec_->max_pixels = max_pixels;
     codec_->thread_count = 1;  // frames of one file come in order; the caller decodes files in parallel
     codec_->err_recognition = AV_EF_EXPLODE | AV_EF_CRCCHECK;  // corrupt data is an error, not concealed
-    const int err = avcodec_open2(codec_.get(), decoder, nullptr);
+    const int err = av().avcodec_open2(codec_.get(), decoder, nullptr);
     if (err < 0) fail("cannot open the video decoder (" + avError(err) + ")");
     return codec_.get();
   }
@@ -144,9 +145,9 @@ class VideoFile {
   int index_ = -1;
 };
 
-struct FreePacket { void operator()(AVPacket* p) const { av_packet_free(&p); } };
-struct FreeFrame { void operator()(AVFrame* f) const { av_frame_free(&f); } };
-struct FreeSws { void operator()(SwsContext* c) const { sws_freeContext(c); } };
+struct FreePacket { void operator()(AVPacket* p) const { av().av_packet_free(&p); } };
+struct FreeFrame { void operator()(AVFrame* f) const { av().av_frame_free(&f); } };
+struct FreeSws { void operator()(SwsContext* c) const { av().sws_freeContext(c); } };
 
 // Reads one frame's samples row by row, as N channels of 16 bits: exact for the
 // formats with plain samples, through libswscale (to RGBA64) for the others.
@@ -154,7 +155,7 @@ class FrameSamples {
  public:
   FrameSamples(const AVFrame* frame, ChannelMode mode) : frame_(frame) {
     const auto format = static_cast<AVPixelFormat>(frame->format);
-    const AVPixFmtDescriptor* desc = av_pix_fmt_desc_get(format);
+    const AVPixFmtDescriptor* desc = av().av_pix_fmt_desc_get(format);
     has_alpha_ = desc && (desc->flags & AV_PIX_FMT_FLAG_ALPHA);
     const bool plain = desc && !(desc->flags & (AV_PIX_FMT_FLAG_PAL | AV_PIX_FMT_FLAG_BITSTREAM | AV_PIX_FMT_FLAG_HWACCEL |
                                                 AV_PIX_FMT_FLAG_BAYER | AV_PIX_FMT_FLAG_FLOAT)) &&
@@ -164,7 +165,7 @@ class FrameSamples {
     mode_ = mode;
     const bool colour = mode == ChannelMode::Any || (mode == ChannelMode::Luma && rgb);
     if (!plain || (colour && !rgb)) convert();
-    desc_ = av_pix_fmt_desc_get(static_cast<AVPixelFormat>(source_->format));
+    desc_ = av().av_pix_fmt_desc_get(static_cast<AVPixelFormat>(source_->format));
     full_ = (1 << desc_->comp[0].depth) - 1;
     if (mode == ChannelMode::Alpha) {
       components_ = {has_alpha_ ? desc_->nb_components - 1 : 0};
@@ -189,7 +190,7 @@ class FrameSamples {
   const std::uint16_t* row(int y) {
     const int n = channels();
     for (int c = 0; c < n; ++c) {
-      av_read_image_line2(line_.data(), const_cast<const std::uint8_t**>(source_->data), source_->linesize, desc_, 0, y,
+      av().av_read_image_line2(line_.data(), const_cast<const std::uint8_t**>(source_->data), source_->linesize, desc_, 0, y,
                           components_[static_cast<std::size_t>(c)], source_->width, 0, 2);
       for (std::size_t x = 0; x < line_.size(); ++x) {
         int v = line_[x];
@@ -206,17 +207,17 @@ class FrameSamples {
 
  private:
   void convert() {
-    converted_.reset(av_frame_alloc());
+    converted_.reset(av().av_frame_alloc());
     if (!converted_) throw std::bad_alloc();
     converted_->format = AV_PIX_FMT_RGBA64;
     converted_->width = frame_->width;
     converted_->height = frame_->height;
-    if (av_frame_get_buffer(converted_.get(), 0) < 0) throw std::bad_alloc();
-    sws_.reset(sws_getContext(frame_->width, frame_->height, static_cast<AVPixelFormat>(frame_->format), frame_->width,
+    if (av().av_frame_get_buffer(converted_.get(), 0) < 0) throw std::bad_alloc();
+    sws_.reset(av().sws_getContext(frame_->width, frame_->height, static_cast<AVPixelFormat>(frame_->format), frame_->width,
                               frame_->height, AV_PIX_FMT_RGBA64, SWS_POINT | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr,
                               nullptr, nullptr));
     if (!sws_) throw std::runtime_error("no conversion from the pixel format");
-    sws_scale(sws_.get(), frame_->data, frame_->linesize, 0, frame_->height, converted_->data, converted_->linesize);
+    av().sws_scale(sws_.get(), frame_->data, frame_->linesize, 0, frame_->height, converted_->data, converted_->linesize);
     source_ = converted_.get();
   }
 
@@ -265,13 +266,13 @@ VideoInfo probeVideo(const ByteSource& source, int limit) {
   if (rate.num > 0 && rate.den > 0) info.rate_numerator = rate.num, info.rate_denominator = rate.den;
   info.width = stream->codecpar->width;
   info.height = stream->codecpar->height;
-  std::unique_ptr<AVPacket, FreePacket> packet(av_packet_alloc());
+  std::unique_ptr<AVPacket, FreePacket> packet(av().av_packet_alloc());
   if (!packet) throw std::bad_alloc();
   int err = 0;
-  while ((err = av_read_frame(file.format(), packet.get())) >= 0) {
+  while ((err = av().av_read_frame(file.format(), packet.get())) >= 0) {
     if (packet->stream_index == file.index() && ++info.frames > limit)
       source.fail("the video has more than " + std::to_string(limit) + " frames, the limit of frames per sequence");
-    av_packet_unref(packet.get());
+    av().av_packet_unref(packet.get());
   }
   if (err != AVERROR_EOF) file.fail("corrupt video (" + avError(err) + " after " + std::to_string(info.frames) + " frames)");
   if (info.frames == 0) source.fail("the video has no frames");
@@ -298,8 +299,8 @@ std::vector<DecodedFrame> decodeVideo(const ByteSource& source, const DecodeOpti
   const AVCodecParameters* par = file.stream()->codecpar;
   if (par->width > 0 && par->height > 0) checkFrameSize(par->width, par->height, options.max_pixels, source);
   AVCodecContext* codec = file.openDecoder(options.max_pixels);
-  std::unique_ptr<AVPacket, FreePacket> packet(av_packet_alloc());
-  std::unique_ptr<AVFrame, FreeFrame> frame(av_frame_alloc());
+  std::unique_ptr<AVPacket, FreePacket> packet(av().av_packet_alloc());
+  std::unique_ptr<AVFrame, FreeFrame> frame(av().av_frame_alloc());
   if (!packet || !frame) throw std::bad_alloc();
   std::vector<DecodedFrame> frames;
   int next = 0;  // number of the next decoded frame
@@ -307,7 +308,7 @@ std::vector<DecodedFrame> decodeVideo(const ByteSource& source, const DecodeOpti
   // Takes every frame the decoder has ready; false once the last wanted one is in.
   const auto receive = [&]() {
     for (;;) {
-      const int err = avcodec_receive_frame(codec, frame.get());
+      const int err = av().avcodec_receive_frame(codec, frame.get());
       if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return true;
       if (err < 0) failAt(next, "corrupt video frame (" + avError(err) + ")");
       if (frame->decode_error_flags || (frame->flags & AV_FRAME_FLAG_CORRUPT)) failAt(next, "corrupt video frame");
@@ -323,23 +324,23 @@ std::vector<DecodedFrame> decodeVideo(const ByteSource& source, const DecodeOpti
         }
         progress.report(static_cast<double>(next - first + 1) / static_cast<double>(last - first + 1));
       }
-      av_frame_unref(frame.get());
+      av().av_frame_unref(frame.get());
       if (++next > last) return false;
     }
   };
   int err = 0;
   bool more = true;
-  while (more && (err = av_read_frame(file.format(), packet.get())) >= 0) {
+  while (more && (err = av().av_read_frame(file.format(), packet.get())) >= 0) {
     if (packet->stream_index == file.index()) {
-      const int sent = avcodec_send_packet(codec, packet.get());
+      const int sent = av().avcodec_send_packet(codec, packet.get());
       if (sent < 0 && sent != AVERROR(EAGAIN)) failAt(next, "corrupt video frame (" + avError(sent) + ")");
       more = receive();
     }
-    av_packet_unref(packet.get());
+    av().av_packet_unref(packet.get());
   }
   if (more && err != AVERROR_EOF) file.fail("corrupt video (" + avError(err) + " after frame " + std::to_string(next) + ")");
   if (more) {
-    avcodec_send_packet(codec, nullptr);  // drain the frames the decoder still holds
+    av().avcodec_send_packet(codec, nullptr);  // drain the frames the decoder still holds
     receive();
   }
   if (next <= last)
