@@ -45,7 +45,22 @@ Vec2 principalDirection(const Vec2* points, int count) {
   return axis;
 }
 
+void chordParameters(const std::vector<Vec2>& points, std::vector<double>& r_parameters) {
+  const int m = static_cast<int>(points.size());
+  std::vector<double>& u = r_parameters;
+  u.assign(static_cast<std::size_t>(m), 0.0);
+  if (m == 0) return;
+  for (int k = 1; k < m; ++k) u[k] = u[k - 1] + distance(points[k - 1], points[k]);
+  const double total = u.back();
+  for (int k = 1; k < m; ++k) u[k] = total > 0.0 ? u[k] / total : static_cast<double>(k) / (m - 1);
+}
+
 SegmentFit fitSegment(const std::vector<Vec2>& points, Vec2 start_direction, Vec2 end_direction, double max_handle) {
+  return fitSegment(points, nullptr, start_direction, end_direction, max_handle);
+}
+
+SegmentFit fitSegment(const std::vector<Vec2>& points, const std::vector<double>* parameters, Vec2 start_direction,
+                      Vec2 end_direction, double max_handle) {
   SegmentFit fit;
   const int m = static_cast<int>(points.size());
   const Vec2 p0 = points.front(), p3 = points.back();
@@ -59,14 +74,12 @@ SegmentFit fitSegment(const std::vector<Vec2>& points, Vec2 start_direction, Vec
     }
     return fit;
   }
-  // Chord-length parameters to start from, in a buffer kept per thread: fits come by
-  // the million and most are short, so an allocation each would weigh.
-  thread_local std::vector<double> parameters;
-  std::vector<double>& u = parameters;
-  u.assign(static_cast<std::size_t>(m), 0.0);
-  for (int k = 1; k < m; ++k) u[k] = u[k - 1] + distance(points[k - 1], points[k]);
-  const double total = u.back();
-  for (int k = 1; k < m; ++k) u[k] = total > 0.0 ? u[k] / total : static_cast<double>(k) / (m - 1);
+  // The parameters, from chord lengths, in a buffer kept per thread: fits come by the
+  // million and most are short, so an allocation each would weigh.
+  thread_local std::vector<double> working;
+  std::vector<double>& u = working;
+  if (parameters) u.assign(parameters->begin(), parameters->end());
+  else chordParameters(points, u);
   const double longest = max_handle * chord;
   auto solveLengths = [&] {
     double c11 = 0.0, c12 = 0.0, c22 = 0.0, x1 = 0.0, x2 = 0.0;

@@ -25,6 +25,13 @@ struct SegmentFit {
 SegmentFit fitSegment(const std::vector<Vec2>& points, Vec2 start_direction, Vec2 end_direction,
                       double max_handle = 1.0);
 
+// The chord-length parameters a fit of `points` starts from, one a point from 0 to 1.
+void chordParameters(const std::vector<Vec2>& points, std::vector<double>& r_parameters);
+// The same fit from `parameters` = chordParameters(points) (computed when null): a
+// caller fitting the same points many times computes them once.
+SegmentFit fitSegment(const std::vector<Vec2>& points, const std::vector<double>* parameters, Vec2 start_direction,
+                      Vec2 end_direction, double max_handle = 1.0);
+
 // The cubic at t of the segment fitted this way.
 Vec2 segmentPoint(Vec2 start, Vec2 start_handle, Vec2 end_handle, Vec2 end, double t);
 

@@ -80,7 +80,8 @@ Vec2 rotated(Vec2 v, double radians) {
 // the directions it keeps.
 class SegmentFits {
  public:
-  explicit SegmentFits(const std::vector<std::vector<Vec2>>& data) : data_(data), kept_(data.size()), next_(data.size(), 0) {}
+  explicit SegmentFits(const std::vector<std::vector<Vec2>>& data)
+      : data_(data), kept_(data.size()), next_(data.size(), 0), parameters_(data.size()) {}
 
   const detail::SegmentFit& fit(int i, Vec2 out, Vec2 in) {
     std::array<Kept, kKept>& kept = kept_[static_cast<std::size_t>(i)];
@@ -88,7 +89,10 @@ class SegmentFits {
       if (k.valid && sameBits(k.out, out) && sameBits(k.in, in)) return k.fit;
     Kept& k = kept[static_cast<std::size_t>(next_[static_cast<std::size_t>(i)])];
     next_[static_cast<std::size_t>(i)] = (next_[static_cast<std::size_t>(i)] + 1) % kKept;
-    k = {true, out, in, detail::fitSegment(data_[static_cast<std::size_t>(i)], out, in)};
+    const std::vector<Vec2>& points = data_[static_cast<std::size_t>(i)];
+    std::vector<double>& parameters = parameters_[static_cast<std::size_t>(i)];
+    if (parameters.size() != points.size()) detail::chordParameters(points, parameters);
+    k = {true, out, in, detail::fitSegment(points, &parameters, out, in)};
     return k.fit;
   }
 
@@ -108,6 +112,8 @@ class SegmentFits {
   const std::vector<std::vector<Vec2>>& data_;
   std::vector<std::array<Kept, kKept>> kept_;
   std::vector<int> next_;
+  // Each segment's chord-length parameters, the same for every fit of its data.
+  std::vector<std::vector<double>> parameters_;
 };
 
 // Each anchor's directions turned, a few degrees at a time, while that lowers the
