@@ -148,6 +148,18 @@ std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anc
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   std::vector<double> cost(candidates.size());
   std::vector<int> from(candidates.size(), -1);
+  // Each chord from a candidate of vertex i - 1 to one of vertex i, kept the first time a
+  // pass needs it: every pass (up to four) asks again for most. NaN until then (a chord
+  // costs a number, zero or more). Kept per thread: a fresh one a frame would page in.
+  thread_local std::vector<double> chord_costs;
+  std::vector<int> chord_base(candidates.size(), 0);
+  {
+    std::size_t pairs = 0;
+    for (int i = 1; i < n; ++i)
+      for (int c = first[i]; c < first[i + 1]; ++c)
+        chord_base[c] = static_cast<int>(pairs), pairs += static_cast<std::size_t>(first[i] - first[i - 1]);
+    chord_costs.assign(pairs, std::numeric_limits<double>::quiet_NaN());
+  }
   // Consecutive vertices stand on distinct boundary points when there are enough: two
   // on one point look like a single point to an artist and cannot be pulled apart.
   long gap = m >= 2L * n ? 1 : 0;
@@ -166,7 +178,9 @@ std::vector<long> placeOnBoundary(const ChordCost& chords, std::vector<long> anc
         for (int p = first[i] - 1; p >= first[i - 1]; --p) {
           const long q = candidates[p];
           if (cost[p] == kInfinity || cost[p] > best || q > k - gap || k - q >= m) continue;
-          const double total = cost[p] + chords.cost(q, k);
+          double& chord = chord_costs[static_cast<std::size_t>(chord_base[c] + (p - first[i - 1]))];
+          if (std::isnan(chord)) chord = chords.cost(q, k);
+          const double total = cost[p] + chord;
           if (total < best || (total == best && total != kInfinity)) best = total, best_from = p;
         }
         cost[c] = best == kInfinity ? kInfinity : best + unary(i, k);
