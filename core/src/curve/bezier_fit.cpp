@@ -11,20 +11,7 @@ namespace {
 // between the handle solves: two are enough for data a pixel apart.
 constexpr int kReparameterizations = 2;
 
-struct Bernstein {
-  double b0, b1, b2, b3;
-  explicit Bernstein(double t) {
-    const double u = 1.0 - t;
-    b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
-  }
-};
-
 }  // namespace
-
-Vec2 segmentPoint(Vec2 start, Vec2 start_handle, Vec2 end_handle, Vec2 end, double t) {
-  const Bernstein b(t);
-  return b.b0 * start + b.b1 * start_handle + b.b2 * end_handle + b.b3 * end;
-}
 
 Vec2 principalDirection(const Vec2* points, int count) {
   if (count < 2) return {};

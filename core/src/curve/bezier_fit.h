@@ -32,8 +32,21 @@ void chordParameters(const std::vector<Vec2>& points, std::vector<double>& r_par
 SegmentFit fitSegment(const std::vector<Vec2>& points, const std::vector<double>* parameters, Vec2 start_direction,
                       Vec2 end_direction, double max_handle = 1.0);
 
-// The cubic at t of the segment fitted this way.
-Vec2 segmentPoint(Vec2 start, Vec2 start_handle, Vec2 end_handle, Vec2 end, double t);
+// The cubic's Bernstein weights at t.
+struct Bernstein {
+  double b0, b1, b2, b3;
+  explicit Bernstein(double t) {
+    const double u = 1.0 - t;
+    b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
+  }
+};
+
+// The cubic at t of the segment fitted this way. Inline: temporal pruning samples the
+// segments of every candidate key this way.
+inline Vec2 segmentPoint(Vec2 start, Vec2 start_handle, Vec2 end_handle, Vec2 end, double t) {
+  const Bernstein b(t);
+  return b.b0 * start + b.b1 * start_handle + b.b2 * end_handle + b.b3 * end;
+}
 
 // Least-squares unit direction of `points` (principal axis), oriented from the first
 // point towards the last; zero when they coincide.
