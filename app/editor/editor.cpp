@@ -258,8 +258,7 @@ void Editor::ViewEdits::deleteKeyframeHere() {
 }
 
 void Editor::ViewEdits::addPoint(int edge, double t) {
-  if (const std::string why = editor_.addPoint(edge, t); !why.empty()) editor_.notify(why, true);
-  editor_.refreshShown();
+  showOutcome(editor_.addPoint(edge, t));
 }
 
 void Editor::ViewEdits::deletePin(std::size_t index) {

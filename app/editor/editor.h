@@ -291,6 +291,7 @@ class Editor {
     void rekeyWholeShot() override;
 
    private:
+    void showOutcome(const std::string& refusal);  // the refusal as a notice, then the refreshed view
     Editor& editor_;
   };
 

@@ -11,10 +11,6 @@ namespace tutrace::app {
 
 namespace {
 
-bool hasKey(const AnimatedShape& shape, int frame) {
-  return std::any_of(shape.keyframes.begin(), shape.keyframes.end(), [&](const Keyframe& k) { return k.frame == frame; });
-}
-
 // Closes an edit group however the edits inside it end.
 class EditGroup {
  public:
@@ -41,11 +37,11 @@ std::string Editor::moveKeyframes(const std::set<int>& frames, int delta) {
   const AnimatedShape& edited = shape();
   const MaskSequence& lifetime = *selectedPart()->masks;
   for (int from : frames) {
-    if (!hasKey(edited, from)) return "no key on frame " + std::to_string(from);
+    if (!edited.hasKeyAt(from)) return "no key on frame " + std::to_string(from);
     const int to = from + delta;
     if (to < lifetime.first_frame || to > lifetime.lastFrame())
       return "frame " + std::to_string(to) + " is outside the shape's frames";
-    if (!frames.count(to) && hasKey(edited, to)) return "frame " + std::to_string(to) + " already has a key";
+    if (!frames.count(to) && edited.hasKeyAt(to)) return "frame " + std::to_string(to) + " already has a key";
   }
   if (delta == 0) return "";
   // The key nearest the direction of travel first: its target is free by then.
@@ -74,7 +70,7 @@ std::string Editor::deleteKeyframes(const std::set<int>& frames) {
   if (!editable()) return "the selected shape cannot be edited";
   std::set<int> doomed;
   for (int f : frames)
-    if (hasKey(shape(), f)) doomed.insert(f);
+    if (shape().hasKeyAt(f)) doomed.insert(f);
   if (doomed.empty()) return "no key is selected";
   if (static_cast<int>(doomed.size()) >= shape().keyframeCount()) return "the shape keeps at least one key";
   const int keep = frame_;
@@ -116,34 +112,23 @@ std::string Editor::pasteShapeHere() {
 
 // --- the same for the views: a refusal becomes a notice ------------------------------
 
+void Editor::ViewEdits::showOutcome(const std::string& refusal) {
+  editor_.notifyRefusal(refusal);
+  editor_.refreshShown();
+}
+
 void Editor::ViewEdits::selectKeys(std::set<int> frames) {
   editor_.selectKeys(std::move(frames));
   editor_.refreshShown();
 }
 
 void Editor::ViewEdits::moveKeyframes(const std::set<int>& frames, int delta) {
-  editor_.notifyRefusal(editor_.moveKeyframes(frames, delta));
-  editor_.refreshShown();
+  showOutcome(editor_.moveKeyframes(frames, delta));
 }
 
-void Editor::ViewEdits::deleteKeyframes(const std::set<int>& frames) {
-  editor_.notifyRefusal(editor_.deleteKeyframes(frames));
-  editor_.refreshShown();
-}
-
-void Editor::ViewEdits::copyShapeHere() {
-  editor_.notifyRefusal(editor_.copyShapeHere());
-  editor_.refreshShown();
-}
-
-void Editor::ViewEdits::rekeyWholeShot() {
-  editor_.notifyRefusal(editor_.rekeyAll());
-  editor_.refreshShown();
-}
-
-void Editor::ViewEdits::pasteShapeHere() {
-  editor_.notifyRefusal(editor_.pasteShapeHere());
-  editor_.refreshShown();
-}
+void Editor::ViewEdits::deleteKeyframes(const std::set<int>& frames) { showOutcome(editor_.deleteKeyframes(frames)); }
+void Editor::ViewEdits::copyShapeHere() { showOutcome(editor_.copyShapeHere()); }
+void Editor::ViewEdits::pasteShapeHere() { showOutcome(editor_.pasteShapeHere()); }
+void Editor::ViewEdits::rekeyWholeShot() { showOutcome(editor_.rekeyAll()); }
 
 }  // namespace tutrace::app

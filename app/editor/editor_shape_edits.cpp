@@ -156,17 +156,9 @@ std::string Editor::deleteSelectedPoints() {
   return "";
 }
 
-namespace {
-
-bool hasKey(const AnimatedShape& shape, int frame) {
-  return std::any_of(shape.keyframes.begin(), shape.keyframes.end(), [&](const Keyframe& k) { return k.frame == frame; });
-}
-
-}  // namespace
-
 std::string Editor::deleteKeyframe(int frame) {
   if (!editable()) return "the selected shape cannot be edited";
-  if (!hasKey(shape(), frame)) return "no key on frame " + std::to_string(frame);
+  if (!shape().hasKeyAt(frame)) return "no key on frame " + std::to_string(frame);
   if (shape().keyframes.size() <= 1) return "the shape's only key cannot go";
   setFrame(frame);
   deleteKeyframeHere();
@@ -176,11 +168,11 @@ std::string Editor::deleteKeyframe(int frame) {
 std::string Editor::moveKeyframe(int from, int to) {
   if (!canEdit()) return "the selected shape cannot be edited";
   const SnapshotShape& part = *selectedPart();
-  if (!hasKey(shape(), from)) return "no key on frame " + std::to_string(from);
+  if (!shape().hasKeyAt(from)) return "no key on frame " + std::to_string(from);
   if (to < part.masks->first_frame || to > part.masks->lastFrame())
     return "frame " + std::to_string(to) + " is outside the shape's frames";
   if (to == from) return "";
-  if (hasKey(shape(), to)) return "frame " + std::to_string(to) + " already has a key";
+  if (shape().hasKeyAt(to)) return "frame " + std::to_string(to) + " already has a key";
   // The key's points as they are on `from`, pinned on `to`: the key moves, not the pipeline's shape there.
   const CurveFrame curve = shape().evaluateCurve(from);
   const bool bezier = shape().isBezier() && curve.in.size() == curve.points.size();

@@ -24,10 +24,6 @@ void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline) {
   dl->AddPolyline(pts, 4, outline, ImDrawFlags_Closed, 1.0f);
 }
 
-bool hasKey(const AnimatedShape& shape, int frame) {
-  return std::any_of(shape.keyframes.begin(), shape.keyframes.end(), [&](const Keyframe& k) { return k.frame == frame; });
-}
-
 // Whether every key of `keys` can move by `delta`: inside the shape's frames, and not
 // onto a key that is not moving.
 bool canShift(const ViewSnapshot& shown, const std::set<int>& keys, int delta) {
@@ -35,7 +31,7 @@ bool canShift(const ViewSnapshot& shown, const std::set<int>& keys, int delta) {
   const int first = shown.part->masks->first_frame, last = shown.part->masks->lastFrame();
   for (int f : keys) {
     const int to = f + delta;
-    if (to < first || to > last || (!keys.count(to) && hasKey(*shown.shape, to))) return false;
+    if (to < first || to > last || (!keys.count(to) && shown.shape->hasKeyAt(to))) return false;
   }
   return true;
 }
@@ -148,7 +144,7 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
   // Under the selected ticks, a band the height of the row: they read among dense keys.
   if (ticks)
     for (int f : selected) {
-      if (!hasKey(shape, f)) continue;  // the selection may name keys an undo took away
+      if (!shape.hasKeyAt(f)) continue;  // the selection may name keys an undo took away
       const float x = xOf(f + (key_dragging ? drag_delta : 0));
       dl->AddRectFilled(ImVec2(x - 2.5f, row_y), ImVec2(x + 2.5f, row_y + row_h), IM_COL32(90, 200, 255, 90));
     }

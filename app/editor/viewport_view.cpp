@@ -109,8 +109,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
   CurveFrame curve;
   if (drawn && shape.vertexCount() > 0) curve = shape.evaluateCurve(frame);
   const Polygon& points = curve.points;
-  const bool on_key = std::any_of(shape.keyframes.begin(), shape.keyframes.end(),
-                                  [&](const Keyframe& k) { return k.frame == frame; });
+  const bool on_key = shape.hasKeyAt(frame);
   std::vector<char> pinned(points.size(), 0);
   for (const Pin& pin : shown.edits->pins)
     if (!pin.orphaned && pin.frame == frame) {

@@ -2,7 +2,6 @@
 // editor's public edit calls (the ones its views' handlers make).
 #include "host/action_script.h"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -209,8 +208,7 @@ std::string run(OffscreenHost& host, const Action& a) {
       return "";
     case Action::Kind::KeySelect: {
       for (int f : a.indices)
-        if (std::none_of(editor.shape().keyframes.begin(), editor.shape().keyframes.end(),
-                         [&](const Keyframe& k) { return k.frame == f; }))
+        if (!editor.shape().hasKeyAt(f))
           return "no key on frame " + std::to_string(f);
       editor.selectKeys({a.indices.begin(), a.indices.end()});
       return "";

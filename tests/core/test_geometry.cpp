@@ -57,5 +57,15 @@ TEST(AnimatedShape, LinearBetweenKeysHeldOutside) {
   EXPECT_DOUBLE_EQ(mid[1].y, 0.0 + 4.0 * 0.25);
 }
 
+TEST(AnimatedShape, HasKeyOnlyOnItsKeyFrames) {
+  AnimatedShape shape;
+  EXPECT_FALSE(shape.hasKeyAt(0));
+  shape.keyframes = {{2, {{0, 0}}}, {6, {{4, 8}}}};
+  EXPECT_TRUE(shape.hasKeyAt(2));
+  EXPECT_TRUE(shape.hasKeyAt(6));
+  EXPECT_FALSE(shape.hasKeyAt(3));  // inside the keys, interpolated
+  EXPECT_FALSE(shape.hasKeyAt(7));  // held after the last
+}
+
 }  // namespace
 }  // namespace tutrace

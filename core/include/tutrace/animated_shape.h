@@ -122,6 +122,7 @@ struct AnimatedShape {
 
   int vertexCount() const { return keyframes.empty() ? 0 : static_cast<int>(keyframes.front().points.size()); }
   int keyframeCount() const { return static_cast<int>(keyframes.size()); }
+  bool hasKeyAt(int frame) const;  // whether one of `keyframes` is on `frame`
 
   // The polygon in image coordinates at any (possibly fractional) frame: the points
   // linear between the bracketing keys, held before the first and after the last,

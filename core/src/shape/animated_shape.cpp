@@ -139,6 +139,10 @@ Polygon AnimatedShape::evaluateLocal(double frame) const {
   return result;
 }
 
+bool AnimatedShape::hasKeyAt(int frame) const {
+  return std::any_of(keyframes.begin(), keyframes.end(), [&](const Keyframe& k) { return k.frame == frame; });
+}
+
 CurveFrame AnimatedShape::evaluateCurveLocal(double frame) const {
   CurveFrame curve;
   curve.points = evaluateLocal(frame);

@@ -217,8 +217,7 @@ void writeOverlays(const std::string& directory, const AnimatedShape& shape, con
         const bool in_mask = mask.get(x, y), in_shape = raster.get(x, y);
         image.put(x, y, in_mask == in_shape ? (in_mask ? kMask : kBackground) : (in_shape ? kAdded : kMissed));
       }
-    const bool is_key = std::any_of(shape.keyframes.begin(), shape.keyframes.end(),
-                                    [&](const Keyframe& k) { return k.frame == frame; });
+    const bool is_key = shape.hasKeyAt(frame);
     if (is_key) {
       const int border = std::max(2, std::min(width, height) / 100);
       for (int y = 0; y < height; ++y)
