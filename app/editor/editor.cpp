@@ -172,6 +172,7 @@ void Editor::refreshShown() {
   shown_.shape = &shape();
   shown_.selection = &selection_;
   shown_.key_selection = &key_selection_;
+  shown_.ripple = ripple_ ? &*ripple_ : nullptr;
   shown_.can_paste = clipboard_.has_value();
   shown_.plate_loaded = renderer_.hasPlate() || plateLoading();
   shown_.last_error = last_error_ ? &*last_error_ : nullptr;

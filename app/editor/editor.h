@@ -289,6 +289,7 @@ class Editor {
     void copyShapeHere() override;
     void pasteShapeHere() override;
     void rekeyWholeShot() override;
+    void setRipple(const RippleRange* range) override;
 
    private:
     void showOutcome(const std::string& refusal);  // the refusal as a notice, then the refreshed view

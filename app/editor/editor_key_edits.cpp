@@ -131,4 +131,9 @@ void Editor::ViewEdits::copyShapeHere() { showOutcome(editor_.copyShapeHere()); 
 void Editor::ViewEdits::pasteShapeHere() { showOutcome(editor_.pasteShapeHere()); }
 void Editor::ViewEdits::rekeyWholeShot() { showOutcome(editor_.rekeyAll()); }
 
+void Editor::ViewEdits::setRipple(const RippleRange* range) {
+  editor_.setRipple(range ? std::optional<RippleRange>(*range) : std::nullopt);
+  editor_.refreshShown();
+}
+
 }  // namespace tutrace::app

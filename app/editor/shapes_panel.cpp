@@ -39,11 +39,6 @@ std::vector<int> listOrder(const ShapeSet& set) {
   return order;
 }
 
-ImVec2 centre() {
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  return {(a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f};
-}
-
 // A square of the shape's colour, filled for a fill, an outline for a hole.
 void swatch(ImU32 color, bool hole) {
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -129,7 +124,7 @@ void ShapesPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
         asked = i;
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
-      at = centre();
+      at = itemCentre();
     };
     box("##show", !state.hidden, Ask::Show, Ask::Hide, "Show the shape in the viewer (it is exported either way)",
         show_at[k]);
@@ -157,7 +152,7 @@ void ShapesPanel::draw(const ViewSnapshot& shown, EditSink& edits) {
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click to edit this shape; double-click or F2 to rename it");
     }
-    name_at[k] = centre();
+    name_at[k] = itemCentre();
     if (hole) ImGui::Unindent(14.0f);
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(shapeRoleName(shape.role));

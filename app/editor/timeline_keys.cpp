@@ -196,18 +196,28 @@ void TimelineView::contextMenu(const ViewSnapshot& shown, EditSink& edits) {
     edits.seekFrame(menu_frame);
     ImGui::OpenPopup("timeline_menu");
   }
-  if (!ImGui::BeginPopup("timeline_menu")) return;
+  if (!ImGui::BeginPopup("timeline_menu")) {
+    menu_at = {};
+    return;
+  }
   if (ImGui::MenuItem("Set key here", "K", false, shown.can_edit)) edits.addKeyframeHere();
+  menu_at.set_key = itemCentre();
   if (ImGui::MenuItem("Delete keys", "Del", false, !selected.empty())) edits.deleteKeyframes(selected);
+  menu_at.delete_keys = itemCentre();
   ImGui::Separator();
   if (ImGui::MenuItem("Copy shape", "Ctrl+C")) edits.copyShapeHere();
+  menu_at.copy = itemCentre();
   if (ImGui::MenuItem("Paste shape", "Ctrl+V", false, shown.can_paste && shown.can_edit)) edits.pasteShapeHere();
+  menu_at.paste = itemCentre();
   ImGui::Separator();
   if (ImGui::MenuItem("Select all keys")) {
     std::set<int> all;
     for (const Keyframe& k : shown.shape->keyframes) all.insert(k.frame);
     edits.selectKeys(std::move(all));
   }
+  menu_at.select_all = itemCentre();
+  ImGui::Separator();
+  rippleMenuItems(shown, edits);
   ImGui::EndPopup();
 }
 

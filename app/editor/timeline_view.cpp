@@ -70,19 +70,27 @@ FlagMarks collectFlags(const ViewSnapshot& shown) {
 constexpr ImU32 kMatchingFlag = IM_COL32(160, 120, 255, 200), kInputFlag = IM_COL32(240, 200, 80, 230);
 
 // The flags' legend, right-aligned at `right` on the row at `y` of height `h`: what
-// each mark present says, with its count.
-void flagLegend(ImDrawList* dl, const FlagMarks& marks, float right, float y, float h) {
+// each mark present says, with its count; only the marks and counts where the words
+// would reach left of `left` (the transport row's last item).
+void flagLegend(ImDrawList* dl, const FlagMarks& marks, float left, float right, float y, float h) {
   const ImU32 dim = ImGui::GetColorU32(theme::kTextDim);
   const float text_y = y + (h - ImGui::GetFontSize()) * 0.5f, box = 9.0f;
   float x = right;
   if (marks.matching.empty() && marks.input.empty()) {
     const char* none = "no flags";
-    dl->AddText(ImVec2(x - ImGui::CalcTextSize(none).x, text_y), dim, none);
+    if (right - ImGui::CalcTextSize(none).x >= left) dl->AddText(ImVec2(x - ImGui::CalcTextSize(none).x, text_y), dim, none);
     return;
   }
+  char input_words[48], matching_words[48];
+  std::snprintf(input_words, sizeof input_words, "input warning (%zu)", marks.input.size());
+  std::snprintf(matching_words, sizeof matching_words, "matching stands out (%zu)", marks.matching.size());
+  const float words = (marks.input.empty() ? 0.0f : ImGui::CalcTextSize(input_words).x + 21) +
+                      (marks.matching.empty() ? 0.0f : ImGui::CalcTextSize(matching_words).x + box + 4);
+  const bool brief = right - words < left;
   char text[48];
   if (!marks.input.empty()) {
-    std::snprintf(text, sizeof text, "input warning (%zu)", marks.input.size());
+    if (brief) std::snprintf(text, sizeof text, "%zu", marks.input.size());
+    else std::snprintf(text, sizeof text, "%s", input_words);
     x -= ImGui::CalcTextSize(text).x;
     dl->AddText(ImVec2(x, text_y), dim, text);
     x -= 7;
@@ -90,7 +98,8 @@ void flagLegend(ImDrawList* dl, const FlagMarks& marks, float right, float y, fl
     x -= 14;
   }
   if (!marks.matching.empty()) {
-    std::snprintf(text, sizeof text, "matching stands out (%zu)", marks.matching.size());
+    if (brief) std::snprintf(text, sizeof text, "%zu", marks.matching.size());
+    else std::snprintf(text, sizeof text, "%s", matching_words);
     x -= ImGui::CalcTextSize(text).x;
     dl->AddText(ImVec2(x, text_y), dim, text);
     x -= box + 4;
@@ -132,6 +141,8 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   ImGui::SameLine(0, 4);
   if (ImGui::Button("Key -")) edits.deleteKeyframeHere();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the keyframe at this frame and its pins (Shift+K)");
+  ImGui::SameLine(0, 4);
+  ripplePanel(shown, edits);
   int worst = -1;
   if (snap) {
     long long worst_error = -1;
@@ -151,8 +162,8 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   const FlagMarks marks = snap ? collectFlags(shown) : FlagMarks{};
   if (snap) {
     const float row_y = ImGui::GetItemRectMin().y, row_h = ImGui::GetItemRectSize().y;
-    flagLegend(ImGui::GetWindowDrawList(), marks, ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - 8,
-               row_y, row_h);
+    flagLegend(ImGui::GetWindowDrawList(), marks, ImGui::GetItemRectMax().x + 16,
+               ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - 8, row_y, row_h);
   }
 
   // Tracks.
@@ -160,8 +171,8 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   const float label_w = 84.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float ruler_h = 18, key_h = 18, sel_h = 17, flag_h = 15, scroll_h = 7;
-  const float curve_h = std::max(20.0f, avail.y - ruler_h - key_h - sel_h - flag_h - scroll_h - 8);
+  const float ruler_h = 18, key_h = 18, ripple_h = 13, sel_h = 17, flag_h = 15, scroll_h = 7;
+  const float curve_h = std::max(20.0f, avail.y - ruler_h - key_h - ripple_h - sel_h - flag_h - scroll_h - 8);
   const ImVec2 track_min(origin.x + label_w, origin.y);
   const ImVec2 track_max(origin.x + avail.x - 8, origin.y + avail.y - scroll_h - 4);
   dl->AddRectFilled(ImVec2(origin.x, origin.y), ImVec2(origin.x + avail.x, origin.y + avail.y),
@@ -184,7 +195,7 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   const float keys_top = origin.y + ruler_h, scroll_top = track_max.y + 2;
   if (activated && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     scrollbar_dragging = my >= scroll_top;
-    scrubbing = my < keys_top || my >= keys_top + key_h;
+    scrubbing = my < keys_top || my >= keys_top + key_h + ripple_h;
     scrubbing = scrubbing && !scrollbar_dragging;
   }
   if (scrubbing && ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -227,12 +238,13 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
   // Outside the selected shape's lifetime the key rows are dimmed.
   if (shape.vertexCount() > 0 && (shape.first_frame > first || shape.last_frame < last)) {
     const ImU32 outside = IM_COL32(0, 0, 0, 90);
-    const float y1 = y + key_h + sel_h;
+    const float y1 = y + key_h + ripple_h + sel_h;
     if (shape.first_frame > first) dl->AddRectFilled(ImVec2(track_min.x, y), ImVec2(xOf(shape.first_frame - 0.5), y1), outside);
     if (shape.last_frame < last) dl->AddRectFilled(ImVec2(xOf(shape.last_frame + 0.5), y), ImVec2(track_max.x, y1), outside);
   }
+  rippleRow(shown, edits, dl, y, y + key_h, ripple_h, activated);
   keyRow(shown, edits, dl, y, key_h, activated);
-  y += key_h;
+  y += key_h + ripple_h;
   // Selected points: their own pins.
   const std::set<int>& selection = *shown.selection;
   for (const Pin& p : shape_edits.pins) {
@@ -254,7 +266,8 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
     dl->AddRectFilled(ImVec2(x - 1.5f, y + flag_h * 0.5f + 1), ImVec2(x + 1.5f, y + flag_h), kInputFlag);
   }
   dl->PopClipRect();
-  label("Keys", y - key_h - sel_h, key_h);
+  label("Keys", y - key_h - ripple_h - sel_h, key_h);
+  label("Ripple", y - ripple_h - sel_h, ripple_h);
   label("Selection", y - sel_h, sel_h);
   label("Flags", y, flag_h);
   y += flag_h + 2;

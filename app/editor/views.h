@@ -23,6 +23,7 @@ namespace tutrace::app {
 
 struct Document;
 struct PipelineSnapshot;
+struct RippleRange;
 struct SnapshotFigures;
 struct SnapshotShape;
 
@@ -69,6 +70,7 @@ struct ViewSnapshot {
   const AnimatedShape* shape = nullptr;        // the selected shape with its edits (empty before a result)
   const std::set<int>* selection = nullptr;    // selected control points
   const std::set<int>* key_selection = nullptr;  // frames of selected keys
+  const RippleRange* ripple = nullptr;         // the multi-frame edit's range; null when edits are of one frame
   bool can_paste = false;                      // a shape was copied
   bool plate_loaded = false;                   // a plate sequence is listed
   const std::string* last_error = nullptr;     // the last run's failure; null when it succeeded
@@ -137,6 +139,8 @@ class EditSink {
   virtual void pasteShapeHere() = 0;
   // Keys the whole shot again with the edits (key edits otherwise re-key only around themselves).
   virtual void rekeyWholeShot() = 0;
+  // The range drags and transforms apply to (null: one frame); a view setting, no undo entry.
+  virtual void setRipple(const RippleRange* range) = 0;
 
  protected:
   ~EditSink() = default;
@@ -155,6 +159,12 @@ inline std::set<int> clickedSelection(std::set<int> selection, int item) {
     selection = {item};
   }
   return selection;
+}
+
+// The centre of the last item drawn (screen px): the geometry views keep for tests.
+inline ImVec2 itemCentre() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return {(a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f};
 }
 
 // Image <-> screen mapping of the viewport: screen = origin + pan + image * zoom.
@@ -237,16 +247,27 @@ struct ViewportView {
   EdgePick pickEdge(const ViewSnapshot& shown, ImVec2 mouse) const;
 };
 
-// The timeline (timeline_view.cpp, its key row timeline_keys.cpp): transport, ruler,
-// the selected shape's keys (select, box-select, drag in time, context menu), pins,
-// flags and the error curve, zoomed with the wheel and panned with a middle drag or
-// its scrollbar.
+// Where the timeline's right-click menu put its items in the last draw (screen px,
+// their centres), for tests; (0, 0) while the menu is closed.
+struct TimelineMenuGeometry {
+  ImVec2 set_key, delete_keys, copy, paste, select_all, ripple_keys, ripple_off;
+};
+
+// Where the ripple panel put its controls in the last draw (screen px, centres), for tests.
+struct RipplePanelGeometry {
+  ImVec2 button, enabled, from, to, falloff, selected_keys, whole_shot;
+};
+
+// The timeline (timeline_view.cpp, its key row timeline_keys.cpp, its ripple row and
+// panel timeline_ripple.cpp): transport, ruler, the selected shape's keys (select,
+// box-select, drag in time, context menu), the ripple range, pins, flags and the error
+// curve, zoomed with the wheel and panned with a middle drag or its scrollbar.
 struct TimelineView {
   float height = 168.0f;
   bool scrubbing = false;
   bool hovered = false;  // the mouse was over the timeline in the last draw (Delete deletes keys)
   // Geometry of the last draw (screen px), for tests: x of a frame, y of the key row.
-  float track_x0 = 0, track_x1 = 0, keys_y = 0;
+  float track_x0 = 0, track_x1 = 0, keys_y = 0, ripple_y = 0;
   int track_first = 0, track_last = 0;  // the sequence's frames
   // The frames in view (fractional); both 0 before the first draw: the whole sequence.
   double view_first = 0, view_last = 0;
@@ -258,6 +279,12 @@ struct TimelineView {
   int pressed_key = -1;      // the key the press was on, or -1
   bool scrollbar_dragging = false;
   int menu_frame = 0;    // where the context menu was opened
+  TimelineMenuGeometry menu_at;
+  // A press in the ripple row: a drag there spans the range (the falloff kept).
+  bool range_dragging = false;
+  int range_press_frame = 0;
+  int ripple_falloff = 0;  // the falloff a new range takes while ripple is off
+  RipplePanelGeometry ripple_at;
   float xOf(double frame) const;
   double frameAt(float x) const;
   void draw(const ViewSnapshot& shown, EditSink& edits);
@@ -266,6 +293,13 @@ struct TimelineView {
   // the key row has the mouse (no scrubbing then).
   bool keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList* dl, float row_y, float row_h, bool activated);
   void contextMenu(const ViewSnapshot& shown, EditSink& edits);
+  // The ripple row (timeline_ripple.cpp): the range's weight profile, drawn with its band
+  // over the key row, and the drag that spans it; the transport's Ripple button and the
+  // panel it opens, with the range's numbers.
+  bool rippleRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList* dl, float keys_top, float row_y, float row_h,
+                 bool activated);
+  void ripplePanel(const ViewSnapshot& shown, EditSink& edits);
+  void rippleMenuItems(const ViewSnapshot& shown, EditSink& edits);  // in the context menu
   void zoomAndPan(int first, int last);  // after the tracks' item, before track_first/last are set
 };
 
