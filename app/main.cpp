@@ -42,6 +42,11 @@ float contentScale(GLFWwindow* window) {
   return std::clamp(std::max(x, y), 1.0f, 4.0f);
 }
 
+// The window moved to a screen of another content scale.
+void onContentScale(GLFWwindow*, float x, float y) {
+  if (g_editor) g_editor->setUiScale(std::max(x, y));
+}
+
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 int runWindow(const WindowOptions& options) {
@@ -83,6 +88,7 @@ int runWindow(const WindowOptions& options) {
     g_editor = &editor;
     editor.worker().setWakeCallback([] { glfwPostEmptyEvent(); });
     glfwSetDropCallback(window, onDrop);
+    glfwSetWindowContentScaleCallback(window, onContentScale);
     std::string error;
     if (!editor.initGraphics(&error)) {
       std::fprintf(stderr, "tutrace-gui: %s\n", error.c_str());

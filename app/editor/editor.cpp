@@ -74,6 +74,14 @@ void Editor::draw() {
   if (files_.autosaveDue(io.DeltaTime)) autosave();
 }
 
+void Editor::setUiScale(float scale) {
+  scale = std::clamp(scale, 1.0f, 4.0f);
+  if (scale == config_.ui_scale) return;
+  config_.ui_scale = scale;
+  theme::rescale(scale);
+  ViewportRenderer::uploadFontAtlas();
+}
+
 void Editor::advancePlayback(double seconds) {
   if (!playing_ || !snapshot_) {
     play_accumulator_ = 0.0;
@@ -187,6 +195,7 @@ void Editor::refreshShown() {
   shown_.can_edit = canEdit();
   shown_.computing = worker_->status().busy;
   shown_.screenshot_mode = config_.screenshot_mode;
+  shown_.ui_scale = config_.ui_scale;
 }
 
 void Editor::ViewEdits::seekFrame(int frame) {

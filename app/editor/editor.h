@@ -248,6 +248,9 @@ class Editor {
   bool sidePanelShown() const { return side_panel_shown_; }
   void toggleSidePanel() { side_panel_shown_ = !side_panel_shown_; }
   float uiScale() const { return config_.ui_scale; }
+  // The window's content scale changed (it moved to another screen): style, fonts and
+  // the fixed sizes at `scale` (kept within 1 to 4) from the next frame. Between frames.
+  void setUiScale(float scale);
   // Opens the export dialog on `exporter` with the sequence's name proposed.
   void askWhereToExport(int exporter);
   // The file name the save and export dialogs propose: the sequence folder's name

@@ -1,6 +1,7 @@
 // The status bar and the worker's progress overlay.
 #include "editor/status_bar.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 
@@ -47,7 +48,9 @@ void drawStatusBar(Editor& editor, float y, float height) {
                     error.c_str(), frame, snapshot->masks->source_first_frame + frame,
                     100.0 * editor.viewport().view.zoom);
       const float w = ImGui::CalcTextSize(right).x;
-      ImGui::SameLine(io.DisplaySize.x - w - 12);
+      // Right-aligned; where the window is too narrow, after the state and cut at the edge.
+      const float after_state = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 24;
+      ImGui::SameLine(std::max(io.DisplaySize.x - w - 12, after_state));
       ImGui::TextColored(theme::kTextDim, "%s", right);
     }
   }

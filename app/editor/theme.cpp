@@ -115,6 +115,17 @@ void loadFonts(float scale) {
                                           &config, ranges);
 }
 
+void rescale(float scale) {
+  ImGui::GetStyle() = ImGuiStyle();  // apply() scales the sizes it finds
+  apply(scale);
+  ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
+  const ImTextureID texture = atlas.TexID;
+  atlas.Clear();
+  atlas.SetTexID(texture);  // the renderer's texture, filled again from the new atlas
+  g_mono = nullptr;
+  loadFonts(scale);
+}
+
 ImFont* monoFont() { return g_mono ? g_mono : ImGui::GetFont(); }
 
 void controlsTable() {

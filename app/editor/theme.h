@@ -34,6 +34,9 @@ inline constexpr ImU32 kFrameColors[3] = {IM_COL32(255, 110, 90, 220), IM_COL32(
 void apply(float scale = 1.0f);
 // The embedded fonts at the UI size times `scale` (call before the backend builds the atlas).
 void loadFonts(float scale = 1.0f);
+// Both again at a new `scale`, from ImGui's default style (between frames; the font
+// texture, whose name the atlas keeps, must then be filled again).
+void rescale(float scale);
 ImFont* monoFont();  // monospace font for numbers (may be the UI font)
 void controlsTable();  // the mouse reference
 

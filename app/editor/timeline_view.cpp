@@ -71,7 +71,7 @@ constexpr ImU32 kMatchingFlag = IM_COL32(160, 120, 255, 200), kInputFlag = IM_CO
 
 // The flags' legend, right-aligned at `right` on the row at `y` of height `h`: what
 // each mark present says, with its count; only the marks and counts where the words
-// would reach left of `left` (the transport row's last item).
+// would reach left of `left` (the transport row's last item), nothing where those would.
 void flagLegend(ImDrawList* dl, const FlagMarks& marks, float left, float right, float y, float h) {
   const ImU32 dim = ImGui::GetColorU32(theme::kTextDim);
   const float text_y = y + (h - ImGui::GetFontSize()) * 0.5f, box = 9.0f;
@@ -87,6 +87,7 @@ void flagLegend(ImDrawList* dl, const FlagMarks& marks, float left, float right,
   const float words = (marks.input.empty() ? 0.0f : ImGui::CalcTextSize(input_words).x + 21) +
                       (marks.matching.empty() ? 0.0f : ImGui::CalcTextSize(matching_words).x + box + 4);
   const bool brief = right - words < left;
+  if (brief && right - 2 * (box + 4 + 14 + ImGui::CalcTextSize("000").x) < left) return;  // no room even for the marks
   char text[48];
   if (!marks.input.empty()) {
     if (brief) std::snprintf(text, sizeof text, "%zu", marks.input.size());
@@ -168,10 +169,10 @@ void TimelineView::draw(const ViewSnapshot& shown, EditSink& edits) {
 
   // Tracks.
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float label_w = 84.0f;
+  const float u = shown.ui_scale, label_w = 84.0f * u;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const float ruler_h = 18, key_h = 18, ripple_h = 13, sel_h = 17, flag_h = 15, scroll_h = 7;
+  const float ruler_h = 18 * u, key_h = 18 * u, ripple_h = 13 * u, sel_h = 17 * u, flag_h = 15 * u, scroll_h = 7 * u;
   const float curve_h = std::max(20.0f, avail.y - ruler_h - key_h - ripple_h - sel_h - flag_h - scroll_h - 8);
   const ImVec2 track_min(origin.x + label_w, origin.y);
   const ImVec2 track_max(origin.x + avail.x - 8, origin.y + avail.y - scroll_h - 4);

@@ -83,6 +83,7 @@ struct ViewSnapshot {
   bool can_edit = false;   // false while an upstream re-run is pending: vertex ids are about to change
   bool computing = false;  // the worker is running a job
   bool screenshot_mode = false;  // no timings on screen
+  float ui_scale = 1.0f;  // a high-DPI screen's content scale: fixed sizes grow with it
 };
 
 // A control point dragged to an image position on the current frame; on a Bezier

@@ -1,6 +1,7 @@
 // Viewport image compositing with the embedded shaders (see viewport_renderer.h).
 #include "render/viewport_renderer.h"
 
+#include <cstdint>
 #include <string>
 
 #include "gl/gl_api.h"
@@ -107,6 +108,21 @@ void ViewportRenderer::uploadPlate(int width, int height, const std::vector<std:
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   }
   has_plate_ = true;
+}
+
+void ViewportRenderer::uploadFontAtlas() {
+  ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
+  const ImTextureID texture = atlas.TexID;
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  atlas.GetTexDataAsRGBA32(&pixels, &width, &height);
+  GLint bound = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(texture)));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
+  atlas.SetTexID(texture);
 }
 
 void ViewportRenderer::draw(ImDrawList* list, ImVec2 image_min, ImVec2 image_max, const CompositeSettings& settings) {

@@ -41,6 +41,10 @@ class ViewportRenderer {
   void clearPlate() { has_plate_ = false; }
   bool hasPlate() const { return has_plate_; }
 
+  // The UI's font atlas, rebuilt at another size, into the texture ImGui draws text
+  // with, in place: the texture keeps its name, which draw data may still hold.
+  static void uploadFontAtlas();
+
   // Queues the image quad [image_min, image_max] (screen pixels) into `list`.
   void draw(ImDrawList* list, ImVec2 image_min, ImVec2 image_max, const CompositeSettings& settings);
 

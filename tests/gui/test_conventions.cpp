@@ -11,7 +11,9 @@
 
 #include "editor/keys.h"
 #include "editor/shortcuts.h"
+#include "editor/theme.h"
 #include "gui_test_support.h"
+#include "screenshot_support.h"
 
 namespace fs = std::filesystem;
 
@@ -172,6 +174,41 @@ TEST(HighDpi, ContentScaleGrowsFontsAndPanels) {
   EXPECT_NEAR(2560.0f - (viewport.canvas_max.x - viewport.canvas_min.x), 2 * 340.0f, 1.0f);
   EXPECT_NEAR(ImGui::GetFontSize(), 28.0f, 0.5f);
   EXPECT_NEAR(ImGui::GetStyle().FramePadding.x, 14.0f, 0.5f);
+}
+
+// The window moved to a screen of content scale 2 and back (GLFW's content scale
+// callback calls Editor::setUiScale): style, fonts and panels follow between frames,
+// the window at 2 stays readable, and at 1 again it is the 1024x640 golden.
+TEST(HighDpi, AContentScaleChangeRescalesStyleAndFontsLive) {
+  EditorFixture fx(1024, 640);
+  ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
+  fx.editor().setFrame(10);
+  fx.host().settle(3);
+  EXPECT_NEAR(ImGui::GetFontSize(), 14.0f, 0.01f);
+  fx.editor().setUiScale(2.0f);
+  fx.host().settle(3);
+  EXPECT_EQ(fx.editor().uiScale(), 2.0f);
+  EXPECT_NEAR(ImGui::GetFontSize(), 28.0f, 0.01f);
+  EXPECT_NEAR(app::theme::monoFont()->FontSize, 26.0f, 0.01f);
+  EXPECT_NEAR(ImGui::GetStyle().FramePadding.x, 14.0f, 0.01f);
+  EXPECT_NEAR(ImGui::GetStyle().ScrollbarSize, 22.0f, 0.01f);
+  EXPECT_NEAR(ImGui::GetStyle().WindowMinSize.x, 64.0f, 0.01f) << "scaled once, from the default style";
+  EXPECT_NE(ImGui::GetIO().Fonts->TexID, nullptr) << "the font texture was made anew";
+  expectGolden(fx.capture(), "window_1024x640_scale_2");
+  fx.editor().setUiScale(1.0f);
+  fx.host().settle(3);
+  EXPECT_NEAR(ImGui::GetFontSize(), 14.0f, 0.01f);
+  EXPECT_NEAR(ImGui::GetStyle().FramePadding.x, 7.0f, 0.01f);
+  expectGolden(fx.capture(), "window_1024x640");
+}
+
+TEST(HighDpi, Window1024x640AtContentScale2MatchesGolden) {
+  EditorFixture fx(1024, 640);
+  ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
+  fx.editor().setFrame(10);
+  fx.editor().setUiScale(2.0f);
+  fx.host().settle(3);
+  expectGolden(fx.capture(), "window_1024x640_scale_2");
 }
 
 }  // namespace
