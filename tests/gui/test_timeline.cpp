@@ -1,7 +1,8 @@
 // The timeline's key edits on the bundled sample, driven by action scripts and by the
 // mouse and keyboard: selecting keys (click, Shift-click, box), moving them in time,
-// deleting them, copying the shape of one frame onto another, zoom and pan; every
-// edit is one undo step that undo and redo restore exactly.
+// deleting them, copying the shape of one frame onto another, zoom and pan, each item
+// of the right-click menu clicked; every edit is one undo step that undo and redo
+// restore exactly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,6 +39,24 @@ class Timeline : public ::testing::Test {
     return -1;
   }
   ImVec2 keyAt(double frame) { return ImVec2(timeline().xOf(frame), timeline().keys_y); }
+  // A right click in the key row at `frame`: the menu opens, the playhead goes there.
+  void openMenuAt(double frame) {
+    const ImVec2 at = keyAt(frame);
+    ImGuiIO& io = ImGui::GetIO();
+    fx.mouseTo(at.x, at.y, false);
+    io.MouseDown[1] = true;
+    fx.host().frame();
+    io.MouseDown[1] = false;
+    fx.host().frame();
+    ASSERT_TRUE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
+  }
+  // A click on a menu item (its centre in the last draw); the menu closes.
+  void clickItem(ImVec2 item) {
+    ASSERT_GT(item.x, 0.0f) << "the item was not drawn";
+    fx.click(item);
+    fx.host().settle(2);
+    EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
+  }
   // Undo gives the sample's shape back, redo `edited`.
   void expectExactUndoRedo(const std::string& edited) {
     ASSERT_EQ(run("undo\n"), "");
@@ -255,6 +274,68 @@ TEST_F(Timeline, RightClickOnAKeySelectsItAndOpensTheMenu) {
   const ImVec2 away(ImGui::GetIO().DisplaySize.x - 5, ImGui::GetIO().DisplaySize.y - 5);
   fx.click(away);
   EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
+}
+
+// The right-click menu's items, each clicked: Set key here keys the frame under the
+// mouse, Delete keys deletes the selected ones, Copy and Paste copy the shape from one
+// frame to another, Select all keys selects every key; each edit one undo step.
+TEST_F(Timeline, MenuSetKeyHereKeysTheFrameUnderTheMouse) {
+  const int frame = keyWithRoom(3) + 2;
+  ASSERT_FALSE(isKey(frame));
+  openMenuAt(frame);
+  EXPECT_EQ(editor().frame(), frame);
+  clickItem(timeline().menu_at.set_key);
+  const std::vector<int> now = keyFrames();
+  EXPECT_EQ(std::count(now.begin(), now.end(), frame), 1);
+  EXPECT_EQ(now.size(), keys.size() + 1);
+  expectExactUndoRedo(shapeJson());
+}
+
+TEST_F(Timeline, MenuDeleteKeysDeletesTheSelectedKeys) {
+  fx.click(keyAt(keys[1]));
+  ImGui::GetIO().KeyShift = true;
+  fx.click(keyAt(keys[3]));
+  ImGui::GetIO().KeyShift = false;
+  ASSERT_EQ(editor().keySelection(), (std::set<int>{keys[1], keys[3]}));
+  openMenuAt(keys[3]);  // on a selected key: the selection stays
+  EXPECT_EQ(editor().keySelection(), (std::set<int>{keys[1], keys[3]}));
+  clickItem(timeline().menu_at.delete_keys);
+  std::vector<int> expected = keys;
+  std::erase(expected, keys[1]);
+  std::erase(expected, keys[3]);
+  EXPECT_EQ(keyFrames(), expected);
+  EXPECT_TRUE(editor().keySelection().empty());
+  expectExactUndoRedo(shapeJson());
+}
+
+TEST_F(Timeline, MenuCopyAndPasteCopyTheShapeToAnotherFrame) {
+  const int from = keys[1], to = keyWithRoom(3) + 2;
+  ASSERT_FALSE(isKey(to));
+  const Polygon copied = editor().shape().evaluate(from);
+  openMenuAt(from);
+  clickItem(timeline().menu_at.copy);
+  EXPECT_EQ(shapeJson(), original) << "copying edits nothing";
+  EXPECT_FALSE(editor().undoStack().canUndo());
+  openMenuAt(to);
+  EXPECT_EQ(editor().frame(), to);
+  clickItem(timeline().menu_at.paste);
+  const std::vector<int> now = keyFrames();
+  EXPECT_EQ(std::count(now.begin(), now.end(), to), 1) << "the pasted shape is a key";
+  const Polygon pasted = editor().shape().evaluate(to);
+  ASSERT_EQ(pasted.size(), copied.size());
+  for (std::size_t i = 0; i < pasted.size(); ++i) {
+    EXPECT_NEAR(pasted[i].x, copied[i].x, 1e-6) << i;
+    EXPECT_NEAR(pasted[i].y, copied[i].y, 1e-6) << i;
+  }
+  expectExactUndoRedo(shapeJson());
+}
+
+TEST_F(Timeline, MenuSelectAllKeysSelectsEveryKey) {
+  openMenuAt(keyWithRoom(2) + 1);
+  clickItem(timeline().menu_at.select_all);
+  EXPECT_EQ(editor().keySelection(), std::set<int>(keys.begin(), keys.end()));
+  EXPECT_EQ(shapeJson(), original);
+  EXPECT_FALSE(editor().undoStack().canUndo()) << "selecting keys is not an edit";
 }
 
 }  // namespace
