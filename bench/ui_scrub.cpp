@@ -4,7 +4,14 @@
 // (trajectories and handles of all of them), then each frame is shown once in the
 // offscreen host. Prints the UI thread's work per frame (editor draw, texture uploads,
 // ImGui::Render; without the GL rasterisation) in wall and CPU time, against 8 ms.
+//
+// tutrace-bench-ui --parameter-latency [FRAMES]: a pruning parameter's result on screen.
+// A generated 854x480 shot of FRAMES frames (100) is traced; then theta_kf is set again
+// and again as the parameter panel's slider sets it (the live document, then a commit),
+// and UI frames are drawn until the first one shows the new result (the snapshot's
+// generation is the document's). Prints the frames drawn and the wall time per change.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -32,10 +39,64 @@ Summary summarize(std::vector<double> ms) {
   return s;
 }
 
+// The editor offscreen at width x height with the shot in `dir` traced; false (said) when not.
+bool openShot(tutrace::app::OffscreenHost& host, int width, int height, const std::string& dir) {
+  tutrace::app::EditorConfig config;
+  config.screenshot_mode = true;  // no recent-file or autosave I/O
+  std::string error;
+  if (!host.create(width, height, config, &error)) {
+    std::fprintf(stderr, "tutrace-bench-ui: %s\n", error.c_str());
+    return false;
+  }
+  host.editor().openSequence(dir);
+  host.settle();
+  if (!host.editor().snapshot() || host.editor().lastError()) {
+    std::fprintf(stderr, "tutrace-bench-ui: the shot did not trace\n");
+    return false;
+  }
+  return true;
+}
+
+// From the change to the first frame drawn with its result, for each theta_kf in turn.
+int parameterLatency(int frames) {
+  using namespace tutrace;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tutrace_bench_ui_latency";
+  std::filesystem::remove_all(dir);
+  synthetic::writePngSequence(synthetic::fastMover(frames, 854, 480), dir.string());
+  app::OffscreenHost host;
+  if (!openShot(host, 1280, 800, dir.string())) return 1;
+  app::Editor& editor = host.editor();
+  std::printf("tutrace-bench-ui: theta_kf on a %d-frame 854x480 shot, %d points, %d keys\n", frames,
+              editor.shape().vertexCount(), editor.shape().keyframeCount());
+  std::vector<double> wall, drawn;
+  for (double theta : {2.0, 4.0, 2.5, 5.0, 1.5, 3.5, 2.0, 4.5, 3.0, 6.0}) {
+    const auto start = std::chrono::steady_clock::now();
+    editor.liveDocument().project.params.temporal.theta_kf = theta;
+    editor.commit();
+    int count = 0;
+    do {
+      host.frame();
+      ++count;
+    } while (editor.stale() && count < 100000);
+    const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    wall.push_back(ms);
+    drawn.push_back(count);
+    std::printf("  theta_kf %.1f: shown after %d frames, %.1f ms, %d keys\n", theta, count, ms,
+                editor.shape().keyframeCount());
+  }
+  const Summary w = summarize(wall), f = summarize(drawn);
+  std::printf("  change to result on screen: median %.1f ms (%.0f frames), p95 %.1f ms, slowest %.1f ms\n", w.median,
+              f.median, w.p95, w.slowest);
+  std::filesystem::remove_all(dir);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace tutrace;
+  if (argc > 1 && std::string(argv[1]) == "--parameter-latency")
+    return parameterLatency(argc > 2 ? std::max(2, std::atoi(argv[2])) : 100);
   const int frames = argc > 1 ? std::max(2, std::atoi(argv[1])) : 300;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tutrace_bench_ui";
   std::filesystem::remove_all(dir);
@@ -43,21 +104,9 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   synthetic::writePngSequence(synthetic::fastMover(frames, 1920, 1080), dir.string());
 
-  app::EditorConfig config;
-  config.screenshot_mode = true;  // no recent-file or autosave I/O
   app::OffscreenHost host;
-  std::string error;
-  if (!host.create(1920, 1080, config, &error)) {
-    std::fprintf(stderr, "tutrace-bench-ui: %s\n", error.c_str());
-    return 1;
-  }
+  if (!openShot(host, 1920, 1080, dir.string())) return 1;
   app::Editor& editor = host.editor();
-  editor.openSequence(dir.string());
-  host.settle();
-  if (!editor.snapshot() || editor.lastError()) {
-    std::fprintf(stderr, "tutrace-bench-ui: the shot did not trace\n");
-    return 1;
-  }
   editor.setPlate(dir.string());
   editor.waitForPlate();
   app::LayerToggles& layers = editor.layers();

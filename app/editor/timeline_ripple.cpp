@@ -124,27 +124,18 @@ void TimelineView::ripplePanel(const ViewSnapshot& shown, EditSink& edits) {
   // The numbers, each kept inside the shot with FROM <= TO (the other end follows).
   RippleRange range = on ? *shown.ripple : RippleRange{first, last, falloff_now};
   ImGui::BeginDisabled(!on);
-  bool changed = false;
-  ripple_at.from = fieldText();
-  ImGui::SetNextItemWidth(110);
-  if (ImGui::InputInt("From", &range.from)) {
-    range.from = std::clamp(range.from, first, last);
-    range.to = std::max(range.to, range.from);
-    changed = true;
-  }
-  ripple_at.to = fieldText();
-  ImGui::SetNextItemWidth(110);
-  if (ImGui::InputInt("To", &range.to)) {
-    range.to = std::clamp(range.to, first, last);
-    range.from = std::min(range.from, range.to);
-    changed = true;
-  }
-  ripple_at.falloff = fieldText();
-  ImGui::SetNextItemWidth(110);
-  if (ImGui::InputInt("Falloff", &range.falloff)) {
-    range.falloff = std::clamp(range.falloff, 0, std::max(0, last - first));
-    changed = true;
-  }
+  auto field = [](const char* label, int* value, ImVec2* at) {
+    *at = fieldText();
+    ImGui::SetNextItemWidth(110);
+    return ImGui::InputInt(label, value);
+  };
+  const bool from = field("From", &range.from, &ripple_at.from);
+  if (from) range.from = std::clamp(range.from, first, last), range.to = std::max(range.to, range.from);
+  const bool to = field("To", &range.to, &ripple_at.to);
+  if (to) range.to = std::clamp(range.to, first, last), range.from = std::min(range.from, range.to);
+  const bool falloff = field("Falloff", &range.falloff, &ripple_at.falloff);
+  if (falloff) range.falloff = std::clamp(range.falloff, 0, std::max(0, last - first));
+  const bool changed = from || to || falloff;
   ImGui::EndDisabled();
   if (changed) edits.setRipple(&range);
   const std::optional<RippleRange> span = selectedKeysSpan(shown, falloff_now);

@@ -110,6 +110,15 @@ void EditorFixture::click(ImVec2 at) {
   mouseTo(at.x, at.y, false);
 }
 
+void EditorFixture::rightClick(ImVec2 at) {
+  ImGuiIO& io = ImGui::GetIO();
+  mouseTo(at.x, at.y, false);
+  io.MouseDown[1] = true;
+  host_.frame();
+  io.MouseDown[1] = false;
+  host_.frame();
+}
+
 std::string freshDirectory(const std::string& name) {
   const std::string path = artifactPath(name);
   std::filesystem::remove_all(path);

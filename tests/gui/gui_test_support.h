@@ -46,6 +46,7 @@ class EditorFixture {
   void mouseTo(float x, float y, bool left_down);
   void key(int key_index, bool ctrl = false, bool shift = false, bool alt = false);  // press and release
   void click(ImVec2 at);  // move there, press, release (three frames)
+  void rightClick(ImVec2 at);  // the same with the right button
 
  private:
   app::OffscreenHost host_;

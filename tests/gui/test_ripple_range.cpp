@@ -49,12 +49,7 @@ class RippleRangeTest : public ::testing::Test {
   }
   // A right click on the timeline's error curve at `frame` (the menu opens there).
   void openMenuAt(double frame) {
-    ImGuiIO& io = ImGui::GetIO();
-    fx.mouseTo(timeline().xOf(frame), timeline().keys_y + 80, false);
-    io.MouseDown[1] = true;
-    fx.host().frame();
-    io.MouseDown[1] = false;
-    fx.host().frame();
+    fx.rightClick(ImVec2(timeline().xOf(frame), timeline().keys_y + 80));
     ASSERT_TRUE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
   }
   // Types `value` into the panel field at `at` (a click selects its text) and leaves it.
@@ -78,6 +73,15 @@ class RippleRangeTest : public ::testing::Test {
     drag(s, ImVec2(s.x + dx, s.y + dy));
     const float zoom = editor().viewport().view.zoom;
     return {dx / zoom, dy / zoom};
+  }
+  // Undo gives the shape back as it was before the edit, redo `edited`.
+  void expectExactUndoRedo(const std::string& edited) {
+    editor().undo();
+    fx.host().settle(2);
+    EXPECT_EQ(shapeToJson(editor().shape()), original);
+    editor().redo();
+    fx.host().settle(2);
+    EXPECT_EQ(shapeToJson(editor().shape()), edited);
   }
   EditorFixture fx;
   std::string original;
@@ -121,13 +125,7 @@ TEST_F(RippleRangeTest, SelectedKeysBecomeTheRangeAndADragMovesItsKeysByTheirWei
     }
   }
   EXPECT_GE(partly, 1) << "a key takes part of the drag";
-  const std::string dragged = shapeToJson(after);
-  editor().undo();
-  fx.host().settle(2);
-  EXPECT_EQ(shapeToJson(editor().shape()), original);
-  editor().redo();
-  fx.host().settle(2);
-  EXPECT_EQ(shapeToJson(editor().shape()), dragged);
+  expectExactUndoRedo(shapeToJson(after));
   EXPECT_TRUE(editor().ripple().has_value()) << "undo leaves the range";
 }
 
@@ -196,13 +194,7 @@ TEST_F(RippleRangeTest, ATransformAppliesToTheRangeInOneUndoStep) {
       const Vec2 expected = before.evaluate(k)[p] + app::rippleWeight(range, k) * (here_now[p] - here_was[p]);
       EXPECT_NEAR(norm(after.evaluate(k)[p] - expected), 0.0, 1e-6) << "key " << k << " point " << p;
     }
-  const std::string transformed = shapeToJson(after);
-  editor().undo();
-  fx.host().settle(2);
-  EXPECT_EQ(shapeToJson(editor().shape()), original);
-  editor().redo();
-  fx.host().settle(2);
-  EXPECT_EQ(shapeToJson(editor().shape()), transformed);
+  expectExactUndoRedo(shapeToJson(after));
 }
 
 // The range drawn: its band behind the keys and its weight profile in the Ripple row,

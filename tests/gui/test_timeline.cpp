@@ -41,13 +41,7 @@ class Timeline : public ::testing::Test {
   ImVec2 keyAt(double frame) { return ImVec2(timeline().xOf(frame), timeline().keys_y); }
   // A right click in the key row at `frame`: the menu opens, the playhead goes there.
   void openMenuAt(double frame) {
-    const ImVec2 at = keyAt(frame);
-    ImGuiIO& io = ImGui::GetIO();
-    fx.mouseTo(at.x, at.y, false);
-    io.MouseDown[1] = true;
-    fx.host().frame();
-    io.MouseDown[1] = false;
-    fx.host().frame();
+    fx.rightClick(keyAt(frame));
     ASSERT_TRUE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
   }
   // A click on a menu item (its centre in the last draw); the menu closes.
@@ -56,6 +50,17 @@ class Timeline : public ::testing::Test {
     fx.click(item);
     fx.host().settle(2);
     EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
+  }
+  // Frame `to` is a key with the `copied` shape.
+  void expectPastedKey(int to, const Polygon& copied) {
+    const std::vector<int> now = keyFrames();
+    EXPECT_EQ(std::count(now.begin(), now.end(), to), 1) << "the pasted shape is a key";
+    const Polygon pasted = editor().shape().evaluate(to);
+    ASSERT_EQ(pasted.size(), copied.size());
+    for (std::size_t i = 0; i < pasted.size(); ++i) {
+      EXPECT_NEAR(pasted[i].x, copied[i].x, 1e-6) << i;
+      EXPECT_NEAR(pasted[i].y, copied[i].y, 1e-6) << i;
+    }
   }
   // Undo gives the sample's shape back, redo `edited`.
   void expectExactUndoRedo(const std::string& edited) {
@@ -135,14 +140,7 @@ TEST_F(Timeline, CopyAndPasteMakeAKeyOfTheCopiedShape) {
   const Polygon copied = editor().shape().evaluate(from);
   ASSERT_EQ(run("frame " + std::to_string(from) + "\ncopy\npaste " + std::to_string(to) + "\n"), "");
   EXPECT_EQ(editor().frame(), to);
-  const std::vector<int> now = keyFrames();
-  EXPECT_EQ(std::count(now.begin(), now.end(), to), 1) << "the pasted shape is a key";
-  const Polygon pasted = editor().shape().evaluate(to);
-  ASSERT_EQ(pasted.size(), copied.size());
-  for (std::size_t i = 0; i < pasted.size(); ++i) {
-    EXPECT_NEAR(pasted[i].x, copied[i].x, 1e-6) << i;
-    EXPECT_NEAR(pasted[i].y, copied[i].y, 1e-6) << i;
-  }
+  expectPastedKey(to, copied);
   expectExactUndoRedo(shapeJson());
   EXPECT_NE(run("undo\nundo\n").find("nothing to undo"), std::string::npos);
 }
@@ -261,13 +259,7 @@ TEST_F(Timeline, WheelZoomsAboutTheMouseAndMiddleDragPans) {
 }
 
 TEST_F(Timeline, RightClickOnAKeySelectsItAndOpensTheMenu) {
-  const ImVec2 at = keyAt(keys[2]);
-  ImGuiIO& io = ImGui::GetIO();
-  fx.mouseTo(at.x, at.y, false);
-  io.MouseDown[1] = true;
-  fx.host().frame();
-  io.MouseDown[1] = false;
-  fx.host().frame();
+  fx.rightClick(keyAt(keys[2]));
   EXPECT_TRUE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
   EXPECT_EQ(editor().keySelection(), (std::set<int>{keys[2]}));
   EXPECT_EQ(editor().frame(), keys[2]);
@@ -319,14 +311,7 @@ TEST_F(Timeline, MenuCopyAndPasteCopyTheShapeToAnotherFrame) {
   openMenuAt(to);
   EXPECT_EQ(editor().frame(), to);
   clickItem(timeline().menu_at.paste);
-  const std::vector<int> now = keyFrames();
-  EXPECT_EQ(std::count(now.begin(), now.end(), to), 1) << "the pasted shape is a key";
-  const Polygon pasted = editor().shape().evaluate(to);
-  ASSERT_EQ(pasted.size(), copied.size());
-  for (std::size_t i = 0; i < pasted.size(); ++i) {
-    EXPECT_NEAR(pasted[i].x, copied[i].x, 1e-6) << i;
-    EXPECT_NEAR(pasted[i].y, copied[i].y, 1e-6) << i;
-  }
+  expectPastedKey(to, copied);
   expectExactUndoRedo(shapeJson());
 }
 
