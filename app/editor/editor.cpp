@@ -74,6 +74,14 @@ void Editor::draw() {
   if (files_.autosaveDue(io.DeltaTime)) autosave();
 }
 
+void Editor::setUiScale(float scale) {
+  scale = std::clamp(scale, 1.0f, 4.0f);
+  if (scale == config_.ui_scale) return;
+  config_.ui_scale = scale;
+  theme::rescale(scale);
+  ViewportRenderer::uploadFontAtlas();
+}
+
 void Editor::advancePlayback(double seconds) {
   if (!playing_ || !snapshot_) {
     play_accumulator_ = 0.0;
@@ -172,6 +180,7 @@ void Editor::refreshShown() {
   shown_.shape = &shape();
   shown_.selection = &selection_;
   shown_.key_selection = &key_selection_;
+  shown_.ripple = ripple_ ? &*ripple_ : nullptr;
   shown_.can_paste = clipboard_.has_value();
   shown_.plate_loaded = renderer_.hasPlate() || plateLoading();
   shown_.last_error = last_error_ ? &*last_error_ : nullptr;
@@ -186,6 +195,7 @@ void Editor::refreshShown() {
   shown_.can_edit = canEdit();
   shown_.computing = worker_->status().busy;
   shown_.screenshot_mode = config_.screenshot_mode;
+  shown_.ui_scale = config_.ui_scale;
 }
 
 void Editor::ViewEdits::seekFrame(int frame) {
@@ -258,8 +268,7 @@ void Editor::ViewEdits::deleteKeyframeHere() {
 }
 
 void Editor::ViewEdits::addPoint(int edge, double t) {
-  if (const std::string why = editor_.addPoint(edge, t); !why.empty()) editor_.notify(why, true);
-  editor_.refreshShown();
+  showOutcome(editor_.addPoint(edge, t));
 }
 
 void Editor::ViewEdits::deletePin(std::size_t index) {
