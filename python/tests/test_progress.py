@@ -30,7 +30,9 @@ def test_returning_false_cancels():
 
     with pytest.raises(tutrace.Cancelled):
         tutrace.trace(big, progress=stop)
-    assert max(calls) < 0.9
+    # the call that said stop was the last one (reports come at most every 20 ms, so
+    # how far the trace got by then depends on the machine)
+    assert sum(fraction >= 0.3 for fraction in calls) == 1
 
 
 def test_raising_cancels_and_comes_out(disc):
