@@ -9,6 +9,7 @@
 #include <cstring>
 #include <vector>
 
+#include "input/image_bytes.h"
 #include "input/exr_piz.h"
 #include "input/exr_zip.h"
 #include "support/simd.h"
@@ -18,16 +19,6 @@ namespace {
 
 constexpr int kNone = 0, kZips = 2, kZip = 3, kPiz = 4;
 
-std::int32_t readInt32(const unsigned char* p) {
-  return static_cast<std::int32_t>(std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
-                                   std::uint32_t{p[3]} << 24);
-}
-
-std::uint64_t readUint64(const unsigned char* p) {
-  std::uint64_t v = 0;
-  for (int i = 7; i >= 0; --i) v = v << 8 | p[i];
-  return v;
-}
 
 // Up to 64 samples' test bits, sample i in bit i.
 std::uint64_t testSamples(const ExrSampleTest& test, const unsigned char* p, int count) {
@@ -196,7 +187,7 @@ class ChunkDecoder {
     const unsigned char* table = reader_.read(h_.table_offset, static_cast<std::size_t>(chunks) * 8);
     if (!table) return false;
     offsets_.assign(static_cast<std::size_t>(chunks), 0);
-    for (std::size_t i = 0; i < offsets_.size(); ++i) offsets_[i] = readUint64(table + 8 * i);
+    for (std::size_t i = 0; i < offsets_.size(); ++i) offsets_[i] = littleEndian64(table + 8 * i);
     for (std::int64_t i = 0; i < chunks; ++i) {
       ChunkBox box;
       box.x0 = h_.data.x0 + (h_.tiled ? i % columns * h_.tile_width : 0);
@@ -215,11 +206,11 @@ class ChunkDecoder {
     if (offset > static_cast<std::uint64_t>(INT64_MAX)) return false;
     const unsigned char* head = reader_.read(static_cast<std::int64_t>(offset), head_bytes);
     if (!head) return false;
-    if (h_.tiled ? readInt32(head) != tile_x || readInt32(head + 4) != tile_y || readInt32(head + 8) != 0 ||
-                       readInt32(head + 12) != 0
-                 : readInt32(head) != box.y0)
+    if (h_.tiled ? littleEndianInt32(head) != tile_x || littleEndianInt32(head + 4) != tile_y ||
+                       littleEndianInt32(head + 8) != 0 || littleEndianInt32(head + 12) != 0
+                 : littleEndianInt32(head) != box.y0)
       return false;
-    const std::int32_t packed_bytes = readInt32(head + head_bytes - 4);
+    const std::int32_t packed_bytes = littleEndianInt32(head + head_bytes - 4);
     const auto raw_bytes = static_cast<std::size_t>(box.rows * box.width * pixel_bytes_);
     if (packed_bytes <= 0 || static_cast<std::size_t>(packed_bytes) > raw_bytes) return false;
     const auto bytes = static_cast<std::size_t>(packed_bytes);

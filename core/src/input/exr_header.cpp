@@ -15,10 +15,6 @@ constexpr std::uint32_t kTiledFlag = 0x200, kLongNamesFlag = 0x400, kDeepFlag = 
 // width) may take: a hostile header cannot make OpenEXR allocate more.
 constexpr std::int64_t kMaxChunkBytes = std::int64_t{512} << 20;
 
-std::uint32_t le32(const unsigned char* p) {
-  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
-}
-std::int32_t sle32(const unsigned char* p) { return static_cast<std::int32_t>(le32(p)); }
 
 // Reads a NUL-terminated name of at most `limit` characters at `pos` (advanced past it).
 std::string readName(ByteReader& reader, std::size_t limit, const ByteSource& source) {
@@ -34,7 +30,7 @@ std::string readName(ByteReader& reader, std::size_t limit, const ByteSource& so
 
 Box readBox(const std::vector<unsigned char>& v, const ByteSource& source) {
   if (v.size() != 16) source.fail("corrupt OpenEXR header (a window attribute of " + std::to_string(v.size()) + " bytes)");
-  return {sle32(&v[0]), sle32(&v[4]), sle32(&v[8]), sle32(&v[12])};
+  return {littleEndianInt32(&v[0]), littleEndianInt32(&v[4]), littleEndianInt32(&v[8]), littleEndianInt32(&v[12])};
 }
 
 std::vector<ExrChannel> readChannels(const std::vector<unsigned char>& v, std::size_t name_limit, const ByteSource& source) {
@@ -46,12 +42,12 @@ std::vector<ExrChannel> readChannels(const std::vector<unsigned char>& v, std::s
     c.name.assign(v.begin() + static_cast<std::ptrdiff_t>(i), end);
     i = static_cast<std::size_t>(end - v.begin()) + 1;
     if (c.name.size() > name_limit || i + 16 > v.size()) source.fail("corrupt OpenEXR channel list");
-    const std::int32_t type = sle32(&v[i]);
+    const std::int32_t type = littleEndianInt32(&v[i]);
     if (type < 0 || type > 2) source.fail("corrupt OpenEXR channel list (pixel type " + std::to_string(type) + ")");
     c.type = type;
     c.bytes = type == 1 ? 2 : 4;
-    c.x_sampling = sle32(&v[i + 8]);
-    c.y_sampling = sle32(&v[i + 12]);
+    c.x_sampling = littleEndianInt32(&v[i + 8]);
+    c.y_sampling = littleEndianInt32(&v[i + 12]);
     i += 16;
     channels.push_back(std::move(c));
   }
@@ -78,7 +74,7 @@ int linesPerChunk(int compression) {
 ExrHeader readExrHeader(const ByteSource& source) {
   unsigned char start[8] = {};
   if (source.read(0, start, 8) != 8 || std::memcmp(start, kMagic, 4) != 0) source.fail("not an OpenEXR file");
-  const std::uint32_t version = le32(start + 4);
+  const std::uint32_t version = littleEndian32(start + 4);
   if ((version & 0xff) != 2) source.fail("unsupported OpenEXR version " + std::to_string(version & 0xff));
   if (version & kDeepFlag) source.fail("deep OpenEXR files are not supported (flat images only)");
   if (version & kMultiPartFlag) source.fail("multi-part OpenEXR files are not supported (single-part only)");
@@ -96,7 +92,7 @@ ExrHeader readExrHeader(const ByteSource& source) {
     const std::string type = readName(reader, name_limit, source);
     unsigned char size_bytes[4];
     if (reader.read(size_bytes, 4) != 4) source.fail("truncated OpenEXR header");
-    const std::int32_t size = sle32(size_bytes);
+    const std::int32_t size = littleEndianInt32(size_bytes);
     if (size < 0 || size > source.size() - reader.position())
       source.fail("truncated OpenEXR header (attribute " + name + " of " + std::to_string(size) + " bytes)");
     const bool wanted = name == "dataWindow" || name == "displayWindow" || name == "channels" ||
@@ -111,7 +107,8 @@ ExrHeader readExrHeader(const ByteSource& source) {
     if (name == "displayWindow") h.display = readBox(value, source), seen_display = true;
     if (name == "channels") h.channels = readChannels(value, name_limit, source), seen_channels = true;
     if (name == "compression" && !value.empty()) h.compression = value[0];
-    if (name == "tiles" && value.size() >= 8) h.tile_width = le32(&value[0]), h.tile_height = le32(&value[4]);
+    if (name == "tiles" && value.size() >= 8)
+      h.tile_width = littleEndian32(&value[0]), h.tile_height = littleEndian32(&value[4]);
     if (name == "tiles" && value.size() >= 9) h.level_mode = value[8] & 0xf;
   }
   if (!seen_data || !seen_display || !seen_channels)

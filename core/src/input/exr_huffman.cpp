@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "input/image_bytes.h"
+
 namespace tutrace::detail {
 namespace {
 
@@ -16,15 +18,13 @@ constexpr std::size_t kLongChunkValues = 4096;
 // code; OpenEXR's encoder cannot make longer ones for any chunk size it writes.
 constexpr int kMaxDecodedLength = 56;
 
-std::uint32_t le32(const unsigned char* p) {
-  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
-}
 
 }  // namespace
 
 bool PizHuffmanDecoder::decode(const unsigned char* in, std::size_t bytes, std::uint16_t* out, std::size_t count) {
   if (bytes < 20 || count == 0) return false;
-  const std::uint32_t first = le32(in), last = le32(in + 4), table_bytes = le32(in + 8), bits = le32(in + 12);
+  const std::uint32_t first = littleEndian32(in), last = littleEndian32(in + 4);
+  const std::uint32_t table_bytes = littleEndian32(in + 8), bits = littleEndian32(in + 12);
   if (first > last || last >= kSymbols || table_bytes > bytes - 20) return false;
   const std::size_t data_bytes = (std::uint64_t{bits} + 7) / 8;
   if (data_bytes != bytes - 20 - table_bytes) return false;

@@ -4,13 +4,14 @@
 #include <bit>
 #include <cstring>
 
+#include "input/image_bytes.h"
+
 namespace tutrace::detail {
 namespace {
 
 constexpr std::uint32_t kBitmapBytes = (1u << 16) / 8;
 constexpr std::uint32_t kMaxRank14 = 1u << 14;  // ranks below it: the 14-bit transform
 
-std::uint32_t le16(const unsigned char* p) { return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8; }
 
 // One inverse Haar step, (low, high) -> (a, b). The 14-bit one works on signed 16-bit
 // values, the 16-bit one modulo 1 << 16; both keep every value 16 bits as OpenEXR does.
@@ -78,7 +79,7 @@ void unwavelet(std::uint16_t* in, std::int64_t nx, std::int64_t ox, std::int64_t
 
 bool PizChunkDecoder::readBitmap(const unsigned char* packed, std::size_t packed_bytes, std::size_t& at) {
   if (packed_bytes < 4) return false;
-  const std::uint32_t first = le16(packed), last = le16(packed + 2);
+  const std::uint32_t first = littleEndian16(packed), last = littleEndian16(packed + 2);
   at = 4;
   if (last >= kBitmapBytes) return false;
   const unsigned char* const bitmap = packed + at;  // bytes first..last of the whole bitmap

@@ -12,6 +12,17 @@
 
 namespace tutrace::detail {
 
+// Integers stored at p in a file format's byte order.
+inline std::uint32_t littleEndian16(const unsigned char* p) { return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8; }
+inline std::uint32_t littleEndian32(const unsigned char* p) { return littleEndian16(p) | littleEndian16(p + 2) << 16; }
+inline std::int32_t littleEndianInt32(const unsigned char* p) { return static_cast<std::int32_t>(littleEndian32(p)); }
+inline std::uint64_t littleEndian64(const unsigned char* p) {
+  return std::uint64_t{littleEndian32(p)} | std::uint64_t{littleEndian32(p + 4)} << 32;
+}
+inline std::uint32_t bigEndian32(const unsigned char* p) {
+  return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 | p[3];
+}
+
 // Throws Error(BadInput) "PATH (frame N): problem" naming the file and the frame.
 [[noreturn]] void failFrame(const std::string& path, int frame, const std::string& problem);
 

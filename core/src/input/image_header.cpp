@@ -16,11 +16,6 @@ namespace {
 constexpr int kMaxSide = 1 << 24;  // stb_image's own limit on either side
 constexpr std::int64_t kMaxPnmHeaderBytes = 1 << 20;
 
-std::uint32_t le16(const unsigned char* p) { return p[0] | (std::uint32_t{p[1]} << 8); }
-std::uint32_t le32(const unsigned char* p) { return le16(p) | (le16(p + 2) << 16); }
-std::uint32_t be32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
-}
 int bitCount(std::uint32_t v) {
   int n = 0;
   for (; v; v &= v - 1) ++n;
@@ -49,13 +44,13 @@ ImageHeader readPng(const ByteSource& source) {
   auto chunk = headerBytes<8>(source, pos, 8, "PNG");
   if (std::equal(chunk.begin() + 4, chunk.end(), "CgBI")) {
     h.png_raw_deflate = true;
-    pos += 12 + be32(chunk.data());
+    pos += 12 + bigEndian32(chunk.data());
     chunk = headerBytes<8>(source, pos, 8, "PNG");
   }
-  if (!std::equal(chunk.begin() + 4, chunk.end(), "IHDR") || be32(chunk.data()) != 13)
+  if (!std::equal(chunk.begin() + 4, chunk.end(), "IHDR") || bigEndian32(chunk.data()) != 13)
     source.fail("corrupt PNG (the first chunk is not a 13-byte IHDR)");
   const auto ihdr = headerBytes<13>(source, pos + 8, 13, "PNG");
-  const std::uint32_t width = be32(ihdr.data()), height = be32(ihdr.data() + 4);
+  const std::uint32_t width = bigEndian32(ihdr.data()), height = bigEndian32(ihdr.data() + 4);
   if (width > 0x7fffffffu || height > 0x7fffffffu) source.fail("corrupt PNG (width or height over 2^31)");
   h.width = static_cast<int>(width);
   h.height = static_cast<int>(height);
@@ -128,8 +123,8 @@ ImageHeader readBmp(const ByteSource& source) {
   ImageHeader h;
   h.format = ImageFormat::Bmp;
   const auto file_header = headerBytes<18>(source, 0, 18, "BMP");
-  const auto offset = static_cast<std::int32_t>(le32(file_header.data() + 10));
-  const std::uint32_t header_size = le32(file_header.data() + 14);
+  const auto offset = static_cast<std::int32_t>(littleEndian32(file_header.data() + 10));
+  const std::uint32_t header_size = littleEndian32(file_header.data() + 14);
   if (header_size != 12 && header_size != 40 && header_size != 56 && header_size != 108 && header_size != 124)
     source.fail("BMP with a " + std::to_string(header_size) + "-byte info header is not supported");
   if (offset < 0) source.fail("corrupt BMP (negative data offset)");
@@ -140,16 +135,16 @@ ImageHeader readBmp(const ByteSource& source) {
   std::int64_t width = 0, height = 0;
   int planes = 0, bpp = 0, compression = 0;
   if (header_size == 12) {
-    width = le16(p);
-    height = le16(p + 2);
-    planes = static_cast<int>(le16(p + 4));
-    bpp = static_cast<int>(le16(p + 6));
+    width = littleEndian16(p);
+    height = littleEndian16(p + 2);
+    planes = static_cast<int>(littleEndian16(p + 4));
+    bpp = static_cast<int>(littleEndian16(p + 6));
   } else {
-    width = static_cast<std::int32_t>(le32(p));
-    height = static_cast<std::int32_t>(le32(p + 4));
-    planes = static_cast<int>(le16(p + 8));
-    bpp = static_cast<int>(le16(p + 10));
-    compression = static_cast<std::int32_t>(le32(p + 12));
+    width = static_cast<std::int32_t>(littleEndian32(p));
+    height = static_cast<std::int32_t>(littleEndian32(p + 4));
+    planes = static_cast<int>(littleEndian16(p + 8));
+    bpp = static_cast<int>(littleEndian16(p + 10));
+    compression = static_cast<std::int32_t>(littleEndian32(p + 12));
   }
   if (planes != 1) source.fail("corrupt BMP (" + std::to_string(planes) + " colour planes)");
   if (compression == 1 || compression == 2) source.fail("RLE-compressed BMP is not supported");
@@ -169,7 +164,7 @@ ImageHeader readBmp(const ByteSource& source) {
       std::copy(extra.begin(), extra.end(), info.begin() + header_size);
     }
     const unsigned char* m = info.data() + (header_size >= 108 ? 40 : header_size);
-    for (int i = 0; i < (header_size >= 108 ? 4 : 3); ++i) masks[i] = le32(m + 4 * i);
+    for (int i = 0; i < (header_size >= 108 ? 4 : 3); ++i) masks[i] = littleEndian32(m + 4 * i);
     if (header_size < 108) {
       header_end += 12;
       if (masks[0] == masks[1] && masks[1] == masks[2]) source.fail("corrupt BMP (identical colour masks)");
@@ -213,7 +208,7 @@ ImageHeader readBmp(const ByteSource& source) {
 // and where its pixel data lies.
 bool readTgaLayout(const std::array<unsigned char, 18>& b, ImageHeader& h) {
   const int colormap_type = b[1], type = b[2], colormap_bits = b[7], bpp = b[16];
-  const int width = static_cast<int>(le16(&b[12])), height = static_cast<int>(le16(&b[14]));
+  const int width = static_cast<int>(littleEndian16(&b[12])), height = static_cast<int>(littleEndian16(&b[14]));
   const bool indexed = colormap_type == 1;
   if (colormap_type > 1 || width < 1 || height < 1) return false;
   if (indexed) {
@@ -235,11 +230,11 @@ bool readTgaLayout(const std::array<unsigned char, 18>& b, ImageHeader& h) {
   h.tga_pixel_bytes = indexed ? bpp / 8 : rgb16 ? 2 : components;
   // stb_image skips the ID field, then the palette (of `components` bytes an entry).
   const std::int64_t palette_entry = rgb16 ? 2 : components;
-  h.data_offset = 18 + b[0] + (indexed ? le16(&b[5]) * palette_entry : 0);
+  h.data_offset = 18 + b[0] + (indexed ? littleEndian16(&b[5]) * palette_entry : 0);
   h.data_end = h.tga_rle ? 0 : h.data_offset + std::int64_t{width} * height * h.tga_pixel_bytes;
   if (indexed) {
     h.index_bits = bpp;
-    h.palette_size = static_cast<int>(le16(&b[5]));
+    h.palette_size = static_cast<int>(littleEndian16(&b[5]));
   }
   return true;
 }
@@ -250,7 +245,8 @@ ImageHeader readTga(const ByteSource& source, const std::array<unsigned char, 18
   if (b[1] == 1) {
     if (h.palette_size == 0) source.fail("corrupt TGA (an empty palette)");
     // stb_image would skip this many bytes, not entries, and misplace every colour.
-    if (le16(&b[3]) != 0) source.fail("TGA whose palette starts at entry " + std::to_string(le16(&b[3])) + " is not supported");
+    if (littleEndian16(&b[3]) != 0)
+      source.fail("TGA whose palette starts at entry " + std::to_string(littleEndian16(&b[3])) + " is not supported");
   }
   return h;
 }
@@ -258,7 +254,7 @@ ImageHeader readTga(const ByteSource& source, const std::array<unsigned char, 18
 // Palette indices of `count` pixels of `pixel_bytes` bytes each (8- or 16-bit LE).
 void checkIndices(const unsigned char* p, std::int64_t count, int pixel_bytes, const ImageHeader& h, const ByteSource& source) {
   for (std::int64_t i = 0; i < count; ++i, p += pixel_bytes) {
-    const std::uint32_t index = pixel_bytes == 2 ? le16(p) : *p;
+    const std::uint32_t index = pixel_bytes == 2 ? littleEndian16(p) : *p;
     if (index >= static_cast<std::uint32_t>(h.palette_size))
       source.fail("corrupt TGA (a palette index of " + std::to_string(index) + ", the palette has " +
                   std::to_string(h.palette_size) + " colours)");

@@ -14,10 +14,6 @@ namespace {
 
 constexpr std::size_t kPieceBytes = 64 * 1024;
 
-std::uint32_t be32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
-}
-
 // Checks that every index of a palette image's rows names a palette entry: stb_image
 // reads missing entries from uninitialised memory.
 void checkPaletteRow(const PngPass& pass, const unsigned char* row, int depth, int palette_size, const ByteSource& source) {
@@ -106,7 +102,7 @@ std::int64_t compressedImageDataBytes(const ByteSource& source) {
   for (std::int64_t pos = 8; pos + 8 <= source.size();) {
     unsigned char head[8];
     source.read(pos, head, 8);
-    const std::uint32_t length = be32(head);
+    const std::uint32_t length = bigEndian32(head);
     if (length > 0x7fffffffu) break;
     if (std::memcmp(head + 4, "IDAT", 4) == 0) total += length;
     if (std::memcmp(head + 4, "IEND", 4) == 0) break;
@@ -150,7 +146,7 @@ void checkPng(const ImageHeader& header, const ByteSource& source, PngImageReade
   while (pos + 8 <= source.size()) {
     unsigned char head[8];
     source.read(pos, head, 8);
-    const std::uint32_t length = be32(head);
+    const std::uint32_t length = bigEndian32(head);
     std::string type;
     for (int i = 4; i < 8; ++i) type += std::isalpha(head[i]) ? static_cast<char>(head[i]) : '?';
     if (length > 0x7fffffffu) source.fail("corrupt PNG (bad length in chunk " + type + ")");
@@ -172,7 +168,7 @@ void checkPng(const ImageHeader& header, const ByteSource& source, PngImageReade
     }
     unsigned char stored[4];
     source.read(pos + 8 + length, stored, 4);
-    if (crc != be32(stored)) source.fail("corrupt PNG (bad CRC in chunk " + type + ")");
+    if (crc != bigEndian32(stored)) source.fail("corrupt PNG (bad CRC in chunk " + type + ")");
     if (type == "IEND") {
       if (count_inflated) image_data.finish();
       return;
