@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import tutrace
+from conftest import disc_frames
 
 
 def test_moving_disc_is_one_fill_close_to_the_disc(disc):
@@ -63,6 +64,14 @@ def test_array_forms_give_the_same_shapes(disc):
     assert tutrace.trace(disc.astype(np.uint8) * 255).to_json() == reference
     assert tutrace.trace([frame.astype(np.float32) for frame in disc]).to_json() == reference
     assert tutrace.trace(np.asfortranarray(disc)).to_json() == reference
+
+
+def test_every_nonzero_byte_is_inside_at_any_width():
+    discs = disc_frames(frames=6, width=203, height=97, radius=30.0)
+    values = (np.arange(discs[0].size, dtype=np.int64) % 255 + 1).astype(np.uint8).reshape(discs[0].shape)
+    reference = tutrace.trace(discs).to_json()
+    assert tutrace.trace(np.where(discs, values, 0).astype(np.uint8)).to_json() == reference
+    assert tutrace.trace(np.where(discs, 0, values).astype(np.uint8)).to_json() != reference
 
 
 def test_plate_options(disc):
