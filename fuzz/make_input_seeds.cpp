@@ -78,6 +78,14 @@ int main(int argc, char** argv) {
   ExrSpec tiled_piz{kW, kH, 1, 2, 12, 9, false, true, false, {{"A", plane(12, 9)}, {"B", plane(12, 9)}}, true};
   ok &= writeExr((tmp / "tiled_float_piz.exr").string(), tiled_piz);
   seed(tmp / "tiled_float_piz.exr", exr, half_threshold);
+  ExrSpec rle = piz;
+  rle.compression = 1;  // RLE
+  ok &= writeExr((tmp / "scanline_half_rle.exr").string(), rle);
+  seed(tmp / "scanline_half_rle.exr", exr, half_threshold);
+  ExrSpec pxr24{kW, kH, 0, 0, 0, 0, false, false, false, {{"A", plane(kW, kH)}, {"B", plane(kW, kH), 0}}};
+  pxr24.compression = 5;  // PXR24, a uint channel beside the float matte
+  ok &= writeExr((tmp / "scanline_float_pxr24.exr").string(), pxr24);
+  seed(tmp / "scanline_float_pxr24.exr", exr, half_threshold);
 
   const fs::path tiff = corpus / "fuzz_tiff_decode";
   ok &= writeTiff((tmp / "grey8_two_pages.tif").string(), {tiffPage(1, 8), tiffPage(1, 8)});

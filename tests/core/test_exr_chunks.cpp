@@ -1,4 +1,4 @@
-// The direct OpenEXR chunk path (uncompressed, ZIPS, ZIP and PIZ, scanline and tiled)
+// The direct OpenEXR chunk path (uncompressed, RLE, ZIPS, ZIP, PIZ and PXR24, scanline and tiled)
 // against OpenEXR's own decode: files written with OpenEXR (random mattes and noise,
 // odd sizes and tiles, data windows off the origin, several channels of mixed types),
 // read back by OpenEXR and thresholded, must give the direct path's mask bit for bit;
@@ -35,7 +35,7 @@ struct Layout {
   int data_x0 = 0, data_y0 = 0, data_w = 0, data_h = 0;
   int tile_w = 0, tile_h = 0;                    // 0: scanlines
   Imf::Compression compression = Imf::PIZ_COMPRESSION;
-  std::vector<std::pair<std::string, bool>> channels;  // name, half
+  std::vector<std::pair<std::string, int>> channels;  // name, Imf::PixelType
   bool ramp = false;  // smooth bit patterns, a different one at almost every pixel
 };
 
@@ -80,12 +80,14 @@ void writeLayout(const std::string& path, const Layout& l, double noise, std::mt
   spec.tiled = l.tile_w > 0;
   spec.tile_width = l.tile_w, spec.tile_height = l.tile_h;
   spec.compression = l.compression;
-  for (const auto& [name, is_half] : l.channels) {
+  for (const auto& [name, type] : l.channels) {
     std::vector<float> values = randomValues(l.data_w, l.data_h, noise, rng);
+    if (type == Imf::UINT)
+      for (float& v : values) v = static_cast<float>(rng() % 70000);
     if (l.ramp)
       for (int i = 0; i < l.data_w * l.data_h; ++i)
-        values[static_cast<std::size_t>(i)] = rampValue(i % l.data_w, i / l.data_w, is_half);
-    spec.channels.push_back({name, std::move(values), is_half ? 1 : 0});
+        values[static_cast<std::size_t>(i)] = rampValue(i % l.data_w, i / l.data_w, type == Imf::HALF);
+    spec.channels.push_back({name, std::move(values), type});
   }
   std::string error;
   ASSERT_TRUE(testing::writeExr(path, spec, &error)) << error;
@@ -155,8 +157,10 @@ std::string describe(const Layout& l) {
 
 std::vector<Layout> layouts() {
   std::vector<Layout> all;
-  const std::vector<std::vector<std::pair<std::string, bool>>> channel_sets = {
-      {{"A", true}}, {{"A", false}}, {{"A", true}, {"B", false}, {"G", true}, {"R", false}}};
+  const int kHalf = Imf::HALF, kFloat = Imf::FLOAT, kUint = Imf::UINT;
+  const std::vector<std::vector<std::pair<std::string, int>>> channel_sets = {
+      {{"A", kHalf}}, {{"A", kFloat}}, {{"A", kHalf}, {"B", kFloat}, {"G", kHalf}, {"R", kFloat}},
+      {{"A", kFloat}, {"B", kUint}, {"G", kHalf}}};
   struct Size {
     int w, h, x0, y0, dw, dh;
   };
@@ -165,17 +169,18 @@ std::vector<Layout> layouts() {
                         {200, 70, 0, 0, 200, 70}};
   const int tiles[][2] = {{0, 0}, {16, 16}, {7, 5}, {64, 64}, {100, 3}};
   int k = 0;
-  for (const Imf::Compression compression : {Imf::PIZ_COMPRESSION, Imf::ZIP_COMPRESSION, Imf::ZIPS_COMPRESSION, Imf::NO_COMPRESSION})
+  for (const Imf::Compression compression : {Imf::PIZ_COMPRESSION, Imf::ZIP_COMPRESSION, Imf::ZIPS_COMPRESSION,
+                                             Imf::RLE_COMPRESSION, Imf::PXR24_COMPRESSION, Imf::NO_COMPRESSION})
     for (const Size& s : sizes)
       for (const auto& tile : tiles) {
         if (tile[0] > 2 * s.dw + 64 || tile[1] > 2 * s.dh + 64) continue;  // refused as hostile (exr_header.h)
-        Layout l{s.w, s.h, s.x0, s.y0, s.dw, s.dh, tile[0], tile[1], compression, channel_sets[static_cast<std::size_t>(k++ % 3)]};
+        Layout l{s.w, s.h, s.x0, s.y0, s.dw, s.dh, tile[0], tile[1], compression, channel_sets[static_cast<std::size_t>(k++ % 4)]};
         all.push_back(l);
       }
   // Chunks of over 1 << 14 distinct words: PIZ's 16-bit wavelet.
-  all.push_back({2000, 40, 0, 0, 2000, 40, 0, 0, Imf::PIZ_COMPRESSION, {{"A", true}}, true});
-  all.push_back({1500, 40, 0, 0, 1500, 40, 0, 0, Imf::PIZ_COMPRESSION, {{"A", false}}, true});
-  all.push_back({1200, 70, 0, 0, 1200, 70, 1100, 70, Imf::PIZ_COMPRESSION, {{"A", true}, {"Z", false}}, true});
+  all.push_back({2000, 40, 0, 0, 2000, 40, 0, 0, Imf::PIZ_COMPRESSION, {{"A", kHalf}}, true});
+  all.push_back({1500, 40, 0, 0, 1500, 40, 0, 0, Imf::PIZ_COMPRESSION, {{"A", kFloat}}, true});
+  all.push_back({1200, 70, 0, 0, 1200, 70, 1100, 70, Imf::PIZ_COMPRESSION, {{"A", kHalf}, {"Z", kFloat}}, true});
   return all;
 }
 
@@ -188,6 +193,7 @@ TEST(ExrChunks, DirectPathMatchesOpenExrPixelForPixel) {
       const std::string path = dir.file("m.exr");
       ASSERT_NO_FATAL_FAILURE(writeLayout(path, l, noise, rng));
       for (const auto& channel : l.channels) {
+        if (channel.second == Imf::UINT) continue;  // not a matte: left to OpenEXR
         const std::optional<OpenExrPlane> plane = openExrPlane(path, channel.first);
         ASSERT_TRUE(plane) << describe(l);
         for (const float threshold : {0.5f, 1e-3f, 1.0f}) {
@@ -211,9 +217,12 @@ TEST(ExrChunks, DirectPathMatchesOpenExrPixelForPixel) {
 TEST(ExrChunks, DamagedChunksDecodeOrFailAsOpenExrDoes) {
   TempDir dir;
   std::mt19937 rng(99);
-  const Layout cases[] = {{123, 47, 3, -2, 117, 47, 0, 0, Imf::PIZ_COMPRESSION, {{"A", true}, {"B", false}}},
-                          {70, 50, 0, 0, 70, 50, 16, 16, Imf::PIZ_COMPRESSION, {{"A", true}}},
-                          {70, 50, 0, 0, 70, 50, 16, 16, Imf::ZIP_COMPRESSION, {{"A", false}}}};
+  const int kHalf = Imf::HALF, kFloat = Imf::FLOAT, kUint = Imf::UINT;
+  const Layout cases[] = {{123, 47, 3, -2, 117, 47, 0, 0, Imf::PIZ_COMPRESSION, {{"A", kHalf}, {"B", kFloat}}},
+                          {70, 50, 0, 0, 70, 50, 16, 16, Imf::PIZ_COMPRESSION, {{"A", kHalf}}},
+                          {70, 50, 0, 0, 70, 50, 16, 16, Imf::ZIP_COMPRESSION, {{"A", kFloat}}},
+                          {123, 47, 3, -2, 117, 47, 0, 0, Imf::RLE_COMPRESSION, {{"A", kHalf}, {"B", kFloat}}},
+                          {70, 50, 0, 0, 70, 50, 16, 16, Imf::PXR24_COMPRESSION, {{"A", kFloat}, {"B", kUint}, {"C", kHalf}}}};
   int damaged = 0, decoded = 0;
   for (const Layout& l : cases) {
     const std::string clean = dir.file("clean.exr");
@@ -245,7 +254,7 @@ TEST(ExrChunks, DamagedChunksDecodeOrFailAsOpenExrDoes) {
       }
     }
   }
-  EXPECT_EQ(damaged, 450);
+  EXPECT_EQ(damaged, 750);
   EXPECT_GT(decoded, 0);
 }
 

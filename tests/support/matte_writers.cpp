@@ -35,15 +35,21 @@ bool writeExr(const std::string& path, const ExrSpec& spec, std::string* error) 
                                          : spec.zip                ? Imf::ZIP_COMPRESSION
                                                                    : Imf::NO_COMPRESSION;
     Imf::Header header(display, data, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y, compression);
-    const auto isHalf = [&spec](const ExrChannelData& c) { return c.half < 0 ? spec.half : c.half == 1; };
-    for (const ExrChannelData& c : spec.channels)
-      header.channels().insert(c.name, Imf::Channel(isHalf(c) ? Imf::HALF : Imf::FLOAT));
+    const auto typeOf = [&spec](const ExrChannelData& c) {
+      return c.type >= 0 ? static_cast<Imf::PixelType>(c.type) : spec.half ? Imf::HALF : Imf::FLOAT;
+    };
+    for (const ExrChannelData& c : spec.channels) header.channels().insert(c.name, Imf::Channel(typeOf(c)));
     std::vector<std::vector<half>> halves;
+    std::vector<std::vector<unsigned>> uints;
     Imf::FrameBuffer buffer;
     for (const ExrChannelData& c : spec.channels) {
-      if (isHalf(c)) {
+      if (typeOf(c) == Imf::HALF) {
         halves.emplace_back(c.values.begin(), c.values.end());
         buffer.insert(c.name, Imf::Slice::Make(Imf::HALF, halves.back().data(), data, sizeof(half), sizeof(half) * dw));
+      } else if (typeOf(c) == Imf::UINT) {
+        uints.emplace_back();
+        for (const float v : c.values) uints.back().push_back(v >= 0.0f && v < 4e9f ? static_cast<unsigned>(v) : 7u);
+        buffer.insert(c.name, Imf::Slice::Make(Imf::UINT, uints.back().data(), data, sizeof(unsigned), sizeof(unsigned) * dw));
       } else {
         buffer.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.values.data(), data, sizeof(float), sizeof(float) * dw));
       }

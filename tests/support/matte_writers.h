@@ -12,7 +12,7 @@ namespace tutrace::testing {
 struct ExrChannelData {
   std::string name;
   std::vector<float> values;
-  int half = -1;  // 1 half, 0 float, -1 as ExrSpec::half
+  int type = -1;  // an Imf::PixelType (0 uint: the values truncated, 1 half, 2 float); -1 as ExrSpec::half
 };
 
 struct ExrSpec {

@@ -11,14 +11,15 @@
 
 #include "input/image_bytes.h"
 #include "input/exr_piz.h"
+#include "input/exr_pxr24.h"
+#include "input/exr_rle.h"
 #include "input/exr_zip.h"
 #include "support/simd.h"
 
 namespace tutrace::detail {
 namespace {
 
-constexpr int kNone = 0, kZips = 2, kZip = 3, kPiz = 4;
-
+constexpr int kNone = 0, kRle = 1, kZips = 2, kZip = 3, kPiz = 4, kPxr24 = 5;
 
 // Up to 64 samples' test bits, sample i in bit i.
 std::uint64_t testSamples(const ExrSampleTest& test, const unsigned char* p, int count) {
@@ -173,8 +174,16 @@ class ChunkDecoder {
  public:
   ChunkDecoder(const ExrHeader& h, std::size_t channel, double threshold, const ByteSource& source, BitMask& mask)
       : h_(h), reader_(source), mask_(mask), test_(exrSampleTest(h.channels[channel].type == 1, threshold)) {
-    for (std::size_t c = 0; c < channel; ++c) channel_bytes_before_ += h.channels[c].bytes;
-    for (const ExrChannel& c : h.channels) pixel_bytes_ += c.bytes;
+    for (std::size_t c = 0; c < h.channels.size(); ++c) {
+      const ExrChannel& each = h.channels[c];
+      if (c < channel) {
+        channel_bytes_before_ += each.bytes;
+        pxr24_.planes_before += pxr24Planes(each.type);
+      }
+      pixel_bytes_ += each.bytes;
+      pxr24_.pixel_planes += pxr24Planes(each.type);
+    }
+    pxr24_.type = h.channels[channel].type;
   }
 
   bool run() {
@@ -242,9 +251,14 @@ class ChunkDecoder {
       const unsigned char* raw = zip_.inflate(packed, bytes, raw_bytes);
       return raw ? raw + before : nullptr;
     }
-    if (h_.compression != kPiz) return nullptr;
+    if (h_.compression == kRle) {
+      const unsigned char* raw = rle_.decode(packed, bytes, raw_bytes);
+      return raw ? raw + before : nullptr;
+    }
     const int sample_bytes = test_.half ? 2 : 4;
     line_stride_ = box.width * sample_bytes;
+    if (h_.compression == kPxr24) return pxr24_decoder_.decode(packed, bytes, box.width, box.rows, pxr24_);
+    if (h_.compression != kPiz) return nullptr;
     return piz_.decode(packed, bytes, box.width, box.rows, {sample_bytes / 2, channel_bytes_before_ / 2, pixel_bytes_ / 2});
   }
 
@@ -275,7 +289,10 @@ class ChunkDecoder {
   std::int64_t channel_bytes_before_ = 0, pixel_bytes_ = 0, line_stride_ = 0;
   std::vector<std::uint64_t> offsets_;
   ZipChunkInflater zip_;
+  RleChunkDecoder rle_;
   PizChunkDecoder piz_;
+  Pxr24Channel pxr24_{2, 0, 0};
+  Pxr24ChunkDecoder pxr24_decoder_;
   ChunkBitsCache cache_;
   ChunkBits bits_;
 };
@@ -289,7 +306,7 @@ bool exrSamplesTestable(const ExrHeader& h, std::size_t channel, double threshol
 }
 
 bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold) {
-  const bool compression = h.compression == kNone || h.compression == kZips || h.compression == kZip || h.compression == kPiz;
+  const bool compression = h.compression >= kNone && h.compression <= kPxr24;
   // The chunks hold the channels sorted by name, as OpenEXR lists them; a file whose
   // list is not sorted (or names a channel twice) is left to OpenEXR.
   const bool sorted = std::adjacent_find(h.channels.begin(), h.channels.end(), [](const ExrChannel& a, const ExrChannel& b) {

@@ -1,6 +1,7 @@
 // Private to tutrace_core: the direct path for the usual OpenEXR matte, one half or
-// float channel of an uncompressed, ZIPS, ZIP or PIZ file (scanlines, or tiles of one
-// level). Each chunk is read and decoded (exr_zip.h, exr_piz.h), and the one channel's
+// float channel of an uncompressed, RLE, ZIPS, ZIP, PIZ or PXR24 file (scanlines, or tiles
+// of one level). Each chunk is read and decoded (exr_rle.h, exr_zip.h, exr_piz.h,
+// exr_pxr24.h), and the one channel's
 // samples are thresholded into the chunk's bits, then into the mask rows: no float
 // image, no frame buffer. Recent chunks' bits are kept by their stored bytes, so the
 // many identical chunks of a matte (empty and full tiles) decode once. Halves are
@@ -36,7 +37,7 @@ void testExrSamples(const ExrSampleTest& test, const unsigned char* samples, std
 bool exrSamplesTestable(const ExrHeader& h, std::size_t channel, double threshold);
 
 // Whether decodeExrChunks handles the file: testable, the channels sorted by name, and
-// uncompressed, ZIPS, ZIP or PIZ scanlines or tiles of one level.
+// uncompressed, RLE, ZIPS, ZIP, PIZ or PXR24 scanlines or tiles of one level.
 bool exrChunksFit(const ExrHeader& h, std::size_t channel, double threshold);
 
 // Sets in `mask` (display window size, all clear) the pixels whose value of channel

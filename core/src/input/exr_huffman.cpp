@@ -11,9 +11,11 @@ namespace {
 constexpr std::uint32_t kSymbols = (1u << 16) + 1;  // every 16-bit value and the run symbol
 constexpr int kShortRun = 59, kLongRun = 63;        // table lengths that stand for unused symbols
 // Bits looked up at once: more for long chunks (scanlines), fewer for tiles, whose few
-// hundred values do not pay for filling a big table.
-constexpr int kLookupBitsLong = 11, kLookupBitsShort = 8;
-constexpr std::size_t kLongChunkValues = 4096;
+// hundred values do not pay for filling a big table. Codes longer than the table are
+// searched length by length, which a noisy matte's many long codes make the bulk of
+// the time.
+constexpr int kLookupBitsLongest = 14, kLookupBitsLong = 11, kLookupBitsShort = 8;
+constexpr std::size_t kLongestChunkValues = 16384, kLongChunkValues = 4096;
 // With at most this long a code, one refill of the 64-bit buffer always holds a whole
 // code; OpenEXR's encoder cannot make longer ones for any chunk size it writes.
 constexpr int kMaxDecodedLength = 56;
@@ -30,7 +32,9 @@ bool PizHuffmanDecoder::decode(const unsigned char* in, std::size_t bytes, std::
   if (data_bytes != bytes - 20 - table_bytes) return false;
   run_symbol_ = last;
   if (!readTable(in + 20, table_bytes, first, last)) return false;
-  lookup_bits_ = count >= kLongChunkValues ? kLookupBitsLong : kLookupBitsShort;
+  lookup_bits_ = count >= kLongestChunkValues ? kLookupBitsLongest
+                 : count >= kLongChunkValues  ? kLookupBitsLong
+                                              : kLookupBitsShort;
   return buildCode() && decodeData(in + 20 + table_bytes, data_bytes, bits, out, count);
 }
 

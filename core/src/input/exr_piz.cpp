@@ -33,46 +33,62 @@ struct Haar16 {
   }
 };
 
-// The 2D transform undone in place on an nx x ny grid of words `ox` apart in a row and
-// `oy` apart between rows: from the coarsest level down, each 2 x 2 block of the level
-// (a column or row left over at an odd size: each pair) is restored from its average
-// and differences.
-template <typename Step>
-void unwavelet(std::uint16_t* in, std::int64_t nx, std::int64_t ox, std::int64_t ny, std::int64_t oy) {
-  const std::int64_t n = std::min(nx, ny);
+// One inverse step on each of the W words of two samples.
+template <typename Step, int W>
+void steps(std::uint16_t* p, std::uint16_t* q) {
+  for (int j = 0; j < W; ++j) Step::step(p[j], q[j], p[j], q[j]);
+}
+
+// A 2 x 2 block restored, each of its samples' W words, in registers.
+template <typename Step, int W>
+void block(std::uint16_t* q00, std::uint16_t* q01, std::uint16_t* q10, std::uint16_t* q11) {
+  for (int j = 0; j < W; ++j) {
+    std::uint16_t i00, i01, i10, i11;
+    Step::step(q00[j], q10[j], i00, i10);
+    Step::step(q01[j], q11[j], i01, i11);
+    Step::step(i00, i01, q00[j], q01[j]);
+    Step::step(i10, i11, q10[j], q11[j]);
+  }
+}
+
+// The 2D transform undone in place on an nx x ny grid of samples of W words each (each
+// word its own transform), rows one after the other: from the coarsest level down, each
+// 2 x 2 block of the level (a column or row left over at an odd size: each pair) is
+// restored from its average and differences. The words of a sample are undone together.
+template <typename Step, int W>
+void unwavelet(std::uint16_t* in, std::int64_t nx, std::int64_t ny) {
+  const std::int64_t n = std::min(nx, ny), oy = nx * W;
   std::int64_t p = 1;
   while (p <= n) p <<= 1;
   std::int64_t p2 = p >> 1;
   for (p = p2 >> 1; p >= 1; p2 = p, p >>= 1) {
-    const std::int64_t ox1 = ox * p, oy1 = oy * p;
+    const std::int64_t ox1 = W * p, oy1 = oy * p;
     std::int64_t y = 0;
     for (; y + p2 <= ny; y += p2) {
       std::uint16_t* row = in + y * oy;
       std::int64_t x = 0;
       for (; x + p2 <= nx; x += p2) {
-        std::uint16_t* const q00 = row + x * ox;
+        std::uint16_t* const q00 = row + x * W;
         std::uint16_t* const q01 = q00 + ox1;
         std::uint16_t* const q10 = q00 + oy1;
         std::uint16_t* const q11 = q10 + ox1;
-        std::uint16_t i00, i01, i10, i11;
-        Step::step(*q00, *q10, i00, i10);
-        Step::step(*q01, *q11, i01, i11);
-        Step::step(i00, i01, *q00, *q01);
-        Step::step(i10, i11, *q10, *q11);
+        block<Step, W>(q00, q01, q10, q11);
       }
-      if (nx & p) {
-        std::uint16_t* const q00 = row + x * ox;
-        Step::step(*q00, q00[oy1], *q00, q00[oy1]);
-      }
+      if (nx & p) steps<Step, W>(row + x * W, row + x * W + oy1);
     }
     if (ny & p) {
       std::uint16_t* const row = in + y * oy;
-      for (std::int64_t x = 0; x + p2 <= nx; x += p2) {
-        std::uint16_t* const q00 = row + x * ox;
-        Step::step(*q00, q00[ox1], *q00, q00[ox1]);
-      }
+      for (std::int64_t x = 0; x + p2 <= nx; x += p2) steps<Step, W>(row + x * W, row + x * W + ox1);
     }
   }
+}
+
+template <int W>
+void unwaveletWords(std::uint16_t* in, std::int64_t nx, std::int64_t ny, bool fourteen_bit) {
+  if (fourteen_bit)
+    unwavelet<Haar14, W>(in, nx, ny);
+  else
+    unwavelet<Haar16, W>(in, nx, ny);
 }
 
 }  // namespace
@@ -89,12 +105,16 @@ bool PizChunkDecoder::readBitmap(const unsigned char* packed, std::size_t packed
     at += last - first + 1;
     ranks += 8 * (last - first + 1);
   }
-  if (values_.size() < ranks) values_.resize(ranks);
+  // Every word has an entry, so the lookup needs no bound: ranks past the last one (only
+  // in a corrupt chunk) stand for 0, as in OpenEXR.
+  values_.resize(std::size_t{1} << 16);
   values_[0] = 0;
   std::uint32_t rank = 1;
   for (std::uint32_t i = first; i <= last; ++i)
     for (unsigned bits = bitmap[i - first] & (i == 0 ? 0xfeu : 0xffu); bits != 0; bits &= bits - 1)
       values_[rank++] = static_cast<std::uint16_t>(i * 8 + static_cast<std::uint32_t>(std::countr_zero(bits)));
+  std::fill(values_.begin() + rank, values_.begin() + std::max(rank, filled_), std::uint16_t{0});
+  filled_ = rank;
   max_rank_ = rank - 1;
   return true;
 }
@@ -117,17 +137,13 @@ const unsigned char* PizChunkDecoder::decode(const unsigned char* packed, std::s
   words_.resize(count);
   if (!huffman_.decode(packed + at, stream_bytes, words_.data(), words_.size())) return nullptr;
   std::uint16_t* const mine = words_.data() + pixels * static_cast<std::size_t>(channel.words_before);
-  for (int j = 0; j < channel.words; ++j) {
-    if (max_rank_ < kMaxRank14)
-      unwavelet<Haar14>(mine + j, width, channel.words, rows, width * channel.words);
-    else
-      unwavelet<Haar16>(mine + j, width, channel.words, rows, width * channel.words);
-  }
-  // Ranks past the last one (only in a corrupt chunk) stand for 0, as in OpenEXR.
+  if (channel.words == 2)
+    unwaveletWords<2>(mine, width, rows, max_rank_ < kMaxRank14);
+  else
+    unwaveletWords<1>(mine, width, rows, max_rank_ < kMaxRank14);
   const std::uint16_t* const values = values_.data();
-  const std::uint32_t max_rank = max_rank_;
   const std::size_t mine_count = pixels * static_cast<std::size_t>(channel.words);
-  for (std::size_t i = 0; i < mine_count; ++i) mine[i] = mine[i] <= max_rank ? values[mine[i]] : 0;
+  for (std::size_t i = 0; i < mine_count; ++i) mine[i] = values[mine[i]];
   return reinterpret_cast<const unsigned char*>(mine);
 }
 

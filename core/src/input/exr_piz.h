@@ -40,6 +40,7 @@ class PizChunkDecoder {
   PizHuffmanDecoder huffman_;
   std::vector<std::uint16_t> words_, values_;
   std::uint32_t max_rank_ = 0;
+  std::uint32_t filled_ = 0;  // values_ past it are 0
 };
 
 }  // namespace tutrace::detail

@@ -82,10 +82,18 @@ void ZipChunkInflater::FreeDecompressor::operator()(libdeflate_decompressor* d) 
 
 const unsigned char* ZipChunkInflater::inflate(const unsigned char* packed, std::size_t packed_bytes,
                                                std::size_t raw_bytes) {
+  const unsigned char* inflated = inflateOnly(packed, packed_bytes, raw_bytes);
+  if (!inflated) return nullptr;
+  if (raw_.size() < raw_bytes) raw_.resize(raw_bytes);
+  unpredictInterleaved(inflated, raw_bytes, raw_.data());
+  return raw_.data();
+}
+
+const unsigned char* ZipChunkInflater::inflateOnly(const unsigned char* packed, std::size_t packed_bytes,
+                                                   std::size_t raw_bytes) {
   if (!decompressor_) decompressor_.reset(libdeflate_alloc_decompressor());
   if (!decompressor_) return nullptr;
   if (scratch_.size() < raw_bytes + kInflateSlack) scratch_.resize(raw_bytes + kInflateSlack);
-  if (raw_.size() < raw_bytes) raw_.resize(raw_bytes);
   // The same for the input: a short stream is copied with room after it, and must
   // still end within its own bytes.
   const unsigned char* in = packed;
@@ -101,8 +109,7 @@ const unsigned char* ZipChunkInflater::inflate(const unsigned char* packed, std:
                                     &inflated) != LIBDEFLATE_SUCCESS ||
       read > packed_bytes || inflated != raw_bytes)
     return nullptr;
-  unpredictInterleaved(scratch_.data(), raw_bytes, raw_.data());
-  return raw_.data();
+  return scratch_.data();
 }
 
 }  // namespace tutrace::detail
