@@ -99,16 +99,14 @@ bool PizChunkDecoder::readBitmap(const unsigned char* packed, std::size_t packed
   at = 4;
   if (last >= kBitmapBytes) return false;
   const unsigned char* const bitmap = packed + at;  // bytes first..last of the whole bitmap
-  std::uint32_t ranks = 1;                          // 0 always occurs; at most 8 more a byte
   if (first <= last) {
     if (last - first + 1 > packed_bytes - at) return false;
     at += last - first + 1;
-    ranks += 8 * (last - first + 1);
   }
   // Every word has an entry, so the lookup needs no bound: ranks past the last one (only
   // in a corrupt chunk) stand for 0, as in OpenEXR.
   values_.resize(std::size_t{1} << 16);
-  values_[0] = 0;
+  values_[0] = 0;  // 0 always occurs
   std::uint32_t rank = 1;
   for (std::uint32_t i = first; i <= last; ++i)
     for (unsigned bits = bitmap[i - first] & (i == 0 ? 0xfeu : 0xffu); bits != 0; bits &= bits - 1)
