@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 
+#include "curve/control_hulls.h"
 #include "support/parallel.h"
 #include "tutrace/error.h"
 #include "tutrace/parameters.h"
@@ -239,9 +240,10 @@ PipelineResult Pipeline::run(const PipelineParams& params, const Progress& progr
         out.temporal.reset();
         out.fitted_keys.reset();
         if (out.curves) {
-          out.fitted_keys = std::make_shared<FittedKeyResult>(
-              pruneTemporalCurve(*out.curves, out.tracked ? out.tracked->transform : TransformTrack{},
-                                 frameBoundaries(out), params.temporal, sub));
+          FittedKeyResult keys = pruneTemporalCurve(*out.curves, out.tracked ? out.tracked->transform : TransformTrack{},
+                                                    frameBoundaries(out), params.temporal, sub);
+          detail::separateControlHulls(keys, frames);
+          out.fitted_keys = std::make_shared<FittedKeyResult>(std::move(keys));
         } else if (out.tracked) {
           out.fitted_keys = std::make_shared<FittedKeyResult>(
               pruneTemporalFitted(*out.tracked, frameBoundaries(out), params.temporal, sub));
