@@ -15,13 +15,15 @@ namespace tutrace::app {
 
 namespace {
 
+// Screen px at UI scale 1, grown with the scale as the rows are.
 constexpr float kKeyPickRadius = 6.0f;
 constexpr float kDiamondSpacing = 12.0f;  // px per frame under which keys become ticks
+constexpr float kDiamondRadius = 5.0f, kSelectedDiamondRadius = 6.0f;
 
-void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline) {
+void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline, float thickness) {
   const ImVec2 pts[4] = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
   dl->AddConvexPolyFilled(pts, 4, fill);
-  dl->AddPolyline(pts, 4, outline, ImDrawFlags_Closed, 1.0f);
+  dl->AddPolyline(pts, 4, outline, ImDrawFlags_Closed, thickness);
 }
 
 // Whether every key of `keys` can move by `delta`: inside the shape's frames, and not
@@ -80,7 +82,7 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
   const AnimatedShape& shape = *shown.shape;
   const ShapeEdits& shape_edits = *shown.edits;
   const std::set<int>& selected = *shown.key_selection;
-  const float mx = io.MousePos.x, cy = row_y + row_h * 0.5f;
+  const float mx = io.MousePos.x, cy = row_y + row_h * 0.5f, u = shown.ui_scale;
   const float per_frame = (track_x1 - track_x0) / static_cast<float>(std::max(1e-6, view_last - view_first));
 
   // The press: on a key it selects and starts a drag, elsewhere in the row a box.
@@ -91,7 +93,7 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
     press_shift = io.KeyShift || io.KeyCtrl;
     drag_delta = 0;
     int hit = -1;
-    float best = kKeyPickRadius;
+    float best = kKeyPickRadius * u;
     for (const Keyframe& k : shape.keyframes)
       if (const float d = std::abs(xOf(k.frame) - mx); d <= best) best = d, hit = k.frame;
     pressed_key = hit;
@@ -139,7 +141,7 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
 
   // The markers: pinned, added and the pipeline's keys in their colours, the selected
   // ones in the selection's colour (where they are going while dragged).
-  const bool ticks = per_frame < kDiamondSpacing;
+  const bool ticks = per_frame < kDiamondSpacing * u;
   const float tick_w = per_frame >= 3.0f ? 2.0f : 1.0f;
   // Under the selected ticks, a band the height of the row: they read among dense keys.
   if (ticks)
@@ -153,7 +155,7 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
     const bool is_selected = selected.count(k.frame) > 0;
     const double at = k.frame + (is_selected && key_dragging ? drag_delta : 0);
     const float x = xOf(at);
-    if (x < track_x0 - 8 || x > track_x1 + 8) continue;
+    if (x < track_x0 - 8 * u || x > track_x1 + 8 * u) continue;
     const bool pinned = std::any_of(shape_edits.pins.begin(), shape_edits.pins.end(),
                                     [&](const Pin& p) { return !p.orphaned && p.frame == k.frame; });
     const bool added = std::find(shape_edits.added_keyframes.begin(), shape_edits.added_keyframes.end(), k.frame) !=
@@ -164,13 +166,14 @@ bool TimelineView::keyRow(const ViewSnapshot& shown, EditSink& edits, ImDrawList
                                    : theme::kKeyPoint;
     if (is_selected && key_dragging && drag_delta != 0) {
       const float from = xOf(k.frame);  // where it was, faint
-      dl->AddLine(ImVec2(from, cy - 4), ImVec2(from, cy + 4), IM_COL32(90, 200, 255, 110), tick_w);
+      dl->AddLine(ImVec2(from, cy - 4 * u), ImVec2(from, cy + 4 * u), IM_COL32(90, 200, 255, 110), tick_w);
     }
     if (ticks) {
       const float h = is_selected ? row_h * 0.5f - 1 : row_h * 0.32f, w = is_selected ? tick_w + 1 : tick_w;
       dl->AddRectFilled(ImVec2(x - w * 0.5f, cy - h), ImVec2(x + w * 0.5f, cy + h), fill);
     } else {
-      diamond(dl, ImVec2(x, cy), is_selected ? 6.0f : 5.0f, fill, is_selected ? IM_COL32(255, 255, 255, 230) : outline);
+      diamond(dl, ImVec2(x, cy), (is_selected ? kSelectedDiamondRadius : kDiamondRadius) * u, fill,
+              is_selected ? IM_COL32(255, 255, 255, 230) : outline, u);
     }
   }
   if (key_dragging && drag_delta != 0) {
@@ -189,7 +192,7 @@ void TimelineView::contextMenu(const ViewSnapshot& shown, EditSink& edits) {
     // there not selected becomes the selection.
     menu_frame = static_cast<int>(std::lround(frameAt(io.MousePos.x)));
     for (const Keyframe& k : shown.shape->keyframes)
-      if (std::abs(xOf(k.frame) - io.MousePos.x) <= kKeyPickRadius && !selected.count(k.frame)) {
+      if (std::abs(xOf(k.frame) - io.MousePos.x) <= kKeyPickRadius * shown.ui_scale && !selected.count(k.frame)) {
         edits.selectKeys({k.frame});
         menu_frame = k.frame;
       }

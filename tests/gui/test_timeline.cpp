@@ -2,7 +2,7 @@
 // mouse and keyboard: selecting keys (click, Shift-click, box), moving them in time,
 // deleting them, copying the shape of one frame onto another, zoom and pan, each item
 // of the right-click menu clicked; every edit is one undo step that undo and redo
-// restore exactly.
+// restore exactly. The key diamonds grow with the UI scale.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -321,6 +321,46 @@ TEST_F(Timeline, MenuSelectAllKeysSelectsEveryKey) {
   EXPECT_EQ(editor().keySelection(), std::set<int>(keys.begin(), keys.end()));
   EXPECT_EQ(shapeJson(), original);
   EXPECT_FALSE(editor().undoStack().canUndo()) << "selecting keys is not an edit";
+}
+
+// The rows of the timeline grow with the UI scale, and its key diamonds with them.
+// Measured in the picture: the key colour's pixels around a key, and its widest run.
+TEST(TimelineScale, KeyDiamondsDoubleAtUiScale2) {
+  EditorFixture fx(1280, 800);
+  ASSERT_TRUE(fx.open(sourcePath("assets/sample"))) << fx.error();
+  app::Editor& editor = fx.editor();
+  const std::vector<int> keys = keyFramesOf(editor.shape());
+  ASSERT_GE(keys.size(), 2u);
+  const int key = keys[1];
+  editor.setFrame(key == editor.lastFrame() ? editor.firstFrame() : editor.lastFrame());  // the playhead away
+  auto diamond = [&](float* width, float* area) {
+    fx.mouseTo(0, 0, false);
+    fx.host().settle(3);
+    const app::TimelineView& tl = editor.timeline();
+    const Image whole = fx.capture();
+    const int cx = static_cast<int>(std::lround(tl.xOf(key))), cy = static_cast<int>(std::lround(tl.keys_y));
+    auto keyColoured = [&](int x, int y) {
+      const std::uint8_t* p = whole.at(x, y);
+      return std::abs(p[0] - 255) < 24 && std::abs(p[1] - 196) < 24 && std::abs(p[2] - 40) < 24;
+    };
+    ASSERT_TRUE(keyColoured(cx, cy)) << "no diamond at the key";
+    int x0 = cx, x1 = cx;
+    while (keyColoured(x0 - 1, cy)) --x0;
+    while (keyColoured(x1 + 1, cy)) ++x1;
+    *width = static_cast<float>(x1 - x0 + 1);
+    const int reach = static_cast<int>(16 * editor.uiScale());
+    int count = 0;
+    for (int y = cy - reach; y <= cy + reach; ++y)
+      for (int x = cx - reach; x <= cx + reach; ++x) count += keyColoured(x, y);
+    *area = static_cast<float>(count);
+  };
+  float w1 = 0, a1 = 0, w2 = 0, a2 = 0;
+  diamond(&w1, &a1);
+  editor.setUiScale(2.0f);
+  diamond(&w2, &a2);
+  EXPECT_GE(w1, 6.0f);
+  EXPECT_NEAR(w2 / w1, 2.0f, 0.25f) << w1 << " -> " << w2 << " px wide";
+  EXPECT_NEAR(std::sqrt(a2 / a1), 2.0f, 0.25f) << a1 << " -> " << a2 << " px";
 }
 
 }  // namespace
