@@ -34,7 +34,8 @@ add_library(tutrace_editor STATIC
   editor/document.cpp editor/document_files.cpp editor/edit_model.cpp editor/pipeline_worker.cpp
   editor/editor.cpp editor/editor_edits.cpp editor/editor_shape_edits.cpp editor/editor_key_edits.cpp editor/editor_documents.cpp editor/frame_textures.cpp
   editor/menu_bar.cpp editor/modals.cpp editor/status_bar.cpp editor/shortcuts.cpp
-  editor/viewport_view.cpp editor/viewport_shape.cpp editor/viewport_motion.cpp editor/timeline_view.cpp editor/timeline_keys.cpp editor/timeline_ripple.cpp editor/panels.cpp editor/shapes_panel.cpp
+  editor/viewport_view.cpp editor/viewport_shape.cpp editor/viewport_motion.cpp editor/viewport_transform_box.cpp editor/transform_box.cpp
+  editor/timeline_view.cpp editor/timeline_keys.cpp editor/timeline_ripple.cpp editor/panels.cpp editor/shapes_panel.cpp
   editor/shape_style.cpp editor/file_browser.cpp
   editor/exporters.cpp editor/theme.cpp editor/plate_image.cpp editor/point_edits.cpp
   editor/parameter_panel.cpp editor/error_figures.cpp editor/complex_marks.cpp editor/viewport_debug.cpp

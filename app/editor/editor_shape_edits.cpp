@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "editor/editor.h"
+#include "editor/transform_box.h"
 
 namespace tutrace::app {
 
@@ -79,18 +80,7 @@ void Editor::transformSelection(const SelectionTransform& transform) {
   if (count == 0) return;
   pivot = transform.pivot ? *transform.pivot : (1.0 / count) * pivot;
   const bool bezier = edited.isBezier() && static_cast<int>(curve.in.size()) == n;
-  std::vector<PointMove> moves;
-  for (int p : selection_) {
-    if (p >= n) continue;
-    PointMove move{p, transformedPoint(transform, pivot, curve.points[p])};
-    if (bezier) {
-      move.tangents = true;
-      move.in = transformedOffset(transform, curve.in[p]);
-      move.out = transformedOffset(transform, curve.out[p]);
-    }
-    moves.push_back(move);
-  }
-  movePoints(moves);
+  movePoints(transformedMoves(curve.points, curve.in, curve.out, bezier, selection_, transform, pivot));
   commit();
 }
 

@@ -64,6 +64,8 @@ void editMenu(Editor& editor) {
     editor.setRipple(ripple ? std::optional<RippleRange>(RippleRange{editor.firstFrame(), editor.lastFrame(), 0})
                             : std::nullopt);
   if (ImGui::MenuItem("Select All Points", keys("select_all"))) editor.selectAllPoints();
+  // Handles to move, scale and rotate the selected points with.
+  ImGui::MenuItem("Transform Box", keys("transform_box"), &editor.layers().transform_box);
   const bool points = editor.canEdit() && !editor.selection().empty();
   if (ImGui::MenuItem("Delete Selected Points", keys("delete_points"), false, points)) editor.deleteSelectedPoints();
   if (ImGui::MenuItem("Rename Shape", keys("rename"), false, editor.snapshot() != nullptr)) editor.startRenaming();

@@ -64,6 +64,8 @@ std::vector<Shortcut> makeTable() {
        [](Editor& e) { e.convertSelection(false); }},
       {"corner", letter('Z'), kShift, false, "Edit", "make the selected anchors corners",
        [](Editor& e) { e.convertSelection(true); }},
+      {"transform_box", letter('T'), 0, false, "Edit", "transform box on / off: handles around 2 or more selected points",
+       [](Editor& e) { e.layers().transform_box = !e.layers().transform_box; }},
       {"rename", keys::kF2, 0, false, "Edit", "rename the selected shape", [](Editor& e) { e.startRenaming(); }},
       {"play", keys::kSpace, 0, false, "Playback", "play / pause (hold and drag: pan)",
        [](Editor& e) { if (!e.viewport().space_panned) e.setPlaying(!e.playing()); }, true},

@@ -129,15 +129,28 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
     hovered_handle = pickHandle(shown, io.MousePos, hovered_point >= 0 ? best : std::numeric_limits<float>::infinity());
     if (hovered_handle.point >= 0) hovered_point = -1;
   }
+  // The transform box's handles come before the points (its padding keeps them apart);
+  // its pivot and inside after them.
+  const BoxPart box_part = hovered && !dragging && !handle_dragging ? pickBox(shown, curve, io.MousePos) : BoxPart::None;
+  const bool box_handle = box_part == BoxPart::Corner || box_part == BoxPart::EdgeX || box_part == BoxPart::EdgeY ||
+                          box_part == BoxPart::Rotate;
+  if (box_handle) {
+    hovered_point = -1;
+    hovered_handle = {};
+  }
 
   // Mouse: click selects, drag on a point pins, drag on a handle sets that tangent,
+  // drag on the transform box moves, scales or turns the selection (or moves its pivot),
   // drag on empty space box-selects; a key vertex of the complex nearer than the hovered
   // point, or under it with Alt held, is picked for the debugger.
   const bool press = !space && ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   float key_d2 = 0.0f;
-  const int key_pick = press && drawn && hovered_handle.point < 0 ? pickKeyVertex(shown, f, io.MousePos, &key_d2) : -1;
+  const int key_pick =
+      press && drawn && hovered_handle.point < 0 && !box_handle ? pickKeyVertex(shown, f, io.MousePos, &key_d2) : -1;
   if (press && key_pick >= 0 && (io.KeyAlt || hovered_point < 0 || key_d2 < best)) {
     edits.inspectKeyVertex(f, key_pick);
+  } else if (press && box_handle) {
+    startBoxDrag(shown, curve, box_part, io.MousePos);
   } else if (press) {
     if (hovered_handle.point >= 0) {
       if (!selection.count(hovered_handle.point)) edits.select({hovered_handle.point});
@@ -161,6 +174,9 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
     } else if (const EdgePick edge = io.KeyCtrl && shown.can_edit ? pickEdge(shown, io.MousePos) : EdgePick{};
                edge.edge >= 0) {
       edits.addPoint(edge.edge, edge.t);  // Ctrl+click on an edge inserts a point, as in Silhouette and Nuke
+    } else if (box_part == BoxPart::Pivot || (box_part == BoxPart::Move && !io.KeyShift && !io.KeyCtrl)) {
+      // With Shift or Ctrl held a drag inside the box box-selects more points instead.
+      startBoxDrag(shown, curve, box_part, io.MousePos);
     } else {
       // Another shape's outline (it becomes the selected shape), else a box selection.
       const int other = pickShape(shown, io.MousePos);
@@ -199,6 +215,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
     }
   }
   dragHandle(shown, edits);
+  dragBox(shown, edits);
   anchorMenu(shown, edits, hovered);
   if (boxing) {
     const ImVec2 a(std::min(box_start.x, io.MousePos.x), std::min(box_start.y, io.MousePos.y));
@@ -222,6 +239,7 @@ void ViewportView::draw(const ViewSnapshot& shown, EditSink& edits, ViewportRend
 
   drawOtherShapes(dl, shown);
   drawShape(dl, shown, pinned, on_key);
+  drawBox(dl, shown, curve, box_part);
   if (drawn) drawPointMarks(dl, shown, points);
   if (shown.stale) {
     const char* text = "stale: showing the previous result";

@@ -14,6 +14,7 @@
 
 namespace tutrace {
 struct AnimatedShape;
+struct CurveFrame;
 struct PipelineParams;
 struct ShapeEdits;
 struct ShapeSet;
@@ -43,6 +44,7 @@ struct LayerToggles {
   bool qc = false;
   bool all_handles = false;  // Bezier: every anchor's handles, not only the selection's
   bool point_numbers = false;  // each control point's index beside it (Diagnostics names points by index)
+  bool transform_box = true;  // the box with handles around 2 or more selected points
   int trajectory_frames = 12;           // trajectories span this many frames either side
   int onion_before = 2, onion_after = 2;  // onion skins before and after the current frame
 };
@@ -190,6 +192,32 @@ struct EdgePick {
   double t = 0.0;  // where on it, in (0, 1)
 };
 
+// A part of the selection's transform box: inside it (a drag moves the selection), a
+// corner or an edge's middle (scales), the rotation handle, the pivot.
+enum class BoxPart { None, Move, Corner, EdgeX, EdgeY, Rotate, Pivot };
+
+// The transform box's state: the pivot the artist placed, the drag, and where the
+// handles were drawn (screen px, for tests).
+struct TransformBoxState {
+  // The placed pivot (image px) holds while the selection is `pivot_for` of shape `pivot_shape`.
+  bool pivot_placed = false;
+  Vec2 pivot;
+  std::set<int> pivot_for;
+  int pivot_shape = -1;
+  // A drag: the part grabbed, the press and the mouse now (image px), the pivot, the
+  // box's corners (image px) and the shape's points and tangents at the press.
+  BoxPart dragged = BoxPart::None;
+  bool moved = false;
+  Vec2 press, now, drag_pivot;
+  Vec2 start_corners[4];
+  Polygon start_points, start_in, start_out;
+  // The last draw, or shown false when there was no box.
+  bool shown = false;
+  ImVec2 corner_at[4];  // top-left, top-right, bottom-right, bottom-left
+  ImVec2 edge_at[4];    // top, right, bottom, left
+  ImVec2 rotate_at, pivot_at;
+};
+
 struct ViewportView {
   ViewTransform view;
   bool fit_pending = true;     // fit the image on the next frame (open, F key, resize)
@@ -213,6 +241,7 @@ struct ViewportView {
   bool space_panned = false;  // Space was used to pan: its release does not toggle play
   ImVec2 box_start{0, 0};
   ImVec2 canvas_min{0, 0}, canvas_max{0, 0};
+  TransformBoxState box;
 
   // `image` composites the frame's layers under the overlays.
   void draw(const ViewSnapshot& shown, EditSink& edits, ViewportRenderer& image);
@@ -246,6 +275,14 @@ struct ViewportView {
   int pickShape(const ViewSnapshot& shown, ImVec2 mouse) const;
   // The selected shape's edge nearest the mouse within the pick radius (Ctrl+click adds a point there).
   EdgePick pickEdge(const ViewSnapshot& shown, ImVec2 mouse) const;
+  // The transform box (viewport_transform_box.cpp), around 2 or more selected points of
+  // `curve` while they can be edited: the part under the mouse, a press on it, the drag
+  // each frame (live moves, one commit on release), and the box drawn.
+  bool boxAvailable(const ViewSnapshot& shown, const CurveFrame& curve) const;
+  BoxPart pickBox(const ViewSnapshot& shown, const CurveFrame& curve, ImVec2 mouse) const;
+  void startBoxDrag(const ViewSnapshot& shown, const CurveFrame& curve, BoxPart part, ImVec2 mouse);
+  void dragBox(const ViewSnapshot& shown, EditSink& edits);
+  void drawBox(ImDrawList* dl, const ViewSnapshot& shown, const CurveFrame& curve, BoxPart hovered);
 };
 
 // Where the timeline's right-click menu put its items in the last draw (screen px,

@@ -5,7 +5,8 @@ include(GoogleTest)
 add_executable(tutrace_gui_tests test_screenshots.cpp test_interaction.cpp test_bezier_editing.cpp test_worker.cpp
   test_project_file.cpp test_files.cpp test_editor_parameters.cpp test_shape_set.cpp test_label_map_editor.cpp
   test_action_script.cpp test_conventions.cpp test_debugger_view.cpp
-  test_point_edits.cpp test_timeline.cpp test_ripple_range.cpp test_view_goldens.cpp gui_test_support.cpp)
+  test_point_edits.cpp test_timeline.cpp test_ripple_range.cpp test_view_goldens.cpp test_transform_box.cpp
+  gui_test_support.cpp)
 target_link_libraries(tutrace_gui_tests PRIVATE tutrace_editor tutrace_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(tutrace_gui_tests PRIVATE TUTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUTRACE_GUI_ARTIFACTS="${CMAKE_CURRENT_BINARY_DIR}/artifacts" TUTRACE_GUI_PATH="$<TARGET_FILE:tutrace-gui>")

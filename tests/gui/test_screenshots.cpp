@@ -98,6 +98,7 @@ TEST_F(Screenshots, ViewportBezierHandlesMatchesGolden) {
   const ImVec2 at = viewport.view.toScreen(middle);
   viewport.view.pan.x += 0.5f * (viewport.canvas_min.x + viewport.canvas_max.x) - at.x;
   viewport.view.pan.y += 0.5f * (viewport.canvas_min.y + viewport.canvas_max.y) - at.y;
+  editor.layers().transform_box = false;  // the handles alone (the box has its own golden)
   fx.mouseTo(0, 0, false);  // nothing hovered
   fx.host().settle(3);
   expectGolden(viewportImage(fx), "viewport_bezier");

@@ -102,6 +102,7 @@ TEST_F(MotionViews, TrajectoriesOfTheSelectedPointsMatchesGolden) {
   editor.layers().trajectories = true;
   editor.layers().trajectory_frames = 6;
   editor.select({0, 3, 6});
+  editor.layers().transform_box = false;  // the trajectories alone (the box has its own golden)
   fx.host().settle(3);
   expectGolden(viewportImage(fx), "viewport_trajectories");
 }
