@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "prune/copied_keys.h"
 #include "prune/key_fit.h"
@@ -29,6 +30,11 @@ constexpr char kHeld = 1, kPinned = 2;
 // applies to a frame's weight.
 constexpr int kMinimaxRounds = 3;
 constexpr double kMaxWeightStep = 16.0;
+
+// Equal coordinates bit for bit (a deviation is a function of them, -0.0 and NaN included).
+bool sameBits(const Polygon& a, const Polygon& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec2)) == 0;
+}
 
 // Keys by frame index with their fitted values.
 struct KeySet {
@@ -86,6 +92,11 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
     return at != set.keys.end() && *at == f && set.locked[at - set.keys.begin()];
   };
   std::vector<double> dev(frames, 0.0);
+  // Each frame's last measured in-between and its deviation: a frame whose keys did not
+  // change (a locked neighbour, a run a round left alone, a trial undone) is not
+  // measured again. Compared bit for bit, so the reuse is exact.
+  std::vector<Polygon> measured_shape(frames);
+  std::vector<double> measured_dev(frames, 0.0);
   auto measure = [&](int first, int last) {  // frames [first, last]
     first = std::max(first, 0), last = std::min(last, frames - 1);
     if (first > last) return;
@@ -93,7 +104,16 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       const int f = first + k;
       // Keys too: a fitted key is not its frame's own shape. A locked key is (up to the
       // rounding of the transform's round trip, which must not make keys at theta 0).
-      dev[f] = isLockedKey(f) ? 0.0 : deviation(f, inBetween(f));
+      if (isLockedKey(f)) {
+        dev[f] = 0.0;
+        return;
+      }
+      Polygon shape = inBetween(f);
+      if (!sameBits(shape, measured_shape[f])) {
+        measured_dev[f] = deviation(f, shape);
+        measured_shape[f] = std::move(shape);
+      }
+      dev[f] = measured_dev[f];
     });
   };
   // Refits keys [first, last] but the locked ones (each run between them on its own:
