@@ -18,25 +18,33 @@ std::vector<int> fewestCopiedKeys(const KeyFitProblem& problem, const AnimatedPo
   std::vector<char> is_forced(frames, 0);
   for (int f : forced)
     if (f >= 0 && f < frames) is_forced[f] = 1;
-  // Every frame within theta between copies of frames a and b.
-  auto spanHolds = [&](int a, int b) {
+  // Every frame within theta between copies of frames a and b. The answer is the same
+  // in any order, so `r_over`, where a shorter span from a failed, is tried first (a
+  // longer one mostly fails there too); it is set to where this span fails.
+  auto spanHolds = [&](int a, int b, int& r_over) {
     Polygon shape(n);
-    for (int f = a + 1; f < b; ++f) {
+    auto within = [&](int f) {
       const double t = static_cast<double>(f - a) / (b - a);
       for (int i = 0; i < n; ++i) {
         shape[i] = lerp(own.at(i, a), own.at(i, b), t);
         if (!problem.frame_transform.empty()) shape[i] = problem.frame_transform[f].apply(shape[i], problem.center);
       }
-      if (deviation(f, shape) > theta) return false;
-    }
+      return !(deviation(f, shape) > theta);
+    };
+    if (r_over > a && r_over < b && !within(r_over)) return false;
+    for (int f = a + 1; f < b; ++f)
+      if (f != r_over && !within(f)) {
+        r_over = f;
+        return false;
+      }
     return true;
   };
   // reach[a]: the frames b > a a span from a may end on (a + 1 always).
   std::vector<std::vector<int>> reach(frames);
   parallelFor(frames - 1, [&](int a) {
-    int failures = 0;
+    int failures = 0, over = -1;
     for (int b = a + 1; b < frames && b - a <= kLongestSpan; ++b) {
-      if (spanHolds(a, b)) {
+      if (spanHolds(a, b, over)) {
         reach[a].push_back(b);
         failures = 0;
       } else if (++failures == kSpanFailures) {
