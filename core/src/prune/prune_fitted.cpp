@@ -30,6 +30,10 @@ constexpr char kHeld = 1, kPinned = 2;
 // applies to a frame's weight.
 constexpr int kMinimaxRounds = 3;
 constexpr double kMaxWeightStep = 16.0;
+// A round whose worst frame strays past this many times the bound ends the rounds: the
+// frame all but surely becomes a key (or the removal trial fails) whatever the weights,
+// and the wide spans of the first insertions would pay for every round.
+constexpr double kHopeless = 4.0;
 
 // Equal coordinates bit for bit (a deviation is a function of them, -0.0 and NaN included).
 bool sameBits(const Polygon& a, const Polygon& b) {
@@ -155,7 +159,7 @@ FittedKeyResult selectFittedKeys(const KeyFitProblem& problem, const FrameDeviat
       }
       // The least squares spreads the error; the bound is on the worst frame. Frames
       // over it weigh more in the next round (towards the fit that minimises the worst).
-      if (round == kMinimaxRounds) break;
+      if (round == kMinimaxRounds || worst > kHopeless * theta) break;
       bool over = false;
       for (int f = lo; f <= hi; ++f)
         if (dev[f] > theta) {
