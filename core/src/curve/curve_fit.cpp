@@ -102,8 +102,9 @@ class SegmentFits {
     return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
            std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y);
   }
-  // A turn tries two directions after the one it starts from.
-  static constexpr int kKept = 4;
+  // A turn tries two directions after the one it starts from, and a segment's
+  // directions come back to ones tried a few turns before.
+  static constexpr int kKept = 8;
   struct Kept {
     bool valid = false;
     Vec2 out, in;
@@ -151,8 +152,19 @@ void refineDirections(const std::vector<std::vector<Vec2>>& data, const std::vec
       for (int side = 0; side < (is_corner ? 2 : 1); ++side) {
         const bool turns_out = !is_corner || side == 0, turns_in = !is_corner || side == 1;
         // The segments the turn changes: after the anchor for its out side, before it for its in side.
-        auto turnedError = [&] { return (turns_out ? segmentError(i) : 0.0) + (turns_in ? segmentError(before) : 0.0); };
-        double best = turnedError();
+        const double out_error = turns_out ? segmentError(i) : 0.0;
+        const double in_error = turns_in ? segmentError(before) : 0.0;
+        double best = out_error + in_error;
+        // A turn of both sides whose one segment alone errs no less than both did cannot
+        // win (squared errors are never negative), so the other is not fitted: the one
+        // that erred more is fitted first, being the likelier to fail alone.
+        auto turnedError = [&] {
+          if (turns_out && turns_in) {
+            const double first = out_error >= in_error ? segmentError(i) : segmentError(before);
+            if (first >= best) return first;
+          }
+          return (turns_out ? segmentError(i) : 0.0) + (turns_in ? segmentError(before) : 0.0);
+        };
         for (double turn : {step, -step}) {
           const Vec2 out = curve.out_dir[i], in = curve.in_dir[i];
           if (turns_out) curve.out_dir[i] = rotated(out, turn);
