@@ -125,6 +125,16 @@ void refineDirections(const std::vector<std::vector<Vec2>>& data, const std::vec
                       const std::vector<char>& corner, FrameCurve& curve, SegmentFits& fits) {
   const int m = static_cast<int>(anchors.size());
   auto segmentError = [&](int i) { return fits.fit(i, curve.out_dir[i], curve.in_dir[(i + 1) % m]).squared_error; };
+  // The summed error of the segments after and before anchor i, once both its sides
+  // turned, for a turn that must err less than `bound` to be kept. When the segment
+  // fitted first (the one that erred more, the likelier to fail alone) reaches the
+  // bound by itself, the turn cannot win (squared errors are never negative), and that
+  // segment's error alone is returned without fitting the other.
+  auto bothSidesError = [&](int i, int before, bool after_first, double bound) {
+    const double first = after_first ? segmentError(i) : segmentError(before);
+    if (first >= bound) return first;
+    return segmentError(i) + segmentError(before);
+  };
   // First the better of the local estimate and the segments' own end directions.
   std::vector<Vec2> scratch;
   for (int i = 0; i < m; ++i) {
@@ -139,10 +149,12 @@ void refineDirections(const std::vector<std::vector<Vec2>>& data, const std::vec
       out = (1.0 / norm(mean)) * mean;
       in = -1.0 * out;
     }
-    const double local = segmentError(i) + segmentError(before);
+    const double after_error = segmentError(i), before_error = segmentError(before);
+    const double local = after_error + before_error;
     const Vec2 kept_out = curve.out_dir[i], kept_in = curve.in_dir[i];
     curve.out_dir[i] = out, curve.in_dir[i] = in;
-    if (!(segmentError(i) + segmentError(before) < local)) curve.out_dir[i] = kept_out, curve.in_dir[i] = kept_in;
+    if (!(bothSidesError(i, before, after_error >= before_error, local) < local))
+      curve.out_dir[i] = kept_out, curve.in_dir[i] = kept_in;
   }
   for (double step : kRefineSteps) {
     for (int i = 0; i < m; ++i) {
@@ -155,15 +167,9 @@ void refineDirections(const std::vector<std::vector<Vec2>>& data, const std::vec
         const double out_error = turns_out ? segmentError(i) : 0.0;
         const double in_error = turns_in ? segmentError(before) : 0.0;
         double best = out_error + in_error;
-        // A turn of both sides whose one segment alone errs no less than both did cannot
-        // win (squared errors are never negative), so the other is not fitted: the one
-        // that erred more is fitted first, being the likelier to fail alone.
         auto turnedError = [&] {
-          if (turns_out && turns_in) {
-            const double first = out_error >= in_error ? segmentError(i) : segmentError(before);
-            if (first >= best) return first;
-          }
-          return (turns_out ? segmentError(i) : 0.0) + (turns_in ? segmentError(before) : 0.0);
+          if (turns_out && turns_in) return bothSidesError(i, before, out_error >= in_error, best);
+          return turns_out ? segmentError(i) : segmentError(before);
         };
         for (double turn : {step, -step}) {
           const Vec2 out = curve.out_dir[i], in = curve.in_dir[i];
