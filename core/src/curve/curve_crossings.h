@@ -17,6 +17,26 @@ namespace tutrace::detail {
 // handles it is a straight edge, which touches as the polygon's edges may.
 std::vector<int> crossingSegments(const Polygon& controls);
 
+// Two segments whose flattened pieces cross or touch, and which of them that counts
+// against (a touch counts against a segment with handles only).
+struct SegmentContact {
+  int a = 0, b = 0;
+  bool flags_a = false, flags_b = false;
+};
+
+// One curve's last crossing check, kept so that checking it again after a few of its
+// segments moved tests only the pairs of pieces those take part in: every other pair
+// stands as found.
+struct CrossingCheck {
+  Polygon controls;
+  std::vector<SegmentContact> contacts;
+  std::vector<int> segments;
+  bool reusable = false;
+};
+
+// crossingSegments(controls), reusing and updating `last`.
+std::vector<int> crossingSegments(const Polygon& controls, CrossingCheck& last);
+
 // Times a crossing segment's handles are halved, the last dropping them (a segment
 // without handles is an edge of the anchors' polygon).
 constexpr int kHandleHalvings = 8;

@@ -52,14 +52,18 @@ AnimatedPolygon ownShapes(const AnimatedPolygon& fitted, const TransformTrack& t
   std::vector<int> halvings(static_cast<std::size_t>(frames) * m, 0);
   std::vector<std::vector<int>> own(frames), between(frames);
   std::vector<char> changed(frames, 1);
+  // Each check sees only a few segments move from one round to the next.
+  std::vector<detail::CrossingCheck> own_check(frames), between_check(frames);
   // Each round halves every crossing segment's handles once; rounds end when none
   // crosses or all that do have no handles left.
   for (bool any = true; any;) {
     detail::parallelFor(frames, [&](int f) {
       const Vec2* shape = &local.points[static_cast<std::size_t>(f) * count];
-      if (changed[f]) own[f] = detail::crossingSegments(drawnControls(f, shape, f, shape, count, transform, f));
+      if (changed[f])
+        own[f] = detail::crossingSegments(drawnControls(f, shape, f, shape, count, transform, f), own_check[f]);
       if (f + 1 < frames && (changed[f] || changed[f + 1]))
-        between[f] = detail::crossingSegments(drawnControls(f, shape, f + 1, shape + count, count, transform, f + 0.5));
+        between[f] = detail::crossingSegments(drawnControls(f, shape, f + 1, shape + count, count, transform, f + 0.5),
+                                              between_check[f]);
     });
     std::vector<char> shorten(static_cast<std::size_t>(frames) * m, 0);
     for (int f = 0; f < frames; ++f) {
